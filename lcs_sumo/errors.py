@@ -1,0 +1,49 @@
+"""One small error hierarchy for the package (as gymnasium/error.py).
+
+CLIs catch :class:`LcsError` and print a one-line message with a non-zero exit code.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable
+
+
+class LcsError(Exception):
+    """Base class of every error the package raises on purpose."""
+
+    exit_code = 2
+
+
+class UnknownNameError(LcsError, KeyError):
+    """A name (suite, town, steering variant, executor...) that is not known."""
+
+    def __init__(self, kind: str, name: str, known: Iterable[str]):
+        known = sorted(known)
+        close = difflib.get_close_matches(name, known, n=1)
+        hint = f"; did you mean '{close[0]}'?" if close else f"; known: {', '.join(known)}"
+        super().__init__(f"unknown {kind} '{name}'{hint}")
+        self.kind, self.name, self.known = kind, name, known
+
+    def __str__(self) -> str:  # KeyError would quote the message
+        return self.args[0]
+
+
+class InputFileError(LcsError):
+    """A file the user handed in is missing, malformed or inconsistent."""
+
+
+class RouteFileError(InputFileError):
+    """A route file that cannot be read as a suite."""
+
+
+class NetworkError(InputFileError):
+    """A network that is missing or lacks what a route or command needs."""
+
+
+class CheckpointError(InputFileError):
+    """A checkpoint or centroid table that is missing, corrupt or mismatched."""
+
+
+class SimulationError(LcsError):
+    """SUMO failed while an episode ran."""

@@ -1,0 +1,1 @@
+"""Episode loop, executors, task records and resume."""

@@ -1,0 +1,55 @@
+"""The one interface between the episode loop and whoever drives: the expert or a policy.
+
+Waypoints are in the ego frame: origin at the rear-axle centre, x forward, y left [m].
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+
+from lcs_sumo.commands import Command
+
+N_PATH = 20  # path waypoints, 1 m apart
+N_SPEED = 10  # speed waypoints, 0.25 s apart (0.25 .. 2.5 s)
+PATH_SPACING_M = 1.0
+SPEED_DT_S = 0.25
+
+
+@dataclass(frozen=True)
+class Observation:
+    """What a driver gets each decision.
+
+    bev: (C, H, W) uint8 raster (see lcs_sumo.observe.bev); speed_mps: ego speed [m/s];
+    command: the navigation command in force. ``privileged`` carries the world snapshot and
+    the route plan for the expert; a learned policy must not read it.
+    """
+
+    bev: np.ndarray
+    speed_mps: float
+    command: Command
+    privileged: Any = None
+
+
+@dataclass(frozen=True)
+class Waypoints:
+    path_m: np.ndarray  # (20, 2)
+    speed_m: np.ndarray  # (10, 2)
+
+    def __post_init__(self) -> None:
+        if np.shape(self.path_m) != (N_PATH, 2) or np.shape(self.speed_m) != (N_SPEED, 2):
+            raise ValueError(
+                f"expected path (20, 2) and speed (10, 2) waypoints, got "
+                f"{np.shape(self.path_m)} and {np.shape(self.speed_m)}"
+            )
+
+
+@runtime_checkable
+class Driver(Protocol):
+    def reset(self, route: Any) -> None:
+        """Called once before an episode with its RouteSpec."""
+
+    def act(self, obs: Observation) -> Waypoints:
+        """One decision: observation in, waypoints out."""
