@@ -1,0 +1,119 @@
+"""One contract test over every WorkerPool implementation (as nuPlan's test_worker_pool)."""
+
+from __future__ import annotations
+
+import os
+import signal
+
+import pytest
+
+from lcs_sumo.errors import LcsError, UnknownNameError
+from lcs_sumo.evaluate.executors import ProcessPool, SequentialPool, Task, make_pool
+
+
+def square_or_fail(x: int) -> int:
+    """Module-level (picklable) test task: fails on 3, else squares."""
+    if x == 3:
+        raise ValueError("three is not allowed")
+    return x * x
+
+
+def die_on_two(x: int) -> int:
+    """Kills its own worker process on item 2."""
+    if x == 2:
+        os.kill(os.getpid(), signal.SIGKILL)
+    return x + 100
+
+
+class CountingFn:
+    """A picklable callable whose per-worker state shows the worker keeps one copy."""
+
+    def __init__(self) -> None:
+        self.calls = 0
+
+    def __call__(self, x: int) -> tuple[int, int]:
+        self.calls += 1
+        return os.getpid(), self.calls
+
+
+def _pools():
+    pools = [pytest.param(lambda: SequentialPool(), id="sequential")]
+    pools.append(pytest.param(lambda: ProcessPool(2), id="process"))
+    pools.append(pytest.param(lambda: ProcessPool(2, max_tasks_per_worker=2), id="process-recycle"))
+    pools.append(pytest.param(_ray_pool, id="ray"))
+    return pools
+
+
+def _ray_pool():
+    pytest.importorskip("ray")
+    return make_pool("ray", 2)
+
+
+@pytest.mark.parametrize("make", _pools())
+def test_map_order_and_failures_become_outcomes(make):
+    with make() as pool:
+        items = list(range(7))
+        seen = []
+        outcomes = pool.map(Task(square_or_fail), items, on_outcome=seen.append)
+    assert [o.index for o in outcomes] == items
+    assert [o.value for o in outcomes if o.ok] == [x * x for x in items if x != 3]
+    bad = outcomes[3]
+    assert not bad.ok and bad.error_type == "ValueError" and "three" in bad.error
+    assert "Traceback" in bad.traceback and "square_or_fail" in bad.traceback
+    assert bad.status == "Crashed: ValueError: three is not allowed"
+    assert sorted(o.index for o in seen) == items  # callback once per item
+
+
+@pytest.mark.parametrize("make", _pools())
+def test_empty_and_invalid_arguments(make):
+    with make() as pool:
+        assert pool.map(Task(square_or_fail), []) == []
+        with pytest.raises(TypeError, match="expected a Task"):
+            pool.map(square_or_fail, [1])
+        with pytest.raises(TypeError, match="expected a sequence"):
+            pool.map(Task(square_or_fail), iter([1]))
+
+
+@pytest.mark.parametrize(
+    "make",
+    [pytest.param(lambda: ProcessPool(2), id="process"), pytest.param(_ray_pool, id="ray")],
+)
+def test_killed_worker_becomes_failed_outcome_and_rest_complete(make):
+    with make() as pool:
+        outcomes = pool.map(Task(die_on_two), list(range(6)))
+    assert [o.index for o in outcomes] == list(range(6))
+    died = outcomes[2]
+    assert not died.ok and died.worker_died and died.error_type == "WorkerDied"
+    assert [o.value for i, o in enumerate(outcomes) if i != 2] == [100, 101, 103, 104, 105]
+
+
+def test_process_workers_keep_their_fn_and_recycle():
+    with ProcessPool(1) as pool:
+        values = [o.value for o in pool.map(Task(CountingFn()), list(range(4)))]
+    assert len({pid for pid, _ in values}) == 1 and [c for _, c in values] == [1, 2, 3, 4]
+    with ProcessPool(1, max_tasks_per_worker=2) as pool:
+        values = [o.value for o in pool.map(Task(CountingFn()), list(range(4)))]
+    assert len({pid for pid, _ in values}) == 2 and [c for _, c in values] == [1, 2, 1, 2]
+    assert os.getpid() not in {pid for pid, _ in values}
+
+
+def test_pool_and_task_validation():
+    with pytest.raises(ValueError, match="max_workers"):
+        ProcessPool(0)
+    with pytest.raises(TypeError, match="callable"):
+        Task(42)
+    with pytest.raises(ValueError, match="num_cpus"):
+        Task(square_or_fail, num_cpus=0)
+    with pytest.raises(UnknownNameError, match="did you mean 'process'"):
+        make_pool("proces")
+
+
+def test_ray_missing_is_one_line_error():
+    try:
+        import ray  # noqa: F401
+
+        pytest.skip("ray is installed")
+    except ImportError:
+        pass
+    with pytest.raises(LcsError, match=r"pip install \.\[ray\]"):
+        make_pool("ray", 2)
