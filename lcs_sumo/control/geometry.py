@@ -1,0 +1,58 @@
+"""Frame and angle conversions shared by the controller, the world session and the BEV.
+
+Conventions (docs/ARCHITECTURE.md): ENU yaw [rad] (0 = +x/east, CCW positive) everywhere,
+SUMO navigational degrees (0 = north, clockwise) only at the libsumo boundary; the ego
+reference point is the rear-axle centre, SUMO's ``moveToXY`` wants the front bumper centre.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from lcs_sumo.errors import LcsError
+
+
+class ControlInputError(LcsError, ValueError):
+    """A controller or motion-model input (config value, waypoint array, dt) is invalid."""
+
+
+def wrap_angle_rad(angle_rad: float) -> float:
+    """Wrap an angle to [-pi, pi) [rad]."""
+    return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def yaw_to_nav_deg(yaw_rad: float) -> float:
+    """ENU yaw [rad] -> SUMO navigational angle [deg] in [0, 360): (90 - deg(yaw)) mod 360."""
+    return (90.0 - math.degrees(yaw_rad)) % 360.0
+
+
+def nav_deg_to_yaw(nav_deg: float) -> float:
+    """SUMO navigational angle [deg] -> ENU yaw [rad] in [-pi, pi)."""
+    return wrap_angle_rad(math.radians(90.0 - nav_deg))
+
+
+def front_bumper_xy(state, wheelbase_m: float, front_overhang_m: float) -> tuple[float, float]:
+    """Front bumper centre [m] of an ego whose ``state`` (EgoState) is at the rear axle.
+
+    front = rear_axle + (wheelbase + front_overhang) * (cos yaw, sin yaw); this is the point
+    ``traci.vehicle.moveToXY`` places.
+    """
+    d = wheelbase_m + front_overhang_m
+    return (state.x_m + d * math.cos(state.yaw_rad), state.y_m + d * math.sin(state.yaw_rad))
+
+
+def world_to_ego(xy_m: np.ndarray, x_m: float, y_m: float, yaw_rad: float) -> np.ndarray:
+    """Points (N, 2) in network coordinates [m] -> ego frame (x forward, y left) [m]."""
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    d = np.asarray(xy_m, dtype=np.float64) - (x_m, y_m)
+    return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], axis=-1)
+
+
+def ego_to_world(xy_m: np.ndarray, x_m: float, y_m: float, yaw_rad: float) -> np.ndarray:
+    """Points (N, 2) in the ego frame [m] -> network coordinates [m]."""
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    p = np.asarray(xy_m, dtype=np.float64)
+    return np.stack([x_m + c * p[..., 0] - s * p[..., 1], y_m + s * p[..., 0] + c * p[..., 1]],
+                    axis=-1)
