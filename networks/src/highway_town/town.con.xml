@@ -1,0 +1,32 @@
+<connections>
+    <connection from="E0_E1" to="E1_Ed" fromLane="0" toLane="0"/>
+    <connection from="E0_E1" to="E1_Ed" fromLane="0" toLane="1"/>
+    <connection from="E0_E1" to="E1_Ed" fromLane="1" toLane="2"/>
+    <connection from="E0_E1" to="E1_Ed" fromLane="2" toLane="3"/>
+    <connection from="E1_Ed" to="Ed_Soff" fromLane="0" toLane="0"/>
+    <connection from="E1_Ed" to="Ed_E2" fromLane="1" toLane="0"/>
+    <connection from="E1_Ed" to="Ed_E2" fromLane="2" toLane="1"/>
+    <connection from="E1_Ed" to="Ed_E2" fromLane="3" toLane="2"/>
+    <connection from="Ed_E2" to="E2_E3" fromLane="0" toLane="1"/>
+    <connection from="Ed_E2" to="E2_E3" fromLane="1" toLane="2"/>
+    <connection from="Ed_E2" to="E2_E3" fromLane="2" toLane="3"/>
+    <connection from="Son_E2" to="E2_E3" fromLane="0" toLane="0"/>
+    <connection from="E2_E3" to="E3_ES" fromLane="1" toLane="0"/>
+    <connection from="E2_E3" to="E3_ES" fromLane="2" toLane="1"/>
+    <connection from="E2_E3" to="E3_ES" fromLane="3" toLane="2"/>
+    <connection from="W0_W1" to="W1_Wd" fromLane="0" toLane="0"/>
+    <connection from="W0_W1" to="W1_Wd" fromLane="0" toLane="1"/>
+    <connection from="W0_W1" to="W1_Wd" fromLane="1" toLane="2"/>
+    <connection from="W0_W1" to="W1_Wd" fromLane="2" toLane="3"/>
+    <connection from="W1_Wd" to="Wd_Noff" fromLane="0" toLane="0"/>
+    <connection from="W1_Wd" to="Wd_W2" fromLane="1" toLane="0"/>
+    <connection from="W1_Wd" to="Wd_W2" fromLane="2" toLane="1"/>
+    <connection from="W1_Wd" to="Wd_W2" fromLane="3" toLane="2"/>
+    <connection from="Wd_W2" to="W2_W3" fromLane="0" toLane="1"/>
+    <connection from="Wd_W2" to="W2_W3" fromLane="1" toLane="2"/>
+    <connection from="Wd_W2" to="W2_W3" fromLane="2" toLane="3"/>
+    <connection from="Non_W2" to="W2_W3" fromLane="0" toLane="0"/>
+    <connection from="W2_W3" to="W3_WN" fromLane="1" toLane="0"/>
+    <connection from="W2_W3" to="W3_WN" fromLane="2" toLane="1"/>
+    <connection from="W2_W3" to="W3_WN" fromLane="3" toLane="2"/>
+</connections>

@@ -1,0 +1,32 @@
+<nodes>
+    <node id="SWc" x="0" y="-120"/>
+    <node id="S1" x="200" y="-120"/>
+    <node id="Soff" x="400" y="-120"/>
+    <node id="Son" x="470" y="-120"/>
+    <node id="S2" x="620" y="-120"/>
+    <node id="SEc" x="800" y="-120"/>
+    <node id="S1x" x="200" y="-220"/>
+    <node id="S2x" x="620" y="-220"/>
+    <node id="WS" x="0" y="-40"/>
+    <node id="WN" x="0" y="40"/>
+    <node id="E0" x="100" y="-3"/>
+    <node id="E1" x="260" y="-3"/>
+    <node id="Ed" x="330" y="-3"/>
+    <node id="E2" x="560" y="-3"/>
+    <node id="E3" x="700" y="-3"/>
+    <node id="NEc" x="800" y="120"/>
+    <node id="N1" x="600" y="120"/>
+    <node id="Noff" x="400" y="120"/>
+    <node id="Non" x="330" y="120"/>
+    <node id="N2" x="180" y="120"/>
+    <node id="NWc" x="0" y="120"/>
+    <node id="N1x" x="600" y="220"/>
+    <node id="N2x" x="180" y="220"/>
+    <node id="EN" x="800" y="40"/>
+    <node id="ES" x="800" y="-40"/>
+    <node id="W0" x="700" y="3"/>
+    <node id="W1" x="540" y="3"/>
+    <node id="Wd" x="470" y="3"/>
+    <node id="W2" x="240" y="3"/>
+    <node id="W3" x="100" y="3"/>
+</nodes>
