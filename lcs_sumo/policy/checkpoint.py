@@ -1,0 +1,116 @@
+"""Policy checkpoints: plain tensors + JSON-able metadata, read with weights_only=True only.
+
+Layout of the saved dict::
+
+    {"format": "lcs_sumo.policy", "format_version": 1,
+     "config": PolicyConfig.to_dict(), "state_dict": {name: tensor},
+     "data_sha256": sha256 of the dataset manifest, "summary": training summary (JSON-able)}
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import pickle
+import zipfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from lcs_sumo.errors import CheckpointError
+from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+
+FORMAT = "lcs_sumo.policy"
+FORMAT_VERSION = 1
+
+
+def checkpoint_hash(path: str | Path) -> str:
+    """sha256 of the checkpoint file (ties centroid tables and results to it)."""
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(f"expected a checkpoint file, got missing path {path}")
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        while block := fh.read(1 << 20):
+            h.update(block)
+    return h.hexdigest()
+
+
+def atomic_torch_save(obj: Any, path: str | Path) -> None:
+    """torch.save to a temporary file, then rename (no half-written checkpoints)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    torch.save(obj, tmp)
+    os.replace(tmp, path)
+
+
+def safe_torch_load(path: str | Path, what: str = "checkpoint") -> dict:
+    """torch.load(weights_only=True); any failure -> CheckpointError (one line)."""
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(f"expected a {what} file, got missing path {path}")
+    try:
+        obj = torch.load(path, map_location="cpu", weights_only=True)
+    except (RuntimeError, pickle.UnpicklingError, EOFError, zipfile.BadZipFile, OSError,
+            ValueError, AttributeError, TypeError) as exc:
+        msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise CheckpointError(f"{path}: not a readable {what} ({msg[:160]})") from None
+    if not isinstance(obj, dict):
+        raise CheckpointError(f"{path}: expected a {what} dict, got {type(obj).__name__}")
+    return obj
+
+
+@dataclass
+class LoadedCheckpoint:
+    model: DrivingPolicy
+    config: PolicyConfig
+    data_sha256: str
+    summary: dict = field(default_factory=dict)
+    sha256: str = ""
+    path: str = ""
+
+
+def to_plain(obj: Any) -> Any:
+    """JSON round trip (numpy scalars/arrays -> Python types) so weights_only loading accepts it."""
+    def default(o: Any) -> Any:
+        if hasattr(o, "tolist"):
+            return o.tolist()
+        raise TypeError(f"expected JSON-able metadata, got {type(o).__name__}")
+    return json.loads(json.dumps(obj, default=default))
+
+
+def save_checkpoint(path: str | Path, model: DrivingPolicy, data_sha256: str,
+                    summary: dict) -> str:
+    """Write the checkpoint atomically; returns its sha256."""
+    state = {k: v.detach().cpu().clone() for k, v in model.state_dict().items()}
+    atomic_torch_save({
+        "format": FORMAT, "format_version": FORMAT_VERSION, "config": model.config.to_dict(),
+        "state_dict": state, "data_sha256": str(data_sha256), "summary": to_plain(summary),
+    }, path)
+    return checkpoint_hash(path)
+
+
+def load_checkpoint(path: str | Path) -> LoadedCheckpoint:
+    """Rebuild the model in eval mode; a missing/corrupt/foreign file -> CheckpointError."""
+    obj = safe_torch_load(path, "checkpoint")
+    if obj.get("format") != FORMAT:
+        raise CheckpointError(f"{path}: expected a '{FORMAT}' checkpoint, got format "
+                              f"{obj.get('format')!r}")
+    if obj.get("format_version") != FORMAT_VERSION:
+        raise CheckpointError(f"{path}: expected format_version {FORMAT_VERSION}, got "
+                              f"{obj.get('format_version')!r}")
+    try:
+        config = PolicyConfig.from_dict(dict(obj["config"]))
+        model = DrivingPolicy(config)
+        model.load_state_dict(obj["state_dict"])
+    except (KeyError, TypeError, ValueError, RuntimeError) as exc:
+        msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise CheckpointError(f"{path}: checkpoint does not fit the model ({msg[:160]})") from None
+    model.eval()
+    return LoadedCheckpoint(model=model, config=config, data_sha256=str(obj.get("data_sha256", "")),
+                            summary=dict(obj.get("summary") or {}), sha256=checkpoint_hash(path),
+                            path=str(path))

@@ -1,0 +1,112 @@
+"""DrivingPolicy shapes, command sensitivity, latency, and checkpoint save/load/refusal."""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+import torch
+
+from lcs_sumo.errors import CheckpointError
+from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint, save_checkpoint
+from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+
+
+def _inputs(b: int = 3):
+    g = torch.Generator().manual_seed(0)
+    bev = (torch.rand(b, 8, 96, 96, generator=g) > 0.7).to(torch.uint8) * 255
+    return bev, torch.linspace(0.0, 8.0, b), torch.arange(1, b + 1)
+
+
+def test_shapes_and_dtypes():
+    model = DrivingPolicy().eval()
+    bev, spd, cmd = _inputs()
+    with torch.inference_mode():
+        z = model.encode(bev, spd, cmd)
+        path, swp = model.decode(z)
+    assert z.shape == (3, 30, model.config.hidden) and z.dtype == torch.float32
+    assert path.shape == (3, 20, 2) and swp.shape == (3, 10, 2)
+    assert model.latent_shape == (30, model.config.hidden)
+
+
+def test_command_changes_latent_and_output():
+    torch.manual_seed(0)
+    model = DrivingPolicy().eval()
+    bev, spd, _ = _inputs(1)
+    with torch.inference_mode():
+        z = [model.encode(bev, spd, torch.tensor([c])) for c in range(7)]
+    for c in range(1, 7):
+        assert (z[c] - z[0]).abs().max() > 1e-3
+
+
+def test_batch_rows_are_independent():
+    model = DrivingPolicy().eval()
+    bev, spd, cmd = _inputs(3)
+    with torch.inference_mode():
+        full = model(bev, spd, cmd)[0]
+        one = model(bev[1:2], spd[1:2], cmd[1:2])[0]
+    torch.testing.assert_close(full[1:2], one, atol=1e-5, rtol=1e-5)
+
+
+def test_latency_batch1_one_thread_within_budget():
+    old = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        model = DrivingPolicy().eval()
+        bev, spd, cmd = _inputs(1)
+        with torch.inference_mode():
+            for _ in range(20):
+                model(bev, spd, cmd)
+            ts = []
+            for _ in range(60):
+                t = time.perf_counter()
+                model(bev, spd, cmd)
+                ts.append(time.perf_counter() - t)
+        ts.sort()
+        # budget 3 ms on an idle core; the test machine is shared, so allow 3x headroom
+        assert ts[len(ts) // 2] * 1e3 < 9.0
+    finally:
+        torch.set_num_threads(old)
+
+
+def test_config_json_roundtrip_and_unknown_key():
+    cfg = PolicyConfig(hidden=32, n_heads=2)
+    assert PolicyConfig.from_dict(cfg.to_dict()) == cfg
+    with pytest.raises(CheckpointError, match="unknown"):
+        PolicyConfig.from_dict({**cfg.to_dict(), "hiden": 3})
+
+
+def test_checkpoint_roundtrip(tmp_path):
+    torch.manual_seed(1)
+    model = DrivingPolicy(PolicyConfig(hidden=32)).eval()
+    path = tmp_path / "m.pt"
+    digest = save_checkpoint(path, model, "abc", {"epochs_run": 1, "history": [{"val_loss": None}]})
+    assert digest == checkpoint_hash(path) and len(digest) == 64
+    loaded = load_checkpoint(path)
+    assert loaded.config.hidden == 32 and loaded.data_sha256 == "abc"
+    assert loaded.summary["epochs_run"] == 1 and loaded.sha256 == digest
+    bev, spd, cmd = _inputs(2)
+    with torch.inference_mode():
+        torch.testing.assert_close(model(bev, spd, cmd)[0], loaded.model(bev, spd, cmd)[0])
+
+
+def test_bad_checkpoints_raise_checkpoint_error(tmp_path):
+    with pytest.raises(CheckpointError, match="missing"):
+        load_checkpoint(tmp_path / "nope.pt")
+    junk = tmp_path / "junk.pt"
+    junk.write_bytes(b"definitely not a zip file" * 10)
+    with pytest.raises(CheckpointError, match="not a readable checkpoint"):
+        load_checkpoint(junk)
+    good = tmp_path / "good.pt"
+    save_checkpoint(good, DrivingPolicy(), "x", {})
+    truncated = tmp_path / "trunc.pt"
+    truncated.write_bytes(good.read_bytes()[: good.stat().st_size // 2])
+    with pytest.raises(CheckpointError):
+        load_checkpoint(truncated)
+    foreign = tmp_path / "foreign.pt"
+    torch.save({"weights": torch.zeros(3)}, foreign)
+    with pytest.raises(CheckpointError, match="expected a 'lcs_sumo.policy' checkpoint"):
+        load_checkpoint(foreign)
+    with pytest.raises(CheckpointError) as info:
+        load_checkpoint(truncated)
+    assert "\n" not in str(info.value)

@@ -1,0 +1,89 @@
+"""Stage I: overfitting a tiny set, command dropout rate, determinism, route split, CLI."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from lcs_sumo.policy.checkpoint import load_checkpoint
+from lcs_sumo.policy.data import load_expert_data, manifest_sha256, split_indices, split_routes
+from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+from lcs_sumo.policy.synthetic import write_synthetic_dataset
+from lcs_sumo.policy.train_loop import (TrainConfig, apply_command_dropout, evaluate_loss,
+                                        train_policy)
+from lcs_sumo.train import main as train_main
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    return write_synthetic_dataset(tmp_path_factory.mktemp("tiny"), n_routes=2,
+                                   samples_per_route=16, seed=1)
+
+
+def test_overfits_tiny_dataset(tiny):
+    data = load_expert_data(tiny)
+    cfg = TrainConfig(epochs=1000, batch_size=32, lr=3e-3, p_drop=0.0, val_frac=0.0,
+                      seed=0, max_steps=200)
+    torch.manual_seed(0)
+    before = evaluate_loss(DrivingPolicy(), data, np.arange(len(data)), cfg)
+    model, summary = train_policy(data, cfg, progress=False)
+    after = evaluate_loss(model, data, np.arange(len(data)), cfg)
+    assert summary["steps"] == 200
+    assert before / after > 10.0, (before, after)
+
+
+def test_dropout_rate_matches_p_drop():
+    gen = torch.Generator().manual_seed(3)
+    cmd = torch.randint(1, 7, (256,))
+    n_null = sum(int((apply_command_dropout(cmd, 0.3, gen) == 0).sum()) for _ in range(200))
+    rate = n_null / (256 * 200)
+    assert abs(rate - 0.3) < 0.01
+    kept = apply_command_dropout(cmd, 0.3, gen)
+    assert torch.equal(kept[kept != 0], cmd[kept != 0])  # only ever replaced by the null token
+    assert int((apply_command_dropout(cmd, 0.0, gen) == 0).sum()) == 0
+
+
+def test_training_deterministic_by_seed(tiny):
+    data = load_expert_data(tiny)
+    cfg = TrainConfig(epochs=2, batch_size=8, p_drop=0.3, val_frac=0.5, seed=5, max_steps=6)
+    small = PolicyConfig(hidden=16, n_heads=2, channels=(8, 8, 8, 8))
+    a, sa = train_policy(data, cfg, small, progress=False)
+    b, sb = train_policy(data, cfg, small, progress=False)
+    c, _ = train_policy(data, TrainConfig(**{**cfg.__dict__, "seed": 6}), small, progress=False)
+    for k, v in a.state_dict().items():
+        assert torch.equal(v, b.state_dict()[k]), k
+    assert any(not torch.equal(v, c.state_dict()[k]) for k, v in a.state_dict().items())
+    assert sa["history"] == sb["history"] and sa["val_routes"] == sb["val_routes"]
+
+
+def test_split_is_by_route_and_seeded(tmp_path):
+    data = load_expert_data(write_synthetic_dataset(tmp_path, n_routes=10, samples_per_route=3))
+    val = split_routes(data.route_id, 0.2, seed=0)
+    assert len(val) == 2 and val == split_routes(data.route_id, 0.2, seed=0)
+    tr, va = split_indices(data, val)
+    assert set(data.route_id[tr]).isdisjoint(data.route_id[va])
+    assert len(tr) + len(va) == len(data)
+    assert any(split_routes(data.route_id, 0.2, seed=s) != val for s in range(1, 5))
+
+
+def test_train_cli_writes_checkpoint(tiny, tmp_path, capsys):
+    out = tmp_path / "m" / "model.pt"
+    rc = train_main(["--data", str(tiny), "--out", str(out), "--epochs", "1", "--batch-size",
+                     "16", "--seed", "0", "--quiet", "--threads", "1", "--hidden", "16"])
+    assert rc == 0
+    ck = load_checkpoint(out)
+    assert ck.data_sha256 == manifest_sha256(tiny) and ck.config.hidden == 16
+    assert ck.summary["epochs_run"] == 1 and ck.summary["n_train"] + ck.summary["n_val"] == 32
+    assert json.loads((tmp_path / "m" / "model.pt.summary.json").read_text())["steps"] >= 1
+
+
+def test_train_cli_bad_input_is_one_line_error(tmp_path, capsys):
+    from lcs_sumo.cli import main_guard
+
+    rc = main_guard(train_main, ["--data", str(tmp_path), "--out", str(tmp_path / "x.pt")])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.startswith("error:") and "manifest.json" in err
+    assert err.count("\n") == 1
