@@ -1,0 +1,237 @@
+"""The privileged expert (in the spirit of PDM-Lite): route centreline + IDM + rules.
+
+Each decision: project the ego on the plan, build the path that blends from the ego into the
+lane-level centreline, collect obstacles on it (leaders in the corridor, persons, red/yellow
+stop lines, crossing traffic at unsignalised junctions), integrate IDM over 2.5 s and read
+the speed waypoints off the path. It drives through the same controller as a policy.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from lcs_sumo.evaluate.driver import Observation, Waypoints
+from lcs_sumo.expert import hazards as hz
+from lcs_sumo.expert.idm import IdmParams, Obstacle, rollout
+from lcs_sumo.expert.labels import BLEND_M, blended_path, path_waypoints, speed_waypoints, to_ego_frame
+from lcs_sumo.expert.planview import PlanView, ProfileParams
+
+
+@dataclass(frozen=True)
+class ExpertConfig:
+    """wheelbase_m [m] (the bicycle's), step_m [m] path resolution, blend_m [m] recovery
+    blend length, yield_zone_m [m] distance to a junction entry within which the yield rule
+    runs, creep_after_s [s] waiting time after which the yield rule relaxes."""
+
+    wheelbase_m: float = 2.7
+    step_m: float = 0.5
+    blend_m: float = BLEND_M
+    yield_zone_m: float = 30.0
+    creep_after_s: float = 4.0
+    near_m: float = 70.0
+    idm: IdmParams = field(default_factory=IdmParams)
+    profile: ProfileParams = field(default_factory=ProfileParams)
+    hazards: hz.HazardParams = field(default_factory=hz.HazardParams)
+
+
+def _get(priv: Any, key: str, default: Any = None) -> Any:
+    if isinstance(priv, dict):
+        return priv.get(key, default)
+    return getattr(priv, key, default)
+
+
+def _edge(lane_id: str) -> str:
+    return lane_id.rsplit("_", 1)[0] if "_" in lane_id else lane_id
+
+
+class ExpertDriver:
+    """Privileged driver; implements :class:`lcs_sumo.evaluate.driver.Driver`.
+
+    Needs ``obs.privileged`` with ``snapshot`` (Snapshot) and ``plan`` (RoutePlan); ``net``
+    (sumolib) is optional (speed limits, signalised nodes) and otherwise loaded from the
+    route's network in :meth:`reset`. ``last`` holds the binding obstacle of the last
+    decision for debugging and traces.
+    """
+
+    name = "expert"
+
+    def __init__(self, config: ExpertConfig | None = None):
+        self.config = config or ExpertConfig()
+        self.reset(None)
+
+    def reset(self, route: Any) -> None:
+        self._route = route
+        self._net = None
+        self._view: PlanView | None = None
+        self._plan_key: int | None = None
+        self._s_m: float | None = None
+        self._committed: set[int] = set()
+        self._wait_s = 0.0
+        self._last_t: float | None = None
+        self.last: dict[str, Any] = {}
+        if route is not None:
+            try:
+                from lcs_sumo.routes.plan import load_net
+
+                self._net = load_net(route.net_path)
+            except Exception:  # no net: unsignalised everywhere, speed cap only
+                self._net = None
+
+    # -- per-plan ---------------------------------------------------------------------------
+    def view_for(self, plan: Any, net: Any = None) -> PlanView:
+        if self._view is None or self._plan_key != id(plan):
+            self._view = PlanView(plan, net if net is not None else self._net, self.config.profile)
+            self._plan_key = id(plan)
+            self._s_m = None
+        return self._view
+
+    def _project(self, view: PlanView, xy: np.ndarray) -> float:
+        """Arc length [m] of the ego on the plan, searched near the previous value."""
+        if self._s_m is None:
+            lo, hi = 0, len(view.s_m)
+        else:
+            lo = view.index_at(self._s_m - 10.0)
+            hi = view.index_at(self._s_m + 40.0) + 2
+        seg = view.poly_m[lo:hi]
+        i = lo + int(np.argmin(((seg - xy) ** 2).sum(axis=1)))
+        j0, j1 = max(i - 1, 0), min(i + 1, len(view.s_m) - 1)
+        best_s, best_d = float(view.s_m[i]), float(np.hypot(*(view.poly_m[i] - xy)))
+        for a in (j0, i):
+            b = a + 1
+            if b > j1:
+                continue
+            d = view.poly_m[b] - view.poly_m[a]
+            L2 = float(d @ d)
+            if L2 < 1e-12:
+                continue
+            u = min(max(float((xy - view.poly_m[a]) @ d) / L2, 0.0), 1.0)
+            q = view.poly_m[a] + u * d
+            dist = float(np.hypot(*(xy - q)))
+            if dist < best_d:
+                best_d, best_s = dist, float(view.s_m[a] + u * math.sqrt(L2))
+        self._s_m = best_s
+        return best_s
+
+    # -- decision ---------------------------------------------------------------------------
+    def act(self, obs: Observation) -> Waypoints:
+        priv = obs.privileged
+        snap, plan = _get(priv, "snapshot"), _get(priv, "plan")
+        if snap is None or plan is None:
+            raise ValueError("expected obs.privileged with 'snapshot' and 'plan', got "
+                             f"{type(priv).__name__}")
+        return self.plan_waypoints(snap, plan, net=_get(priv, "net"))
+
+    def plan_waypoints(self, snap: Any, plan: Any, net: Any = None) -> Waypoints:
+        """Labels for the ego state in ``snap`` (works for perturbed states too)."""
+        c, p = self.config, self.config.hazards
+        view = self.view_for(plan, net)
+        ego = snap.ego
+        v = max(float(ego.speed_mps), 0.0)
+        xy = np.array([ego.x_m, ego.y_m], dtype=np.float64)
+        s_ego = self._project(view, xy)
+        dt = 0.0 if self._last_t is None else max(float(snap.time_s) - self._last_t, 0.0)
+        self._last_t = float(snap.time_s)
+
+        length, width = float(snap.ego_length_m), float(snap.ego_width_m)
+        front = 0.5 * (length + c.wheelbase_m)  # rear axle -> front bumper [m]
+        half_w = 0.5 * width
+        look = float(np.clip(4.0 * v + 12.0, 40.0, 70.0))
+        step = c.step_m
+        path_w = blended_path(view.poly_m, view.s_m, xy, s_ego, look, c.blend_m, step)
+        d = np.diff(path_w, axis=0)
+        head = np.arctan2(d[:, 1], d[:, 0])
+        head = np.concatenate([head, head[-1:]])
+        path_s = s_ego + np.arange(len(path_w)) * step  # plan arc length of each path point
+
+        obstacles: list[Obstacle] = []
+        veh = snap.vehicles
+        if len(veh):
+            keep = np.hypot(*(np.asarray(veh.xy_m, dtype=np.float64) - xy).T) < c.near_m
+            rid = getattr(self._route, "route_id", None)
+            if rid is not None:
+                keep &= np.array([i != rid for i in veh.ids], dtype=bool)
+            vxy = np.asarray(veh.xy_m, dtype=np.float64)[keep]
+            vyaw = np.asarray(veh.yaw_rad, dtype=np.float64)[keep]
+            vl = np.asarray(veh.length_m, dtype=np.float64)[keep]
+            vw = np.asarray(veh.width_m, dtype=np.float64)[keep]
+            vv = np.asarray(veh.speed_mps, dtype=np.float64)[keep]
+        else:
+            vxy = np.zeros((0, 2)); vyaw = vl = vw = vv = np.zeros(0)
+        obstacles += hz.vehicle_obstacles(path_w, step, head, front, half_w, vxy, vyaw, vl, vw,
+                                          vv, p)
+        per = snap.persons
+        if len(per):
+            pxy = np.asarray(per.xy_m, dtype=np.float64)
+            pk = np.hypot(*(pxy - xy).T) < 50.0
+            obstacles += hz.person_obstacles(path_w, step, front, half_w, pxy[pk],
+                                             np.asarray(per.yaw_rad, dtype=np.float64)[pk],
+                                             np.asarray(per.speed_mps, dtype=np.float64)[pk], p)
+        obstacles += self._junction_obstacles(view, snap, path_w, path_s, s_ego + front, v,
+                                              length, vxy, vyaw, vv, dt)
+
+        n_ahead = int(look) + 2
+        v_des = view.v_des_ahead(s_ego, n_ahead)
+        dist = rollout(v, v_des, obstacles, c.idm)
+        path_e = to_ego_frame(path_w, ego.x_m, ego.y_m, ego.yaw_rad)
+        binding = min(obstacles, key=lambda o: o.gap_m - 3.0 * o.speed_mps, default=None)
+        self.last = {"s_m": s_ego, "n_obstacles": len(obstacles),
+                     "binding": None if binding is None else binding.kind,
+                     "binding_gap_m": None if binding is None else binding.gap_m,
+                     "wait_s": self._wait_s}
+        return Waypoints(path_waypoints(path_e, step), speed_waypoints(path_e, step, dist))
+
+    def _junction_obstacles(self, view: PlanView, snap: Any, path_w: np.ndarray,
+                            path_s: np.ndarray, front_s: float, v: float, length: float,
+                            vxy, vyaw, vv, dt: float) -> list[Obstacle]:
+        c, p = self.config, self.config.hazards
+        out: list[Obstacle] = []
+        yielding = False
+        for k, j in enumerate(view.junctions):
+            if j.s_exit_m < front_s - length - 2.0:
+                continue
+            gap = j.s_entry_m - front_s
+            if gap > path_s[-1] - path_s[0]:
+                break
+            if gap < -0.3:  # front already inside: committed, no stopping in the box
+                self._committed.add(k)
+                continue
+            state = self._link_state(snap, j)
+            if state and k not in self._committed:
+                ob = hz.signal_obstacle(state, gap, v, p)
+                if ob is not None:
+                    out.append(ob)
+                    break
+                if state in "yY":
+                    self._committed.add(k)  # too close to stop for yellow: go through
+            needs_yield = (not j.signalised and not state) or (state in ("g",))
+            if needs_yield and gap < c.yield_zone_m:
+                m = (path_s >= j.s_entry_m - 1.0) & (path_s <= j.s_exit_m + 3.0)
+                waited = self._wait_s > c.creep_after_s
+                pp = hz.HazardParams(**{**p.__dict__, "yield_gap_s": 0.0}) if waited else p
+                if hz.must_yield(path_w[m], path_s[m], front_s, v, length, vxy, vyaw, vv, pp,
+                                 min_speed_mps=2.0 if waited else 0.5):
+                    out.append(Obstacle(max(gap, 0.0), 0.0, 1.0, "yield"))
+                    yielding = True
+            break  # only the next junction
+        if yielding and v < 0.3:
+            self._wait_s += dt
+        elif not yielding:
+            self._wait_s = 0.0
+        return out
+
+    @staticmethod
+    def _link_state(snap: Any, j) -> str:
+        """Signal state of the plan's link through junction ``j`` ('' when none is known)."""
+        best = ""
+        for sl in getattr(snap, "stop_lines", ()):
+            if _edge(sl.lane_id) != j.in_edge:
+                continue
+            if _edge(sl.to_lane_id) == j.out_edge:
+                return sl.state
+            if not best:
+                best = ""
+        return best
