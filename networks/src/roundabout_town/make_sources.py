@@ -1,6 +1,6 @@
 """Writes roundabout_town's plain-XML sources (run once by hand; the XML is what builds).
 
-Five-arm roundabout (radius 24 m) in the middle of a 450 m square of priority streets, one
+Five-arm roundabout (radius 32 m) in the middle of a 450 m square of priority streets, one
 4-way priority crossroads in the south-west quarter and T-junctions where arms meet streets.
 """
 
@@ -8,7 +8,7 @@ import math
 from pathlib import Path
 
 HERE = Path(__file__).parent
-C, R = (250.0, 250.0), 24.0
+C, R = (250.0, 250.0), 32.0
 RING = {"rE": 0, "rNE": 45, "rN": 90, "rW": 180, "rS": 270}  # ring node -> angle [deg]
 NODES = {
     "N": (250, 450), "NE": (420, 420), "E": (450, 250), "S": (250, 60), "W": (60, 250),
