@@ -1,0 +1,295 @@
+"""Route plans: lane-level centreline, lane steps and navigation-command events of a route.
+
+Command rules (DESIGN.md §4, right-hand traffic):
+
+* Junction with more than one non-U-turn passenger successor of the incoming edge: the
+  connection direction of the planned lane gives the command (``s`` STRAIGHT, ``l``/``L``
+  LEFT, ``r``/``R`` RIGHT, a taken U-turn ``t`` LEFT). If two exits would both be STRAIGHT
+  (a Y fork), the leftmost by heading change becomes LEFT and the rightmost RIGHT.
+  Off-ramps are a diverge like any other: RIGHT (``r``/``R``), preceded by CHANGELANERIGHT
+  events when the ego is not yet on a lane that connects to the ramp.
+* Junction with one successor: LANEFOLLOW, but only at real junctions (>= 3 neighbouring
+  nodes, :func:`netinfo.is_real_junction`), so the split nodes of ``netgenerate
+  --turn-lanes``, lane-count changes and geometry nodes carry no event. On-ramp merges are
+  real junctions with one successor: LANEFOLLOW.
+* Roundabout (sumolib ``net.getRoundabouts()``): ONE event per traversal, decided at the
+  entry (end of the approach edge) and held until the ego is on the exit edge. Its command
+  is the overall heading change from the approach edge to the exit edge: within +-45 deg
+  STRAIGHT, more to the left LEFT (incl. a full U-turn), more to the right RIGHT. The ring
+  nodes passed inside produce no further events. ``to_edge`` is the exit edge taken and
+  ``allowed_exits`` all exits of the roundabout.
+* Lane changes where the planned lane has no connection to the next route edge:
+  CHANGELANELEFT (target index larger, 0 = rightmost) / CHANGELANERIGHT, one event per lane,
+  in windows of ``LC_LEN_M`` ending ``LC_MARGIN_M`` before the edge's end.
+
+Every event is announced ``announce_m`` (default 40 m) before its decision point, clipped at
+the route start and at the previous event's end, and lasts until ``end_s_m`` (the ego has left
+the junction, or finished the lane change). Between events the command is LANEFOLLOW.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from lcs_sumo.commands import Command
+from lcs_sumo.routes import netinfo
+from lcs_sumo.routes.lanes import change_windows, check_edges, edge_points, plan_lanes
+from lcs_sumo.routes.netinfo import load_net
+
+__all__ = ["CommandEvent", "LaneStep", "RoutePlan", "command_events", "load_net"]
+
+ANNOUNCE_M = 40.0
+_STRAIGHT_RAD = math.radians(45.0)
+_DIR_COMMAND = {"s": Command.STRAIGHT, "l": Command.LEFT, "L": Command.LEFT,
+                "r": Command.RIGHT, "R": Command.RIGHT, "t": Command.LEFT}
+
+
+@dataclass(frozen=True)
+class LaneStep:
+    """The ego's lane on a stretch of the route [s_start_m, s_end_m) [m]."""
+
+    edge_id: str
+    lane_index: int
+    s_start_m: float
+    s_end_m: float
+
+
+@dataclass(frozen=True)
+class CommandEvent:
+    """One navigation decision. ``kind``: turn | follow | roundabout | lane_change."""
+
+    index: int
+    command: Command
+    announce_s_m: float
+    decision_s_m: float
+    end_s_m: float
+    junction_id: str
+    from_edge: str
+    to_edge: str
+    to_lane_index: int
+    allowed_exits: tuple[str, ...]
+    kind: str = "turn"
+    ambiguous: bool = False  # another allowed exit maps to the same command
+
+
+def _angle_command(angle_rad: float) -> Command:
+    if abs(angle_rad) <= _STRAIGHT_RAD:
+        return Command.STRAIGHT
+    return Command.LEFT if angle_rad > 0 else Command.RIGHT
+
+
+def _junction_command(net: Any, edge: Any, conn: Any) -> tuple[Command, tuple[str, ...], bool] | None:
+    """(command, allowed exits, ambiguous) at the end of ``edge``; None if no event."""
+    succ = netinfo.successors(edge)
+    direction = conn.getDirection()
+    exits = tuple(sorted(succ))
+    if len(succ) <= 1 and direction != "t":
+        if netinfo.is_real_junction(edge.getToNode()):
+            return Command.LANEFOLLOW, exits, False
+        return None
+    angles = {to: netinfo.turn_angle_rad(edge, net.getEdge(to)) for to in succ}
+    cmds = {}
+    for to, conns in succ.items():
+        d = conns[0].getDirection()
+        cmds[to] = _DIR_COMMAND.get(d) or _angle_command(angles[to])
+    chosen = conn.getTo().getID()
+    cmd = _DIR_COMMAND.get(direction) or _angle_command(netinfo.turn_angle_rad(edge, conn.getTo()))
+    if direction == "t":
+        return Command.LEFT, exits, False
+    straight = [to for to, c in cmds.items() if c is Command.STRAIGHT]
+    if cmd is Command.STRAIGHT and len(straight) > 1:
+        order = sorted(straight, key=lambda to: angles[to])
+        cmd = Command.RIGHT if chosen == order[0] else Command.LEFT if chosen == order[-1] else cmd
+        cmds = dict(cmds)
+        cmds[order[0]], cmds[order[-1]] = Command.RIGHT, Command.LEFT
+    ambiguous = sum(1 for to, c in cmds.items() if c is cmd and to != chosen) > 0
+    return cmd, exits, ambiguous
+
+
+@dataclass
+class RoutePlan:
+    """Everything the world, the expert and the monitors need to know about one route."""
+
+    edges: tuple[str, ...]
+    lanes: list[LaneStep]
+    polyline_m: np.ndarray
+    s_m: np.ndarray
+    length_m: float
+    events: list[CommandEvent]
+    junctions: list[LaneStep] = field(default_factory=list)  # internal lanes, ids start ':'
+    edge_s_m: dict[str, tuple[float, float]] = field(default_factory=dict)  # first occurrence
+
+    @classmethod
+    def build(cls, net: Any, edges: list[str] | tuple[str, ...], start_lane: int | None = None,
+              announce_m: float = ANNOUNCE_M) -> "RoutePlan":
+        """Plan a route on a sumolib net (read with internal lanes, see :func:`load_net`)."""
+        if not (isinstance(announce_m, (int, float)) and announce_m > 0):
+            raise ValueError(f"expected announce_m > 0 [m], got {announce_m!r}")
+        objs = check_edges(net, list(edges))
+        steps = plan_lanes(objs, start_lane)
+        raw: list[np.ndarray] = []
+        n_raw = 0
+        marks = []  # per edge: (start idx, end idx, [(w0 idx, w1 idx)], [(lane, s0 idx, s1 idx)])
+        for e, st in zip(objs, steps):
+            pts, wins = edge_points(e, st)
+            start = n_raw
+            raw.append(pts)
+            n_raw += len(pts)
+            internal = []
+            if st.conn is not None:
+                for ln in netinfo.internal_chain(net, st.conn):
+                    shp = np.asarray([p[:2] for p in ln.getShape()], dtype=float)
+                    internal.append((ln.getID(), n_raw - 1, n_raw + len(shp) - 1))
+                    raw.append(shp)
+                    n_raw += len(shp)
+            marks.append((start, start + len(pts) - 1, [(start + a, start + b) for a, b in wins],
+                          internal))
+        pts = np.concatenate(raw)
+        seg = np.hypot(*np.diff(pts, axis=0).T)
+        cum = np.concatenate([[0.0], np.cumsum(seg)])
+        length = float(cum[-1])
+        n = max(2, int(math.floor(length)) + 1)
+        s = np.arange(n, dtype=float)
+        if s[-1] < length - 1e-6:
+            s = np.append(s, length)
+        keep = np.concatenate([[True], seg > 1e-9])
+        cs, px, py = cum[keep], pts[keep, 0], pts[keep, 1]
+        poly = np.stack([np.interp(s, cs, px), np.interp(s, cs, py)], axis=1)
+
+        lane_steps, junctions, edge_s = [], [], {}
+        for e, st, (i0, i1, wins, internal) in zip(objs, steps, marks):
+            s0, s1 = float(cum[i0]), float(cum[i1])
+            edge_s.setdefault(e.getID(), (s0, s1))
+            sgn = 1 if st.exit >= st.entry else -1
+            cuts = [s0] + [0.5 * (cum[a] + cum[b]) for a, b in wins] + [s1]
+            for j in range(len(cuts) - 1):
+                lane_steps.append(LaneStep(e.getID(), st.entry + sgn * j, float(cuts[j]),
+                                           float(cuts[j + 1])))
+            for lid, a, b in internal:
+                eid, li = lid.rsplit("_", 1)
+                junctions.append(LaneStep(eid, int(li), float(cum[a]), float(cum[b])))
+
+        raw_events = _raw_events(net, objs, steps, marks, cum)
+        events, prev_end = [], 0.0
+        for k, ev in enumerate(sorted(raw_events, key=lambda x: x["decision_s_m"])):
+            d = ev["decision_s_m"]
+            ann = min(d, max(d - announce_m, prev_end, 0.0))
+            events.append(CommandEvent(index=k, announce_s_m=float(ann), **ev))
+            prev_end = max(prev_end, ev["end_s_m"])
+        return cls(tuple(edges), lane_steps, poly, s, length, events, junctions, edge_s)
+
+    # ---- queries -------------------------------------------------------------------------
+    def event_at(self, s_m: float) -> CommandEvent | None:
+        """The event active at route progress ``s_m`` [m] (announced and not yet ended)."""
+        for ev in self.events:
+            if ev.announce_s_m <= s_m < ev.end_s_m:
+                return ev
+        return None
+
+    def command_at(self, s_m: float) -> Command:
+        ev = self.event_at(s_m)
+        return ev.command if ev is not None else Command.LANEFOLLOW
+
+    def next_event(self, s_m: float) -> CommandEvent | None:
+        """The first event whose end lies ahead of ``s_m`` [m]."""
+        for ev in self.events:
+            if ev.end_s_m > s_m:
+                return ev
+        return None
+
+    def point_at(self, s_m: float) -> np.ndarray:
+        """Centreline position [m] at route progress ``s_m`` [m] (clipped to the route)."""
+        s_m = float(np.clip(s_m, 0.0, self.length_m))
+        return np.array([np.interp(s_m, self.s_m, self.polyline_m[:, 0]),
+                         np.interp(s_m, self.s_m, self.polyline_m[:, 1])])
+
+    def lane_at(self, s_m: float) -> LaneStep | None:
+        """The lane (normal or internal) the ego should be on at ``s_m`` [m]."""
+        for st in self.lanes + self.junctions:
+            if st.s_start_m <= s_m < st.s_end_m:
+                return st
+        return self.lanes[-1] if s_m >= self.length_m else None
+
+    def project(self, xy: Any, s_hint: float | None = None, window_m: float = 30.0
+                ) -> tuple[float, float]:
+        """Nearest centreline point to ``xy`` [m]: (s [m], unsigned lateral distance [m]).
+
+        Searches ``s_hint +- window_m`` [m] (whole route when ``s_hint`` is None), so a route
+        that passes the same place twice projects onto the stretch the ego is on.
+        """
+        p = np.asarray(xy, dtype=float)[:2]
+        if s_hint is None:
+            lo, hi = 0, len(self.s_m) - 1
+        else:
+            lo = int(np.searchsorted(self.s_m, s_hint - window_m, side="left"))
+            hi = int(np.searchsorted(self.s_m, s_hint + window_m, side="right"))
+            lo, hi = max(0, min(lo, len(self.s_m) - 2)), min(len(self.s_m) - 1, max(hi, lo + 1))
+        a, b = self.polyline_m[lo:hi], self.polyline_m[lo + 1:hi + 1]
+        d = b - a
+        ll = np.maximum((d * d).sum(axis=1), 1e-12)
+        t = np.clip(((p - a) * d).sum(axis=1) / ll, 0.0, 1.0)
+        q = a + t[:, None] * d
+        dist = np.hypot(*(q - p).T)
+        k = int(np.argmin(dist))
+        s0, s1 = self.s_m[lo + k], self.s_m[lo + k + 1]
+        return float(s0 + t[k] * (s1 - s0)), float(dist[k])
+
+
+def _raw_events(net: Any, objs: list, steps: list, marks: list, cum: np.ndarray) -> list[dict]:
+    """Event fields (all but index/announce) in route order."""
+    rb_of = netinfo.roundabout_of(net)
+    out: list[dict] = []
+    n = len(objs)
+    skip_until = -1
+    for i, (e, st, (i0, i1, wins, _)) in enumerate(zip(objs, steps, marks)):
+        node = e.getToNode().getID()
+        sgn = 1 if st.exit >= st.entry else -1
+        for j, (a, b) in enumerate(wins):
+            out.append(dict(command=Command.CHANGELANELEFT if sgn > 0 else Command.CHANGELANERIGHT,
+                            decision_s_m=float(cum[a]), end_s_m=float(cum[b]), junction_id=node,
+                            from_edge=e.getID(), to_edge=e.getID(),
+                            to_lane_index=st.entry + sgn * (j + 1), allowed_exits=(),
+                            kind="lane_change"))
+        if i >= n - 1 or i < skip_until:
+            continue
+        nxt = objs[i + 1]
+        decision, after = float(cum[i1]), float(cum[marks[i + 1][0]])
+        rb = rb_of.get(nxt.getID())
+        if rb is not None and rb_of.get(e.getID()) is not rb:
+            ring = set(rb.getEdges())
+            k = i + 1
+            while k < n and objs[k].getID() in ring:
+                k += 1
+            if k < n:
+                cmd = _angle_command(netinfo.turn_angle_rad(e, objs[k]))
+                exit_edge, end = objs[k].getID(), float(cum[marks[k][0]])
+                lane = steps[k].entry
+            else:  # route ends on the ring: follow it
+                cmd, exit_edge, end, lane = Command.LANEFOLLOW, objs[-1].getID(), float(cum[-1]), 0
+            out.append(dict(command=cmd, decision_s_m=decision, end_s_m=end, junction_id=node,
+                            from_edge=e.getID(), to_edge=exit_edge, to_lane_index=lane,
+                            allowed_exits=netinfo.roundabout_exits(net, rb), kind="roundabout"))
+            skip_until = k
+            continue
+        res = _junction_command(net, e, st.conn)
+        if res is None:
+            continue
+        cmd, exits, amb = res
+        out.append(dict(command=cmd, decision_s_m=decision, end_s_m=after, junction_id=node,
+                        from_edge=e.getID(), to_edge=nxt.getID(),
+                        to_lane_index=st.conn.getToLane().getIndex(), allowed_exits=exits,
+                        kind="follow" if cmd is Command.LANEFOLLOW else "turn", ambiguous=amb))
+    return out
+
+
+def command_events(net: Any, edges: list[str] | tuple[str, ...]) -> list[CommandEvent]:
+    """The command events of a route (``RoutePlan.build(net, edges).events``)."""
+    return RoutePlan.build(net, edges).events
+
+
+# keep the helper importable from here for callers that plan windows themselves
+__all__ += ["change_windows"]
