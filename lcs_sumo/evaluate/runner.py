@@ -1,0 +1,212 @@
+"""Runs a suite of tasks through a worker pool into a run folder, then aggregates it.
+
+Order (every step resumable from the folder alone):
+1. plan: tasks = routes x variants x seeds, sorted by id; refuse a folder with records unless
+   resuming; with ``resume`` only tasks without a valid record run (a corrupt or partial
+   record counts as missing; ``retry_crashed`` also reruns Crashed ones);
+2. run: the pool maps :class:`EpisodeWorker` over the tasks; each writes its own record as it
+   ends; a worker that dies gets a Crashed record written here; Ctrl-C stops the pool and
+   keeps every finished record;
+3. finalize: results.csv / results.parquet (sorted by task id), summary.json (complete flag,
+   counts), then the report (tables/, plots/). Partial runs are finalized too, flagged.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from lcs_sumo.errors import LcsError
+from lcs_sumo.evaluate.executors import Task, TaskOutcome, make_pool
+from lcs_sumo.evaluate.store import RecordStore, atomic_write, atomic_write_json
+from lcs_sumo.evaluate.tasks import EpisodeWorker, EvalTask, crash_record
+
+#: Columns that measure time and legitimately differ between two identical runs.
+TIMING_COLUMNS: tuple[str, ...] = (
+    "wall_time_s", "latency_ms_mean", "latency_ms_p50", "latency_ms_p95",
+)
+_FIRST_COLUMNS: tuple[str, ...] = (
+    "task_id", "route_id", "town", "scenario", "density", "variant", "seed", "status",
+)
+
+
+@dataclass
+class RunConfig:
+    """Everything one run needs; ``describe`` goes into OUT/run.json."""
+
+    suite: str
+    tasks: list[EvalTask]
+    out_dir: Path
+    executor: str = "process"
+    workers: int = 1
+    resume: bool = False
+    retry_crashed: bool = False
+    progress: bool = True
+    report: bool = True
+    media: bool = True
+    episode_fn: Callable[[EvalTask], Any] | None = None  # tests of the machinery only
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def describe(self) -> dict[str, Any]:
+        return {
+            "suite": self.suite, "executor": self.executor, "workers": self.workers,
+            "n_tasks": len(self.tasks), "task_ids": [t.task_id for t in self.tasks], **self.extra,
+        }
+
+
+@dataclass
+class RunOutcome:
+    out_dir: Path
+    summary: dict[str, Any]
+    ran: int
+    skipped: int
+    interrupted: bool
+
+    @property
+    def complete(self) -> bool:
+        return bool(self.summary.get("complete"))
+
+
+def check_out_dir(out_dir: Path, resume: bool) -> None:
+    """Refuse to mix a new run into a folder that already holds records."""
+    store = RecordStore(out_dir)
+    if store.record_ids() and not resume:
+        raise LcsError(
+            f"expected an empty output folder, got {out_dir} with "
+            f"{len(store.record_ids())} records; pass --resume to continue it or a new --out"
+        )
+
+
+def tasks_to_run(store: RecordStore, tasks: list[EvalTask], retry_crashed: bool) -> list[EvalTask]:
+    """Tasks without a valid record (or with a Crashed one, when retrying crashes)."""
+    todo = []
+    for t in tasks:
+        rec = store.read_record(t.task_id)
+        if rec is None or (retry_crashed and rec["status"].startswith("Crashed")):
+            todo.append(t)
+    return todo
+
+
+def _progress(total: int, initial: int, enabled: bool) -> Any:
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=initial, unit="ep", desc="episodes", file=sys.stderr,
+                disable=not enabled, dynamic_ncols=True, smoothing=0.1)
+
+
+def run_tasks(config: RunConfig) -> RunOutcome:
+    """Steps 1-3 of the module docstring; returns the summary and whether it was cut short."""
+    out = Path(config.out_dir)
+    check_out_dir(out, config.resume)
+    store = RecordStore(out)
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write_json(out / "run.json", config.describe())
+    todo = tasks_to_run(store, config.tasks, config.retry_crashed)
+    skipped = len(config.tasks) - len(todo)
+    for t in todo:  # stale (corrupt, or crashed and retried): a record now means "this run"
+        store.record_path(t.task_id).unlink(missing_ok=True)
+    worker = EpisodeWorker(str(out), episode_fn=config.episode_fn, media=config.media)
+    crashed = sum(
+        1 for t in config.tasks if t not in todo
+        and (store.read_record(t.task_id) or {}).get("status", "").startswith("Crashed")
+    )
+    bar = _progress(len(config.tasks), skipped, config.progress)
+    bar.set_postfix(crashed=crashed)
+    ran = 0
+
+    def on_outcome(outcome: TaskOutcome) -> None:
+        nonlocal crashed, ran
+        task = todo[outcome.index]
+        status = outcome.value["status"] if outcome.ok else None
+        if not outcome.ok:  # the worker died or the record could not be written there
+            store.write_log(task.task_id, f"task {task.task_id}\n{outcome.traceback}")
+            record = store.read_record(task.task_id)  # died after its record: keep that
+            if record is None:
+                record = crash_record(task, outcome.error_type, outcome.error)
+                store.write_record(task.task_id, record)
+            status = record["status"]
+        crashed += status.startswith("Crashed")
+        ran += 1
+        bar.set_postfix(crashed=crashed)
+        bar.update(1)
+
+    interrupted = False
+    t0 = time.perf_counter()
+    try:
+        with make_pool(config.executor, config.workers) as pool:
+            pool.map(Task(worker, num_cpus=1), todo, on_outcome)
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        bar.close()
+    elapsed_s = time.perf_counter() - t0
+    summary = finalize(out, config.tasks, report=config.report)
+    summary_note = f"{ran} episodes in {elapsed_s:.1f} s"
+    if ran and elapsed_s > 0:
+        summary_note += f" ({ran / elapsed_s * 60.0:.1f} episodes/min)"
+    print(f"{summary_note}; results in {out}", file=sys.stderr)
+    if not summary.get("complete"):
+        print(
+            f"warning: INCOMPLETE suite: {summary.get('missing')} of "
+            f"{summary.get('tasks_expected')} tasks have no result"
+            + (" (interrupted)" if interrupted else "")
+            + "; rerun the same command with --resume to finish it",
+            file=sys.stderr,
+        )
+    return RunOutcome(out, summary, ran, skipped, interrupted)
+
+
+def results_frame(store: RecordStore, tasks: list[EvalTask]) -> pd.DataFrame:
+    """One row per task that has a valid record, sorted by task id, stable column order."""
+    rows = [rec["row"] for rec in store.load_records([t.task_id for t in tasks])]
+    df = pd.DataFrame(rows)
+    if df.empty:
+        return pd.DataFrame(columns=list(_FIRST_COLUMNS))
+    df = df.sort_values("task_id", kind="stable").reset_index(drop=True)
+    first = [c for c in _FIRST_COLUMNS if c in df.columns]
+    timing = [c for c in df.columns if c in TIMING_COLUMNS]
+    rest = sorted(c for c in df.columns if c not in first and c not in timing)
+    return df[first + rest + timing]
+
+
+def expected_tasks(tasks: list[EvalTask]) -> list[dict[str, Any]]:
+    return [
+        {"route_id": t.route.route_id, "variant": t.variant, "seed": t.seed,
+         "town": t.route.town, "scenario": t.route.scenario}
+        for t in tasks
+    ]
+
+
+def finalize(out_dir: Path, tasks: list[EvalTask], report: bool = True) -> dict[str, Any]:
+    """results.csv/.parquet + summary.json (+ report) from the records of ``tasks``."""
+    from lcs_sumo.metrics import summarize
+
+    out = Path(out_dir)
+    store = RecordStore(out)
+    df = results_frame(store, tasks)
+    atomic_write(out / "results.csv", lambda f: f.write(df.to_csv(index=False).encode()))
+    atomic_write(out / "results.parquet", lambda f: df.to_parquet(f, index=False))
+    summary = summarize(df, expected_tasks(tasks))
+    atomic_write_json(out / "summary.json", summary)
+    if report:
+        build_report_safely(out)
+    return summary
+
+
+def build_report_safely(out_dir: Path) -> None:
+    """The report is derived data: a failure there is reported, results stay written."""
+    try:
+        from lcs_sumo.report import build_report
+    except ImportError as exc:
+        print(f"warning: report skipped ({exc})", file=sys.stderr)
+        return
+    try:
+        build_report(out_dir)
+    except LcsError as exc:
+        print(f"warning: report not built: {exc}", file=sys.stderr)

@@ -1,0 +1,283 @@
+"""The unit of evaluation work: one (route, steering variant + params, training seed).
+
+A task is plain, frozen, picklable data, so it can be sent to any worker and written into its
+record; its id is deterministic, so a rerun or ``--resume`` finds the same record again.
+Only the parameters a variant actually takes go into its id: ``none`` has no gamma, so the
+``none`` tasks of a gamma sweep are shared, not duplicated.
+"""
+
+from __future__ import annotations
+
+import inspect
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from lcs_sumo.errors import LcsError
+
+#: The tunable steering parameters the runner passes on (DESIGN §2 defaults).
+DEFAULT_PARAMS: dict[str, float] = {"gamma": 0.1, "w": 3.0}
+#: Fallback when a variant's constructor cannot be inspected.
+_PARAMS_BY_NAME: dict[str, tuple[str, ...]] = {
+    "none": (),
+    "cfg_action": ("w",),
+    "cfg_latent": ("w",),
+    "lcs": ("gamma",),
+    "lcs_uncond": ("gamma",),
+}
+_UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
+
+
+@dataclass(frozen=True)
+class PolicySpec:
+    """Which trained model drives: its training seed label, checkpoint and centroid table."""
+
+    seed: int
+    ckpt: str
+    table: str
+
+
+@dataclass(frozen=True)
+class EvalTask:
+    """One episode to run. ``route`` is a RouteSpec; ``params`` sorted (name, value) pairs."""
+
+    route: Any
+    variant: str
+    params: tuple[tuple[str, float], ...]
+    policy: PolicySpec
+    episode: tuple[tuple[str, Any], ...] = ()  # EpisodeConfig keyword arguments
+
+    @property
+    def seed(self) -> int:
+        return self.policy.seed
+
+    @property
+    def params_dict(self) -> dict[str, float]:
+        return dict(self.params)
+
+    @property
+    def task_id(self) -> str:
+        return task_id(self.route.route_id, self.variant, self.params_dict, self.policy.seed)
+
+    def describe(self) -> dict[str, Any]:
+        """JSON-able description saved in the record (enough to rerun the task)."""
+        r = self.route
+        return {
+            "task_id": self.task_id,
+            "route_id": r.route_id,
+            "town": r.town,
+            "scenario": r.scenario,
+            "density": getattr(r, "density", ""),
+            "route_seed": getattr(r, "seed", None),
+            "split": getattr(r, "split", ""),
+            "variant": self.variant,
+            "params": self.params_dict,
+            "seed": self.policy.seed,
+            "ckpt": self.policy.ckpt,
+            "table": self.policy.table,
+            "episode": dict(self.episode),
+        }
+
+
+def format_value(value: float) -> str:
+    """Short, stable text for a parameter value: 0.1 -> '0.1', 3.0 -> '3'."""
+    return f"{float(value):g}"
+
+
+def task_id(route_id: str, variant: str, params: Mapping[str, float], seed: int) -> str:
+    """Deterministic, file-name-safe id, e.g. ``r003__lcs__gamma0.1__s0``."""
+    parts = [route_id, variant]
+    if params:
+        parts.append("_".join(f"{k}{format_value(v)}" for k, v in sorted(params.items())))
+    parts.append(f"s{int(seed)}")
+    return "__".join(_UNSAFE.sub("-", p) for p in parts)
+
+
+def variant_param_names(name: str, factory: Any = None) -> tuple[str, ...]:
+    """Which of gamma / w a variant takes: from its constructor, else from its known name."""
+    if factory is not None:
+        try:
+            sig = inspect.signature(factory)
+        except (TypeError, ValueError):
+            sig = None
+        if sig is not None:
+            names = [p for p in sig.parameters if p in DEFAULT_PARAMS]
+            if names or not any(
+                p.kind == p.VAR_KEYWORD for p in sig.parameters.values()
+            ):
+                return tuple(sorted(names))
+    return _PARAMS_BY_NAME.get(name, ())
+
+
+def make_tasks(
+    routes: Iterable[Any],
+    variants: Iterable[tuple[str, Mapping[str, float]]],
+    policies: Iterable[PolicySpec],
+    episode: Mapping[str, Any] | None = None,
+) -> list[EvalTask]:
+    """The cross product routes x variants x policies, sorted by task id, without duplicates."""
+    episode_items = tuple(sorted((episode or {}).items()))
+    tasks: dict[str, EvalTask] = {}
+    policies = list(policies)
+    variants = list(variants)
+    for route in routes:
+        for name, params in variants:
+            for policy in policies:
+                t = EvalTask(route, name, tuple(sorted(params.items())), policy, episode_items)
+                other = tasks.get(t.task_id)
+                if other is not None and other != t:
+                    raise LcsError(
+                        f"expected distinct task ids, got '{t.task_id}' twice for different "
+                        "tasks (duplicate route ids or seed labels?)"
+                    )
+                tasks[t.task_id] = t
+    return [tasks[k] for k in sorted(tasks)]
+
+
+# -- the task function that workers run ------------------------------------------------------
+#: Policies kept per worker: (checkpoint, table, variant, params) -> PolicyDriver.
+_MAX_CACHED_DRIVERS = 8
+
+
+def _versions() -> dict[str, str]:
+    from importlib import metadata
+
+    import lcs_sumo
+
+    try:
+        sumo = metadata.version("eclipse-sumo")
+    except metadata.PackageNotFoundError:
+        sumo = "unknown"
+    return {"sumo_version": sumo, "lcs_sumo_version": lcs_sumo.__version__}
+
+
+def crashed_result(task: EvalTask, status: str) -> Any:
+    """An EpisodeResult for a task that produced none (scores 0 everywhere)."""
+    from lcs_sumo.records import EpisodeResult
+
+    r = task.route
+    return EpisodeResult(
+        route_id=r.route_id, town=r.town, scenario=r.scenario, status=status, rc=0.0,
+        route_length_m=0.0, distance_driven_m=0.0, distance_outside_lanes_m=0.0,
+        meta={"density": getattr(r, "density", ""), "seed": getattr(r, "seed", None)},
+    )
+
+
+def build_record(task: EvalTask, result: Any, extra: dict[str, Any] | None = None) -> dict:
+    """The record of one task: its description, the metrics row and the result (no trace)."""
+    from lcs_sumo.metrics import row_from_result
+
+    row = row_from_result(result, task.variant, task.seed, task.params_dict)
+    row.update(
+        task_id=task.task_id,
+        density=getattr(task.route, "density", ""),
+        route_seed=getattr(task.route, "seed", None),
+        wall_time_s=float(result.wall_time_s),
+        sim_time_s=float(result.sim_time_s),
+        steps=int(result.steps),
+        **_versions(),
+        **(extra or {}),
+    )
+    result_dict = result.to_dict()
+    result_dict["meta"] = {k: v for k, v in result_dict["meta"].items() if k != "frames"}
+    return {"task": task.describe(), "status": result.status, "row": row, "result": result_dict}
+
+
+def crash_record(task: EvalTask, error_type: str, message: str) -> dict:
+    status = f"Crashed: {error_type}: {message}".rstrip(": ")
+    return build_record(task, crashed_result(task, status))
+
+
+class EpisodeWorker:
+    """The picklable task function: run one EvalTask, write its record, return its status.
+
+    One instance lives in each worker for the worker's lifetime and caches loaded policies.
+    Records, traces, logs and failure videos are written here, in the worker, so frames never
+    cross process boundaries. ``episode_fn(task) -> EpisodeResult`` replaces policy loading +
+    ``run_episode`` (tests of the machinery); ``media`` writes video + trajectory for failures.
+    """
+
+    def __init__(self, out_dir: str, episode_fn: Any = None, media: bool = True,
+                 threads: int = 1):
+        self.out_dir = str(out_dir)
+        self.episode_fn = episode_fn
+        self.media = media
+        self.threads = threads
+        self._drivers: dict[tuple, Any] = {}
+        self._registry: Any = None
+        self._threads_set = False
+
+    def __getstate__(self) -> dict:
+        state = dict(self.__dict__)
+        state["_drivers"], state["_registry"], state["_threads_set"] = {}, None, False
+        return state
+
+    def _setup(self) -> None:
+        if not self._threads_set:
+            import torch
+
+            torch.set_num_threads(self.threads)
+            self._threads_set = True
+
+    def driver(self, task: EvalTask) -> Any:
+        """The policy driver for (checkpoint, table, variant, params), loaded once per worker."""
+        from lcs_sumo.policy import load_policy
+        from lcs_sumo.steering.registry import SteeringRegistry
+
+        key = (task.policy.ckpt, task.policy.table, task.variant, task.params)
+        if key not in self._drivers:
+            if self._registry is None:
+                self._registry = SteeringRegistry()
+            if len(self._drivers) >= _MAX_CACHED_DRIVERS:
+                self._drivers.pop(next(iter(self._drivers)))
+            self._drivers[key] = load_policy(
+                task.policy.ckpt, task.policy.table, task.variant, self._registry,
+                **task.params_dict,
+            )
+        return self._drivers[key]
+
+    def run(self, task: EvalTask) -> Any:
+        if self.episode_fn is not None:
+            return self.episode_fn(task)
+        from lcs_sumo.evaluate.episode import EpisodeConfig, run_episode
+
+        return run_episode(task.route, self.driver(task), EpisodeConfig(**dict(task.episode)))
+
+    def __call__(self, task: EvalTask) -> dict[str, str]:
+        import traceback
+
+        from lcs_sumo.evaluate.store import RecordStore
+
+        store = RecordStore(self.out_dir)
+        tid = task.task_id
+        try:
+            self._setup()
+            result = self.run(task)
+        except Exception as exc:  # noqa: BLE001 - a failed task becomes a Crashed row
+            message = (str(exc).strip().splitlines() or [""])[0]
+            store.write_log(tid, f"task {tid}\n{traceback.format_exc()}")
+            record = crash_record(task, type(exc).__name__, message)
+            store.write_record(tid, record)
+            return {"task_id": tid, "status": record["status"]}
+        frames = result.meta.pop("frames", None)
+        store.write_trace(tid, result.trace)
+        record = build_record(task, result)
+        store.write_record(tid, record)
+        if self.media and not record["row"].get("success"):
+            self._failure_media(store, task, result, frames)
+        return {"task_id": tid, "status": record["status"]}
+
+    def _failure_media(self, store: Any, task: EvalTask, result: Any, frames: Any) -> None:
+        """Trajectory plot and BEV video of a failed route; problems go to the task log only."""
+        import traceback
+
+        tid = task.task_id
+        try:
+            from lcs_sumo.report import media
+
+            media.plot_trajectory(result, task.route, store.trajectory_path(tid))
+            if frames is not None and len(frames):
+                media.write_video(frames, store.video_path(tid))
+        except Exception:  # noqa: BLE001 - media are a convenience, never a crash
+            store.write_log(tid, f"task {tid}: failure media not written\n{traceback.format_exc()}")

@@ -1,0 +1,228 @@
+"""Closed-loop evaluation of steering variants on a route suite.
+
+    python -m lcs_sumo.run --routes town_all
+    python -m lcs_sumo.run --routes smoke --steering none,lcs --seeds 0 --workers 2
+    python -m lcs_sumo.run --list-steering
+
+Every task (route x variant x training seed) writes OUT/records/<task_id>.json as it ends;
+OUT defaults to reports/runs/<suite>. Rerunning into a folder with records needs --resume
+(runs only what is missing) or a new --out. Everything the command line names is checked
+before the first simulation starts; errors are one line, exit 2. Ctrl-C keeps finished
+records, writes partial results flagged incomplete and exits 130.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import os
+import re
+import sys
+from pathlib import Path
+from typing import Any
+
+from lcs_sumo.cli import main_guard
+from lcs_sumo.errors import CheckpointError, LcsError
+from lcs_sumo.evaluate.executors import POOL_NAMES
+from lcs_sumo.evaluate.tasks import DEFAULT_PARAMS, PolicySpec, make_tasks, variant_param_names
+
+DEFAULT_STEERING = "none,cfg_action,cfg_latent,lcs"
+#: Frame capture for failure videos: every 4th step, the last 30 s kept (ring buffer).
+FRAME_EVERY_STEPS = 4
+FRAME_WINDOW_S = 30.0
+
+
+def _csv(text: str) -> list[str]:
+    return [p.strip() for p in text.split(",") if p.strip()]
+
+
+def _int_list(text: str, what: str) -> list[int]:
+    try:
+        return [int(p) for p in _csv(text)]
+    except ValueError:
+        raise LcsError(f"expected comma-separated integers for {what}, got '{text}'") from None
+
+
+def add_run_arguments(p: argparse.ArgumentParser) -> None:
+    """Options shared by run and sweep."""
+    p.add_argument("--routes", help="suite name (routes/<name>.rou.xml) or path")
+    p.add_argument("--seeds", default=None, help="training seeds of the shipped models "
+                   "(default: all shipped, e.g. 0,1,2)")
+    p.add_argument("--ckpt", default=None, help="evaluate this checkpoint instead (seed label 0)")
+    p.add_argument("--table", default=None, help="centroid table (default: centroids.pt next "
+                   "to --ckpt)")
+    p.add_argument("--workers", type=int, default=None, help="parallel episodes (default: CPUs)")
+    p.add_argument("--executor", default="process", help=f"one of {', '.join(POOL_NAMES)}")
+    p.add_argument("--out", default=None, help="run folder (default: reports/runs/<suite>)")
+    p.add_argument("--resume", action="store_true", help="run only tasks without a valid record")
+    p.add_argument("--retry-crashed", action="store_true", help="with --resume, also rerun "
+                   "tasks recorded as Crashed")
+    p.add_argument("--limit", type=int, default=None, help="keep the first K routes of the suite")
+    p.add_argument("--decision-every", type=int, default=None, help="policy decision every K "
+                   "simulation steps (default: the episode's)")
+    p.add_argument("--no-media", action="store_true", help="no videos/trajectory plots of "
+                   "failed routes (and no frame capture)")
+    p.add_argument("--no-report", action="store_true", help="skip tables/ and plots/")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="python -m lcs_sumo.run", description=__doc__.split("\n")[0])
+    add_run_arguments(p)
+    p.add_argument("--steering", default=DEFAULT_STEERING, help="comma-separated variant names "
+                   "or module:attr strings")
+    p.add_argument("--gamma", type=float, default=DEFAULT_PARAMS["gamma"], help="LCS strength")
+    p.add_argument("--w", type=float, default=DEFAULT_PARAMS["w"], help="CFG guidance scale")
+    p.add_argument("--list-steering", action="store_true", help="list installed variants, exit")
+    return p
+
+
+def suite_label(name: str) -> str:
+    base = Path(name).name
+    for suffix in (".rou.xml", ".xml"):
+        if base.endswith(suffix):
+            base = base[: -len(suffix)]
+    return re.sub(r"[^A-Za-z0-9._-]+", "-", base) or "suite"
+
+
+def load_routes(args: argparse.Namespace) -> list[Any]:
+    from lcs_sumo.routes.suite import load_suite
+
+    if not args.routes:
+        raise LcsError("expected --routes SUITE (e.g. --routes town_all), got none")
+    routes = list(load_suite(args.routes))
+    if args.limit is not None:
+        if args.limit < 1:
+            raise LcsError(f"expected --limit >= 1, got {args.limit}")
+        routes = routes[: args.limit]
+    if not routes:
+        raise LcsError(f"expected at least one route in suite '{args.routes}', got none")
+    return routes
+
+
+def resolve_policies(args: argparse.Namespace) -> list[PolicySpec]:
+    """The (seed, checkpoint, table) triples to evaluate; files must exist."""
+    if args.ckpt:
+        ckpt = Path(args.ckpt)
+        table = Path(args.table) if args.table else ckpt.with_name("centroids.pt")
+        if args.seeds not in (None, "0"):
+            raise LcsError(f"expected no --seeds with --ckpt (its seed label is 0), got '{args.seeds}'")
+        specs = [PolicySpec(0, str(ckpt), str(table))]
+    else:
+        if args.table:
+            raise LcsError("expected --table only together with --ckpt")
+        from lcs_sumo.policy import default_checkpoints
+
+        shipped = {int(s): PolicySpec(int(s), str(c), str(t)) for s, c, t in default_checkpoints()}
+        if not shipped:
+            raise CheckpointError("expected shipped checkpoints in models/default, got none; "
+                                  "train them or pass --ckpt PATH")
+        wanted = sorted(shipped) if args.seeds is None else _int_list(args.seeds, "--seeds")
+        unknown = [s for s in wanted if s not in shipped]
+        if unknown:
+            raise CheckpointError(f"expected seeds among {sorted(shipped)}, got {unknown}")
+        specs = [shipped[s] for s in wanted]
+    for spec in specs:
+        for what, path in (("checkpoint", spec.ckpt), ("centroid table", spec.table)):
+            if not Path(path).is_file():
+                raise CheckpointError(f"expected a {what} file, got missing '{path}'")
+    return specs
+
+
+def resolve_variants(names: list[str], registry: Any, values: dict[str, float]
+                     ) -> list[tuple[str, dict[str, float]]]:
+    """(name, params) per variant; only the parameters each variant's constructor takes."""
+    if not names:
+        raise LcsError("expected at least one steering variant, got none")
+    out = []
+    for name in names:
+        factory = registry.get(name)  # UnknownNameError with a suggestion
+        keys = variant_param_names(name, factory)
+        out.append((name, {k: float(values[k]) for k in keys if k in values}))
+    return out
+
+
+def episode_kwargs(decision_every: int | None, media: bool) -> dict[str, Any]:
+    """EpisodeConfig keyword arguments, restricted to the fields the episode module has."""
+    from lcs_sumo.evaluate.episode import EpisodeConfig
+
+    fields = {f.name for f in dataclasses.fields(EpisodeConfig)}
+    kw: dict[str, Any] = {}
+    if decision_every is not None:
+        if decision_every < 1:
+            raise LcsError(f"expected --decision-every >= 1, got {decision_every}")
+        if "decision_every" not in fields:
+            raise LcsError("expected an episode loop with decision_every, got none")
+        kw["decision_every"] = decision_every
+    if media:
+        wanted = {"capture_frames": True, "frame_every": FRAME_EVERY_STEPS,
+                  "frame_window_s": FRAME_WINDOW_S}
+        kw.update({k: v for k, v in wanted.items() if k in fields})
+    return kw
+
+
+def validate_policies(policies: list[PolicySpec], variants: list[tuple[str, dict]],
+                      registry: Any) -> None:
+    """Load every (model, variant) once here, so a bad table or parameter fails before SUMO."""
+    import torch
+
+    from lcs_sumo.policy import load_policy
+
+    torch.set_num_threads(1)  # the parent forks workers later: no intra-op thread pool here
+    for spec in policies:
+        for name, params in variants:
+            load_policy(spec.ckpt, spec.table, name, registry, **params)
+
+
+def plan(args: argparse.Namespace, variants: list[tuple[str, dict]], registry: Any,
+         default_root: Path, extra: dict[str, Any]):
+    """Validate everything the command names; the RunConfig to execute."""
+    from lcs_sumo.evaluate.executors.ray_pool import import_ray
+    from lcs_sumo.evaluate.runner import RunConfig, check_out_dir
+    from lcs_sumo.errors import UnknownNameError
+
+    if args.executor not in POOL_NAMES:
+        raise UnknownNameError("executor", args.executor, POOL_NAMES)
+    if args.executor == "ray":
+        import_ray()
+    workers = (os.cpu_count() or 1) if args.workers is None else args.workers
+    if workers < 1:
+        raise LcsError(f"expected --workers >= 1, got {workers}")
+    if args.retry_crashed and not args.resume:
+        raise LcsError("expected --retry-crashed together with --resume")
+    routes = load_routes(args)
+    policies = resolve_policies(args)
+    episode = episode_kwargs(args.decision_every, not args.no_media)
+    out = Path(args.out) if args.out else default_root / suite_label(args.routes)
+    check_out_dir(out, args.resume)
+    validate_policies(policies, variants, registry)
+    tasks = make_tasks(routes, variants, policies, episode)
+    return RunConfig(
+        suite=args.routes, tasks=tasks, out_dir=out, executor=args.executor, workers=workers,
+        resume=args.resume, retry_crashed=args.retry_crashed, progress=not args.no_progress,
+        report=not args.no_report, media=not args.no_media,
+        extra={"variants": [[n, p] for n, p in variants], "seeds": [s.seed for s in policies],
+               "checkpoints": [dataclasses.asdict(s) for s in policies], "episode": episode,
+               "limit": args.limit, **extra},
+    )
+
+
+def main(argv: list[str] | None = None) -> int:
+    from lcs_sumo.paths import reports_dir
+    from lcs_sumo.steering.registry import SteeringRegistry, format_steering_list
+
+    args = build_parser().parse_args(argv)
+    registry = SteeringRegistry()
+    if args.list_steering:
+        print(format_steering_list(registry))
+        return 0
+    variants = resolve_variants(_csv(args.steering), registry, {"gamma": args.gamma, "w": args.w})
+    config = plan(args, variants, registry, reports_dir() / "runs", {"command": sys.argv[1:]})
+    from lcs_sumo.evaluate.runner import run_tasks
+
+    outcome = run_tasks(config)
+    return 130 if outcome.interrupted else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main_guard(main))

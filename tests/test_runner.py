@@ -1,0 +1,198 @@
+"""Runner machinery: atomic records, resume, crashes and killed workers become rows.
+
+The episode here is a small deterministic module-level function (no SUMO): these tests are
+about the store, the pool and resume, not about driving (tests/test_e2e_smoke.py drives).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import zlib
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from lcs_sumo.errors import LcsError, SimulationError
+from lcs_sumo.evaluate.runner import TIMING_COLUMNS, RunConfig, run_tasks
+from lcs_sumo.evaluate.store import RecordStore
+from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks, task_id
+from lcs_sumo.records import TRACE_COLUMNS, EpisodeResult, Infraction
+from lcs_sumo.routes.suite import RouteSpec
+
+ROUTES = [RouteSpec(f"r{i}", "grid_tls", ("a", "b"), "turn_left", "light", i, "eval") for i in range(5)]
+VARIANTS = [("none", {}), ("lcs", {"gamma": 0.1})]
+POLICIES = [PolicySpec(0, "m0.pt", "c0.pt"), PolicySpec(1, "m1.pt", "c1.pt")]
+
+
+def fake_episode(task) -> EpisodeResult:
+    """Deterministic stand-in for run_episode; env vars make it raise, die or log calls."""
+    rid = task.route.route_id
+    calls = os.environ.get("LCS_TEST_CALLS")
+    if calls:
+        Path(calls, f"{task.task_id}.{os.getpid()}.{os.urandom(4).hex()}").touch()
+    if rid == os.environ.get("LCS_TEST_RAISE_ROUTE"):
+        raise SimulationError(f"libsumo died on {rid}")
+    if task.task_id == os.environ.get("LCS_TEST_KILL_TASK"):
+        os.kill(os.getpid(), signal.SIGKILL)
+    h = zlib.crc32(task.task_id.encode())
+    n = 40
+    t = np.arange(n) * 0.05
+    trace = {c: np.zeros(n) for c in TRACE_COLUMNS}
+    trace.update(t=t, x=t * 5.0, speed=np.full(n, 5.0), route_s=t * 5.0,
+                 bg_mean_speed=np.full(n, 6.0), on_route_lanes=np.ones(n), command=np.full(n, 4.0))
+    rc = float(h % 101)
+    infr = [Infraction("collision_vehicle", 1.0, 0.0, 0.0, "v1")] if h % 3 == 0 else []
+    return EpisodeResult(
+        route_id=rid, town=task.route.town, scenario=task.route.scenario,
+        status="Completed" if rc == 100 else "Failed: agent_blocked", rc=rc,
+        route_length_m=10.0, distance_driven_m=10.0, distance_outside_lanes_m=0.0,
+        infractions=infr, latency_ms=[1.0, 2.0], sim_time_s=2.0, wall_time_s=0.01, steps=n,
+        meta={"held_out": False}, trace=trace,
+    )
+
+
+def _config(out: Path, **kw) -> RunConfig:
+    tasks = make_tasks(ROUTES, VARIANTS, POLICIES)
+    base = dict(suite="test", tasks=tasks, out_dir=out, executor="sequential", workers=1,
+                progress=False, report=False, media=False, episode_fn=fake_episode)
+    return RunConfig(**(base | kw))
+
+
+def _results(out: Path) -> pd.DataFrame:
+    df = pd.read_csv(out / "results.csv")
+    return df.drop(columns=[c for c in TIMING_COLUMNS if c in df.columns])
+
+
+def _calls(d: Path) -> list[str]:
+    return sorted(p.name.split(".")[0] for p in d.iterdir())
+
+
+@pytest.fixture
+def calls_dir(tmp_path, monkeypatch):
+    d = tmp_path / "calls"
+    d.mkdir()
+    monkeypatch.setenv("LCS_TEST_CALLS", str(d))
+    return d
+
+
+def test_task_ids_are_deterministic_and_only_carry_used_params():
+    assert task_id("r1", "lcs", {"gamma": 0.1}, 2) == "r1__lcs__gamma0.1__s2"
+    assert task_id("r1", "none", {}, 0) == "r1__none__s0"
+    assert task_id("r/1", "pkg.mod:Cls", {"w": 3.0}, 0) == "r-1__pkg.mod-Cls__w3__s0"
+    tasks = make_tasks(ROUTES, VARIANTS, POLICIES)
+    ids = [t.task_id for t in tasks]
+    assert ids == sorted(ids) and len(set(ids)) == len(ROUTES) * len(VARIANTS) * len(POLICIES)
+    with pytest.raises(LcsError, match="distinct task ids"):
+        make_tasks(ROUTES[:1] + [RouteSpec("r0", "other", ("x",), "s", "light", 9, "eval")],
+                   VARIANTS, POLICIES)
+
+
+def test_store_atomic_write_and_invalid_records(tmp_path):
+    store = RecordStore(tmp_path)
+    rec = {"status": "Completed", "task": {"a": 1}, "row": {"ds": float("nan"), "x": np.int64(3)}}
+    store.write_record("t1", rec)
+    got = store.read_record("t1")
+    assert got["row"] == {"ds": None, "x": 3} and got["task_id"] == "t1"
+    assert not list(store.records_dir.glob(".*tmp"))  # no temporary left behind
+    store.record_path("t2").write_text('{"version": 1, "task_id": "t2", "stat')  # partial
+    store.record_path("t3").write_text(json.dumps({"version": 1, "task_id": "other",
+                                                   "status": "x", "task": {}, "row": {}}))
+    (store.records_dir / ".t4.json.123.tmp").write_text("{}")
+    assert store.read_record("t2") is None and store.read_record("t3") is None
+    assert store.record_ids() == ["t1", "t2", "t3"] and store.valid_ids() == {"t1"}
+    with pytest.raises(ValueError, match="missing"):
+        store.write_record("t5", {"status": "x"})
+    store.write_trace("t1", {"t": np.arange(3.0)})
+    np.testing.assert_array_equal(store.read_trace("t1")["t"], np.arange(3.0))
+    assert store.read_trace("nope") is None
+
+
+def test_exception_becomes_crashed_row_with_log_and_suite_goes_on(tmp_path, monkeypatch):
+    monkeypatch.setenv("LCS_TEST_RAISE_ROUTE", "r2")
+    out = tmp_path / "run"
+    outcome = run_tasks(_config(out))
+    df = pd.read_csv(out / "results.csv")
+    assert len(df) == 20 and df["task_id"].tolist() == sorted(df["task_id"])
+    crashed = df[df["route_id"] == "r2"]
+    assert (crashed["status"] == "Crashed: SimulationError: libsumo died on r2").all()
+    assert (crashed["ds"] == 0).all() and (df[df["route_id"] != "r2"]["status"].str.startswith(
+        ("Completed", "Failed"))).all()
+    log = (out / "logs" / "r2__none__s0.log").read_text()
+    assert "Traceback" in log and "libsumo died on r2" in log
+    assert (out / "traces" / "r0__none__s0.npz").is_file()
+    assert (out / "results.parquet").is_file()
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["complete"] and summary["crashed"] == 4 and outcome.complete
+    assert set(summary["variants"]) == {"none", "lcs"}
+    with pytest.raises(LcsError, match="--resume"):
+        run_tasks(_config(out))
+
+
+def test_resume_skips_valid_and_reruns_corrupt_and_missing(tmp_path, calls_dir):
+    out = tmp_path / "run"
+    run_tasks(_config(out))
+    first = _results(out)
+    assert len(_calls(calls_dir)) == 20
+    for p in calls_dir.iterdir():
+        p.unlink()
+    store = RecordStore(out)
+    store.record_path("r1__lcs__gamma0.1__s1").write_text("{not json")
+    store.record_path("r3__none__s0").unlink()
+    outcome = run_tasks(_config(out, resume=True))
+    assert _calls(calls_dir) == ["r1__lcs__gamma0", "r3__none__s0"]  # name cut at the dot
+    assert outcome.ran == 2 and outcome.skipped == 18
+    pd.testing.assert_frame_equal(_results(out), first)
+
+
+def test_killed_worker_is_crashed_and_retry_gives_uninterrupted_results(tmp_path, monkeypatch):
+    ref = tmp_path / "ref"
+    run_tasks(_config(ref, executor="process", workers=2))
+    monkeypatch.setenv("LCS_TEST_KILL_TASK", "r1__none__s1")
+    out = tmp_path / "run"
+    run_tasks(_config(out, executor="process", workers=2))
+    df = pd.read_csv(out / "results.csv").set_index("task_id")
+    assert df.loc["r1__none__s1", "status"].startswith("Crashed: WorkerDied: killed by signal SIGKILL")
+    assert len(df) == 20 and (df.drop(index="r1__none__s1")["status"].str.startswith(
+        ("Completed", "Failed"))).all()
+    assert "SIGKILL" in (out / "logs" / "r1__none__s1.log").read_text()
+    monkeypatch.delenv("LCS_TEST_KILL_TASK")
+    outcome = run_tasks(_config(out, executor="process", workers=2, resume=True))  # keeps it
+    assert outcome.ran == 0
+    outcome = run_tasks(_config(out, executor="process", workers=2, resume=True,
+                                retry_crashed=True))
+    assert outcome.ran == 1
+    pd.testing.assert_frame_equal(_results(out), _results(ref))
+
+
+_KILLED_RUN = """
+import sys; sys.path.insert(0, {tests!r})
+from pathlib import Path
+from test_runner import _config
+from lcs_sumo.evaluate.runner import run_tasks
+run_tasks(_config(Path({out!r})))
+"""
+
+
+def test_resume_after_killed_run_equals_uninterrupted_run(tmp_path, calls_dir):
+    ref = tmp_path / "ref"
+    run_tasks(_config(ref))
+    for p in calls_dir.iterdir():
+        p.unlink()
+    out = tmp_path / "run"
+    env = dict(os.environ, LCS_TEST_KILL_TASK="r2__lcs__gamma0.1__s1")  # sequential: kills the run
+    code = _KILLED_RUN.format(tests=str(Path(__file__).parent), out=str(out))
+    proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, timeout=120)
+    assert proc.returncode == -signal.SIGKILL
+    before = RecordStore(out).valid_ids()
+    assert 0 < len(before) < 20 and not (out / "results.csv").exists()
+    outcome = run_tasks(_config(out, resume=True))
+    assert outcome.ran == 20 - len(before) and outcome.complete
+    df = _results(out)
+    assert df["task_id"].is_unique and len(df) == 20
+    pd.testing.assert_frame_equal(df, _results(ref))
