@@ -118,13 +118,15 @@ def complete_frame(df: pd.DataFrame, expected=None) -> pd.DataFrame:
     params = [c for c in df.columns if c.startswith(PARAM_PREFIX)]  # a sweep: same name, new params
     df = df.drop_duplicates(list(TASK_KEY) + params, keep="last")
     if expected is None:
-        pairs = df[["variant", "seed"]].drop_duplicates()
+        pairs = df[["variant", "seed", *params]].drop_duplicates()
         routes = df[["route_id"]].drop_duplicates()
         exp = routes.merge(pairs, how="cross")
     else:
         exp = _expected_frame(expected)
-    meta_cols = [c for c in exp.columns if c in ("town", "scenario", "held_out") or c.startswith(PARAM_PREFIX)]
-    out = exp[list(TASK_KEY) + meta_cols].merge(df, on=list(TASK_KEY), how="left", suffixes=("_exp", ""))
+    keys = list(TASK_KEY) + [c for c in params if c in exp.columns]
+    meta_cols = [c for c in exp.columns if c in ("town", "scenario", "held_out")
+                 or (c.startswith(PARAM_PREFIX) and c not in keys)]
+    out = exp[keys + meta_cols].merge(df, on=keys, how="left", suffixes=("_exp", ""))
     for c in meta_cols:
         if c in df.columns:
             out[c] = out[c].where(out[c].notna(), out.pop(c + "_exp"))
@@ -148,6 +150,9 @@ def complete_frame(df: pd.DataFrame, expected=None) -> pd.DataFrame:
     crashed = out["status"].astype(str).str.startswith("Crashed")
     out.loc[crashed, ["ds", "success"]] = 0
     out["held_out"] = out["held_out"].map(_as_bool)
+    for c in (c for c in out.columns if c.startswith(PARAM_PREFIX)):  # missing tasks inherit
+        single = out.groupby("variant")[c].agg(lambda x: x.dropna().iloc[0] if x.nunique() == 1 else np.nan)
+        out[c] = out[c].where(out[c].notna(), out["variant"].map(single))
     out["label"] = variant_labels(out)
     return out.reset_index(drop=True)
 
@@ -266,7 +271,8 @@ def summarize(df: pd.DataFrame, expected=None) -> dict[str, Any]:
         "complete": n_missing == 0, "tasks": int(len(frame) - n_missing),
         "tasks_expected": int(len(frame)), "missing": n_missing, "crashed": crashed,
         "comfort_mode": ",".join(modes) if modes else None,
-        "missing_tasks": frame.loc[frame["status"] == "Missing", list(TASK_KEY)].to_dict("records"),
+        "missing_tasks": frame.loc[frame["status"] == "Missing", list(TASK_KEY) + [
+            c for c in frame.columns if c.startswith(PARAM_PREFIX)]].to_dict("records"),
         "variants": {}, "paired": paired_differences(frame) if len(frame) else [],
     }
     if frame.empty:

@@ -1,0 +1,5 @@
+"""Tables, plots, trajectory figures and BEV videos from a run folder."""
+
+from lcs_sumo.report.tables import build_tables, write_tables
+
+__all__ = ["build_tables", "write_tables"]

@@ -1,0 +1,107 @@
+"""Tables, plots, trajectory figure, BEV video and the report builder."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from lcs_sumo.metrics import aggregate
+from lcs_sumo.records import CommandOutcome, EpisodeResult, Infraction
+from lcs_sumo.report import plots, tables
+
+
+def result(route_id, rc=100.0, infractions=(), scenario="turn_left", events=(), status="Completed"):
+    n = 80
+    t = np.arange(n) * 0.05
+    trace = {"t": t, "x": t * 5.0, "y": np.zeros(n), "yaw": np.zeros(n), "speed": np.full(n, 5.0),
+             "accel_lon": np.zeros(n), "accel_lat": np.zeros(n), "yaw_rate": np.zeros(n),
+             "command": np.full(n, 4), "route_s": np.linspace(0, 20.0, n), "bg_mean_speed": np.full(n, 10.0),
+             "on_route_lanes": np.ones(n)}
+    return EpisodeResult(route_id=route_id, town="t0", scenario=scenario, status=status, rc=rc,
+                         route_length_m=20.0, distance_driven_m=20.0, distance_outside_lanes_m=0.0,
+                         infractions=[Infraction(k, 1.0, 1.0, 0.0) for k in infractions], events=list(events),
+                         latency_ms=[1.5, 2.5], meta={"held_out": route_id == "r3"}, trace=trace)
+
+
+def results_df(gammas=(0.1,)):
+    ev_ok = [CommandOutcome(0, 1, 1, True, 5.0)]
+    ev_bad = [CommandOutcome(0, 1, 2, False, 5.0), CommandOutcome(1, 5, -1, None, 15.0)]
+    rows = []
+    for seed in (0, 1, 2):
+        for rid, scen in (("r1", "turn_left"), ("r2", "cut_in"), ("r3", "roundabout")):
+            rows.append(aggregate.row_from_result(result(rid, 50.0, ["agent_blocked"], scen, ev_bad,
+                                                         "Failed: agent_blocked"), "none", seed, {}))
+            for g in gammas:
+                inf = ["collision_vehicle"] if (rid == "r2" and seed == 0) else []
+                rows.append(aggregate.row_from_result(result(rid, 100.0, inf, scen, ev_ok), "lcs", seed, {"gamma": g}))
+                rows.append(aggregate.row_from_result(result(rid, 90.0, [], scen, ev_ok), "lcs_uncond", seed,
+                                                      {"gamma": g}))
+    return pd.DataFrame(rows)
+
+
+def test_main_table_rows_and_formats(tmp_path):
+    df = results_df()
+    summary = aggregate.summarize(df)
+    written = tables.write_tables(df, summary, tmp_path)
+    names = {p.name for p in written}
+    for name in ("main", "latency", "adherence", "abilities", "towns", "scenarios", "ablation_base", "paired"):
+        assert {f"{name}.md", f"{name}.tex", f"{name}.csv"} <= names
+    md = (tmp_path / "tables" / "main.md").read_text()
+    assert "INCOMPLETE" not in md and "comfort mode: physical" in md
+    # lcs: seed 0 DS (100 + 60 + 100)/3 = 86.67, seeds 1-2 100 -> mean 95.56 ± 7.70
+    lcs_line = next(line for line in md.splitlines() if line.startswith("| LCS |"))
+    assert "95.56 ± 7.70" in lcs_line and "88.89 ± 19.25" in lcs_line
+    tex = (tmp_path / "tables" / "main.tex").read_text()
+    assert "95.56$\\pm$7.70" in tex and "\\begin{tabular}" in tex and "\\uparrow" in tex
+    csv = pd.read_csv(tmp_path / "tables" / "main.csv")
+    assert list(csv["variant"]) == ["none", "lcs", "lcs_uncond"]
+    assert csv.loc[csv.variant == "none", "ds"].item() == pytest.approx(50.0)
+    adh = (tmp_path / "tables" / "adherence.md").read_text()
+    assert "| LCS | 100.0 (9) |" in adh and "0.0 (9)" in adh
+
+
+def test_ablation_table_only_present_rows_and_gammas():
+    df = results_df(gammas=(0.1, 0.3))
+    t = tables.ablation_table(aggregate.complete_frame(df))
+    assert t.columns == ["Steering setting", "γ=0.1 DS", "γ=0.1 SR", "γ=0.3 DS", "γ=0.3 SR"]
+    assert [r[0] for r in t.rows] == ["z_uncond + γΔ_cmd", "z_cond + γΔ_cmd (LCS)"]
+    only = tables.ablation_table(aggregate.complete_frame(df[df.variant == "lcs"]))
+    assert len(only.rows) == 1
+    assert tables.ablation_table(aggregate.complete_frame(df[df.variant == "none"])) is None
+
+
+def test_incomplete_header_everywhere(tmp_path):
+    df = results_df()
+    part = df.iloc[1:]
+    summary = json.loads(json.dumps(aggregate.summarize(part, expected=df[["route_id", "variant", "seed"]])))
+    assert summary["complete"] is False and summary["missing"] == 1
+    tables.write_tables(part, summary, tmp_path)
+    head = f"INCOMPLETE: {len(df) - 1} of {len(df)} tasks"
+    for ext in ("md", "tex", "csv"):
+        assert head in (tmp_path / "tables" / f"main.{ext}").read_text()
+    assert pd.read_csv(tmp_path / "tables" / "main.csv", comment="#").shape[0] == 3
+
+
+def test_paired_table_ci_format():
+    df = results_df()
+    t = tables.paired_table(aggregate.summarize(df))
+    md = tables.to_markdown(t)
+    assert "| LCS | No steering (SimLingo-style) | 3 | +45.56 [" in md
+
+
+def test_plots_written(tmp_path):
+    df = results_df(gammas=(0.1, 0.3))
+    paths = plots.write_plots(df, tmp_path)
+    names = {p.name for p in paths}
+    assert {"adherence.png", "sweep_gamma.png"} <= names
+    assert any(n.startswith("confusion_lcs") for n in names)
+    for p in paths:
+        assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 5000
+    pts = plots.sweep_points(df, "gamma")
+    assert set(pts["gamma"]) == {0.1, 0.3}
+    with pytest.raises(Exception, match="expected a column"):
+        plots.plot_sweep(df, "w", tmp_path / "x.png")
