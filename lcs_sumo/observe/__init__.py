@@ -1,0 +1,7 @@
+"""Observations: the BEV raster (static layers per town + per-step crop and actors)."""
+
+from lcs_sumo.observe.bev import BEV_CHANNELS, BevRenderer, BevSpec, BevSpecError
+from lcs_sumo.observe.static_map import StaticMap, load_static_map, rasterise_net
+
+__all__ = ["BEV_CHANNELS", "BevRenderer", "BevSpec", "BevSpecError", "StaticMap",
+           "load_static_map", "rasterise_net"]

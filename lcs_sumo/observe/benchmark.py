@@ -1,0 +1,117 @@
+"""BEV cost per frame with N vehicles in view: ``python -m lcs_sumo.observe.benchmark``.
+
+Places the ego on a car lane of the network and scatters vehicles, persons and stop lines
+(seeded) around it inside the raster, moving the ego a little each frame.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from lcs_sumo.cli import main_guard
+from lcs_sumo.errors import NetworkError
+from lcs_sumo.observe.bev import BevRenderer, BevSpec
+from lcs_sumo.world.snapshot import Actors, EgoState, Snapshot, StopLine
+
+
+def _lane_pose(net_path: str) -> tuple[float, float, float]:
+    """Middle of the longest passenger-car lane: (x [m], y [m], yaw [rad])."""
+    import sumolib
+
+    net = sumolib.net.readNet(net_path)
+    lanes = [l for e in net.getEdges() for l in e.getLanes() if l.allows("passenger")]
+    if not lanes:
+        raise NetworkError(f"expected a car lane in '{net_path}', got none")
+    lane = max(lanes, key=lambda l: (l.getLength(), l.getID()))
+    shape = np.asarray(lane.getShape(), dtype=np.float64)
+    i = max(0, len(shape) // 2 - 1)
+    d = shape[i + 1] - shape[i]
+    mid = (shape[i] + shape[i + 1]) / 2
+    return float(mid[0]), float(mid[1]), math.atan2(d[1], d[0])
+
+
+def _actors(rng: np.random.Generator, n: int, ego: EgoState, length_m: float,
+            width_m: float) -> Actors:
+    fwd = rng.uniform(-5.0, 40.0, n)
+    left = rng.uniform(-22.0, 22.0, n)
+    c, s = math.cos(ego.yaw_rad), math.sin(ego.yaw_rad)
+    xy = np.stack([ego.x_m + c * fwd - s * left, ego.y_m + s * fwd + c * left], axis=1)
+    return Actors(tuple(f"v{i}" for i in range(n)), xy, rng.uniform(-math.pi, math.pi, n),
+                  np.full(n, length_m), np.full(n, width_m), np.zeros(n))
+
+
+def bench_bev(net_path: str | Path, n_vehicles: int = 100, frames: int = 500,
+              n_persons: int = 20, n_stop_lines: int = 8, seed: int = 0) -> dict:
+    """Time ``BevRenderer.render`` [ms/frame]; the static map is built before timing."""
+    net_path = str(net_path)
+    rng = np.random.default_rng(seed)
+    t0 = time.perf_counter()
+    renderer = BevRenderer(net_path, BevSpec())
+    static_s = time.perf_counter() - t0
+    x, y, yaw = _lane_pose(net_path)
+    ego0 = EgoState(x, y, yaw, 8.0)
+    vehicles = _actors(rng, n_vehicles, ego0, 4.6, 1.9)
+    persons = _actors(rng, n_persons, ego0, 0.5, 0.5)
+    states = "rGyu"
+    c, s = math.cos(yaw), math.sin(yaw)
+    stops = tuple(StopLine(f"l{i}", "", "", states[i % 4],
+                           np.array([[x + 30 * c + 3.2 * (i - 1) * s, y + 30 * s - 3.2 * (i - 1) * c],
+                                     [x + 30 * c + 3.2 * i * s, y + 30 * s - 3.2 * i * c]]))
+                  for i in range(n_stop_lines))
+    times = np.empty(frames)
+    for k in range(frames):
+        ego = EgoState(x + 0.05 * k * math.cos(yaw), y + 0.05 * k * math.sin(yaw),
+                       yaw + 0.002 * k, 8.0)
+        snap = Snapshot(0.05 * k, k, ego, 4.6, 1.9, "", 0.0, vehicles, persons, stops)
+        t = time.perf_counter()
+        bev = renderer.render(snap)
+        times[k] = time.perf_counter() - t
+    vehicle_px = int(np.count_nonzero(bev[renderer.spec.index("vehicles")]))
+    ms = times * 1e3
+    return {"net": net_path, "n_vehicles": n_vehicles, "frames": frames,
+            "ms_per_frame_mean": float(ms.mean()), "ms_per_frame_p50": float(np.median(ms)),
+            "ms_per_frame_p95": float(np.percentile(ms, 95)), "static_map_s": static_s,
+            "map_px": list(renderer.static.image.shape[:2]), "vehicle_px_last_frame": vehicle_px}
+
+
+def _default_net(tmp: str) -> str:
+    root = Path(__file__).resolve().parents[2] / "networks"
+    nets = sorted(root.glob("*.net.xml"))
+    if nets:
+        return str(nets[0])
+    out = os.path.join(tmp, "grid.net.xml")
+    exe = os.path.join(os.path.dirname(sys.executable), "netgenerate")
+    subprocess.run([exe, "--grid", "--grid.number", "5", "--grid.length", "150",
+                    "--default.lanenumber", "2", "--sidewalks.guess", "--tls.guess", "-o", out],
+                   check=True, capture_output=True)
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m lcs_sumo.observe.benchmark",
+                                 description=__doc__.splitlines()[0])
+    ap.add_argument("--net", help="a .net.xml (default: first networks/*.net.xml, else a grid)")
+    ap.add_argument("--vehicles", type=int, default=100)
+    ap.add_argument("--frames", type=int, default=500)
+    args = ap.parse_args(argv)
+    with tempfile.TemporaryDirectory() as tmp:
+        net = args.net or _default_net(tmp)
+        r = bench_bev(net, args.vehicles, args.frames)
+    print(f"BEV {r['map_px'][0]}x{r['map_px'][1]} px map of {r['net']}: "
+          f"{r['ms_per_frame_mean']:.3f} ms/frame mean, {r['ms_per_frame_p50']:.3f} p50, "
+          f"{r['ms_per_frame_p95']:.3f} p95 with {r['n_vehicles']} vehicles over "
+          f"{r['frames']} frames (static map {r['static_map_s']:.2f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main_guard(main))
