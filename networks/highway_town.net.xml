@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T04:38:30.589263+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-14T04:40:53.038298+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -71,7 +71,19 @@
         <lane id=":EN_5_1" index="1" speed="6.17" length="8.31" width="3.50" shape="801.06,258.75 799.77,259.99 797.31,259.66 793.85,257.57"/>
     </edge>
     <edge id=":ES_0" function="internal">
-        <lane id=":ES_0_0" index="0" speed="7.15" length="19.32" width="3.50" shape="788.39,181.64 792.34,178.54 796.72,178.74 800.28,181.67 801.75,186.75"/>
+        <lane id=":ES_0_0" index="0" speed="13.89" length="21.93" width="3.50" shape="798.25,186.75 798.25,164.82"/>
+    </edge>
+    <edge id=":ES_1" function="internal">
+        <lane id=":ES_1_0" index="0" speed="13.89" length="21.93" width="3.50" shape="801.75,164.82 801.75,186.75"/>
+    </edge>
+    <edge id=":ES_2" function="internal">
+        <lane id=":ES_2_0" index="0" speed="15.28" length="19.74" width="3.50" shape="788.39,181.64 792.21,176.30 795.35,172.07 797.47,168.42 798.25,164.82"/>
+    </edge>
+    <edge id=":ES_3" function="internal">
+        <lane id=":ES_3_0" index="0" speed="6.39" length="7.44" width="3.50" shape="794.21,185.53 797.51,181.36 799.41,180.41"/>
+    </edge>
+    <edge id=":ES_4" function="internal">
+        <lane id=":ES_4_0" index="0" speed="6.39" length="7.59" width="3.50" shape="799.41,180.41 799.87,180.18 801.28,181.97 801.75,186.75"/>
     </edge>
     <edge id=":Ed_0" function="internal">
         <lane id=":Ed_0_0" index="0" speed="22.23" length="8.57" width="3.50" shape="323.22,204.75 325.75,204.65 327.46,204.36 329.16,203.90 331.63,203.29"/>
@@ -128,6 +140,12 @@
     </edge>
     <edge id=":NEc_1" function="internal">
         <lane id=":NEc_1_0" index="0" speed="4.08" length="2.82" width="3.50" shape="796.50,338.25 797.27,338.14 797.81,337.81 798.14,337.27 798.25,336.50"/>
+    </edge>
+    <edge id=":NWc_0" function="internal">
+        <lane id=":NWc_0_0" index="0" speed="6.36" length="8.47" width="3.50" shape="3.50,341.75 1.20,341.42 -0.44,340.44 -1.42,338.80 -1.75,336.50"/>
+    </edge>
+    <edge id=":NWc_1" function="internal">
+        <lane id=":NWc_1_0" index="0" speed="4.08" length="2.82" width="3.50" shape="1.75,336.50 1.86,337.27 2.19,337.81 2.73,338.14 3.50,338.25"/>
     </edge>
     <edge id=":Noff_0" function="internal">
         <lane id=":Noff_0_0" index="0" speed="13.89" length="11.51" width="3.50" shape="407.71,341.75 396.20,341.75"/>
@@ -198,6 +216,12 @@
     <edge id=":S2_5" function="internal">
         <lane id=":S2_5_0" index="0" speed="13.89" length="15.00" width="3.50" shape="612.50,98.25 627.50,98.25"/>
     </edge>
+    <edge id=":SEc_0" function="internal">
+        <lane id=":SEc_0_0" index="0" speed="4.08" length="2.82" width="3.50" shape="798.25,103.50 798.14,102.73 797.81,102.19 797.27,101.86 796.50,101.75"/>
+    </edge>
+    <edge id=":SEc_1" function="internal">
+        <lane id=":SEc_1_0" index="0" speed="6.36" length="8.47" width="3.50" shape="796.50,98.25 798.80,98.58 800.44,99.56 801.42,101.20 801.75,103.50"/>
+    </edge>
     <edge id=":SWc_0" function="internal">
         <lane id=":SWc_0_0" index="0" speed="6.36" length="8.47" width="3.50" shape="-1.75,103.50 -1.42,101.20 -0.44,99.56 1.20,98.58 3.50,98.25"/>
     </edge>
@@ -256,7 +280,19 @@
         <lane id=":W3_0_2" index="2" speed="22.23" length="7.99" width="3.50" shape="104.05,224.75 95.97,224.85"/>
     </edge>
     <edge id=":WN_0" function="internal">
-        <lane id=":WN_0_0" index="0" speed="7.15" length="19.32" width="3.50" shape="11.61,258.36 7.66,261.46 3.28,261.26 -0.28,258.33 -1.75,253.25"/>
+        <lane id=":WN_0_0" index="0" speed="13.89" length="21.93" width="3.50" shape="-1.75,275.18 -1.75,253.25"/>
+    </edge>
+    <edge id=":WN_1" function="internal">
+        <lane id=":WN_1_0" index="0" speed="15.28" length="19.74" width="3.50" shape="11.61,258.36 7.79,263.70 4.65,267.93 2.53,271.58 1.75,275.18"/>
+    </edge>
+    <edge id=":WN_2" function="internal">
+        <lane id=":WN_2_0" index="0" speed="6.39" length="7.44" width="3.50" shape="5.79,254.47 2.49,258.64 0.59,259.59"/>
+    </edge>
+    <edge id=":WN_4" function="internal">
+        <lane id=":WN_4_0" index="0" speed="6.39" length="7.59" width="3.50" shape="0.59,259.59 0.13,259.82 -1.28,258.03 -1.75,253.25"/>
+    </edge>
+    <edge id=":WN_3" function="internal">
+        <lane id=":WN_3_0" index="0" speed="13.89" length="21.93" width="3.50" shape="1.75,253.25 1.75,275.18"/>
     </edge>
     <edge id=":WS_0" function="internal">
         <lane id=":WS_0_0" index="0" speed="13.89" length="17.12" width="3.50" shape="-1.75,184.62 -1.75,167.50"/>
@@ -320,6 +356,9 @@
     <edge id="ES_EN" from="ES" to="EN" priority="3">
         <lane id="ES_EN_0" index="0" speed="13.89" length="68.62" width="3.50" shape="801.75,186.75 801.75,255.38"/>
     </edge>
+    <edge id="ES_SEc" from="ES" to="SEc" priority="3">
+        <lane id="ES_SEc_0" index="0" speed="13.89" length="61.32" width="3.50" shape="798.25,164.82 798.25,103.50"/>
+    </edge>
     <edge id="Ed_E2" from="Ed" to="E2" priority="10">
         <lane id="Ed_E2_0" index="0" speed="27.78" length="231.68" width="3.50" shape="326.60,208.25 558.28,208.25"/>
         <lane id="Ed_E2_1" index="1" speed="27.78" length="231.68" width="3.50" shape="326.60,211.75 558.28,211.75"/>
@@ -344,7 +383,7 @@
         <lane id="N2_N2x_0" index="0" speed="13.89" length="92.50" width="3.50" shape="181.75,347.50 181.75,440.00"/>
     </edge>
     <edge id="N2_NWc" from="N2" to="NWc" priority="3">
-        <lane id="N2_NWc_0" index="0" speed="13.89" length="172.50" width="3.50" shape="172.50,341.75 0.00,341.75"/>
+        <lane id="N2_NWc_0" index="0" speed="13.89" length="169.00" width="3.50" shape="172.50,341.75 3.50,341.75"/>
     </edge>
     <edge id="N2_Non" from="N2" to="Non" priority="3">
         <lane id="N2_Non_0" index="0" speed="13.89" length="134.69" width="3.50" shape="187.50,338.25 322.19,338.25"/>
@@ -359,7 +398,10 @@
         <lane id="NEc_N1_0" index="0" speed="13.89" length="189.00" width="3.50" shape="796.50,341.75 607.50,341.75"/>
     </edge>
     <edge id="NWc_N2" from="NWc" to="N2" priority="3">
-        <lane id="NWc_N2_0" index="0" speed="13.89" length="172.50" width="3.50" shape="0.00,338.25 172.50,338.25"/>
+        <lane id="NWc_N2_0" index="0" speed="13.89" length="169.00" width="3.50" shape="3.50,338.25 172.50,338.25"/>
+    </edge>
+    <edge id="NWc_WN" from="NWc" to="WN" priority="3">
+        <lane id="NWc_WN_0" index="0" speed="13.89" length="61.32" width="3.50" shape="-1.75,336.50 -1.75,275.18"/>
     </edge>
     <edge id="Noff_N1" from="Noff" to="N1" priority="3">
         <lane id="Noff_N1_0" index="0" speed="13.89" length="184.79" width="3.50" shape="407.71,338.25 592.50,338.25"/>
@@ -392,7 +434,7 @@
         <lane id="S2_S2x_0" index="0" speed="13.89" length="92.50" width="3.50" shape="618.25,92.50 618.25,0.00"/>
     </edge>
     <edge id="S2_SEc" from="S2" to="SEc" priority="3">
-        <lane id="S2_SEc_0" index="0" speed="13.89" length="172.50" width="3.50" shape="627.50,98.25 800.00,98.25"/>
+        <lane id="S2_SEc_0" index="0" speed="13.89" length="169.00" width="3.50" shape="627.50,98.25 796.50,98.25"/>
     </edge>
     <edge id="S2_Son" from="S2" to="Son" priority="3">
         <lane id="S2_Son_0" index="0" speed="13.89" length="134.69" width="3.50" shape="612.50,101.75 477.81,101.75"/>
@@ -400,8 +442,11 @@
     <edge id="S2x_S2" from="S2x" to="S2" priority="2">
         <lane id="S2x_S2_0" index="0" speed="13.89" length="92.50" width="3.50" shape="621.75,0.00 621.75,92.50"/>
     </edge>
+    <edge id="SEc_ES" from="SEc" to="ES" priority="3">
+        <lane id="SEc_ES_0" index="0" speed="13.89" length="61.32" width="3.50" shape="801.75,103.50 801.75,164.82"/>
+    </edge>
     <edge id="SEc_S2" from="SEc" to="S2" priority="3">
-        <lane id="SEc_S2_0" index="0" speed="13.89" length="172.50" width="3.50" shape="800.00,101.75 627.50,101.75"/>
+        <lane id="SEc_S2_0" index="0" speed="13.89" length="169.00" width="3.50" shape="796.50,101.75 627.50,101.75"/>
     </edge>
     <edge id="SWc_S1" from="SWc" to="S1" priority="3">
         <lane id="SWc_S1_0" index="0" speed="13.89" length="189.00" width="3.50" shape="3.50,98.25 192.50,98.25"/>
@@ -446,8 +491,11 @@
         <lane id="W3_WN_1" index="1" speed="16.67" length="95.98" width="3.50" shape="96.06,228.35 60.75,229.23 32.16,236.86 13.77,248.81 8.70,256.41"/>
         <lane id="W3_WN_2" index="2" speed="16.67" length="95.98" width="3.50" shape="95.97,224.85 60.25,225.74 30.72,233.62 11.26,246.27 5.79,254.47"/>
     </edge>
+    <edge id="WN_NWc" from="WN" to="NWc" priority="3">
+        <lane id="WN_NWc_0" index="0" speed="13.89" length="61.32" width="3.50" shape="1.75,275.18 1.75,336.50"/>
+    </edge>
     <edge id="WN_WS" from="WN" to="WS" priority="3">
-        <lane id="WN_WS_0" index="0" speed="13.89" length="68.62" width="3.50" shape="-1.75,253.25 -1.75,184.62"/>
+        <lane id="WN_WS_0" index="0" speed="13.89" length="68.63" width="3.50" shape="-1.75,253.25 -1.75,184.62"/>
     </edge>
     <edge id="WS_E0" from="WS" to="E0" priority="6" shape="0.00,180.00 20.00,195.00 45.00,210.00 75.00,216.00 100.00,217.00">
         <lane id="WS_E0_0" index="0" speed="16.67" length="99.90" width="3.50" shape="10.35,176.83 24.89,187.73 48.20,201.72 76.04,207.28 100.05,208.24"/>
@@ -458,7 +506,7 @@
         <lane id="WS_SWc_0" index="0" speed="13.89" length="64.00" width="3.50" shape="-1.75,167.50 -1.75,103.50"/>
     </edge>
     <edge id="WS_WN" from="WS" to="WN" priority="3">
-        <lane id="WS_WN_0" index="0" speed="13.89" length="68.62" width="3.50" shape="1.75,184.62 1.75,253.25"/>
+        <lane id="WS_WN_0" index="0" speed="13.89" length="68.63" width="3.50" shape="1.75,184.62 1.75,253.25"/>
     </edge>
     <edge id="Wd_Noff" from="Wd" to="Noff" priority="5" shape="468.00,235.00 445.00,240.00 425.00,252.00 410.00,275.00 402.00,305.00 400.00,340.00">
         <lane id="Wd_Noff_0" index="0" speed="16.67" length="130.42" width="3.50" shape="468.37,236.71 445.65,241.65 426.25,253.29 411.62,275.72 403.74,305.28 402.19,332.41"/>
@@ -498,8 +546,11 @@
         <request index="3" response="00010" foes="00010" cont="1"/>
         <request index="4" response="00010" foes="00010" cont="1"/>
     </junction>
-    <junction id="ES" type="priority" x="800.00" y="180.00" incLanes="EN_ES_0 E3_ES_0 E3_ES_1 E3_ES_2" intLanes=":ES_0_0" shape="796.50,186.75 803.50,186.75 803.04,177.99 801.66,172.33 799.36,169.77 796.14,170.30 791.99,173.94 786.93,180.67 795.67,186.50">
-        <request index="0" response="0" foes="0" cont="0"/>
+    <junction id="ES" type="priority" x="800.00" y="180.00" incLanes="EN_ES_0 SEc_ES_0 E3_ES_0 E3_ES_1 E3_ES_2" intLanes=":ES_0_0 :ES_1_0 :ES_2_0 :ES_4_0" shape="796.50,186.75 803.50,186.75 803.50,164.82 796.50,164.82 796.15,168.67 795.16,171.33 793.64,173.33 791.69,175.20 789.42,177.47 786.93,180.67 795.67,186.50">
+        <request index="0" response="1100" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1000" cont="0"/>
+        <request index="2" response="0000" foes="0001" cont="0"/>
+        <request index="3" response="0010" foes="0011" cont="1"/>
     </junction>
     <junction id="Ed" type="priority" x="330.00" y="217.00" incLanes="E1_Ed_0 E1_Ed_1 E1_Ed_2 E1_Ed_3" intLanes=":Ed_0_0 :Ed_1_0 :Ed_1_1 :Ed_1_2" shape="326.60,217.00 326.60,206.50 326.53,206.33 327.20,206.12 328.33,205.83 329.93,205.46 332.00,205.00 331.26,201.58 328.31,202.33 327.28,202.61 326.23,202.82 324.96,202.95 323.22,203.00 323.22,217.00">
         <request index="0" response="0000" foes="0000" cont="0"/>
@@ -529,7 +580,10 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="NWc" type="dead_end" x="0.00" y="340.00" incLanes="N2_NWc_0" intLanes="" shape="0.00,340.00 0.00,343.50 0.00,340.00"/>
+    <junction id="NWc" type="priority" x="0.00" y="340.00" incLanes="N2_NWc_0 WN_NWc_0" intLanes=":NWc_0_0 :NWc_1_0" shape="3.50,343.50 3.50,336.50 -3.50,336.50 -3.31,338.64 -2.72,340.39 -1.75,341.75 -0.39,342.72 1.36,343.31">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
     <junction id="Noff" type="priority" x="400.00" y="340.00" incLanes="N1_Noff_0 Wd_Noff_0 Non_Noff_0" intLanes=":Noff_0_0 :Noff_1_0 :Noff_2_0 :Noff_3_0" shape="407.71,343.50 407.71,336.50 405.51,336.06 404.76,335.50 404.25,334.73 403.98,333.73 403.93,332.51 400.44,332.31 399.86,334.64 399.26,335.45 398.45,336.03 397.43,336.38 396.20,336.50 396.20,343.50">
         <request index="0" response="0100" foes="0100" cont="0"/>
         <request index="1" response="0000" foes="1000" cont="0"/>
@@ -560,7 +614,10 @@
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
     <junction id="S2x" type="dead_end" x="620.00" y="0.00" incLanes="S2_S2x_0" intLanes="" shape="620.00,0.00 616.50,0.00 620.00,0.00"/>
-    <junction id="SEc" type="dead_end" x="800.00" y="100.00" incLanes="S2_SEc_0" intLanes="" shape="800.00,100.00 800.00,96.50 800.00,100.00"/>
+    <junction id="SEc" type="priority" x="800.00" y="100.00" incLanes="ES_SEc_0 S2_SEc_0" intLanes=":SEc_0_0 :SEc_1_0" shape="796.50,103.50 803.50,103.50 803.31,101.36 802.72,99.61 801.75,98.25 800.39,97.28 798.64,96.69 796.50,96.50">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
     <junction id="SWc" type="priority" x="0.00" y="100.00" incLanes="WS_SWc_0 S1_SWc_0" intLanes=":SWc_0_0 :SWc_1_0" shape="-3.50,103.50 3.50,103.50 3.50,96.50 1.36,96.69 -0.39,97.28 -1.75,98.25 -2.72,99.61 -3.31,101.36">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
@@ -599,8 +656,11 @@
         <request index="1" response="000" foes="000" cont="0"/>
         <request index="2" response="000" foes="000" cont="0"/>
     </junction>
-    <junction id="WN" type="priority" x="0.00" y="260.00" incLanes="W3_WN_0 W3_WN_1 W3_WN_2 WS_WN_0" intLanes=":WN_0_0" shape="13.07,259.33 4.33,253.50 3.50,253.25 -3.50,253.25 -3.04,262.01 -1.66,267.67 0.64,270.23 3.86,269.70 8.01,266.06">
-        <request index="0" response="0" foes="0" cont="0"/>
+    <junction id="WN" type="priority" x="0.00" y="260.00" incLanes="NWc_WN_0 W3_WN_0 W3_WN_1 W3_WN_2 WS_WN_0" intLanes=":WN_0_0 :WN_1_0 :WN_4_0 :WN_3_0" shape="-3.50,275.18 3.50,275.18 3.85,271.33 4.84,268.67 6.36,266.67 8.31,264.80 10.58,262.53 13.07,259.33 4.33,253.50 3.50,253.25 -3.50,253.25">
+        <request index="0" response="0000" foes="0100" cont="0"/>
+        <request index="1" response="0000" foes="1000" cont="0"/>
+        <request index="2" response="0001" foes="1001" cont="1"/>
+        <request index="3" response="0110" foes="0110" cont="0"/>
     </junction>
     <junction id="WS" type="priority" x="0.00" y="180.00" incLanes="WN_WS_0 SWc_WS_0" intLanes=":WS_0_0 :WS_5_0 :WS_5_1 :WS_3_0 :WS_4_0" shape="-3.50,184.62 3.50,184.62 3.68,183.65 3.90,183.43 4.21,183.38 4.61,183.51 5.10,183.82 11.40,175.43 8.99,173.56 7.01,171.91 5.48,170.48 4.38,169.27 3.72,168.28 3.50,167.50 -3.50,167.50">
         <request index="0" response="00000" foes="00000" cont="0"/>
@@ -618,12 +678,14 @@
 
     <junction id=":EN_5_0" type="internal" x="801.01" y="260.53" incLanes=":EN_3_0 NEc_EN_0" intLanes=":EN_1_0"/>
     <junction id=":EN_5_1" type="internal" x="801.06" y="258.75" incLanes=":EN_3_1 NEc_EN_0" intLanes=":EN_1_0"/>
+    <junction id=":ES_4_0" type="internal" x="799.41" y="180.41" incLanes=":ES_3_0 SEc_ES_0" intLanes=":ES_0_0 :ES_1_0"/>
     <junction id=":N1_6_0" type="internal" x="596.90" y="339.04" incLanes=":N1_5_0 NEc_N1_0" intLanes=":N1_1_0 :N1_2_0 :N1_3_0"/>
     <junction id=":N2_6_0" type="internal" x="176.90" y="339.04" incLanes=":N2_5_0 Non_N2_0" intLanes=":N2_1_0 :N2_2_0 :N2_3_0"/>
     <junction id=":Non_4_0" type="internal" x="331.14" y="340.99" incLanes=":Non_1_0 N2_Non_0" intLanes=":Non_2_0 :Non_3_0"/>
     <junction id=":S1_6_0" type="internal" x="203.10" y="100.96" incLanes=":S1_1_0 SWc_S1_0" intLanes=":S1_3_0 :S1_4_0 :S1_5_0"/>
     <junction id=":S2_6_0" type="internal" x="623.10" y="100.96" incLanes=":S2_1_0 Son_S2_0" intLanes=":S2_3_0 :S2_4_0 :S2_5_0"/>
     <junction id=":Son_4_0" type="internal" x="468.86" y="99.01" incLanes=":Son_3_0 S2_Son_0" intLanes=":Son_0_0 :Son_1_0"/>
+    <junction id=":WN_4_0" type="internal" x="0.59" y="259.59" incLanes=":WN_2_0 NWc_WN_0" intLanes=":WN_0_0 :WN_3_0"/>
     <junction id=":WS_5_0" type="internal" x="-1.01" y="179.47" incLanes=":WS_1_0 SWc_WS_0" intLanes=":WS_4_0"/>
     <junction id=":WS_5_1" type="internal" x="-1.06" y="181.25" incLanes=":WS_1_1 SWc_WS_0" intLanes=":WS_4_0"/>
 
@@ -638,7 +700,9 @@
     <connection from="E2_E3" to="E3_ES" fromLane="1" toLane="0" via=":E3_0_0" dir="s" state="M"/>
     <connection from="E2_E3" to="E3_ES" fromLane="2" toLane="1" via=":E3_0_1" dir="s" state="M"/>
     <connection from="E2_E3" to="E3_ES" fromLane="3" toLane="2" via=":E3_0_2" dir="s" state="M"/>
-    <connection from="E3_ES" to="ES_EN" fromLane="0" toLane="0" via=":ES_0_0" dir="l" state="M"/>
+    <connection from="E3_ES" to="ES_SEc" fromLane="0" toLane="0" via=":ES_2_0" dir="s" state="M"/>
+    <connection from="E3_ES" to="ES_EN" fromLane="2" toLane="0" via=":ES_3_0" dir="l" state="m"/>
+    <connection from="EN_ES" to="ES_SEc" fromLane="0" toLane="0" via=":ES_0_0" dir="s" state="m"/>
     <connection from="EN_NEc" to="NEc_N1" fromLane="0" toLane="0" via=":NEc_0_0" dir="l" state="M"/>
     <connection from="EN_W0" to="W0_W1" fromLane="0" toLane="0" via=":W0_0_0" dir="s" state="M"/>
     <connection from="EN_W0" to="W0_W1" fromLane="1" toLane="1" via=":W0_0_1" dir="s" state="M"/>
@@ -646,6 +710,7 @@
     <connection from="ES_EN" to="EN_NEc" fromLane="0" toLane="0" via=":EN_2_0" dir="s" state="M"/>
     <connection from="ES_EN" to="EN_W0" fromLane="0" toLane="1" via=":EN_3_0" dir="l" state="m"/>
     <connection from="ES_EN" to="EN_W0" fromLane="0" toLane="2" via=":EN_3_1" dir="l" state="m"/>
+    <connection from="ES_SEc" to="SEc_S2" fromLane="0" toLane="0" via=":SEc_0_0" dir="r" state="M"/>
     <connection from="Ed_E2" to="E2_E3" fromLane="0" toLane="1" via=":E2_1_0" dir="s" state="M"/>
     <connection from="Ed_E2" to="E2_E3" fromLane="1" toLane="2" via=":E2_1_1" dir="s" state="M"/>
     <connection from="Ed_E2" to="E2_E3" fromLane="2" toLane="3" via=":E2_1_2" dir="s" state="M"/>
@@ -655,6 +720,7 @@
     <connection from="N1_Noff" to="Noff_Non" fromLane="0" toLane="0" via=":Noff_0_0" dir="s" state="m"/>
     <connection from="N1x_N1" to="N1_Noff" fromLane="0" toLane="0" via=":N1_0_0" dir="r" state="m"/>
     <connection from="N1x_N1" to="N1_NEc" fromLane="0" toLane="0" via=":N1_1_0" dir="l" state="m"/>
+    <connection from="N2_NWc" to="NWc_WN" fromLane="0" toLane="0" via=":NWc_0_0" dir="l" state="M"/>
     <connection from="N2_Non" to="Non_W2" fromLane="0" toLane="0" via=":Non_2_0" dir="r" state="M"/>
     <connection from="N2_Non" to="Non_Noff" fromLane="0" toLane="0" via=":Non_3_0" dir="s" state="M"/>
     <connection from="N2x_N2" to="N2_NWc" fromLane="0" toLane="0" via=":N2_0_0" dir="r" state="m"/>
@@ -665,6 +731,7 @@
     <connection from="NEc_N1" to="N1_Noff" fromLane="0" toLane="0" via=":N1_3_0" dir="s" state="M"/>
     <connection from="NWc_N2" to="N2_Non" fromLane="0" toLane="0" via=":N2_4_0" dir="s" state="M"/>
     <connection from="NWc_N2" to="N2_N2x" fromLane="0" toLane="0" via=":N2_5_0" dir="l" state="m"/>
+    <connection from="NWc_WN" to="WN_WS" fromLane="0" toLane="0" via=":WN_0_0" dir="s" state="M"/>
     <connection from="Noff_N1" to="N1_NEc" fromLane="0" toLane="0" via=":N1_4_0" dir="s" state="M"/>
     <connection from="Noff_N1" to="N1_N1x" fromLane="0" toLane="0" via=":N1_5_0" dir="l" state="m"/>
     <connection from="Noff_Non" to="Non_N2" fromLane="0" toLane="0" via=":Non_0_0" dir="s" state="M"/>
@@ -677,10 +744,12 @@
     <connection from="S1_Soff" to="Soff_Son" fromLane="0" toLane="0" via=":Soff_1_0" dir="s" state="m"/>
     <connection from="S1x_S1" to="S1_Soff" fromLane="0" toLane="0" via=":S1_2_0" dir="r" state="m"/>
     <connection from="S1x_S1" to="S1_SWc" fromLane="0" toLane="0" via=":S1_3_0" dir="l" state="m"/>
+    <connection from="S2_SEc" to="SEc_ES" fromLane="0" toLane="0" via=":SEc_1_0" dir="l" state="M"/>
     <connection from="S2_Son" to="Son_E2" fromLane="0" toLane="0" via=":Son_0_0" dir="r" state="M"/>
     <connection from="S2_Son" to="Son_Soff" fromLane="0" toLane="0" via=":Son_1_0" dir="s" state="M"/>
     <connection from="S2x_S2" to="S2_SEc" fromLane="0" toLane="0" via=":S2_2_0" dir="r" state="m"/>
     <connection from="S2x_S2" to="S2_Son" fromLane="0" toLane="0" via=":S2_3_0" dir="l" state="m"/>
+    <connection from="SEc_ES" to="ES_EN" fromLane="0" toLane="0" via=":ES_1_0" dir="s" state="M"/>
     <connection from="SEc_S2" to="S2_Son" fromLane="0" toLane="0" via=":S2_0_0" dir="s" state="M"/>
     <connection from="SEc_S2" to="S2_S2x" fromLane="0" toLane="0" via=":S2_1_0" dir="l" state="m"/>
     <connection from="SWc_S1" to="S1_S1x" fromLane="0" toLane="0" via=":S1_4_0" dir="r" state="M"/>
@@ -706,7 +775,9 @@
     <connection from="W2_W3" to="W3_WN" fromLane="1" toLane="0" via=":W3_0_0" dir="s" state="M"/>
     <connection from="W2_W3" to="W3_WN" fromLane="2" toLane="1" via=":W3_0_1" dir="s" state="M"/>
     <connection from="W2_W3" to="W3_WN" fromLane="3" toLane="2" via=":W3_0_2" dir="s" state="M"/>
-    <connection from="W3_WN" to="WN_WS" fromLane="0" toLane="0" via=":WN_0_0" dir="l" state="M"/>
+    <connection from="W3_WN" to="WN_NWc" fromLane="0" toLane="0" via=":WN_1_0" dir="s" state="M"/>
+    <connection from="W3_WN" to="WN_WS" fromLane="2" toLane="0" via=":WN_2_0" dir="l" state="m"/>
+    <connection from="WN_NWc" to="NWc_N2" fromLane="0" toLane="0" via=":NWc_1_0" dir="r" state="M"/>
     <connection from="WN_WS" to="WS_SWc" fromLane="0" toLane="0" via=":WS_0_0" dir="s" state="M"/>
     <connection from="WN_WS" to="WS_E0" fromLane="0" toLane="1" via=":WS_1_0" dir="l" state="m"/>
     <connection from="WN_WS" to="WS_E0" fromLane="0" toLane="2" via=":WS_1_1" dir="l" state="m"/>
@@ -714,6 +785,7 @@
     <connection from="WS_E0" to="E0_E1" fromLane="1" toLane="1" via=":E0_0_1" dir="s" state="M"/>
     <connection from="WS_E0" to="E0_E1" fromLane="2" toLane="2" via=":E0_0_2" dir="s" state="M"/>
     <connection from="WS_SWc" to="SWc_S1" fromLane="0" toLane="0" via=":SWc_0_0" dir="l" state="M"/>
+    <connection from="WS_WN" to="WN_NWc" fromLane="0" toLane="0" via=":WN_3_0" dir="s" state="m"/>
     <connection from="Wd_Noff" to="Noff_N1" fromLane="0" toLane="0" via=":Noff_1_0" dir="r" state="M"/>
     <connection from="Wd_Noff" to="Noff_Non" fromLane="0" toLane="0" via=":Noff_2_0" dir="l" state="M"/>
     <connection from="Wd_W2" to="W2_W3" fromLane="0" toLane="1" via=":W2_1_0" dir="s" state="M"/>
@@ -741,7 +813,11 @@
     <connection from=":EN_5" to="EN_W0" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":EN_3" to="EN_W0" fromLane="1" toLane="2" via=":EN_5_1" dir="l" state="m"/>
     <connection from=":EN_5" to="EN_W0" fromLane="1" toLane="2" dir="l" state="M"/>
-    <connection from=":ES_0" to="ES_EN" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":ES_0" to="ES_SEc" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ES_1" to="ES_EN" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ES_2" to="ES_SEc" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ES_3" to="ES_EN" fromLane="0" toLane="0" via=":ES_4_0" dir="l" state="m"/>
+    <connection from=":ES_4" to="ES_EN" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":Ed_0" to="Ed_Soff" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":Ed_1" to="Ed_E2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":Ed_1" to="Ed_E2" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -762,6 +838,8 @@
     <connection from=":N2_6" to="N2_N2x" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":NEc_0" to="NEc_N1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":NEc_1" to="NEc_EN" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":NWc_0" to="NWc_WN" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":NWc_1" to="NWc_N2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Noff_0" to="Noff_Non" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":Noff_1" to="Noff_N1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Noff_2" to="Noff_Non" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -785,6 +863,8 @@
     <connection from=":S2_3" to="S2_Son" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":S2_4" to="S2_S2x" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":S2_5" to="S2_SEc" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":SEc_0" to="SEc_S2" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":SEc_1" to="SEc_ES" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":SWc_0" to="SWc_S1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":SWc_1" to="SWc_WS" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Soff_0" to="Soff_S1" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -810,7 +890,11 @@
     <connection from=":W3_0" to="W3_WN" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":W3_0" to="W3_WN" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":W3_0" to="W3_WN" fromLane="2" toLane="2" dir="s" state="M"/>
-    <connection from=":WN_0" to="WN_WS" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":WN_0" to="WN_WS" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":WN_1" to="WN_NWc" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":WN_2" to="WN_WS" fromLane="0" toLane="0" via=":WN_4_0" dir="l" state="m"/>
+    <connection from=":WN_4" to="WN_WS" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":WN_3" to="WN_NWc" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":WS_0" to="WS_SWc" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":WS_1" to="WS_E0" fromLane="0" toLane="1" via=":WS_5_0" dir="l" state="m"/>
     <connection from=":WS_5" to="WS_E0" fromLane="0" toLane="1" dir="l" state="M"/>

@@ -24,7 +24,7 @@ EDGES = [
     ("Soff", "Son", 1, LOCAL, 3, None, True), ("Son", "S2", 1, LOCAL, 3, None, True),
     ("S2", "SEc", 1, LOCAL, 3, None, True), ("S1", "S1x", 1, LOCAL, 2, None, True),
     ("S2", "S2x", 1, LOCAL, 2, None, True), ("SWc", "WS", 1, LOCAL, 3, None, True),
-    ("WS", "WN", 1, LOCAL, 3, None, True),
+    ("WS", "WN", 1, LOCAL, 3, None, True), ("WN", "NWc", 1, LOCAL, 3, None, True),
     ("WS", "E0", 3, LOCAL + 2.78, 6, [(0, -40), (20, -25), (45, -10), (75, -4), (100, -3)], False),
     ("E0", "E1", 3, HWY, 10, None, False),
     ("E1", "Ed", 4, HWY, 10, None, False),

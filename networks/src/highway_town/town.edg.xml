@@ -17,6 +17,8 @@
     <edge id="WS_SWc" from="WS" to="SWc" numLanes="1" speed="13.89" priority="3"/>
     <edge id="WS_WN" from="WS" to="WN" numLanes="1" speed="13.89" priority="3"/>
     <edge id="WN_WS" from="WN" to="WS" numLanes="1" speed="13.89" priority="3"/>
+    <edge id="WN_NWc" from="WN" to="NWc" numLanes="1" speed="13.89" priority="3"/>
+    <edge id="NWc_WN" from="NWc" to="WN" numLanes="1" speed="13.89" priority="3"/>
     <edge id="WS_E0" from="WS" to="E0" numLanes="3" speed="16.67" priority="6" shape="0,-40 20,-25 45,-10 75,-4 100,-3"/>
     <edge id="E0_E1" from="E0" to="E1" numLanes="3" speed="27.78" priority="10"/>
     <edge id="E1_Ed" from="E1" to="Ed" numLanes="4" speed="27.78" priority="10"/>
@@ -43,6 +45,8 @@
     <edge id="EN_NEc" from="EN" to="NEc" numLanes="1" speed="13.89" priority="3"/>
     <edge id="EN_ES" from="EN" to="ES" numLanes="1" speed="13.89" priority="3"/>
     <edge id="ES_EN" from="ES" to="EN" numLanes="1" speed="13.89" priority="3"/>
+    <edge id="ES_SEc" from="ES" to="SEc" numLanes="1" speed="13.89" priority="3"/>
+    <edge id="SEc_ES" from="SEc" to="ES" numLanes="1" speed="13.89" priority="3"/>
     <edge id="EN_W0" from="EN" to="W0" numLanes="3" speed="16.67" priority="6" shape="800,40 780,25 755,10 725,4 700,3"/>
     <edge id="W0_W1" from="W0" to="W1" numLanes="3" speed="27.78" priority="10"/>
     <edge id="W1_Wd" from="W1" to="Wd" numLanes="4" speed="27.78" priority="10"/>
