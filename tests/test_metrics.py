@@ -184,7 +184,7 @@ def test_suite_missing_and_crashed_count_zero_and_incomplete_flag():
     assert not s["complete"] and s["missing"] == 1 and s["crashed"] == 1 and s["tasks_expected"] == 16
     # seed 0: a 100 + b 70 + c 0 + d 100; seed 1: a 0 + 70 + 100 + 100 -> both 67.5
     assert s["variants"]["lcs"]["ds"] == pytest.approx(67.5)
-    assert s["missing_tasks"] == [{"route_id": "a", "variant": "lcs", "seed": 1}]
+    assert s["missing_tasks"] == [{"route_id": "a", "variant": "lcs", "seed": 1, "param_gamma": 0.1}]
     # default expectation (routes x (variant, seed) present) also finds the hole
     assert aggregate.summarize(df[drop])["missing"] == 1
 
