@@ -196,3 +196,25 @@ def test_resume_after_killed_run_equals_uninterrupted_run(tmp_path, calls_dir):
     df = _results(out)
     assert df["task_id"].is_unique and len(df) == 20
     pd.testing.assert_frame_equal(df, _results(ref))
+
+
+def test_sweep_values_share_one_store_and_are_summarised_apart(tmp_path):
+    from lcs_sumo.sweep import plot_sweep_table, sweep_table
+    from lcs_sumo.evaluate.runner import results_frame
+
+    out = tmp_path / "sweep"
+    variants = [("lcs", {"gamma": g}) for g in (0.1, 0.5)]
+    tasks = make_tasks(ROUTES[:3], variants, POLICIES[:1])
+    run_tasks(_config(out, tasks=tasks[:3]))  # a part first, the rest on resume
+    outcome = run_tasks(_config(out, tasks=tasks, resume=True))
+    assert outcome.ran == 3 and outcome.complete
+    summary = json.loads((out / "summary.json").read_text())
+    assert set(summary["variants"]) == {"lcs[gamma=0.1]", "lcs[gamma=0.5]"}
+    df = results_frame(RecordStore(out), tasks)
+    table = sweep_table(df, tasks, "gamma")
+    assert table["gamma"].tolist() == [0.1, 0.5] and table["tasks"].tolist() == [3, 3]
+    for g, row in zip((0.1, 0.5), table.itertuples()):
+        ds = df[df["param_gamma"] == g]["ds"].mean()
+        assert row.ds == pytest.approx(ds)
+    assert plot_sweep_table(table, "gamma", out / "plots" / "sweep.png").stat().st_size > 0
+    assert plot_sweep_table(table, "gamma", out / "plots" / "sweep2.png", df).stat().st_size > 0

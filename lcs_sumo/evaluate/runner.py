@@ -183,16 +183,43 @@ def expected_tasks(tasks: list[EvalTask]) -> list[dict[str, Any]]:
     ]
 
 
-def finalize(out_dir: Path, tasks: list[EvalTask], report: bool = True) -> dict[str, Any]:
-    """results.csv/.parquet + summary.json (+ report) from the records of ``tasks``."""
+def variant_labels(tasks: list[EvalTask]) -> dict[str, str]:
+    """task id -> summary label: the variant, plus ``[k=v]`` where a run holds several
+    parameter settings of one variant (a sweep), so they are summarised separately."""
+    settings: dict[str, set] = {}
+    for t in tasks:
+        settings.setdefault(t.variant, set()).add(t.params)
+    labels = {}
+    for t in tasks:
+        label = t.variant
+        if len(settings[t.variant]) > 1:
+            label += "[" + ",".join(f"{k}={v:g}" for k, v in t.params) + "]"
+        labels[t.task_id] = label
+    return labels
+
+
+def summarize_tasks(df: pd.DataFrame, tasks: list[EvalTask]) -> dict[str, Any]:
+    """E's suite summary over the expected tasks, one entry per variant (x param setting)."""
     from lcs_sumo.metrics import summarize
 
+    labels = variant_labels(tasks)
+    frame = df.copy()
+    if len(frame):
+        frame["variant"] = frame["task_id"].map(labels)
+    expected = expected_tasks(tasks)
+    for row, t in zip(expected, tasks):
+        row["variant"] = labels[t.task_id]
+    return summarize(frame, expected)
+
+
+def finalize(out_dir: Path, tasks: list[EvalTask], report: bool = True) -> dict[str, Any]:
+    """results.csv/.parquet + summary.json (+ report) from the records of ``tasks``."""
     out = Path(out_dir)
     store = RecordStore(out)
     df = results_frame(store, tasks)
     atomic_write(out / "results.csv", lambda f: f.write(df.to_csv(index=False).encode()))
     atomic_write(out / "results.parquet", lambda f: df.to_parquet(f, index=False))
-    summary = summarize(df, expected_tasks(tasks))
+    summary = summarize_tasks(df, tasks)
     atomic_write_json(out / "summary.json", summary)
     if report:
         build_report_safely(out)

@@ -1,0 +1,145 @@
+"""Sweep one steering parameter over values: DS and SR against gamma (LCS) or w (CFG).
+
+    python -m lcs_sumo.sweep --param gamma --values 0.05,0.1,0.3,0.5 --routes town_all
+    python -m lcs_sumo.sweep --param w --values 1,2,3,5 --routes smoke --seeds 0
+
+All values share one run folder (default reports/sweeps/<suite>_<param>), so --resume
+continues an interrupted sweep and a value added later runs only its own tasks. Writes the
+usual results.csv / summary.json plus sweep.csv (one row per variant x value: DS, SR, ... mean
+and std over seeds, completeness) and plots/sweep_<param>.png.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from lcs_sumo.cli import main_guard
+from lcs_sumo.errors import LcsError
+from lcs_sumo.evaluate.store import atomic_write
+
+#: Which variants a parameter steers (DESIGN §2).
+SWEEP_VARIANTS: dict[str, tuple[str, ...]] = {
+    "gamma": ("lcs",),
+    "w": ("cfg_action", "cfg_latent"),
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from lcs_sumo.run import add_run_arguments
+
+    p = argparse.ArgumentParser(prog="python -m lcs_sumo.sweep", description=__doc__.split("\n")[0])
+    p.add_argument("--param", required=True, help=f"one of {', '.join(SWEEP_VARIANTS)}")
+    p.add_argument("--values", required=True, help="comma-separated values, e.g. 0.05,0.1,0.3")
+    p.add_argument("--steering", default=None, help="variants to sweep (default: lcs for gamma, "
+                   "cfg_action,cfg_latent for w)")
+    add_run_arguments(p)
+    return p
+
+
+def parse_values(text: str) -> list[float]:
+    try:
+        values = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise LcsError(f"expected comma-separated numbers for --values, got '{text}'") from None
+    if not values:
+        raise LcsError("expected at least one value in --values, got none")
+    return sorted(set(values))
+
+
+def sweep_table(df: pd.DataFrame, tasks: list, param: str) -> pd.DataFrame:
+    """One row per (variant, value) from the run's results; missing tasks count 0."""
+    from lcs_sumo.evaluate.runner import summarize_tasks
+
+    rows = []
+    groups: dict[tuple[str, float], list] = {}
+    for t in tasks:
+        groups.setdefault((t.variant, t.params_dict[param]), []).append(t)
+    for (variant, value), group in sorted(groups.items()):
+        ids = {t.task_id for t in group}
+        part = df[df["task_id"].isin(ids)] if len(df) else df
+        s = summarize_tasks(part, group)
+        v = s["variants"].get(variant, {})
+        row: dict[str, Any] = {"variant": variant, param: value, "complete": s["complete"],
+                               "tasks": s["tasks"], "tasks_expected": s["tasks_expected"],
+                               "crashed": s["crashed"]}
+        for m in ("ds", "sr", "efficiency", "comfort", "adherence", "latency_ms"):
+            row[m], row[f"{m}_std"] = v.get(m), v.get(f"{m}_std")
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def plot_sweep_table(table: pd.DataFrame, param: str, path: Path,
+                     results: pd.DataFrame | None = None) -> Path:
+    """DS and SR against the parameter, one line per variant: the report's plot_sweep over
+    the results rows when available, else a plot of the sweep table itself."""
+    if results is not None and len(results):
+        try:
+            from lcs_sumo.report.plots import plot_sweep
+        except ImportError:
+            plot_sweep = None
+        if plot_sweep is not None:
+            return plot_sweep(results, param, path)
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.5))
+    for ax, metric, label in zip(axes, ("ds", "sr"), ("Driving Score", "Success Rate [%]")):
+        for variant, g in table.groupby("variant"):
+            y = pd.to_numeric(g[metric], errors="coerce")
+            err = pd.to_numeric(g[f"{metric}_std"], errors="coerce").fillna(0.0)
+            ax.errorbar(g[param], y, yerr=err, marker="o", capsize=3, label=variant)
+        ax.set_xlabel(param)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[0].legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    from lcs_sumo.errors import UnknownNameError
+    from lcs_sumo.evaluate.runner import results_frame, run_tasks
+    from lcs_sumo.evaluate.store import RecordStore
+    from lcs_sumo.paths import reports_dir
+    from lcs_sumo.run import plan, resolve_variants, suite_label
+    from lcs_sumo.steering.registry import SteeringRegistry
+
+    args = build_parser().parse_args(argv)
+    if args.param not in SWEEP_VARIANTS:
+        raise UnknownNameError("sweep parameter", args.param, SWEEP_VARIANTS)
+    values = parse_values(args.values)
+    names = ([n.strip() for n in args.steering.split(",") if n.strip()] if args.steering
+             else list(SWEEP_VARIANTS[args.param]))
+    registry = SteeringRegistry()
+    variants = []
+    for value in values:
+        for name, params in resolve_variants(names, registry, {args.param: value}):
+            if args.param not in params:
+                raise LcsError(f"expected variants that take '{args.param}', got '{name}'")
+            variants.append((name, params))
+    if args.out is None:
+        args.out = str(reports_dir() / "sweeps" / f"{suite_label(args.routes or '')}_{args.param}")
+    config = plan(args, variants, registry, reports_dir() / "sweeps",
+                  {"sweep": {"param": args.param, "values": values}, "command": sys.argv[1:]})
+    outcome = run_tasks(config)
+    df = results_frame(RecordStore(config.out_dir), config.tasks)
+    table = sweep_table(df, config.tasks, args.param)
+    out = Path(config.out_dir)
+    atomic_write(out / "sweep.csv", lambda f: f.write(table.to_csv(index=False).encode()))
+    plot_sweep_table(table, args.param, out / "plots" / f"sweep_{args.param}.png", df)
+    print(table.to_string(index=False))
+    return 130 if outcome.interrupted else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main_guard(main))
