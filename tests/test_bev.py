@@ -181,6 +181,7 @@ def test_spec_validation():
 def test_lane_lines_unbroken_under_rotation(net_path):
     r = BevRenderer(net_path)
     lines = r.render(snap(*ON_ROAD, NORTH + 0.05))[r.spec.index("lane_lines")]
-    # the boundary between the two northbound lanes (x = 3.2 m, 3.2 px right of the ego) is
+    # the boundary between the two northbound lanes (x = 3.2 m, 1.6 m right of the ego, drifting
+    # right by 0.05 rad x 37 m = 1.9 m up to row 10, short of the next junction) is
     # hit on every row ahead despite the nearest-neighbour rotation
-    assert lines[0:85, 48:56].any(axis=1).all()
+    assert lines[10:85, 49:57].any(axis=1).all()
