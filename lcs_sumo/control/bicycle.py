@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from lcs_sumo.control.base import AbstractMotionModel
 from lcs_sumo.control.geometry import ControlInputError, wrap_angle_rad
 from lcs_sumo.world.snapshot import EgoState
 
@@ -40,7 +41,7 @@ class BicycleConfig:
                 raise ControlInputError(f"expected {name} > 0, got {value!r}")
 
 
-class KinematicBicycle:
+class KinematicBicycle(AbstractMotionModel):
     """Rear-axle kinematic bicycle with acceleration, braking, steer angle and rate limits.
 
     Each step:

@@ -6,6 +6,7 @@ the returned state in SUMO.
 
 from __future__ import annotations
 
+from lcs_sumo.control.base import AbstractMotionModel, AbstractTracker
 from lcs_sumo.control.bicycle import KinematicBicycle
 from lcs_sumo.control.geometry import ControlInputError
 from lcs_sumo.control.tracker import PIDTracker
@@ -20,7 +21,8 @@ class TwoStageController:
     no-reverse clamp, i.e. what the ego actually did (for comfort metrics and traces).
     """
 
-    def __init__(self, tracker: PIDTracker | None = None, motion: KinematicBicycle | None = None):
+    def __init__(self, tracker: AbstractTracker | None = None,
+                 motion: AbstractMotionModel | None = None):
         self.tracker = tracker or PIDTracker()
         self.motion = motion or KinematicBicycle()
 

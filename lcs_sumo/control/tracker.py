@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from lcs_sumo.control.base import AbstractTracker
 from lcs_sumo.control.geometry import ControlInputError, wrap_angle_rad
 
 
@@ -130,7 +131,7 @@ def _check_waypoints(name: str, arr: np.ndarray, min_rows: int) -> np.ndarray:
     return a
 
 
-class PIDTracker:
+class PIDTracker(AbstractTracker):
     """SimLingo's lateral and longitudinal PIDs on ego-frame waypoints.
 
     Control law, each call:
