@@ -89,7 +89,7 @@ def test_ego_box_at_rear_axle_pixel(net_path):
     bev = r.render(snap(*ON_ROAD, NORTH))[r.spec.index("ego")]
     rows, cols = rows_cols(bev)
     assert abs(cols.mean() - 48) < 0.6  # symmetric about the centre column
-    # 4.6 m long, rear edge 1 m behind the rear axle: rows 84 - 7.2 .. 84 + 2
+    # 4.6 m long, rear edge 0.95 m behind the rear axle: rows 84 - 7.3 .. 84 + 1.9
     assert rows.min() == pytest.approx(84 - 7, abs=1) and rows.max() == pytest.approx(86, abs=1)
 
 

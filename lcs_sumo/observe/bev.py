@@ -52,7 +52,7 @@ class BevSpec:
     ego_row: int = 84
     ego_col: int = 48
     channels: tuple[str, ...] = BEV_CHANNELS
-    ego_rear_overhang_m: float = 1.0
+    ego_rear_overhang_m: float = 0.95  # WorldConfig: 4.6 - 2.7 wheelbase - 0.95 front
     min_person_m: float = 1.0
     stop_line_px: int = 2
 
