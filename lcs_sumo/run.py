@@ -111,13 +111,14 @@ def resolve_policies(args: argparse.Namespace) -> list[PolicySpec]:
     else:
         if args.table:
             raise LcsError("expected --table only together with --ckpt")
+        wanted = None if args.seeds is None else _int_list(args.seeds, "--seeds")
         from lcs_sumo.policy import default_checkpoints
 
         shipped = {int(s): PolicySpec(int(s), str(c), str(t)) for s, c, t in default_checkpoints()}
         if not shipped:
             raise CheckpointError("expected shipped checkpoints in models/default, got none; "
                                   "train them or pass --ckpt PATH")
-        wanted = sorted(shipped) if args.seeds is None else _int_list(args.seeds, "--seeds")
+        wanted = sorted(shipped) if wanted is None else wanted
         unknown = [s for s in wanted if s not in shipped]
         if unknown:
             raise CheckpointError(f"expected seeds among {sorted(shipped)}, got {unknown}")

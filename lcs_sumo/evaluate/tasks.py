@@ -95,7 +95,11 @@ def task_id(route_id: str, variant: str, params: Mapping[str, float], seed: int)
 
 
 def variant_param_names(name: str, factory: Any = None) -> tuple[str, ...]:
-    """Which of gamma / w a variant takes: from its constructor, else from its known name."""
+    """Which of gamma / w a variant takes: its ``defaults`` table (SteeringVariant), else its
+    constructor's signature, else its known name."""
+    defaults = getattr(factory, "defaults", None)
+    if isinstance(defaults, dict):
+        return tuple(sorted(k for k in defaults if k in DEFAULT_PARAMS))
     if factory is not None:
         try:
             sig = inspect.signature(factory)
