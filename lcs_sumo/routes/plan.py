@@ -122,6 +122,7 @@ class RoutePlan:
     events: list[CommandEvent]
     junctions: list[LaneStep] = field(default_factory=list)  # internal lanes, ids start ':'
     edge_s_m: dict[str, tuple[float, float]] = field(default_factory=dict)  # first occurrence
+    conns: list = field(default_factory=list, repr=False)  # sumolib Connection per transition
 
     @classmethod
     def build(cls, net: Any, edges: list[str] | tuple[str, ...], start_lane: int | None = None,
@@ -180,7 +181,8 @@ class RoutePlan:
             ann = min(d, max(d - announce_m, prev_end, 0.0))
             events.append(CommandEvent(index=k, announce_s_m=float(ann), **ev))
             prev_end = max(prev_end, ev["end_s_m"])
-        return cls(tuple(edges), lane_steps, poly, s, length, events, junctions, edge_s)
+        return cls(tuple(edges), lane_steps, poly, s, length, events, junctions, edge_s,
+                   [st.conn for st in steps[:-1]])
 
     # ---- queries -------------------------------------------------------------------------
     def event_at(self, s_m: float) -> CommandEvent | None:

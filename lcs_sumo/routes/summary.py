@@ -1,0 +1,41 @@
+"""Suite statistics: routes, towns, command events, lengths, scenarios, splits."""
+
+from __future__ import annotations
+
+from collections import Counter
+from typing import Any
+
+import numpy as np
+
+from lcs_sumo.commands import COMMANDS
+from lcs_sumo.routes.suite import RouteSpec
+
+
+def summarize(routes: list[RouteSpec]) -> dict[str, Any]:
+    """Summary dict; ``commands`` counts the command events the ego must execute."""
+    cmds: Counter = Counter()
+    lengths = []
+    for r in routes:
+        plan = r.plan()
+        lengths.append(plan.length_m)
+        cmds.update(ev.command.name for ev in plan.events)
+    arr = np.asarray(lengths) if lengths else np.zeros(1)
+    return {
+        "routes": len(routes),
+        "towns": sorted({r.town for r in routes}),
+        "commands": {c.name: int(cmds.get(c.name, 0)) for c in COMMANDS},
+        "length_m": {"min": round(float(arr.min()), 1), "median": round(float(np.median(arr)), 1),
+                     "max": round(float(arr.max()), 1)},
+        "scenarios": dict(sorted(Counter(r.scenario for r in routes).items())),
+        "splits": dict(sorted(Counter(r.split for r in routes).items())),
+    }
+
+
+def format_summary(s: dict[str, Any]) -> str:
+    """Human-readable multi-line text of :func:`summarize`'s dict."""
+    lines = [f"routes: {s['routes']}", f"towns: {', '.join(s['towns'])}",
+             "commands: " + ", ".join(f"{k} {v}" for k, v in s["commands"].items()),
+             "length_m: " + ", ".join(f"{k} {v}" for k, v in s["length_m"].items()),
+             "scenarios: " + ", ".join(f"{k} {v}" for k, v in s["scenarios"].items()),
+             "splits: " + ", ".join(f"{k} {v}" for k, v in s["splits"].items())]
+    return "\n".join(lines)
