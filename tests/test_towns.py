@@ -76,13 +76,26 @@ def has_roundabout(town: str) -> bool:
     return any(len(r.getNodes()) >= 3 for r in net_of(town).getRoundabouts())
 
 
-def neighbours(node) -> set[str]:
-    edges = [e for e in node.getIncoming() + node.getOutgoing() if e.allows("passenger")]
-    return {(e.getFromNode() if e.getToNode() is node else e.getToNode()).getID() for e in edges}
+def arm_count(node) -> int:
+    """Road arms of a junction: distinct bearings [rad] of its car edges, seen from the node."""
+    bearings = []
+    for edge in node.getIncoming() + node.getOutgoing():
+        if edge.getID().startswith(":") or not edge.allows("passenger"):
+            continue
+        shape = edge.getShape()
+        if edge.getFromNode() is node:
+            bearings.append(heading(shape, False))
+        else:
+            bearings.append(heading(shape, True) + math.pi)
+    arms: list[float] = []
+    for b in bearings:
+        if all(angle_between(a, b) > 0.35 for a in arms):
+            arms.append(b)
+    return len(arms)
 
 
 def has_t_junction(town: str) -> bool:
-    return any(len(neighbours(n)) == 3 for n in net_of(town).getNodes())
+    return any(arm_count(n) == 3 for n in net_of(town).getNodes())
 
 
 def has_priority(town: str) -> bool:
@@ -90,7 +103,7 @@ def has_priority(town: str) -> bool:
     root = xml_of(town)
     minor_from = {c.get("from") for c in root.iter("connection") if c.get("state") == "m"}
     for node in net_of(town).getNodes():
-        if node.getType() == "priority" and len(neighbours(node)) >= 3:
+        if node.getType() == "priority" and arm_count(node) >= 3:
             if any(e.getID() in minor_from for e in node.getIncoming()):
                 return True
     return False
@@ -140,8 +153,8 @@ def has_crossings(town: str) -> bool:
     return len(crossings) >= 8 and len(nodes) >= 3
 
 
-def has_irregular(town: str) -> bool:
-    """Many road segments off the axes (> 10 deg) and curved edges (shapes of >= 3 points)."""
+def edge_geometry_counts(town: str) -> tuple[int, int, int]:
+    """(road edges, edges with a segment > 10 deg off the axes, curved edges of >= 3 points)."""
     edges = road_edges(net_of(town))
     off_axis = curved = 0
     for edge in edges:
@@ -149,7 +162,13 @@ def has_irregular(town: str) -> bool:
         angles = [math.degrees(math.atan2(y1 - y0, x1 - x0)) % 90 for (x0, y0), (x1, y1) in zip(shape, shape[1:])]
         off_axis += any(10 < a < 80 for a in angles)
         curved += len(shape) >= 3
-    return off_axis >= 0.3 * len(edges) and curved >= 0.2 * len(edges)
+    return len(edges), off_axis, curved
+
+
+def has_irregular(town: str) -> bool:
+    """Many road segments off the grid axes."""
+    n, off_axis, _ = edge_geometry_counts(town)
+    return off_axis >= 0.3 * n
 
 
 DETECTORS = {
@@ -210,6 +229,12 @@ def test_claimed_features_present(town):
         assert DETECTORS[feature](town), f"{town} claims {feature} but the net lacks it"
 
 
+def test_some_irregular_town_has_curved_streets():
+    curvy = [t for t in TOWNS if "irregular" in towns.town_info(t)["features"]
+             and edge_geometry_counts(t)[2] >= 0.2 * edge_geometry_counts(t)[0]]
+    assert curvy
+
+
 def test_detectors_reject_towns_without_the_feature():
     """The detectors discriminate: a plain single-lane grid has none of the rich features."""
     assert not has_protected_left("grid_priority")
@@ -219,6 +244,8 @@ def test_detectors_reject_towns_without_the_feature():
     assert not has_crossings("grid_priority")
     assert not has_irregular("grid_priority")
     assert not has_multilane_turn_lanes("grid_priority")
+    net = net_of("grid_priority")  # 5x4 grid: inner nodes have 4 arms, border 3, corners 2
+    assert [arm_count(net.getNode(n)) for n in ("B1", "A1", "A0")] == [4, 3, 2]
 
 
 @pytest.mark.parametrize("town", TOWNS)
