@@ -58,6 +58,8 @@ def safe_torch_load(path: str | Path, what: str = "checkpoint") -> dict:
     except (RuntimeError, pickle.UnpicklingError, EOFError, zipfile.BadZipFile, OSError,
             ValueError, AttributeError, TypeError) as exc:
         msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        if "Weights only load failed" in msg:
+            msg = "holds objects that torch.load(weights_only=True) refuses"
         raise CheckpointError(f"{path}: not a readable {what} ({msg[:160]})") from None
     if not isinstance(obj, dict):
         raise CheckpointError(f"{path}: expected a {what} dict, got {type(obj).__name__}")

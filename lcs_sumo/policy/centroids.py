@@ -1,0 +1,125 @@
+"""Stage II: command centroids and the shift table delta_c = mu_c - mu_g (paper Alg. 1, 5-12).
+
+One offline pass over the training samples with their recorded commands:
+mu_c = mean of f(I_i, c_i) over samples with c_i = c; mu_g = mean over all samples;
+delta_c = mu_c - mu_g. Rows are indexed by Command id; delta[NULL] = 0, and a command
+with no samples gets delta 0 and a warning. The table records the sha256 of its checkpoint
+and refuses to load for another one.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from lcs_sumo.commands import Command, NUM_COMMAND_TOKENS
+from lcs_sumo.errors import CheckpointError
+from lcs_sumo.policy.checkpoint import atomic_torch_save, safe_torch_load
+
+FORMAT = "lcs_sumo.centroids"
+
+
+@dataclass(frozen=True)
+class CentroidTable:
+    """delta [7, 30, H], mu [7, 30, H], mu_g [30, H] (float32), counts per command id."""
+
+    delta: torch.Tensor
+    mu: torch.Tensor
+    mu_g: torch.Tensor
+    counts: tuple[int, ...]
+    ckpt_sha256: str
+    meta: dict | None = None
+
+    @property
+    def latent_shape(self) -> tuple[int, int]:
+        return tuple(self.delta.shape[1:])  # type: ignore[return-value]
+
+    def delta_for(self, command: torch.Tensor) -> torch.Tensor:
+        """Shift vectors for a batch of command ids: [B] long -> [B, 30, H]."""
+        return self.delta.index_select(0, command.long().reshape(-1))
+
+    def save(self, path: str | Path) -> None:
+        atomic_torch_save({
+            "format": FORMAT, "format_version": 1,
+            "delta": self.delta.contiguous(), "mu": self.mu.contiguous(),
+            "mu_g": self.mu_g.contiguous(), "counts": list(self.counts),
+            "commands": [c.name for c in Command], "latent_shape": list(self.latent_shape),
+            "ckpt_sha256": self.ckpt_sha256, "meta": dict(self.meta or {}),
+        }, path)
+
+    @classmethod
+    def load(cls, path: str | Path, expected_ckpt_hash: str | None = None) -> "CentroidTable":
+        """Read with weights_only=True; refuse a table computed for another checkpoint."""
+        obj = safe_torch_load(path, "centroid table")
+        if obj.get("format") != FORMAT:
+            raise CheckpointError(f"{path}: expected a '{FORMAT}' table, got format "
+                                  f"{obj.get('format')!r}")
+        try:
+            table = cls(delta=obj["delta"].float(), mu=obj["mu"].float(), mu_g=obj["mu_g"].float(),
+                        counts=tuple(int(c) for c in obj["counts"]),
+                        ckpt_sha256=str(obj["ckpt_sha256"]), meta=dict(obj.get("meta") or {}))
+        except (KeyError, AttributeError, TypeError, ValueError) as exc:
+            raise CheckpointError(f"{path}: malformed centroid table ({exc})") from None
+        if table.delta.ndim != 3 or table.delta.shape[0] != NUM_COMMAND_TOKENS:
+            raise CheckpointError(f"{path}: expected delta [{NUM_COMMAND_TOKENS}, 30, H], got "
+                                  f"{list(table.delta.shape)}")
+        if expected_ckpt_hash is not None and table.ckpt_sha256 != expected_ckpt_hash:
+            raise CheckpointError(f"centroid table {path} was computed for checkpoint "
+                                  f"{table.ckpt_sha256}, not {expected_ckpt_hash}")
+        return table
+
+    def check_model(self, model: torch.nn.Module) -> None:
+        shape = tuple(getattr(model, "latent_shape", self.latent_shape))
+        if shape != self.latent_shape:
+            raise CheckpointError(f"expected a model with latent shape {self.latent_shape} for "
+                                  f"this centroid table, got {shape}")
+
+
+@torch.inference_mode()
+def compute_centroids(model: torch.nn.Module, data, idx: np.ndarray, ckpt_sha256: str,
+                      batch_size: int = 256, progress: bool = False) -> CentroidTable:
+    """One pass of f(I_i, c_i) over ``data`` rows ``idx`` (the training split)."""
+    from tqdm import tqdm
+
+    if hasattr(model, "eval"):
+        model.eval()
+    idx = np.asarray(idx)
+    if len(idx) == 0:
+        raise CheckpointError("expected training samples to compute centroids from, got none")
+    sums: torch.Tensor | None = None
+    counts = torch.zeros(NUM_COMMAND_TOKENS, dtype=torch.float64)
+    for start in tqdm(range(0, len(idx), batch_size), disable=not progress, desc="centroids"):
+        b = data.batch(idx[start:start + batch_size])
+        cmd = b["command"].long()
+        if int(cmd.min()) < 0 or int(cmd.max()) >= NUM_COMMAND_TOKENS:
+            raise CheckpointError(f"expected command ids 0..{NUM_COMMAND_TOKENS - 1}, got "
+                                  f"{int(cmd.min())}..{int(cmd.max())}")
+        z = model.encode(b["bev"], b["speed"], cmd).double()
+        if sums is None:
+            sums = torch.zeros((NUM_COMMAND_TOKENS, *z.shape[1:]), dtype=torch.float64)
+        sums.index_add_(0, cmd, z)
+        counts += torch.bincount(cmd, minlength=NUM_COMMAND_TOKENS).double()
+    assert sums is not None
+    real = counts.clone()
+    real[int(Command.NULL)] = 0  # null-command samples (if any) are not a command cluster
+    if real.sum() == 0:
+        raise CheckpointError("expected samples with real commands, got only null commands")
+    mu = sums / counts.clamp(min=1)[:, None, None]
+    mu_g = (sums * (real > 0)[:, None, None]).sum(0) / real.sum()
+    delta = mu - mu_g
+    delta[int(Command.NULL)] = 0
+    missing = [Command(i).name for i in range(1, NUM_COMMAND_TOKENS) if real[i] == 0]
+    for i in range(1, NUM_COMMAND_TOKENS):
+        if real[i] == 0:
+            delta[i] = 0
+            mu[i] = mu_g
+    if missing:
+        warnings.warn(f"no training samples for command(s) {', '.join(missing)}; "
+                      f"their shift delta is 0", stacklevel=2)
+    return CentroidTable(delta=delta.float(), mu=mu.float(), mu_g=mu_g.float(),
+                         counts=tuple(int(c) for c in counts), ckpt_sha256=ckpt_sha256,
+                         meta={"n_samples": int(len(idx)), "missing_commands": missing})

@@ -1,0 +1,128 @@
+"""PolicyDriver: a trained policy + a steering variant behind the episode loop's Driver.
+
+Each ``act`` converts the observation to tensors, runs ``variant.predict`` under
+``torch.inference_mode`` and returns ego-frame Waypoints (float32) [m]. It appends the
+decision latency [ms] (observation in to waypoints out, perf_counter) to ``latency_ms`` and
+counts encoder passes in ``encoder_calls`` (encoded rows; batch 1, so passes per decision
+sum up; a batched two-pass CFG counts 2). ``reset`` clears both and resets the variant.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from lcs_sumo.errors import CheckpointError, LcsError
+from lcs_sumo.evaluate.driver import Observation, Waypoints
+from lcs_sumo.steering.base import SteeringVariant
+from lcs_sumo.steering.checker import EncoderCounter
+
+BEV_SHAPE = (8, 96, 96)
+DEFAULT_SEEDS = (0, 1, 2)
+
+
+class ObservationError(LcsError, ValueError):
+    """An observation the policy cannot read (wrong raster shape or dtype)."""
+
+
+class PolicyDriver:
+    """Implements lcs_sumo.evaluate.driver.Driver for a DrivingPolicy and a SteeringVariant."""
+
+    def __init__(self, model: torch.nn.Module, variant: SteeringVariant, table: Any = None,
+                 info: dict | None = None):
+        if not isinstance(variant, SteeringVariant):
+            raise TypeError(f"expected a SteeringVariant, got {type(variant).__name__}")
+        if variant.needs_table and table is None:
+            raise CheckpointError(f"steering variant '{variant.name}' needs a centroid table, "
+                                  f"got none")
+        if table is not None and hasattr(table, "check_model"):
+            table.check_model(model)
+        self.model = model.eval()
+        self.variant = variant
+        self.table = table
+        self.info = dict(info or {})
+        self._counter = EncoderCounter(self.model)
+        self.latency_ms: list[float] = []
+
+    @property
+    def encoder_calls(self) -> int:
+        """Encoder passes since the last reset (rows encoded)."""
+        return self._counter.rows
+
+    def reset(self, route: Any = None) -> None:
+        self.latency_ms.clear()
+        self._counter.reset_counts()
+        self.variant.reset()
+
+    def act(self, obs: Observation) -> Waypoints:
+        t0 = time.perf_counter()
+        bev = obs.bev
+        if not isinstance(bev, np.ndarray) or bev.shape != BEV_SHAPE or bev.dtype != np.uint8:
+            raise ObservationError(f"expected bev uint8 {BEV_SHAPE}, got "
+                                   f"{getattr(bev, 'dtype', type(bev).__name__)} "
+                                   f"{getattr(bev, 'shape', '')}")
+        with torch.inference_mode():
+            path, spd = self.variant.predict(
+                self._counter, torch.from_numpy(np.ascontiguousarray(bev))[None],
+                torch.tensor([float(obs.speed_mps)], dtype=torch.float32),
+                torch.tensor([int(obs.command)], dtype=torch.long), self.table)
+            wp = Waypoints(path_m=path[0].numpy().astype(np.float32, copy=True),
+                           speed_m=spd[0].numpy().astype(np.float32, copy=True))
+        self.latency_ms.append((time.perf_counter() - t0) * 1e3)
+        return wp
+
+    def warmup(self, n: int = 3) -> None:
+        """A few throw-away decisions (first torch calls are slow), then reset the counters."""
+        from lcs_sumo.commands import Command
+
+        obs = Observation(bev=np.zeros(BEV_SHAPE, np.uint8), speed_mps=0.0,
+                          command=Command.LANEFOLLOW)
+        for _ in range(n):
+            self.act(obs)
+        self.reset()
+
+    def describe(self) -> dict:
+        """JSON-able identity of what drives: variant config + checkpoint/table hashes."""
+        return {"steering": self.variant.config, **self.info}
+
+
+def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_name: str,
+                registry: Any = None, **params: Any) -> PolicyDriver:
+    """Checkpoint + centroid table (verified to belong to it) + variant -> PolicyDriver.
+
+    ``table_path`` may be None only for variants that do not need the table.
+    """
+    from lcs_sumo.policy.centroids import CentroidTable
+    from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint
+    from lcs_sumo.steering.registry import SteeringRegistry
+
+    registry = registry or SteeringRegistry()
+    variant = registry.create(variant_name, **params)
+    ck = load_checkpoint(ckpt_path)
+    table = None
+    if table_path is not None:
+        table = CentroidTable.load(table_path, expected_ckpt_hash=ck.sha256)
+    info = {"checkpoint": str(ckpt_path), "checkpoint_sha256": ck.sha256,
+            "centroids": None if table_path is None else str(table_path),
+            "centroids_sha256": None if table_path is None else checkpoint_hash(table_path),
+            "training_seed": ck.summary.get("train_config", {}).get("seed")}
+    driver = PolicyDriver(ck.model, variant, table, info=info)
+    driver.warmup()
+    return driver
+
+
+def default_checkpoints(existing_only: bool = False) -> list[tuple[int, Path, Path]]:
+    """(seed, model.pt, centroids.pt) under models/default/seed{0,1,2}/."""
+    from lcs_sumo.paths import models_dir
+
+    rows = []
+    for seed in DEFAULT_SEEDS:
+        d = models_dir() / "default" / f"seed{seed}"
+        ck, tb = d / "model.pt", d / "centroids.pt"
+        if not existing_only or (ck.is_file() and tb.is_file()):
+            rows.append((seed, ck, tb))
+    return rows

@@ -1,0 +1,1 @@
+"""Steering variants (one module each) behind lcs_sumo.steering.base.SteeringVariant."""

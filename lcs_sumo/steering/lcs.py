@@ -1,0 +1,29 @@
+"""``lcs``: Latent-Centroid Steering (paper Sec. III-C, Algorithm 1 Stage III).
+
+z_LCS = f(I, c) + gamma * delta_c, delta_c = mu_c - mu_g from the centroid table
+(lcs_sumo.policy.centroids); Y = g(z_LCS); gamma = 0.1 by default. One encoder pass.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import torch
+
+from lcs_sumo.steering.base import SteeringVariant
+
+
+class LatentCentroidSteering(SteeringVariant):
+    """Single-pass class-level steering from the conditional latent."""
+
+    name = "lcs"
+    defaults: dict[str, Any] = {"gamma": 0.1}
+    needs_table = True
+
+    def validate(self) -> None:
+        self._require_finite("gamma")
+
+    def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
+                table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
+        delta = self._require_table(table).delta_for(command)
+        return model.decode(model.encode(bev, speed, command) + self._params["gamma"] * delta)

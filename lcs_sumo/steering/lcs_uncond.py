@@ -1,0 +1,30 @@
+"""``lcs_uncond``: the paper's Table III ablation, steering from the unconditional latent.
+
+z = f(I, 0) + gamma * delta_c; Y = g(z); gamma = 0.1 by default. One encoder pass (the
+command enters only through delta_c).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import torch
+
+from lcs_sumo.steering.base import SteeringVariant, null_like
+
+
+class LatentCentroidSteeringUncond(SteeringVariant):
+    """Centroid shift applied to z_0 = f(I, 0) instead of z_c."""
+
+    name = "lcs_uncond"
+    defaults: dict[str, Any] = {"gamma": 0.1}
+    needs_table = True
+
+    def validate(self) -> None:
+        self._require_finite("gamma")
+
+    def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
+                table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
+        delta = self._require_table(table).delta_for(command)
+        z0 = model.encode(bev, speed, null_like(command))
+        return model.decode(z0 + self._params["gamma"] * delta)

@@ -1,0 +1,20 @@
+"""``none``: the plain conditional policy, g(f(I, c)); one encoder pass."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import torch
+
+from lcs_sumo.steering.base import SteeringVariant
+
+
+class NoSteering(SteeringVariant):
+    """Y = g(f(I, c)): no guidance (the baseline of paper Table I)."""
+
+    name = "none"
+    defaults: dict[str, Any] = {}
+
+    def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
+                table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
+        return model.decode(model.encode(bev, speed, command))

@@ -1,0 +1,289 @@
+"""Steering variants: formulas on a hand-set linear model and on the real policy, pass counts,
+batched == sequential, registry look-ups, checker, centroid tables, PolicyDriver."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import warnings
+
+import numpy as np
+import pytest
+import torch
+
+from lcs_sumo.commands import Command
+from lcs_sumo.errors import CheckpointError, UnknownNameError
+from lcs_sumo.evaluate.driver import Observation, Waypoints
+from lcs_sumo.policy.centroids import CentroidTable, compute_centroids
+from lcs_sumo.policy.driver import ObservationError, PolicyDriver, load_policy
+from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+from lcs_sumo.steering.base import SteeringError
+from lcs_sumo.steering.checker import VariantCheckError, check_variant
+from lcs_sumo.steering.registry import SteeringRegistry, format_steering_list
+
+H = 4
+BUILTIN = ["cfg_action", "cfg_latent", "lcs", "lcs_uncond", "none"]
+
+
+class LinearModel:
+    """z = E[c] + speed * S + mean(bev/255) * V; g(z) = 2 z[..., :2] + 1 (affine, hand-set)."""
+
+    latent_shape = (30, H)
+
+    def __init__(self):
+        g = torch.Generator().manual_seed(0)
+        self.E = torch.randn(7, 30, H, generator=g)
+        self.S = torch.randn(30, H, generator=g)
+        self.V = torch.randn(30, H, generator=g)
+
+    def encode(self, bev, speed, command):
+        m = bev.float().mean((1, 2, 3)) / 255.0
+        return self.E[command] + speed[:, None, None] * self.S + m[:, None, None] * self.V
+
+    def decode(self, z):
+        y = 2.0 * z[..., :2] + 1.0
+        return y[:, :20], y[:, 20:]
+
+
+def _table(delta: torch.Tensor) -> CentroidTable:
+    return CentroidTable(delta=delta, mu=delta.clone(), mu_g=torch.zeros(delta.shape[1:]),
+                         counts=(0, 1, 1, 1, 1, 1, 1), ckpt_sha256="x")
+
+
+@pytest.fixture()
+def inputs():
+    g = torch.Generator().manual_seed(1)
+    bev = (torch.rand(3, 8, 96, 96, generator=g) > 0.5).to(torch.uint8) * 255
+    return bev, torch.tensor([0.0, 4.0, 9.0]), torch.tensor([1, 2, 5])
+
+
+@pytest.fixture(scope="module")
+def reg():
+    return SteeringRegistry()
+
+
+def test_formulas_on_linear_model(reg, inputs):
+    m, (bev, spd, cmd) = LinearModel(), inputs
+    g = torch.Generator().manual_seed(2)
+    delta = torch.randn(7, 30, H, generator=g)
+    delta[0] = 0
+    table = _table(delta)
+    m_ = bev.float().mean((1, 2, 3))[:, None, None] / 255.0
+    zc = m.E[cmd] + spd[:, None, None] * m.S + m_ * m.V
+    z0 = m.E[0][None] + spd[:, None, None] * m.S + m_ * m.V
+    g_ = lambda z: 2.0 * z[..., :2] + 1.0  # noqa: E731
+    expect = {
+        "none": g_(zc),
+        "cfg_action": g_(z0) + 2.5 * (g_(zc) - g_(z0)),
+        "cfg_latent": g_(z0 + 2.5 * (zc - z0)),
+        "lcs": g_(zc + 0.3 * delta[cmd]),
+        "lcs_uncond": g_(z0 + 0.3 * delta[cmd]),
+    }
+    params = {"cfg_action": {"w": 2.5}, "cfg_latent": {"w": 2.5}, "lcs": {"gamma": 0.3},
+              "lcs_uncond": {"gamma": 0.3}, "none": {}}
+    for name, want in expect.items():
+        path, swp = reg.create(name, **params[name]).predict(m, bev, spd, cmd, table)
+        torch.testing.assert_close(torch.cat([path, swp], 1), want, msg=name)
+
+
+def test_formulas_on_real_policy_and_cfg_spaces_differ(reg, inputs):
+    torch.manual_seed(0)
+    m = DrivingPolicy(PolicyConfig(hidden=16, n_heads=2)).eval()
+    bev, spd, cmd = inputs
+    delta = torch.randn(7, 30, 16)
+    delta[0] = 0
+    with torch.inference_mode():
+        zc, z0 = m.encode(bev, spd, cmd), m.encode(bev, spd, torch.zeros_like(cmd))
+        (pc, sc), (p0, s0) = m.decode(zc), m.decode(z0)
+        pa, sa = reg.create("cfg_action").predict(m, bev, spd, cmd, None)
+        pl, sl = reg.create("cfg_latent").predict(m, bev, spd, cmd, None)
+        plcs, slcs = reg.create("lcs").predict(m, bev, spd, cmd, _table(delta))
+        want_lcs = m.decode(zc + 0.1 * delta[cmd])
+    torch.testing.assert_close(pa, p0 + 3.0 * (pc - p0))
+    torch.testing.assert_close(sa, s0 + 3.0 * (sc - s0))
+    torch.testing.assert_close(pl, m.decode(z0 + 3.0 * (zc - z0))[0])
+    torch.testing.assert_close(plcs, want_lcs[0])
+    torch.testing.assert_close(slcs, want_lcs[1])
+    assert (pa - pl).abs().max() > 1e-3  # nonlinear g: action- and latent-space CFG differ
+
+
+def test_identities_w1_gamma0(reg, inputs):
+    torch.manual_seed(0)
+    m = DrivingPolicy(PolicyConfig(hidden=16, n_heads=2)).eval()
+    bev, spd, cmd = inputs
+    table = _table(torch.randn(7, 30, 16))
+    with torch.inference_mode():
+        base = reg.create("none").predict(m, bev, spd, cmd, table)
+        null = reg.create("none").predict(m, bev, spd, torch.zeros_like(cmd), table)
+        for name, params, want in [("cfg_action", {"w": 1}, base), ("cfg_latent", {"w": 1}, base),
+                                   ("lcs", {"gamma": 0}, base),
+                                   ("lcs_uncond", {"gamma": 0.0}, null)]:
+            v = reg.create(name, **params)
+            out = v.predict(m, bev, spd, cmd, table)
+            torch.testing.assert_close(out[0], want[0], msg=name)
+            torch.testing.assert_close(out[1], want[1], msg=name)
+    assert reg.create("cfg_action", w=1).num_passes == 1
+    assert reg.create("cfg_action").num_passes == 2 and reg.create("cfg_latent").num_passes == 2
+
+
+@pytest.mark.parametrize("name", ["cfg_action", "cfg_latent"])
+def test_batched_equals_sequential(reg, inputs, name):
+    torch.manual_seed(0)
+    m = DrivingPolicy(PolicyConfig(hidden=16, n_heads=2)).eval()
+    bev, spd, cmd = inputs
+    with torch.inference_mode():
+        a = reg.create(name, batched=False).predict(m, bev, spd, cmd, None)
+        b = reg.create(name, batched=True).predict(m, bev, spd, cmd, None)
+    torch.testing.assert_close(a[0], b[0], atol=1e-5, rtol=1e-5)
+    torch.testing.assert_close(a[1], b[1], atol=1e-5, rtol=1e-5)
+
+
+def _obs(cmd=Command.LEFT):
+    bev = np.zeros((8, 96, 96), np.uint8)
+    bev[0, :, 30:60] = 255
+    return Observation(bev=bev, speed_mps=4.0, command=cmd)
+
+
+@pytest.mark.parametrize("name,params,passes", [
+    ("none", {}, 1), ("lcs", {}, 1), ("lcs_uncond", {}, 1), ("cfg_action", {}, 2),
+    ("cfg_latent", {}, 2), ("cfg_action", {"batched": True}, 2), ("cfg_action", {"w": 1.0}, 1)])
+def test_driver_counts_encoder_passes(reg, name, params, passes):
+    m = DrivingPolicy(PolicyConfig(hidden=16, n_heads=2)).eval()
+    drv = PolicyDriver(m, reg.create(name, **params), _table(torch.zeros(7, 30, 16)))
+    wp = drv.act(_obs())
+    assert isinstance(wp, Waypoints) and wp.path_m.dtype == np.float32
+    assert drv.encoder_calls == passes and len(drv.latency_ms) == 1 and drv.latency_ms[0] > 0
+    drv.act(_obs(Command.RIGHT))
+    assert drv.encoder_calls == 2 * passes and len(drv.latency_ms) == 2
+    drv.reset(None)
+    assert drv.encoder_calls == 0 and drv.latency_ms == []
+
+
+def test_driver_refuses_bad_inputs(reg):
+    m = DrivingPolicy(PolicyConfig(hidden=16, n_heads=2)).eval()
+    with pytest.raises(CheckpointError, match="needs a centroid table"):
+        PolicyDriver(m, reg.create("lcs"), None)
+    with pytest.raises(CheckpointError, match="latent shape"):
+        PolicyDriver(m, reg.create("lcs"), _table(torch.zeros(7, 30, 8)))
+    drv = PolicyDriver(m, reg.create("none"))
+    with pytest.raises(ObservationError, match="expected bev uint8"):
+        drv.act(Observation(bev=np.zeros((8, 96, 96), np.float32), speed_mps=1.0,
+                            command=Command.LEFT))
+
+
+def test_registry_names_lookup_and_errors(reg):
+    assert reg.names() == BUILTIN
+    assert reg.get("lcs").__name__ == "LatentCentroidSteering"
+    assert reg.get("lcs_sumo.steering.cfg_latent:CfgLatent") is reg.get("cfg_latent")
+    with pytest.raises(UnknownNameError, match="did you mean 'lcs'"):
+        reg.get("lsc")
+    with pytest.raises(SteeringError, match="valid parameters: batched, w; did you mean 'w'"):
+        reg.create("cfg_action", ww=2)
+    with pytest.raises(SteeringError, match="expected w to be a number"):
+        reg.create("cfg_action", w="3")
+    with pytest.raises(SteeringError, match="finite"):
+        reg.create("lcs", gamma=float("nan"))
+    with pytest.raises(SteeringError, match="SteeringVariant subclass"):
+        reg.get("lcs_sumo.commands:Command")
+    with pytest.raises(SteeringError, match="cannot import"):
+        reg.get("no_such_pkg_xyz.mod:Thing")
+    rows = reg.describe()
+    assert [r[0] for r in rows] == BUILTIN and all(r[1] == "lcs_sumo" for r in rows)
+    lines = format_steering_list(reg).splitlines()
+    assert len(lines) == 5 and lines[2].split() == ["lcs", "lcs_sumo", rows[2][2]]
+
+
+def test_registry_imports_variant_modules_lazily():
+    code = ("import sys; from lcs_sumo.steering.registry import SteeringRegistry; "
+            "r = SteeringRegistry(); r.names(); r.describe(); "
+            "assert 'lcs_sumo.steering.cfg_latent' not in sys.modules; r.get('cfg_latent'); "
+            "assert 'lcs_sumo.steering.cfg_latent' in sys.modules; print('ok')")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.stdout.strip() == "ok", out.stderr
+
+
+def test_checker_passes_builtins_and_catches_broken(reg):
+    for name in BUILTIN:
+        check_variant(reg.get(name))
+    check_variant(reg.get("cfg_action"), {"batched": True})
+    check_variant(reg.get("cfg_latent"), {"w": 1.0})
+
+    class Liar(reg.get("cfg_action")):
+        name = "liar"
+
+        @property
+        def num_passes(self) -> int:
+            return 1
+
+    with pytest.raises(VariantCheckError, match="num_passes says 1"):
+        check_variant(Liar)
+
+    class Noisy(reg.get("none")):
+        name = "noisy"
+
+        def predict(self, model, bev, speed, command, table=None):
+            p, s = super().predict(model, bev, speed, command, table)
+            return p + torch.rand(()), s
+
+    with pytest.raises(VariantCheckError, match="not deterministic"):
+        check_variant(Noisy)
+
+
+def test_centroids_numeric_and_missing_command_warning():
+    from lcs_sumo.policy.data import ExpertData
+
+    m = LinearModel()
+    n = 12
+    cmd = np.array([1, 1, 2, 2, 2, 3, 3, 4, 5, 5, 1, 4], np.int64)  # no CHANGELANERIGHT (6)
+    rng = np.random.default_rng(0)
+    data = ExpertData(bev_store=(rng.random((n, 8, 96, 96)) > 0.5).astype(np.uint8) * 255,
+                      packed=False, speed=rng.uniform(0, 9, n).astype(np.float32), command=cmd,
+                      path=np.zeros((n, 20, 2), np.float32),
+                      speed_wps=np.zeros((n, 10, 2), np.float32),
+                      route_id=np.array(["r"] * n), town=np.array(["t"] * n), sha256="d")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        table = compute_centroids(m, data, np.arange(n), "ck", batch_size=5)
+    assert any("CHANGELANERIGHT" in str(w.message) for w in caught)
+    b = data.batch(np.arange(n))
+    z = m.encode(b["bev"], b["speed"], b["command"])
+    mu_g = z.mean(0)
+    for c in range(1, 6):
+        torch.testing.assert_close(table.delta[c], z[b["command"] == c].mean(0) - mu_g)
+    assert float(table.delta[0].abs().max()) == 0.0 and float(table.delta[6].abs().max()) == 0.0
+    assert table.counts == (0, 3, 3, 2, 2, 2, 0)
+
+
+def test_table_roundtrip_and_mismatch(tmp_path):
+    table = _table(torch.randn(7, 30, H))
+    path = tmp_path / "centroids.pt"
+    table.save(path)
+    back = CentroidTable.load(path, expected_ckpt_hash="x")
+    torch.testing.assert_close(back.delta, table.delta)
+    with pytest.raises(CheckpointError, match=r"was computed for checkpoint x, not y"):
+        CentroidTable.load(path, expected_ckpt_hash="y")
+    (tmp_path / "bad.pt").write_bytes(b"\x00" * 64)
+    with pytest.raises(CheckpointError, match="not a readable centroid table"):
+        CentroidTable.load(tmp_path / "bad.pt")
+
+
+def test_train_centroids_load_policy_pipeline(tmp_path, reg):
+    from lcs_sumo.centroids import main as centroids_main
+    from lcs_sumo.policy.synthetic import write_synthetic_dataset
+    from lcs_sumo.train import main as train_main
+
+    data = write_synthetic_dataset(tmp_path / "d", n_routes=4, samples_per_route=10)
+    ck, tb = tmp_path / "m" / "model.pt", tmp_path / "m" / "centroids.pt"
+    assert train_main(["--data", str(data), "--out", str(ck), "--epochs", "1", "--quiet",
+                       "--hidden", "16", "--val-frac", "0.25", "--threads", "1"]) == 0
+    assert centroids_main(["--ckpt", str(ck), "--data", str(data), "--out", str(tb)]) == 0
+    table = CentroidTable.load(tb)
+    assert sum(table.counts) == 30  # training split only: 3 of 4 routes
+    drv = load_policy(ck, tb, "lcs", reg, gamma=0.2)
+    assert drv.describe()["steering"] == {"name": "lcs", "gamma": 0.2}
+    assert drv.act(_obs()).speed_m.shape == (10, 2) and drv.encoder_calls == 1
+    other = tmp_path / "m2.pt"
+    assert train_main(["--data", str(data), "--out", str(other), "--epochs", "1", "--quiet",
+                       "--hidden", "16", "--seed", "1", "--threads", "1"]) == 0
+    with pytest.raises(CheckpointError, match="was computed for checkpoint"):
+        load_policy(other, tb, "lcs", reg)
