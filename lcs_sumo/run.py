@@ -112,7 +112,7 @@ def resolve_policies(args: argparse.Namespace) -> list[PolicySpec]:
         if args.table:
             raise LcsError("expected --table only together with --ckpt")
         wanted = None if args.seeds is None else _int_list(args.seeds, "--seeds")
-        from lcs_sumo.policy import default_checkpoints
+        from lcs_sumo.policy.driver import default_checkpoints
 
         shipped = {int(s): PolicySpec(int(s), str(c), str(t)) for s, c, t in default_checkpoints()}
         if not shipped:
@@ -167,7 +167,7 @@ def validate_policies(policies: list[PolicySpec], variants: list[tuple[str, dict
     """Load every (model, variant) once here, so a bad table or parameter fails before SUMO."""
     import torch
 
-    from lcs_sumo.policy import load_policy
+    from lcs_sumo.policy.driver import load_policy
 
     torch.set_num_threads(1)  # the parent forks workers later: no intra-op thread pool here
     for spec in policies:

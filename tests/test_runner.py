@@ -11,6 +11,7 @@ import os
 import signal
 import subprocess
 import sys
+import time
 import zlib
 from pathlib import Path
 
@@ -40,6 +41,8 @@ def fake_episode(task) -> EpisodeResult:
         raise SimulationError(f"libsumo died on {rid}")
     if task.task_id == os.environ.get("LCS_TEST_KILL_TASK"):
         os.kill(os.getpid(), signal.SIGKILL)
+    if os.environ.get("LCS_TEST_SLEEP_S"):
+        time.sleep(float(os.environ["LCS_TEST_SLEEP_S"]))
     h = zlib.crc32(task.task_id.encode())
     n = 40
     t = np.arange(n) * 0.05
@@ -218,3 +221,35 @@ def test_sweep_values_share_one_store_and_are_summarised_apart(tmp_path):
         assert row.ds == pytest.approx(ds)
     assert plot_sweep_table(table, "gamma", out / "plots" / "sweep.png").stat().st_size > 0
     assert plot_sweep_table(table, "gamma", out / "plots" / "sweep2.png", df).stat().st_size > 0
+
+
+_INTERRUPTED_RUN = """
+import sys; sys.path.insert(0, {tests!r})
+from pathlib import Path
+from test_runner import _config
+from lcs_sumo.evaluate.runner import run_tasks
+outcome = run_tasks(_config(Path({out!r}), executor="process", workers=2))
+sys.exit(130 if outcome.interrupted else 0)
+"""
+
+
+def test_ctrl_c_keeps_records_and_writes_partial_results_flagged_incomplete(tmp_path):
+    out = tmp_path / "run"
+    env = dict(os.environ, LCS_TEST_SLEEP_S="0.2")
+    code = _INTERRUPTED_RUN.format(tests=str(Path(__file__).parent), out=str(out))
+    proc = subprocess.Popen([sys.executable, "-c", code], env=env, stderr=subprocess.PIPE,
+                            text=True)
+    deadline = time.monotonic() + 60
+    while len(RecordStore(out).valid_ids()) < 4 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert "INCOMPLETE" in err and "--resume" in err
+    summary = json.loads((out / "summary.json").read_text())
+    df = pd.read_csv(out / "results.csv")
+    kept = RecordStore(out).valid_ids()
+    assert not summary["complete"] and summary["missing"] == 20 - len(kept) > 0
+    assert set(df["task_id"]) == kept and len(kept) >= 4
+    outcome = run_tasks(_config(out, resume=True))
+    assert outcome.complete and outcome.ran == 20 - len(kept)

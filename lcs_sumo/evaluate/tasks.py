@@ -226,7 +226,7 @@ class EpisodeWorker:
 
     def driver(self, task: EvalTask) -> Any:
         """The policy driver for (checkpoint, table, variant, params), loaded once per worker."""
-        from lcs_sumo.policy import load_policy
+        from lcs_sumo.policy.driver import load_policy
         from lcs_sumo.steering.registry import SteeringRegistry
 
         key = (task.policy.ckpt, task.policy.table, task.variant, task.params)
@@ -246,7 +246,11 @@ class EpisodeWorker:
             return self.episode_fn(task)
         from lcs_sumo.evaluate.episode import EpisodeConfig, run_episode
 
-        return run_episode(task.route, self.driver(task), EpisodeConfig(**dict(task.episode)))
+        driver = self.driver(task)
+        result = run_episode(task.route, driver, EpisodeConfig(**dict(task.episode)))
+        if hasattr(driver, "describe"):  # variant config + checkpoint/table hashes
+            result.meta.setdefault("driver", driver.describe())
+        return result
 
     def __call__(self, task: EvalTask) -> dict[str, str]:
         import traceback
