@@ -1,0 +1,135 @@
+"""What the ego actually did at each command event (per-command adherence).
+
+Turns: the exit edge taken after the junction; executed = the direction of that connection
+(heading change when no connection exists); success = taken exit is the planned one.
+Lane changes: whether the ego reached the target lane index on the event's edge before the
+end of the change window. Follow-the-road: success if it stayed on the route through it.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from lcs_sumo.commands import Command
+from lcs_sumo.records import CommandOutcome
+
+DIR_COMMAND = {"s": Command.STRAIGHT, "l": Command.LEFT, "L": Command.LEFT, "r": Command.RIGHT,
+               "R": Command.RIGHT, "t": Command.LEFT}
+LANE_CHANGES = (Command.CHANGELANELEFT, Command.CHANGELANERIGHT)
+
+
+def heading_command(dyaw_rad: float) -> Command:
+    if dyaw_rad > math.radians(45):
+        return Command.LEFT
+    if dyaw_rad < -math.radians(45):
+        return Command.RIGHT
+    return Command.STRAIGHT
+
+
+class CommandTracker:
+    """Resolves plan.events into CommandOutcome as the ego drives (see module doc)."""
+
+    def __init__(self, plan: Any, static: Any, libsumo: Any):
+        self.events = list(plan.events)
+        self.static = static
+        self.out: dict[int, CommandOutcome] = {}
+        self.lc_reached: dict[int, bool] = {}
+        self.lc_first: dict[int, int] = {}
+        self.lc_last: dict[int, int] = {}
+        self.dirs: dict[str, dict[str, str]] = {}  # from_edge -> {to_edge: dir char}
+        edges = list(plan.edges)
+        self.rings: dict[int, set] = {}
+        self.ring_yaw: dict[int, float] = {}
+        for ev in self.events:
+            if ev.kind == "roundabout" and ev.from_edge in edges and ev.to_edge in edges:
+                i, j = edges.index(ev.from_edge), edges.index(ev.to_edge)
+                self.rings[ev.index] = set(edges[i + 1:j])
+            elif ev.kind == "roundabout":
+                self.rings[ev.index] = set()
+        for ev in self.events:
+            if ev.from_edge in self.dirs or ev.from_edge not in static.edge_lanes:
+                continue
+            d: dict[str, str] = {}
+            for lane in static.edge_lanes[ev.from_edge]:
+                for link in libsumo.lane.getLinks(lane):
+                    to_edge = static.lane_edge.get(link[0], "")
+                    d.setdefault(to_edge, link[6])
+            self.dirs[ev.from_edge] = d
+
+    def _resolve(self, ev: Any, executed: int, success: bool, t: float, x: float, y: float) -> None:
+        if ev.index not in self.out:
+            self.out[ev.index] = CommandOutcome(ev.index, int(ev.command), int(executed), success,
+                                                float(ev.decision_s_m), t, x, y)
+
+    def executed_dir(self, from_edge: str, to_edge: str, yaw_in: float, yaw_out: float) -> int:
+        ch = self.dirs.get(from_edge, {}).get(to_edge)
+        if ch in DIR_COMMAND:
+            return int(DIR_COMMAND[ch])
+        dy = (yaw_out - yaw_in + math.pi) % (2 * math.pi) - math.pi
+        return int(heading_command(dy))
+
+    def on_edge_change(self, prev_edge: str, new_edge: str, yaw_in: float, yaw_out: float,
+                       t: float, x: float, y: float) -> None:
+        """The ego went from normal edge prev_edge to normal edge new_edge."""
+        for ev in self.events:
+            if ev.index in self.out or ev.command in LANE_CHANGES:
+                continue
+            if ev.kind == "roundabout":
+                ring = self.rings[ev.index]
+                if ev.from_edge == prev_edge and new_edge in ring:
+                    self.ring_yaw[ev.index] = yaw_in  # entered the ring: judged at the exit
+                    continue
+                if ev.index in self.ring_yaw and prev_edge in ring:
+                    if new_edge in ring:
+                        continue
+                    dy = (yaw_out - self.ring_yaw[ev.index] + math.pi) % (2 * math.pi) - math.pi
+                    taken = int(heading_command(dy))
+                    if new_edge == ev.to_edge:
+                        taken = int(ev.command)
+                    self._resolve(ev, taken, new_edge == ev.to_edge, t, x, y)
+                    continue
+            if ev.from_edge != prev_edge:
+                continue
+            taken = self.executed_dir(prev_edge, new_edge, yaw_in, yaw_out)
+            if new_edge == ev.to_edge:
+                taken = int(ev.command)
+            self._resolve(ev, taken, new_edge == ev.to_edge, t, x, y)
+
+    def on_step(self, route_s: float, lane_id: str, on_route: bool, t: float, x: float,
+                y: float) -> None:
+        """Lane-change windows and follow events resolved by progress."""
+        st = self.static
+        for ev in self.events:
+            if ev.index in self.out or route_s < ev.announce_s_m:
+                continue
+            if ev.command in LANE_CHANGES:
+                if st.lane_edge.get(lane_id) == ev.from_edge:
+                    idx = st.lane_index[lane_id]
+                    self.lc_first.setdefault(ev.index, idx)
+                    self.lc_last[ev.index] = idx
+                    if idx == ev.to_lane_index:
+                        self.lc_reached[ev.index] = True
+                left_edge = lane_id and st.lane_edge.get(lane_id) != ev.from_edge and route_s > ev.decision_s_m
+                if route_s >= ev.end_s_m or left_edge:
+                    ok = self.lc_reached.get(ev.index, False)
+                    first, last = self.lc_first.get(ev.index), self.lc_last.get(ev.index)
+                    if ok:
+                        executed = int(ev.command)
+                    elif first is None or last == first:
+                        executed = int(Command.LANEFOLLOW)
+                    else:
+                        executed = int(Command.CHANGELANELEFT if last > first else Command.CHANGELANERIGHT)
+                    self._resolve(ev, executed, ok, t, x, y)
+            elif ev.command == Command.LANEFOLLOW and ev.kind != "roundabout":
+                if route_s >= ev.end_s_m and on_route:
+                    self._resolve(ev, int(Command.LANEFOLLOW), True, t, x, y)
+
+    def outcomes(self) -> list[CommandOutcome]:
+        """One outcome per event, in order; never reached -> executed -1, success None."""
+        res = []
+        for ev in self.events:
+            o = self.out.get(ev.index)
+            res.append(o if o is not None else
+                       CommandOutcome(ev.index, int(ev.command), -1, None, float(ev.decision_s_m)))
+        return res

@@ -1,0 +1,337 @@
+"""One libsumo simulation with a physically placed ego: the closed-loop world.
+
+The ego is a SUMO vehicle that SUMO never drives: each step the harness places its front
+bumper with ``moveToXY(keepRoute=2)`` (so it may leave its route and the road), then SUMO
+moves everyone else. libsumo holds one simulation per process, so a second live session in
+the same process is refused instead of silently replacing the first (DESIGN.md §5).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from lcs_sumo.errors import LcsError, SimulationError
+from lcs_sumo.world.progress import RouteProjector
+from lcs_sumo.world.snapshot import Actors, EgoState, Snapshot, StopLine
+from lcs_sumo.world.static import StaticNet, build_static
+
+EGO_ID = "ego"
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    """Simulation and ego parameters.
+
+    Ego geometry [m] must match the motion model's wheelbase; the reference point is the rear
+    axle and SUMO gets the front bumper (rear + wheelbase + front_overhang along the heading).
+    start_offset_m: route progress [m] of the ego's rear axle at reset. actor_radius_m: actors
+    within this box half-size [m] of the ego front appear in snapshots. density: override of
+    route.density ('none' disables background traffic).
+    """
+
+    step_length_s: float = 0.05
+    ego_length_m: float = 4.6
+    ego_width_m: float = 1.9
+    wheelbase_m: float = 2.7
+    front_overhang_m: float = 0.95
+    start_offset_m: float = 3.0
+    initial_speed_mps: float = 0.0
+    actor_radius_m: float = 60.0
+    stop_line_radius_m: float = 60.0
+    match_threshold_m: float = 5.0
+    time_to_teleport_s: float = 200.0
+    density: str | None = None
+    pedestrians: bool = True
+    scenarios: bool = True
+    sumo_binary: str | None = None
+
+    def __post_init__(self) -> None:
+        for name in ("step_length_s", "ego_length_m", "ego_width_m", "wheelbase_m",
+                     "actor_radius_m", "match_threshold_m"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ValueError(f"expected {name} > 0, got {v!r}")
+
+    @property
+    def rear_to_front_m(self) -> float:
+        return self.wheelbase_m + self.front_overhang_m
+
+
+def sumo_binary() -> str:
+    """The `sumo` binary of this venv (eclipse-sumo), else sumolib's lookup."""
+    cand = os.path.join(os.path.dirname(sys.executable), "sumo")
+    if os.path.exists(cand):
+        return cand
+    import sumolib
+
+    return sumolib.checkBinary("sumo")
+
+
+def _plan_for(route: Any) -> Any:
+    if hasattr(route, "plan"):
+        return route.plan()
+    from lcs_sumo.routes.plan import RoutePlan, load_net
+
+    return RoutePlan.build(load_net(route.net_path), route.edges)
+
+
+def _actors(ids: list[str], xy: list, yaw: list, ln: list, wd: list, sp: list) -> Actors:
+    if not ids:
+        return Actors.empty()
+    return Actors(tuple(ids), np.asarray(xy, dtype=np.float64), np.asarray(yaw, dtype=np.float64),
+                  np.asarray(ln, dtype=np.float64), np.asarray(wd, dtype=np.float64),
+                  np.asarray(sp, dtype=np.float64))
+
+
+class WorldSession:
+    """``reset() -> Snapshot``, ``step(EgoState) -> Snapshot``, ``close()``; see module doc.
+
+    ``plan`` (a RoutePlan) is built from the route when not given. Background traffic and
+    scenario actors are driven from here; monitors read the snapshots.
+    """
+
+    def __init__(self, route: Any, config: WorldConfig | None = None, plan: Any = None):
+        self.route = route
+        self.config = config or WorldConfig()
+        self.plan = plan if plan is not None else _plan_for(route)
+        self.projector = RouteProjector(self.plan.polyline_m, self.plan.s_m)
+        self.static: StaticNet | None = None
+        self.traffic = None
+        self.scenario = None
+        self._ls = None
+        self._step = 0
+        self._seg = 0
+        self._route_s = 0.0
+        self._sizes: dict[str, tuple[float, float]] = {}
+        self._ego: EgoState | None = None
+
+    # -- lifecycle -------------------------------------------------------------------------
+    def _start(self) -> None:
+        import libsumo
+
+        if libsumo.simulation.isLoaded():
+            raise SimulationError(
+                "expected no running SUMO simulation in this process, got one already loaded "
+                "(libsumo holds one per process; close the other WorldSession first)")
+        c = self.config
+        cmd = [c.sumo_binary or sumo_binary(), "-n", str(self.route.net_path),
+               "--step-length", str(c.step_length_s), "--seed", str(int(self.route.seed)),
+               "--collision.action", "warn", "--collision.mingap-factor", "0",
+               "--collision.check-junctions", "--no-step-log", "--no-warnings",
+               "--duration-log.disable", "--time-to-teleport", str(c.time_to_teleport_s),
+               "--default.speeddev", "0.1"]
+        libsumo.start(cmd)
+        self._ls = libsumo
+
+    def reset(self) -> Snapshot:
+        """(Re)start the simulation, insert the ego at the route start and the actors."""
+        from lcs_sumo.world.scenarios import make_scenario
+        from lcs_sumo.world.traffic import BackgroundTraffic
+
+        self.close()
+        try:
+            self._start()
+            ls = self._ls
+            self.static = build_static(str(self.route.net_path))
+            self._add_ego_type()
+            ls.route.add("ego_route", list(self.route.edges))
+            self._ego = self.initial_state()
+            self._add_ego()
+            self._step, self._seg, self._route_s = 0, 0, 0.0
+            self._sizes = {}
+            density = self.config.density or self.route.density
+            self.traffic = BackgroundTraffic(self.static, self.route, self.plan, density,
+                                             pedestrians=self.config.pedestrians)
+            self.traffic.start(self._ego, self.config)
+            self.scenario = (make_scenario(self.route, self.plan, self.static)
+                             if self.config.scenarios else None)
+            if self.scenario is not None:
+                self.scenario.start(self._ego)
+            return self._advance(self._ego)
+        except LcsError:
+            self.close()
+            raise
+        except Exception as e:  # libsumo.TraCIException and friends
+            self.close()
+            raise SimulationError(f"SUMO failed at reset of {self.route.route_id}: {e}") from e
+
+    def close(self) -> None:
+        """Close the simulation (idempotent); a new session may start afterwards."""
+        if self._ls is not None:
+            try:
+                if self._ls.simulation.isLoaded():
+                    self._ls.close()
+            finally:
+                self._ls = None
+
+    def __enter__(self) -> "WorldSession":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # -- ego -------------------------------------------------------------------------------
+    def initial_state(self) -> EgoState:
+        """Rear axle `start_offset_m` along the route polyline, heading along it [rad]."""
+        p, s = self.plan.polyline_m, self.plan.s_m
+        s0 = min(self.config.start_offset_m, float(s[-1]) / 4)
+        i = int(np.searchsorted(s, s0))
+        i = min(max(i, 0), len(p) - 2)
+        j = min(i + 3, len(p) - 1)
+        d = p[j] - p[i]
+        yaw = math.atan2(d[1], d[0])
+        return EgoState(float(p[i][0]), float(p[i][1]), yaw, self.config.initial_speed_mps, 0.0)
+
+    def _add_ego_type(self) -> None:
+        vt, c = self._ls.vehicletype, self.config
+        vt.copy("DEFAULT_VEHTYPE", "ego")
+        vt.setSpeedFactor("ego", 3.0)
+        vt.setSpeedDeviation("ego", 0.0)
+        vt.setLength("ego", c.ego_length_m)
+        vt.setWidth("ego", c.ego_width_m)
+        vt.setMinGap("ego", 0.5)
+        vt.setColor("ego", (255, 0, 0, 255))
+
+    def _add_ego(self) -> None:
+        ls = self._ls
+        lane0 = self.plan.lanes[0].lane_index if getattr(self.plan, "lanes", None) else 0
+        ls.vehicle.add(EGO_ID, "ego_route", typeID="ego", depart="now", departLane=str(lane0),
+                       departPos="base", departSpeed="0")
+        ls.vehicle.setSpeedMode(EGO_ID, 0)
+        ls.vehicle.setLaneChangeMode(EGO_ID, 0)
+
+    def front_xy(self, ego: EgoState) -> tuple[float, float]:
+        d = self.config.rear_to_front_m
+        return ego.x_m + d * math.cos(ego.yaw_rad), ego.y_m + d * math.sin(ego.yaw_rad)
+
+    # -- stepping --------------------------------------------------------------------------
+    def step(self, ego: EgoState) -> Snapshot:
+        """Place the ego (front bumper), advance SUMO one step, return what it sees."""
+        if self._ls is None:
+            raise SimulationError("expected a running session, got a closed one (call reset())")
+        try:
+            return self._advance(ego)
+        except LcsError:
+            raise
+        except Exception as e:
+            raise SimulationError(f"SUMO failed at step {self._step}: {e}") from e
+
+    def _advance(self, ego: EgoState) -> Snapshot:
+        ls, c = self._ls, self.config
+        fx, fy = self.front_xy(ego)
+        nav = (90.0 - math.degrees(ego.yaw_rad)) % 360.0
+        ls.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, nav, keepRoute=2,
+                            matchThreshold=c.match_threshold_m)
+        ls.vehicle.setSpeed(EGO_ID, max(ego.speed_mps, 0.0))
+        ls.simulationStep()
+        self._step += 1
+        self._ego = ego
+        # progress first: scenario triggers use it
+        l2 = c.rear_to_front_m - c.ego_length_m / 2.0
+        cx, cy = ego.x_m + l2 * math.cos(ego.yaw_rad), ego.y_m + l2 * math.sin(ego.yaw_rad)
+        s, dist, self._seg = self.projector.project((cx, cy), self._seg)
+        ids = ls.vehicle.getIDList()
+        if EGO_ID not in ids:  # SUMO let the ego arrive (end of its guessed route): re-add
+            self._add_ego()
+            lane_id, lane_pos = "", 0.0
+        else:
+            lane_id, lane_pos = ls.vehicle.getLaneID(EGO_ID), ls.vehicle.getLanePosition(EGO_ID)
+        if self.traffic is not None:
+            self.traffic.update(self._step, ids, (fx, fy))
+        if self.scenario is not None:
+            self.scenario.update(self._step, s, ego, lane_id)
+        vehicles, bg_mean = self._vehicles(ids, fx, fy)
+        persons = self._persons(fx, fy)
+        return Snapshot(
+            time_s=ls.simulation.getTime(), step=self._step, ego=ego,
+            ego_length_m=c.ego_length_m, ego_width_m=c.ego_width_m, ego_lane_id=lane_id,
+            ego_lane_pos_m=lane_pos, vehicles=vehicles, persons=persons,
+            stop_lines=self._stop_lines(fx, fy), sumo_collisions=self._collisions(),
+            extra={"route_s_m": s, "route_dist_m": dist, "route_seg": self._seg,
+                   "front_xy_m": (fx, fy), "box_xy_m": (cx, cy),
+                   "bg_mean_speed_mps": bg_mean, "n_vehicles": len(ids) - 1},
+        )
+
+    def _size(self, domain: Any, aid: str) -> tuple[float, float]:
+        sz = self._sizes.get(aid)
+        if sz is None:
+            sz = self._sizes[aid] = (domain.getLength(aid), domain.getWidth(aid))
+        return sz
+
+    def _vehicles(self, ids: tuple[str, ...], fx: float, fy: float) -> tuple[Actors, float]:
+        v, r = self._ls.vehicle, self.config.actor_radius_m
+        out_ids, xy, yaw, ln, wd, sp = [], [], [], [], [], []
+        tot, n = 0.0, 0
+        for aid in ids:
+            if aid == EGO_ID:
+                continue
+            speed = v.getSpeed(aid)
+            tot += speed
+            n += 1
+            x, y = v.getPosition(aid)
+            if abs(x - fx) > r or abs(y - fy) > r:
+                continue
+            a = math.radians(90.0 - v.getAngle(aid))
+            length, width = self._size(v, aid)
+            out_ids.append(aid)
+            xy.append((x - 0.5 * length * math.cos(a), y - 0.5 * length * math.sin(a)))
+            yaw.append(a)
+            ln.append(length)
+            wd.append(width)
+            sp.append(speed)
+        return _actors(out_ids, xy, yaw, ln, wd, sp), (tot / n if n else float("nan"))
+
+    def _persons(self, fx: float, fy: float) -> Actors:
+        p, r = self._ls.person, self.config.actor_radius_m
+        out_ids, xy, yaw, ln, wd, sp = [], [], [], [], [], []
+        for aid in p.getIDList():
+            x, y = p.getPosition(aid)
+            if abs(x - fx) > r or abs(y - fy) > r:
+                continue
+            a = math.radians(90.0 - p.getAngle(aid))
+            length, width = self._size(p, aid)
+            out_ids.append(aid)
+            xy.append((x - 0.5 * length * math.cos(a), y - 0.5 * length * math.sin(a)))
+            yaw.append(a)
+            ln.append(max(length, 0.3))
+            wd.append(max(width, 0.5))
+            sp.append(p.getSpeed(aid))
+        return _actors(out_ids, xy, yaw, ln, wd, sp)
+
+    def _stop_lines(self, fx: float, fy: float) -> tuple[StopLine, ...]:
+        st = self.static
+        if not st.stop_lines:
+            return ()
+        d = np.abs(st.stop_line_xy_m - (fx, fy)).max(axis=1)
+        near = np.nonzero(d <= self.config.stop_line_radius_m)[0]
+        states: dict[str, str] = {}
+        out = []
+        for k in near:
+            info = st.stop_lines[k]
+            sig = states.get(info.tls_id)
+            if sig is None:
+                sig = states[info.tls_id] = self._ls.trafficlight.getRedYellowGreenState(info.tls_id)
+            ch = sig[info.link_index] if info.link_index < len(sig) else "o"
+            out.append(StopLine(info.lane_id, info.via_lane_id, info.to_lane_id, ch, info.xy_m))
+        return tuple(out)
+
+    def _collisions(self) -> tuple[tuple[str, str, str], ...]:
+        seen: dict[tuple[str, str], tuple[str, str, str]] = {}
+        for col in self._ls.simulation.getCollisions():
+            if EGO_ID in (col.collider, col.victim):
+                key = (col.collider, col.victim)
+                if key not in seen:
+                    seen[key] = (col.collider, col.victim, col.type)
+        return tuple(seen.values())
+
+    # -- helpers for monitors and scenarios ------------------------------------------------
+    @property
+    def libsumo(self) -> Any:
+        """The live libsumo module (for monitors that need link states), None when closed."""
+        return self._ls
