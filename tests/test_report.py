@@ -105,3 +105,83 @@ def test_plots_written(tmp_path):
     assert set(pts["gamma"]) == {0.1, 0.3}
     with pytest.raises(Exception, match="expected a column"):
         plots.plot_sweep(df, "w", tmp_path / "x.png")
+
+
+def test_build_report_from_run_folder_csv_roundtrip(tmp_path):
+    df = results_df(gammas=(0.1, 0.3))
+    part = df.iloc[2:]
+    expected = df[["route_id", "variant", "seed"]].copy()
+    part.to_csv(tmp_path / "results.csv", index=False)
+    (tmp_path / "summary.json").write_text(json.dumps(aggregate.summarize(part, expected)))
+    from lcs_sumo.report import build_report
+
+    out = build_report(tmp_path)
+    assert (tmp_path / "tables" / "ablation_base.md").is_file()
+    assert (tmp_path / "plots" / "sweep_gamma.png").stat().st_size > 0
+    report = (tmp_path / "REPORT.md").read_text()
+    assert "INCOMPLETE: " in report and "| LCS [gamma=0.3] |" in report
+    assert len(out["tables"]) >= 24
+    # the rebuilt main table agrees with the summary it was given
+    csv = pd.read_csv(tmp_path / "tables" / "main.csv", comment="#")
+    s = json.loads((tmp_path / "summary.json").read_text())
+    for _, r in csv.iterrows():
+        assert r["ds"] == pytest.approx(s["variants"][r["variant"]]["ds"])
+
+
+def test_report_cli_errors_and_rebuild(tmp_path):
+    from lcs_sumo.cli import main_guard
+    from lcs_sumo.report.__main__ import main
+
+    assert main_guard(main, ["--run", str(tmp_path / "nope")]) == 2
+    results_df().to_csv(tmp_path / "results.csv", index=False)
+    assert main_guard(main, ["--run", str(tmp_path)]) == 0  # no summary.json: summarised from the table
+    assert (tmp_path / "tables" / "main.md").is_file()
+
+
+def bev_frames(n=12):
+    frames = []
+    for i in range(n):
+        bev = np.zeros((8, 96, 96), dtype=np.uint8)
+        bev[0, :, 30:66] = 255
+        bev[2, 40:48, 44:52] = 255
+        bev[7, 80:88, 46:50] = 255
+        path = np.stack([np.arange(1.0, 21.0), np.zeros(20)], axis=1)
+        frames.append({"bev": bev, "command": 1, "speed": 4.0, "path": path if i % 2 else None, "t": i * 0.05})
+    return frames
+
+
+def test_video_frame_composition_and_file(tmp_path):
+    from lcs_sumo.report import video
+
+    img = video.compose_frame(bev_frames()[1])
+    assert img.shape == (96 * 3 + video.BANNER_PX, 288, 3) and img.dtype == np.uint8
+    # waypoint at x = 10 m, y = 0 -> row 84 - 20 = 64, col 48 -> pixel centre (145.5, 193.5) at scale 3
+    col, row = video.ego_to_pixel(np.array([[10.0, 0.0]]))[0]
+    assert (col, row) == (145.5, 193.5)
+    assert tuple(img[193, 145]) == (255, 140, 0)
+    assert tuple(img[0, 0]) == (0, 0, 0) and tuple(img[0, 100]) == video.CHANNEL_RGB[0]
+    out = video.write_video(bev_frames(), tmp_path / "ep.mp4")
+    assert out.stat().st_size > 0
+    if out.suffix == ".mp4":
+        assert video.video_frame_count(out) == 12
+    with pytest.raises(Exception, match="expected a BEV"):
+        video.compose_frame({"bev": np.zeros((7, 96, 96), np.uint8)})
+
+
+def test_trajectory_over_real_net(tmp_path):
+    from lcs_sumo.paths import networks_dir
+    from lcs_sumo.report import trajectory
+
+    nets = sorted(networks_dir().glob("*.net.xml"))
+    if not nets:
+        pytest.skip("no committed network yet")
+    net = trajectory._read_net(nets[0])
+    edge = next(e for e in net.getEdges(withInternal=False))
+    poly = np.asarray(edge.getLanes()[0].getShape())[:, :2]
+    xy = np.linspace(poly[0], poly[-1], 40) + np.array([0.0, 1.5])
+    trace = {"x": xy[:, 0], "y": xy[:, 1], "t": np.arange(40) * 0.05}
+    infr = [Infraction("collision_vehicle", 1.0, float(xy[20, 0]), float(xy[20, 1]))]
+    out = trajectory.plot_trajectory(nets[0], poly, trace, infr, tmp_path / "traj.png", title="t")
+    assert out.read_bytes()[:4] == b"\x89PNG" and out.stat().st_size > 5000
+    assert len(trajectory.lane_shapes(net)) > len(trajectory.lane_shapes(net, (poly[0, 0], poly[0, 1],
+                                                                                poly[0, 0] + 1, poly[0, 1] + 1)))

@@ -175,10 +175,18 @@ def variant_labels(df: pd.DataFrame) -> pd.Series:
         if varying:
             idx = group.index
             labels.loc[idx] = [
-                f"{name}[" + ",".join(f"{c[len(PARAM_PREFIX):]}={r[c]}" for c in varying) + "]"
+                f"{name}[" + ",".join(f"{c[len(PARAM_PREFIX):]}={_param_str(r[c])}" for c in varying) + "]"
                 for _, r in group.iterrows()
             ]
     return labels
+
+
+def _param_str(v) -> str:
+    """``{v:g}`` for numbers (as the runner labels sweeps), ``str`` otherwise."""
+    try:
+        return f"{float(v):g}" if not isinstance(v, (str, bool)) else str(v)
+    except (TypeError, ValueError):
+        return str(v)
 
 
 def order_labels(labels: Iterable[str]) -> list[str]:

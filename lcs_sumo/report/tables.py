@@ -290,6 +290,19 @@ def _expected(df: pd.DataFrame, summary: dict) -> pd.DataFrame | None:
     if not missing:
         return None
     missing = pd.DataFrame(missing)
+    known = set(df["variant"].astype(str)) if "variant" in df else set()
+    for i, lab in missing["variant"].astype(str).items():  # a sweep label "lcs[gamma=0.3]" -> params
+        base, _, rest = lab.partition("[")
+        if rest and base in known and lab not in known:
+            missing.loc[i, "variant"] = base
+            for kv in rest.rstrip("]").split(","):
+                k, _, v = kv.partition("=")
+                col = aggregate.PARAM_PREFIX + k
+                if col not in missing.columns:
+                    missing[col] = np.nan
+                if pd.isna(missing.loc[i, col]):
+                    missing[col] = missing[col].astype(object)
+                    missing.loc[i, col] = v
     keys = list(aggregate.TASK_KEY) + [c for c in missing.columns if c.startswith(aggregate.PARAM_PREFIX)
                                        and c in df.columns]
     present = df[keys].copy() if not df.empty else pd.DataFrame(columns=keys)

@@ -1,0 +1,125 @@
+"""BEV videos of an episode: coloured channels, predicted waypoints, command phrase and speed.
+
+Frames are dicts ``{"bev": (8, 96, 96) uint8, "command": int, "speed": float [m/s],
+"path": (20, 2) ego-frame waypoints [m] or None, "t": float [s]}``. Ego frame -> pixel:
+row = 84 - x / 0.5, col = 48 - y / 0.5 (rows up = forward), then scaled with the image.
+Written as mp4 (cv2 ``mp4v``); when that writer fails, as a GIF (Pillow).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from lcs_sumo.commands import PHRASES, Command
+from lcs_sumo.metrics.route import MetricInputError
+
+BEV_SHAPE = (8, 96, 96)
+EGO_ROW, EGO_COL, M_PER_PX = 84, 48, 0.5
+#: RGB per channel, painted in channel order (later channels on top).
+CHANNEL_RGB: tuple[tuple[int, int, int], ...] = (
+    (55, 55, 55),  # drivable
+    (170, 170, 170),  # lane_lines
+    (40, 120, 255),  # vehicles
+    (255, 60, 220),  # pedestrians
+    (230, 30, 30),  # tl_red
+    (250, 200, 0),  # tl_yellow
+    (30, 200, 60),  # tl_green
+    (255, 255, 255),  # ego
+)
+BANNER_PX = 40
+
+
+def ego_to_pixel(path_m: np.ndarray, scale: int = 3) -> np.ndarray:
+    """(N, 2) ego-frame points [m] -> (N, 2) (col, row) pixel centres in the scaled image."""
+    p = np.asarray(path_m, dtype=float)
+    row = EGO_ROW - p[:, 0] / M_PER_PX
+    col = EGO_COL - p[:, 1] / M_PER_PX
+    return np.stack([(col + 0.5) * scale, (row + 0.5) * scale], axis=1)
+
+
+def compose_frame(frame: dict, scale: int = 3) -> np.ndarray:
+    """One RGB image (96*scale + banner, 96*scale, 3) uint8 for a frame dict."""
+    import cv2
+
+    bev = np.asarray(frame.get("bev"))
+    if bev.shape != BEV_SHAPE:
+        raise MetricInputError(f"expected a BEV of shape {BEV_SHAPE}, got {bev.shape}")
+    img = np.zeros(BEV_SHAPE[1:] + (3,), dtype=np.uint8)
+    for ch, rgb in enumerate(CHANNEL_RGB):
+        img[bev[ch] > 0] = rgb
+    img = cv2.resize(img, (BEV_SHAPE[2] * scale, BEV_SHAPE[1] * scale), interpolation=cv2.INTER_NEAREST)
+    path = frame.get("path")
+    if path is not None:
+        pts = ego_to_pixel(np.asarray(path)[:, :2], scale)
+        pts = np.round(pts).astype(np.int32)
+        cv2.polylines(img, [pts.reshape(-1, 1, 2)], False, (255, 140, 0), 1, cv2.LINE_AA)
+        for c, r in pts:
+            cv2.circle(img, (int(c), int(r)), 2, (255, 140, 0), -1, cv2.LINE_AA)
+    banner = np.zeros((BANNER_PX, img.shape[1], 3), dtype=np.uint8)
+    try:
+        phrase = PHRASES[Command(int(frame.get("command", 0)))] or "(no command)"
+    except ValueError:
+        phrase = f"command {frame.get('command')}"
+    speed = float(frame.get("speed", float("nan")))
+    cv2.putText(banner, phrase, (4, 15), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (255, 255, 255), 1, cv2.LINE_AA)
+    cv2.putText(banner, f"{speed:.1f} m/s  t={float(frame.get('t', 0.0)):.2f} s", (4, 33),
+                cv2.FONT_HERSHEY_SIMPLEX, 0.42, (200, 200, 200), 1, cv2.LINE_AA)
+    return np.concatenate([img, banner], axis=0)
+
+
+def _write_mp4(images: list[np.ndarray], out: Path, fps: float) -> bool:
+    import cv2
+
+    h, w = images[0].shape[:2]
+    writer = cv2.VideoWriter(str(out), cv2.VideoWriter_fourcc(*"mp4v"), float(fps), (w, h))
+    if not writer.isOpened():
+        return False
+    try:
+        for im in images:
+            writer.write(cv2.cvtColor(im, cv2.COLOR_RGB2BGR))
+    finally:
+        writer.release()
+    return out.is_file() and out.stat().st_size > 0 and video_frame_count(out) > 0
+
+
+def _write_gif(images: list[np.ndarray], out: Path, fps: float) -> None:
+    from PIL import Image
+
+    frames = [Image.fromarray(im) for im in images]
+    frames[0].save(out, save_all=True, append_images=frames[1:], duration=int(1000 / fps), loop=0)
+
+
+def write_video(frames: Sequence[dict], out_path, fps: float = 20.0, scale: int = 3) -> Path:
+    """Write the frames as mp4 (GIF fallback, same stem); returns the path actually written."""
+    if len(frames) == 0:
+        raise MetricInputError("expected at least one frame, got 0")
+    if not fps > 0:
+        raise MetricInputError(f"expected fps > 0, got {fps}")
+    images = [compose_frame(f, scale) for f in frames]
+    out = Path(out_path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    if out.suffix.lower() != ".gif" and _write_mp4(images, out.with_suffix(".mp4"), fps):
+        return out.with_suffix(".mp4")
+    gif = out.with_suffix(".gif")
+    _write_gif(images, gif, fps)
+    return gif
+
+
+def video_frame_count(path) -> int:
+    """Frames cv2 can decode from a video file (0 when unreadable)."""
+    import cv2
+
+    cap = cv2.VideoCapture(str(path))
+    n = 0
+    try:
+        while cap.isOpened():
+            ok, _ = cap.read()
+            if not ok:
+                break
+            n += 1
+    finally:
+        cap.release()
+    return n
