@@ -135,6 +135,11 @@ def _ms(v: dict, m: str, digits: int = 2) -> MeanStd:
     return MeanStd(_num(v.get(m)), _num(v.get(m + "_std")), int(v.get("n_seeds") or 1), digits)
 
 
+def _ordered(variants: dict) -> list[tuple[str, dict]]:
+    """Paper order regardless of the JSON writer's key order."""
+    return [(lab, variants[lab]) for lab in order_labels(variants)]
+
+
 def main_table(summary: dict) -> Table | None:
     variants = summary.get("variants", {})
     if not variants:
@@ -142,7 +147,7 @@ def main_table(summary: dict) -> Table | None:
     mode = summary.get("comfort_mode") or "physical"
     cols = ["Method", "DS ↑", "SR ↑", "Efficiency ↑", "Comfortness ↑"]
     rows, raw = [], []
-    for lab, v in variants.items():
+    for lab, v in _ordered(variants):
         rows.append([display_name(lab)] + [_ms(v, m) for m in ("ds", "sr", "efficiency", "comfort")])
         raw.append({"variant": lab, **{k: v.get(k) for k in ("ds", "ds_std", "sr", "sr_std", "efficiency",
                     "efficiency_std", "comfort", "comfort_std", "n_seeds", "n_routes")}, "comfort_mode": mode})
@@ -155,7 +160,7 @@ def latency_table(summary: dict) -> Table | None:
     if not variants:
         return None
     rows, raw = [], []
-    for lab, v in variants.items():
+    for lab, v in _ordered(variants):
         rows.append([display_name(lab), _ms(v, "ds"), _ms(v, "sr"), _ms(v, "latency_ms")])
         raw.append({"variant": lab, **{k: v.get(k) for k in ("ds", "ds_std", "sr", "sr_std", "latency_ms",
                                                               "latency_ms_std")}})
@@ -261,7 +266,8 @@ def ablation_table(frame: pd.DataFrame) -> Table | None:
 
 
 def paired_table(summary: dict) -> Table | None:
-    pairs = summary.get("paired") or []
+    rank = {lab: i for i, lab in enumerate(order_labels(summary.get("variants", {})))}
+    pairs = sorted(summary.get("paired") or [], key=lambda p: rank.get(p.get("variant"), len(rank)))
     if not pairs:
         return None
     rows, raw = [], []
