@@ -27,9 +27,8 @@ from lcs_sumo.evaluate.executors import POOL_NAMES
 from lcs_sumo.evaluate.tasks import DEFAULT_PARAMS, PolicySpec, make_tasks, variant_param_names
 
 DEFAULT_STEERING = "none,cfg_action,cfg_latent,lcs"
-#: Frame capture for failure videos: every 4th step, the last 30 s kept (ring buffer).
+#: Frame capture for failure videos: every 4th step (the worker keeps the last 30 s).
 FRAME_EVERY_STEPS = 4
-FRAME_WINDOW_S = 30.0
 
 
 def _csv(text: str) -> list[str]:
@@ -60,6 +59,8 @@ def add_run_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--limit", type=int, default=None, help="keep the first K routes of the suite")
     p.add_argument("--decision-every", type=int, default=None, help="policy decision every K "
                    "simulation steps (default: the episode's)")
+    p.add_argument("--time-cap-s", type=float, default=None, help="episode time cap [s] "
+                   "(default: the route's, Bench2Drive-style)")
     p.add_argument("--no-media", action="store_true", help="no videos/trajectory plots of "
                    "failed routes (and no frame capture)")
     p.add_argument("--no-report", action="store_true", help="skip tables/ and plots/")
@@ -143,7 +144,8 @@ def resolve_variants(names: list[str], registry: Any, values: dict[str, float]
     return out
 
 
-def episode_kwargs(decision_every: int | None, media: bool) -> dict[str, Any]:
+def episode_kwargs(decision_every: int | None, media: bool, time_cap_s: float | None = None
+                   ) -> dict[str, Any]:
     """EpisodeConfig keyword arguments, restricted to the fields the episode module has."""
     from lcs_sumo.evaluate.episode import EpisodeConfig
 
@@ -155,9 +157,12 @@ def episode_kwargs(decision_every: int | None, media: bool) -> dict[str, Any]:
         if "decision_every" not in fields:
             raise LcsError("expected an episode loop with decision_every, got none")
         kw["decision_every"] = decision_every
+    if time_cap_s is not None:
+        if not time_cap_s > 0:
+            raise LcsError(f"expected --time-cap-s > 0, got {time_cap_s}")
+        kw["time_cap_s"] = float(time_cap_s)
     if media:
-        wanted = {"capture_frames": True, "frame_every": FRAME_EVERY_STEPS,
-                  "frame_window_s": FRAME_WINDOW_S}
+        wanted = {"capture_frames": True, "frame_every": FRAME_EVERY_STEPS}
         kw.update({k: v for k, v in wanted.items() if k in fields})
     return kw
 
@@ -193,7 +198,7 @@ def plan(args: argparse.Namespace, variants: list[tuple[str, dict]], registry: A
         raise LcsError("expected --retry-crashed together with --resume")
     routes = load_routes(args)
     policies = resolve_policies(args)
-    episode = episode_kwargs(args.decision_every, not args.no_media)
+    episode = episode_kwargs(args.decision_every, not args.no_media, args.time_cap_s)
     out = Path(args.out) if args.out else default_root / suite_label(args.routes)
     check_out_dir(out, args.resume)
     validate_policies(policies, variants, registry)

@@ -142,6 +142,8 @@ def make_tasks(
 # -- the task function that workers run ------------------------------------------------------
 #: Policies kept per worker: (checkpoint, table, variant, params) -> PolicyDriver.
 _MAX_CACHED_DRIVERS = 8
+#: Failure videos show the last 30 s before the route ended [s].
+FRAME_WINDOW_S = 30.0
 
 
 def _versions() -> dict[str, str]:
@@ -281,11 +283,17 @@ class EpisodeWorker:
         import traceback
 
         tid = task.task_id
+        episode = dict(task.episode)
+        dt_s = float(episode.get("dt_s", 0.05))
+        fps = 1.0 / (dt_s * int(episode.get("frame_every", 1)))  # real-time playback
+        if frames:
+            last = frames[-1].get("step", len(frames))
+            frames = [f for f in frames if f.get("step", last) >= last - FRAME_WINDOW_S / dt_s]
         try:
             from lcs_sumo.report import media
 
             media.plot_trajectory(result, task.route, store.trajectory_path(tid))
             if frames is not None and len(frames):
-                media.write_video(frames, store.video_path(tid))
+                media.write_video(frames, store.video_path(tid), fps=fps)
         except Exception:  # noqa: BLE001 - media are a convenience, never a crash
             store.write_log(tid, f"task {tid}: failure media not written\n{traceback.format_exc()}")
