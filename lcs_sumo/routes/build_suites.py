@@ -23,7 +23,14 @@ MIN_PER_COMMAND = 45
 EVAL_ROUTES = 230
 TRAIN_ROUTES = 300
 TARGET_MEDIAN_M = 220.0
-RARE_WEIGHTS = {Command.LANEFOLLOW: 4.0, Command.CHANGELANERIGHT: 4.0,
+MIN_PER_SCENARIO = 10
+#: scenario draw weights for the big suites: rare maneuver tags first
+SCENARIO_WEIGHTS = {"roundabout": 6.0, "highway_merge": 6.0, "lane_change_turn_lane": 2.0,
+                    "unprotected_left": 2.0, "turn_left": 2.0, "turn_right": 2.0,
+                    "straight": 2.0, "red_light": 1.5, "cut_in": 1.0, "pedestrian_crossing": 1.0,
+                    "lead_brake": 0.6, "dense_traffic": 0.3}
+POOL_CONFIG = GenConfig(depart_lane_p=0.5)
+RARE_WEIGHTS = {Command.LANEFOLLOW: 4.0, Command.CHANGELANERIGHT: 6.0,
                 Command.CHANGELANELEFT: 2.0, Command.STRAIGHT: 1.0, Command.LEFT: 1.0,
                 Command.RIGHT: 0.5}
 SMOKE = (("grid_tls", ("turn_left", "turn_right")), ("ped_grid", ("straight",
@@ -84,7 +91,8 @@ def _pool(towns: list[str], per_town: int, split: str, seed: int,
     pools = {}
     for t in towns:
         routes = generate_routes(town_net_path(t), per_town, seed, town=t, split=split,
-                                 weights=RARE_WEIGHTS, exclude=exclude)
+                                 weights=RARE_WEIGHTS, exclude=exclude, config=POOL_CONFIG,
+                                 scenario_weights=SCENARIO_WEIGHTS)
         pools[t] = [(r, r.plan()) for r in routes]
     return pools
 
@@ -99,6 +107,9 @@ def _select(pools: dict[str, list], n: int, min_per_town: int, max_per_town: int
     for phase in ("min", "rest"):
         while len(chosen) < n:
             counts = _counts(chosen)
+            scen: dict[str, int] = {}
+            for r, _ in chosen:
+                scen[r.scenario] = scen.get(r.scenario, 0) + 1
             lens = [p.length_m for _, p in chosen]
             med = float(np.median(lens)) if lens else TARGET_MEDIAN_M
             best = None
@@ -109,6 +120,8 @@ def _select(pools: dict[str, list], n: int, min_per_town: int, max_per_town: int
                 for k, (r, p) in enumerate(cands):
                     gain = sum(max(0, MIN_PER_COMMAND - counts[ev.command]) / MIN_PER_COMMAND
                                for ev in p.events)
+                    gain += 0.5 * max(0, MIN_PER_SCENARIO - scen.get(r.scenario, 0)) \
+                        / MIN_PER_SCENARIO
                     pull = -abs(p.length_m - TARGET_MEDIAN_M) / 400.0
                     if (med > TARGET_MEDIAN_M) == (p.length_m > TARGET_MEDIAN_M):
                         pull -= 0.3

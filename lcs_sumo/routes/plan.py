@@ -8,10 +8,11 @@ Command rules (DESIGN.md §4, right-hand traffic):
   (a Y fork), the leftmost by heading change becomes LEFT and the rightmost RIGHT.
   Off-ramps are a diverge like any other: RIGHT (``r``/``R``), preceded by CHANGELANERIGHT
   events when the ego is not yet on a lane that connects to the ramp.
-* Junction with one successor: LANEFOLLOW, but only at real junctions (>= 3 neighbouring
-  nodes, :func:`netinfo.is_real_junction`), so the split nodes of ``netgenerate
-  --turn-lanes``, lane-count changes and geometry nodes carry no event. On-ramp merges are
-  real junctions with one successor: LANEFOLLOW.
+* Junction with one successor: LANEFOLLOW, but only at real junctions (>= 3 roads meet,
+  :func:`netinfo.is_real_junction`) or where the road bends by >= 30 deg at the node (a
+  corner the ego must follow); the split nodes of ``netgenerate --turn-lanes``, lane-count
+  changes and straight geometry nodes carry no event. On-ramp merges are real junctions
+  with one successor: LANEFOLLOW.
 * Roundabout (sumolib ``net.getRoundabouts()``): ONE event per traversal, decided at the
   entry (end of the approach edge) and held until the ego is on the exit edge. Its command
   is the overall heading change from the approach edge to the exit edge: within +-45 deg
@@ -44,6 +45,7 @@ __all__ = ["CommandEvent", "LaneStep", "RoutePlan", "command_events", "load_net"
 
 ANNOUNCE_M = 40.0
 _STRAIGHT_RAD = math.radians(45.0)
+_BEND_RAD = math.radians(30.0)  # a one-successor node bending this much is a LANEFOLLOW event
 _DIR_COMMAND = {"s": Command.STRAIGHT, "l": Command.LEFT, "L": Command.LEFT,
                 "r": Command.RIGHT, "R": Command.RIGHT, "t": Command.LEFT}
 
@@ -88,7 +90,8 @@ def _junction_command(net: Any, edge: Any, conn: Any) -> tuple[Command, tuple[st
     direction = conn.getDirection()
     exits = tuple(sorted(succ))
     if len(succ) <= 1 and direction != "t":
-        if netinfo.is_real_junction(edge.getToNode()):
+        bend = abs(netinfo.turn_angle_rad(edge, conn.getTo())) >= _BEND_RAD
+        if bend or netinfo.is_real_junction(edge.getToNode()):
             return Command.LANEFOLLOW, exits, False
         return None
     angles = {to: netinfo.turn_angle_rad(edge, net.getEdge(to)) for to in succ}

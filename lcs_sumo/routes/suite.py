@@ -197,7 +197,8 @@ def write_suite(routes: list[RouteSpec], path: str | os.PathLike, header: str = 
             ET.SubElement(veh, "param", key=k, value=v)
     ET.indent(root)
     text = ET.tostring(root, encoding="unicode")
-    head = "".join(f"<!-- {line} -->\n" for line in header.splitlines() if line.strip())
+    head = "".join(f"<!-- {line.replace('--', '- -')} -->\n"  # "--" is illegal in comments
+                   for line in header.splitlines() if line.strip())
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(path.suffix + ".tmp")
     tmp.write_text('<?xml version="1.0" encoding="UTF-8"?>\n' + head + text + "\n")
