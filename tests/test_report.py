@@ -185,3 +185,29 @@ def test_trajectory_over_real_net(tmp_path):
     assert out.read_bytes()[:4] == b"\x89PNG" and out.stat().st_size > 5000
     assert len(trajectory.lane_shapes(net)) > len(trajectory.lane_shapes(net, (poly[0, 0], poly[0, 1],
                                                                                 poly[0, 0] + 1, poly[0, 1] + 1)))
+
+
+def test_gif_fallback_and_runner_media_adapter(tmp_path):
+    from PIL import Image
+
+    from lcs_sumo.paths import networks_dir
+    from lcs_sumo.report import media
+
+    gif = media.write_video(bev_frames(5), tmp_path / "ep.gif")
+    assert gif.suffix == ".gif" and Image.open(gif).n_frames == 5
+    net_path = networks_dir() / "grid_tls.net.xml"
+    if not net_path.is_file():
+        pytest.skip("grid_tls network not built")
+    from lcs_sumo.routes.plan import load_net
+    from lcs_sumo.routes.suite import RouteSpec
+
+    net = load_net(net_path)
+    edge = next(e for e in net.getEdges(withInternal=False) if any(o.getFunction() == "" for o in e.getOutgoing()))
+    nxt = next(o for o in edge.getOutgoing() if o.getFunction() == "")
+    spec = RouteSpec(route_id="x", town="grid_tls", edges=(edge.getID(), nxt.getID()), scenario="turn_left",
+                     density="light", seed=0, split="eval")
+    xy = spec.plan().polyline_m
+    res = result("x", 40.0, ["route_deviation"], status="Failed: route_deviation")
+    res.trace = {"x": xy[:, 0], "y": xy[:, 1] + 0.5, "t": np.arange(len(xy)) * 0.1}
+    out = media.plot_trajectory(res, spec, tmp_path / "traj.png")
+    assert out.stat().st_size > 5000
