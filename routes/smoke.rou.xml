@@ -48,11 +48,11 @@
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 13.7}" />
   </vehicle>
   <vehicle id="smoke_05_roundabout_town" type="ego" depart="0">
-    <route edges="rNE_rN rN_rW rW_rS rS_rE" />
+    <route edges="Q_aS aS_rS" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="lead_brake" />
     <param key="density" value="light" />
-    <param key="seed" value="373590" />
+    <param key="seed" value="719287" />
     <param key="split" value="eval" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>

@@ -66,15 +66,6 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
-  <vehicle id="grid_priority_train_101_027" type="ego" depart="0">
-    <route edges="E2E3 E3D3 D3D2" />
-    <param key="town" value="grid_priority" />
-    <param key="scenario" value="unprotected_left" />
-    <param key="density" value="medium" />
-    <param key="seed" value="931801" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 186.5}" />
-  </vehicle>
   <vehicle id="grid_priority_train_101_032" type="ego" depart="0">
     <route edges="B2A2 A2A1" />
     <param key="town" value="grid_priority" />
@@ -849,6 +840,15 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
+  <vehicle id="highway_town_train_101_018" type="ego" depart="0">
+    <route edges="Soff_Son Son_S2 S2_S2x" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="390451" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
   <vehicle id="highway_town_train_101_019" type="ego" depart="0">
     <route edges="ES_EN EN_W0" />
     <param key="town" value="highway_town" />
@@ -891,15 +891,6 @@
     <param key="scenario" value="lead_brake" />
     <param key="density" value="dense" />
     <param key="seed" value="228736" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
-  </vehicle>
-  <vehicle id="highway_town_train_101_039" type="ego" depart="0">
-    <route edges="N2x_N2 N2_NWc NWc_WN" />
-    <param key="town" value="highway_town" />
-    <param key="scenario" value="lead_brake" />
-    <param key="density" value="light" />
-    <param key="seed" value="58753" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
@@ -975,14 +966,14 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
-  <vehicle id="highway_town_train_101_058" type="ego" depart="0" departLane="1">
-    <route edges="W0_W1 W1_Wd Wd_Noff" />
+  <vehicle id="highway_town_train_101_059" type="ego" depart="0">
+    <route edges="WS_WN WN_NWc NWc_N2 N2_Non" />
     <param key="town" value="highway_town" />
-    <param key="scenario" value="lane_change_turn_lane" />
-    <param key="density" value="light" />
-    <param key="seed" value="544708" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="385230" />
     <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 90.7}" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
   <vehicle id="highway_town_train_101_060" type="ego" depart="0">
     <route edges="NWc_N2 N2_N2x" />
@@ -1019,6 +1010,15 @@
     <param key="seed" value="761095" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;edge&quot;: &quot;W3_WN&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_069" type="ego" depart="0" departLane="2">
+    <route edges="WS_E0 E0_E1 E1_Ed Ed_Soff" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="dense" />
+    <param key="seed" value="204988" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 233.8}" />
   </vehicle>
   <vehicle id="highway_town_train_101_070" type="ego" depart="0" departLane="3">
     <route edges="W2_W3 W3_WN WN_NWc NWc_N2" />
@@ -1082,6 +1082,15 @@
     <param key="seed" value="583270" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 254.8}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_086" type="ego" depart="0">
+    <route edges="Noff_Non Non_N2 N2_N2x" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="832587" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
   <vehicle id="highway_town_train_101_089" type="ego" depart="0">
     <route edges="NEc_N1 N1_N1x" />
@@ -1262,15 +1271,6 @@
     <param key="seed" value="972986" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B0&quot;, &quot;trigger_s&quot;: 0.0}" />
-  </vehicle>
-  <vehicle id="ped_grid_train_101_018" type="ego" depart="0" departLane="3">
-    <route edges="B0B1.105.00 B1A1 B1A1.125.00 A1A2 A1A2.105.00 A2B2" />
-    <param key="town" value="ped_grid" />
-    <param key="scenario" value="pedestrian_crossing" />
-    <param key="density" value="dense" />
-    <param key="seed" value="703736" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B1A1&quot;, &quot;pos_m&quot;: 64.9, &quot;trigger_s&quot;: 81.3}" />
   </vehicle>
   <vehicle id="ped_grid_train_101_019" type="ego" depart="0" departLane="3">
     <route edges="C3B3.125.00 B3B2 B3B2.105.00 B2A2" />
@@ -1677,34 +1677,34 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C2&quot;, &quot;trigger_s&quot;: 0.0}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_001" type="ego" depart="0">
-    <route edges="E_SE SE_SEx" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="dense_traffic" />
-    <param key="density" value="dense" />
-    <param key="seed" value="960322" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_009" type="ego" depart="0">
-    <route edges="Q_aS aS_rS rS_rE rE_E" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="roundabout" />
-    <param key="density" value="light" />
-    <param key="seed" value="99269" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 113.6}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_010" type="ego" depart="0">
-    <route edges="rW_aW aW_W W_Wm" />
+  <vehicle id="roundabout_town_train_101_008" type="ego" depart="0">
+    <route edges="Wm_Q Q_aS aS_S" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="lead_brake" />
-    <param key="density" value="medium" />
-    <param key="seed" value="685349" />
+    <param key="density" value="dense" />
+    <param key="seed" value="639907" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_017" type="ego" depart="0">
+  <vehicle id="roundabout_town_train_101_010" type="ego" depart="0">
+    <route edges="aS_Q Q_Wm Wm_W" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="383584" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_011" type="ego" depart="0">
+    <route edges="rW_aW aW_Q Q_Wm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="546695" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 13.7}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_018" type="ego" depart="0">
     <route edges="Q_aW aW_rW rW_rS rS_aS aS_S" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="roundabout" />
@@ -1713,95 +1713,86 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 108.0}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_019" type="ego" depart="0">
+  <vehicle id="roundabout_town_train_101_020" type="ego" depart="0">
+    <route edges="rNE_rN rN_rW rW_rS rS_aS aS_Q" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="446494" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_021" type="ego" depart="0">
     <route edges="rN_rW rW_aW aW_W W_Wm" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="lead_brake" />
     <param key="density" value="medium" />
-    <param key="seed" value="798873" />
+    <param key="seed" value="241420" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_020" type="ego" depart="0">
-    <route edges="Q_aW aW_W W_Wm" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="lead_brake" />
-    <param key="density" value="medium" />
-    <param key="seed" value="974554" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_021" type="ego" depart="0">
-    <route edges="rN_rW rW_rS rS_aS" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="lead_brake" />
-    <param key="density" value="medium" />
-    <param key="seed" value="208363" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_023" type="ego" depart="0">
-    <route edges="aS_Q Q_Wm Wm_SW" />
+  <vehicle id="roundabout_town_train_101_022" type="ego" depart="0">
+    <route edges="W_aW aW_rW" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="dense_traffic" />
     <param key="density" value="dense" />
-    <param key="seed" value="344262" />
+    <param key="seed" value="395435" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_026" type="ego" depart="0">
-    <route edges="Q_aW aW_rW rW_rS rS_aS" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="roundabout" />
-    <param key="density" value="medium" />
-    <param key="seed" value="284193" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 108.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_030" type="ego" depart="0">
-    <route edges="NWx_NW NW_N" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="unprotected_left" />
-    <param key="density" value="medium" />
-    <param key="seed" value="172716" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 42.5}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_032" type="ego" depart="0">
-    <route edges="W_aW aW_Q Q_aS" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="unprotected_left" />
-    <param key="density" value="medium" />
-    <param key="seed" value="158146" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 129.3}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_033" type="ego" depart="0">
-    <route edges="rE_rNE rNE_rN rN_rW rW_rS rS_rE" />
+  <vehicle id="roundabout_town_train_101_023" type="ego" depart="0">
+    <route edges="Wm_W W_NW" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="dense_traffic" />
     <param key="density" value="dense" />
-    <param key="seed" value="756594" />
+    <param key="seed" value="764759" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_025" type="ego" depart="0">
+    <route edges="W_Wm Wm_Q Q_aW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="966361" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 45.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_027" type="ego" depart="0">
+    <route edges="Q_Wm Wm_SW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="284193" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_031" type="ego" depart="0">
+    <route edges="Sm_Q Q_Wm Wm_SW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="661031" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_032" type="ego" depart="0">
+    <route edges="aW_Q Q_aS aS_S" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="558428" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
   <vehicle id="roundabout_town_train_101_037" type="ego" depart="0">
-    <route edges="W_Wm Wm_Q Q_Sm" />
+    <route edges="rS_rE rE_rNE rNE_rN rN_rW rW_rS rS_aS aS_Q" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="lead_brake" />
-    <param key="density" value="light" />
-    <param key="seed" value="967805" />
+    <param key="density" value="medium" />
+    <param key="seed" value="183601" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_038" type="ego" depart="0">
-    <route edges="S_aS aS_Q Q_Wm" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="unprotected_left" />
-    <param key="density" value="light" />
-    <param key="seed" value="350232" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 35.0}" />
   </vehicle>
   <vehicle id="roundabout_town_train_101_040" type="ego" depart="0">
     <route edges="Sm_Q Q_aS aS_S" />
@@ -1849,56 +1840,74 @@
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
   <vehicle id="roundabout_town_train_101_047" type="ego" depart="0">
-    <route edges="Sm_Q Q_aW aW_rW rW_rS rS_aS" />
+    <route edges="Q_aW aW_W W_Wm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="151936" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_049" type="ego" depart="0">
+    <route edges="NWx_NW NW_N" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="240199" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_050" type="ego" depart="0">
+    <route edges="rNE_rN rN_rW rW_aW aW_Q Q_Wm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="501248" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 87.4}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_051" type="ego" depart="0">
+    <route edges="aW_rW rW_rS rS_rE rE_rNE rNE_NE" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="roundabout" />
+    <param key="density" value="light" />
+    <param key="seed" value="300641" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 13.7}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_053" type="ego" depart="0">
+    <route edges="W_aW aW_rW rW_rS rS_aS" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="roundabout" />
     <param key="density" value="medium" />
-    <param key="seed" value="798311" />
+    <param key="seed" value="958755" />
     <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 198.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_052" type="ego" depart="0">
-    <route edges="SW_Wm Wm_W" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="lead_brake" />
-    <param key="density" value="light" />
-    <param key="seed" value="386223" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 103.7}" />
   </vehicle>
   <vehicle id="roundabout_town_train_101_054" type="ego" depart="0">
-    <route edges="rW_rS rS_rE rE_rNE rNE_rN rN_rW" />
+    <route edges="SW_Wm Wm_W W_aW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="679343" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_058" type="ego" depart="0">
+    <route edges="S_aS aS_Q" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="495590" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 35.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_059" type="ego" depart="0">
+    <route edges="W_aW aW_Q Q_Wm" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="lead_brake" />
     <param key="density" value="light" />
-    <param key="seed" value="181375" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_056" type="ego" depart="0">
-    <route edges="aW_W W_Wm Wm_Q" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="lead_brake" />
-    <param key="density" value="medium" />
-    <param key="seed" value="659370" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_057" type="ego" depart="0">
-    <route edges="Q_aS aS_rS" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="lead_brake" />
-    <param key="density" value="medium" />
-    <param key="seed" value="561342" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_059" type="ego" depart="0">
-    <route edges="aW_W W_NW" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="lead_brake" />
-    <param key="density" value="dense" />
-    <param key="seed" value="540539" />
+    <param key="seed" value="95330" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
@@ -1907,74 +1916,74 @@
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="unprotected_left" />
     <param key="density" value="medium" />
-    <param key="seed" value="946148" />
+    <param key="seed" value="899447" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 234.7}" />
   </vehicle>
   <vehicle id="roundabout_town_train_101_061" type="ego" depart="0">
-    <route edges="W_aW aW_rW rW_rS rS_aS aS_S" />
+    <route edges="aW_rW rW_rS rS_aS aS_Q Q_Sm" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="roundabout" />
     <param key="density" value="medium" />
-    <param key="seed" value="741442" />
+    <param key="seed" value="666596" />
     <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 103.7}" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 13.7}" />
   </vehicle>
   <vehicle id="roundabout_town_train_101_064" type="ego" depart="0">
     <route edges="NWx_NW NW_W" />
     <param key="town" value="roundabout_town" />
-    <param key="scenario" value="dense_traffic" />
-    <param key="density" value="dense" />
-    <param key="seed" value="544145" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_067" type="ego" depart="0">
-    <route edges="rS_aS aS_Q Q_aW aW_rW" />
-    <param key="town" value="roundabout_town" />
     <param key="scenario" value="lead_brake" />
     <param key="density" value="light" />
-    <param key="seed" value="210231" />
+    <param key="seed" value="597889" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_068" type="ego" depart="0">
-    <route edges="rW_rS rS_aS aS_Q Q_aW" />
+  <vehicle id="roundabout_town_train_101_067" type="ego" depart="0">
+    <route edges="S_Sm Sm_Q Q_aW" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="dense_traffic" />
     <param key="density" value="dense" />
-    <param key="seed" value="467954" />
+    <param key="seed" value="979241" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_069" type="ego" depart="0">
-    <route edges="rW_aW aW_Q Q_Wm" />
+  <vehicle id="roundabout_town_train_101_068" type="ego" depart="0">
+    <route edges="aS_Q Q_Sm" />
     <param key="town" value="roundabout_town" />
-    <param key="scenario" value="lead_brake" />
-    <param key="density" value="medium" />
-    <param key="seed" value="496720" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="162729" />
     <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 45.0}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_072" type="ego" depart="0">
-    <route edges="aS_rS rS_rE rE_E" />
+  <vehicle id="roundabout_town_train_101_070" type="ego" depart="0">
+    <route edges="Sm_Q Q_aW aW_W" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="919030" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_073" type="ego" depart="0">
+    <route edges="Q_aS aS_rS rS_rE rE_E" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="roundabout" />
     <param key="density" value="medium" />
-    <param key="seed" value="603236" />
+    <param key="seed" value="782090" />
     <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 13.7}" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 113.6}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_076" type="ego" depart="0">
-    <route edges="Q_Wm Wm_SW" />
+  <vehicle id="roundabout_town_train_101_074" type="ego" depart="0">
+    <route edges="SW_Wm Wm_W" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="lead_brake" />
-    <param key="density" value="medium" />
-    <param key="seed" value="414471" />
+    <param key="density" value="light" />
+    <param key="seed" value="472355" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_077" type="ego" depart="0">
+  <vehicle id="roundabout_town_train_101_075" type="ego" depart="0">
     <route edges="rE_rNE rNE_rN rN_rW rW_aW aW_Q Q_Wm" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="unprotected_left" />
@@ -1984,24 +1993,6 @@
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 113.9}" />
   </vehicle>
   <vehicle id="roundabout_town_train_101_078" type="ego" depart="0">
-    <route edges="aW_Q Q_aS aS_S" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="lead_brake" />
-    <param key="density" value="light" />
-    <param key="seed" value="970333" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_079" type="ego" depart="0">
-    <route edges="rS_rE rE_rNE rNE_rN rN_rW rW_aW aW_W" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="lead_brake" />
-    <param key="density" value="medium" />
-    <param key="seed" value="449253" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_080" type="ego" depart="0">
     <route edges="rS_rE rE_rNE rNE_rN rN_rW rW_rS rS_aS aS_Q Q_Sm" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="lead_brake" />
@@ -2010,93 +2001,102 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_082" type="ego" depart="0">
-    <route edges="Wm_Q Q_aS aS_rS" />
+  <vehicle id="roundabout_town_train_101_080" type="ego" depart="0">
+    <route edges="W_NW NW_NWx" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="lead_brake" />
-    <param key="density" value="medium" />
-    <param key="seed" value="183545" />
+    <param key="density" value="dense" />
+    <param key="seed" value="766042" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_083" type="ego" depart="0">
+  <vehicle id="roundabout_town_train_101_085" type="ego" depart="0">
     <route edges="Wm_Q Q_aW aW_W" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="unprotected_left" />
-    <param key="density" value="light" />
-    <param key="seed" value="351544" />
+    <param key="density" value="dense" />
+    <param key="seed" value="604728" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 35.0}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_085" type="ego" depart="0">
-    <route edges="rW_rS rS_aS aS_Q" />
+  <vehicle id="roundabout_town_train_101_086" type="ego" depart="0">
+    <route edges="rS_rE rE_rNE rNE_NE" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="159447" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_087" type="ego" depart="0">
+    <route edges="rW_aW aW_W" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="lead_brake" />
     <param key="density" value="light" />
-    <param key="seed" value="157490" />
+    <param key="seed" value="646099" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
   <vehicle id="roundabout_town_train_101_088" type="ego" depart="0">
-    <route edges="rW_aW aW_W" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="dense_traffic" />
-    <param key="density" value="dense" />
-    <param key="seed" value="393080" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_089" type="ego" depart="0">
-    <route edges="Sm_Q Q_aW aW_W" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="dense_traffic" />
-    <param key="density" value="dense" />
-    <param key="seed" value="997785" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_091" type="ego" depart="0">
-    <route edges="W_aW aW_rW rW_rS rS_aS" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="roundabout" />
-    <param key="density" value="medium" />
-    <param key="seed" value="709462" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 103.7}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_093" type="ego" depart="0">
-    <route edges="SEx_SE SE_E" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="dense_traffic" />
-    <param key="density" value="dense" />
-    <param key="seed" value="911716" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_094" type="ego" depart="0">
-    <route edges="aS_Q Q_Sm" />
+    <route edges="W_aW aW_Q Q_aS" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="unprotected_left" />
-    <param key="density" value="medium" />
-    <param key="seed" value="446861" />
+    <param key="density" value="light" />
+    <param key="seed" value="652926" />
     <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 45.0}" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 129.3}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_097" type="ego" depart="0">
-    <route edges="rW_rS rS_rE rE_rNE rNE_rN rN_N" />
+  <vehicle id="roundabout_town_train_101_091" type="ego" depart="0">
+    <route edges="rE_rNE rNE_NE" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="lead_brake" />
     <param key="density" value="light" />
-    <param key="seed" value="201004" />
+    <param key="seed" value="394280" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_093" type="ego" depart="0">
+    <route edges="aW_rW rW_rS rS_aS aS_Q" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="roundabout" />
+    <param key="density" value="medium" />
+    <param key="seed" value="384470" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 13.7}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_094" type="ego" depart="0">
+    <route edges="rW_rS rS_rE rE_rNE rNE_rN rN_rW rW_aW aW_Q" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="339923" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 220.2}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_095" type="ego" depart="0">
+    <route edges="rW_aW aW_W W_Wm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="64030" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_098" type="ego" depart="0">
+    <route edges="rNE_rN rN_rW rW_aW aW_W" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="632668" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
   <vehicle id="roundabout_town_train_101_099" type="ego" depart="0">
-    <route edges="S_Sm Sm_Q Q_aW" />
+    <route edges="Wm_Q Q_aS aS_rS" />
     <param key="town" value="roundabout_town" />
     <param key="scenario" value="lead_brake" />
     <param key="density" value="light" />
-    <param key="seed" value="128578" />
+    <param key="seed" value="167224" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>

@@ -33,8 +33,13 @@ POOL_CONFIG = GenConfig(depart_lane_p=0.5)
 RARE_WEIGHTS = {Command.LANEFOLLOW: 4.0, Command.CHANGELANERIGHT: 6.0,
                 Command.CHANGELANELEFT: 2.0, Command.STRAIGHT: 1.0, Command.LEFT: 1.0,
                 Command.RIGHT: 0.5}
-SMOKE = (("grid_tls", ("turn_left", "turn_right")), ("ped_grid", ("straight",
-         "pedestrian_crossing")), ("roundabout_town", ("roundabout", "lead_brake")))
+#: smoke routes: (town, ((scenario tag, command the route must contain), ...))
+SMOKE = (("grid_tls", (("turn_left", Command.LEFT), ("turn_right", Command.RIGHT))),
+         ("ped_grid", (("straight", Command.STRAIGHT), ("pedestrian_crossing", Command.LEFT))),
+         ("roundabout_town", (("roundabout", None), ("lead_brake", Command.LEFT))))
+SCENARIO_TAGS = ("dense_traffic", "lead_brake", "cut_in", "red_light", "pedestrian_crossing",
+                 "highway_merge", "lane_change_turn_lane", "turn_left", "turn_right", "straight",
+                 "unprotected_left", "roundabout")
 
 
 def _header(name: str, extra: str = "") -> str:
@@ -59,23 +64,22 @@ def build_smoke(out_dir: Path) -> Path:
     for town, tags in SMOKE:
         if town not in list_towns():
             continue
-        for j, tag in enumerate(tags):
-            weights = {t: 0.0 for t in ("dense_traffic", "lead_brake", "cut_in", "red_light",
-                                        "pedestrian_crossing", "highway_merge",
-                                        "lane_change_turn_lane", "turn_left", "turn_right",
-                                        "straight", "unprotected_left", "roundabout")}
+        for j, (tag, want) in enumerate(tags):
+            weights = {t: 0.0 for t in SCENARIO_TAGS}
             weights[tag] = 1.0
-            r = None
-            for seed in range(50):
+            r, r_key = None, (-1, -1)
+            for seed in range(80):
                 try:
                     (cand,) = generate_routes(town_net_path(town), 1, 1000 * j + seed, town=town,
                                               prefix=f"smoke_{town}_{j}", config=cfg,
                                               scenario_weights=weights)
                 except NetworkError:
                     continue
-                if r is None or cand.scenario == tag:
-                    r = cand
-                if r.scenario == tag:
+                has = want is None or any(e.command is want for e in cand.plan().events)
+                key = (int(has), int(cand.scenario == tag))
+                if key > r_key:
+                    r, r_key = cand, key
+                if r_key == (1, 1):
                     break
             if r is None:
                 continue
