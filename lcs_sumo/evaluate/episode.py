@@ -94,13 +94,13 @@ def run_episode(route: Any, driver: Any, config: EpisodeConfig | None = None,
     try:
         snap = world.reset()
         monitor = EpisodeMonitor(plan, world.static, world.libsumo, config.dt_s,
-                                 MonitorConfig(time_cap_s=config.time_cap_s))
+                                 MonitorConfig(time_cap_s=config.time_cap_s), t0_s=snap.time_s)
         if hasattr(controller, "reset"):
             controller.reset()
         driver.reset(route)
         ego = snap.ego
         waypoints = None
-        cap_steps = int(math.ceil(monitor.time_cap_s / config.dt_s)) + 1
+        cap_steps = int(math.ceil(monitor.time_cap_s / config.dt_s)) + 2
         for step in range(cap_steps):
             route_s = monitor.progress_m
             command = plan.command_at(route_s)

@@ -38,6 +38,7 @@ class MonitorConfig:
     dedupe_s: float = 5.0
     min_speed_mps: float = 0.1
     offroad_frames: int = 3
+    no_lane_frames: int = 20
     wrong_exit_frames: int = 5
     progress_max_dist_m: float = 10.0
     progress_max_jump_m: float = 20.0
@@ -54,10 +55,10 @@ def route_internal_lanes(plan: Any, static: StaticNet, libsumo: Any) -> frozense
     """Internal lanes of every connection between consecutive route edges (all lanes)."""
     out = {f"{j.edge_id}_{j.lane_index}" for j in getattr(plan, "junctions", [])}
     edges = list(plan.edges)
-    for a, b in zip(edges, edges[1:]):
+    for a, b in zip(edges, edges[1:] + [None]):  # past the last edge: any connection
         for lane in static.edge_lanes.get(a, ()):
             for link in libsumo.lane.getLinks(lane):
-                if static.lane_edge.get(link[0]) != b:
+                if b is not None and static.lane_edge.get(link[0]) != b:
                     continue
                 cur, seen = link[4], 0
                 while cur and is_internal(cur) and seen < 8:
@@ -72,8 +73,9 @@ class EpisodeMonitor:
     """``update(snapshot) -> terminal reason or None``; read results from attributes."""
 
     def __init__(self, plan: Any, static: StaticNet, libsumo: Any, dt_s: float,
-                 config: MonitorConfig | None = None):
+                 config: MonitorConfig | None = None, t0_s: float = 0.0):
         self.plan, self.static, self.ls, self.dt = plan, static, libsumo, dt_s
+        self.t0_s = t0_s  # simulation time of the reset snapshot [s]; the cap counts from it
         self.c = config or MonitorConfig()
         self.edges = list(plan.edges)
         self.edge_set = frozenset(self.edges)
@@ -93,6 +95,7 @@ class EpisodeMonitor:
         self._contact_t: dict[str, float] = {}
         self._hits: list[tuple[float, float]] = []
         self._off_frames = 0
+        self._no_lane = 0
         self._on_frames = 0
         self._offroad = False
         self._ei = 0  # index of the last route edge the ego was on
@@ -124,8 +127,11 @@ class EpisodeMonitor:
         self._collisions(snap, speed)
         self._layout(snap, speed)
         t = self._lanes(snap)
-        on = bool(lane) and ((not is_internal(lane) and self.static.lane_edge.get(lane) in self.edge_set)
-                             or (is_internal(lane) and (lane in self.internal)))
+        if lane:
+            on = ((not is_internal(lane) and self.static.lane_edge.get(lane) in self.edge_set)
+                  or (is_internal(lane) and lane in self.internal))
+        else:  # hold the last verdict through short lane losses (see _layout)
+            on = self.on_route and self._no_lane < self.c.no_lane_frames
         self.on_route = on
         if not on:
             self.outside_m += ds
@@ -143,7 +149,7 @@ class EpisodeMonitor:
         self.blocked_s = self.blocked_s + self.dt if speed < self.c.blocked_speed_mps else 0.0
         if self.blocked_s >= self.c.blocked_s:
             return self._end("agent_blocked", snap)
-        if snap.time_s >= self.time_cap_s:
+        if snap.time_s - self.t0_s >= self.time_cap_s - 1e-9:
             return self._end("route_timeout", snap, f"cap {self.time_cap_s:.0f} s")
         return None
 
@@ -190,7 +196,11 @@ class EpisodeMonitor:
         corners = box_corners(cx, cy, ego.yaw_rad, snap.ego_length_m, snap.ego_width_m)
         out_c = int((~dr.lookup(corners, dilated=True)).sum())
         centre_ok = bool(dr.lookup(np.array([[cx, cy]]))[0])
-        off = (not lane) or lane in self.static.sidewalk_lanes or not centre_ok or out_c >= 2
+        # moveToXY loses the lane for a few frames at some junction exits: '' alone counts
+        # only when it lasts (then the ego is > match threshold from every lane)
+        self._no_lane = self._no_lane + 1 if not lane else 0
+        off = (lane in self.static.sidewalk_lanes or not centre_ok or out_c >= 2
+               or self._no_lane >= self.c.no_lane_frames)
         if off:
             self._off_frames += 1
             self._on_frames = 0
@@ -256,7 +266,8 @@ class EpisodeMonitor:
                 self._ei, self._wrong = j, None
                 return None
         st = self.static
-        at_junction = st.edge_from.get(edge) == st.edge_to.get(edges[i])
+        j = st.edge_to.get(edges[i])  # the junction just passed (either end of the new edge)
+        at_junction = j in (st.edge_from.get(edge), st.edge_to.get(edge))
         if self._wrong is None:
             if not (at_junction and self._via_junction):
                 return None
