@@ -1,6 +1,6 @@
 """Closed-loop evaluation of steering variants on a route suite.
 
-    python -m lcs_sumo.run --routes town_all
+    python -m lcs_sumo.run                      # = --routes town_all, all defaults
     python -m lcs_sumo.run --routes smoke --steering none,lcs --seeds 0 --workers 2
     python -m lcs_sumo.run --list-steering
 
@@ -44,7 +44,8 @@ def _int_list(text: str, what: str) -> list[int]:
 
 def add_run_arguments(p: argparse.ArgumentParser) -> None:
     """Options shared by run and sweep."""
-    p.add_argument("--routes", help="suite name (routes/<name>.rou.xml) or path")
+    p.add_argument("--routes", default="town_all", help="suite name (routes/<name>.rou.xml) "
+                   "or path (default: town_all, the full evaluation suite)")
     p.add_argument("--seeds", default=None, help="training seeds of the shipped models "
                    "(default: all shipped, e.g. 0,1,2)")
     p.add_argument("--ckpt", default=None, help="evaluate this checkpoint instead (seed label 0)")

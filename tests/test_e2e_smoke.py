@@ -94,3 +94,21 @@ def test_smoke_run_files_columns_statuses_and_repeatability(tmp_path, checkpoint
     resumed = _run(a, checkpoint, "--resume")
     assert resumed.returncode == 0 and "0 episodes" in resumed.stderr
     pd.testing.assert_frame_equal(_results(a), _results(b))
+
+
+def test_sweep_cli_shares_one_store(tmp_path, checkpoint):
+    out = tmp_path / "sweep"
+    base = [sys.executable, "-m", "lcs_sumo.sweep", "--param", "gamma", "--routes", "smoke",
+            "--limit", "1", "--ckpt", str(checkpoint), "--time-cap-s", "5", "--out", str(out),
+            "--no-progress", "--no-media", "--workers", "2"]
+    proc = subprocess.run(base + ["--values", "0,0.3"], capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    proc = subprocess.run(base + ["--values", "0,0.3,0.5", "--resume"], capture_output=True,
+                          text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    assert "1 episodes" in proc.stderr  # only the new value ran
+    table = pd.read_csv(out / "sweep.csv")
+    assert table["gamma"].tolist() == [0.0, 0.3, 0.5] and (table["variant"] == "lcs").all()
+    assert table["complete"].all() and (table["tasks"] == 1).all()
+    assert (out / "plots" / "sweep_gamma.png").is_file()
+    assert len(list((out / "records").glob("*.json"))) == 3

@@ -64,6 +64,7 @@ class RayPool(WorkerPool):
 
     def _map(self, task: Task, items: list[Any], on_outcome: OutcomeCallback) -> list[TaskOutcome]:
         ray = self._ray
+        ray_error = importlib.import_module("ray.exceptions").RayError
         self._ensure_ray()
         actor_cls = ray.remote(
             num_cpus=task.num_cpus, num_gpus=task.num_gpus, max_restarts=0, max_task_retries=0
@@ -87,7 +88,7 @@ class RayPool(WorkerPool):
                 actor, index = in_flight.pop(ready[0])
                 try:
                     outcome = ray.get(ready[0])
-                except ray.exceptions.RayError as exc:
+                except ray_error as exc:
                     first = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
                     outcome = died_outcome(index, f"{type(exc).__name__}: {first}")
                     ray.kill(actor)
