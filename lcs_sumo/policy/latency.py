@@ -1,0 +1,81 @@
+"""Per-decision latency of steering variants, measured as the episode loop sees it.
+
+Each variant runs inside a PolicyDriver (observation in -> waypoints out, perf_counter), all
+variants interleaved decision by decision in one run (round-robin with a rotating start) so
+background load hits them alike; the figure per variant is the median over ``n`` decisions.
+"""
+
+from __future__ import annotations
+
+import statistics
+from typing import Any
+
+import numpy as np
+import torch
+
+from lcs_sumo.commands import COMMANDS
+from lcs_sumo.evaluate.driver import Observation
+from lcs_sumo.policy.driver import PolicyDriver
+from lcs_sumo.steering.base import SteeringVariant
+
+RATIOS = (("lcs", "none"), ("cfg_action", "none"), ("cfg_latent", "none"),
+          ("lcs", "cfg_action"))
+
+
+def _observations(k: int, seed: int) -> list[Observation]:
+    rng = np.random.default_rng(seed)
+    obs = []
+    for i in range(k):
+        bev = np.zeros((8, 96, 96), np.uint8)
+        bev[0, :, 28:68] = 255
+        bev[2] = (rng.random((96, 96)) > 0.97) * np.uint8(255)
+        obs.append(Observation(bev=bev, speed_mps=float(rng.uniform(0, 12)),
+                               command=COMMANDS[i % len(COMMANDS)]))
+    return obs
+
+
+def _zero_table(model: Any) -> Any:
+    from lcs_sumo.policy.centroids import CentroidTable
+
+    shape = tuple(model.latent_shape)
+    return CentroidTable(delta=torch.zeros(7, *shape), mu=torch.zeros(7, *shape),
+                         mu_g=torch.zeros(shape), counts=(0,) * 7, ckpt_sha256="bench")
+
+
+def measure_latency(model: Any, variants: dict[str, SteeringVariant], n: int = 300,
+                    threads: int = 1, batched_cfg: bool = False, table: Any = None,
+                    warmup: int = 20, seed: int = 0) -> dict[str, float]:
+    """Median ms per decision per variant (name -> ms); torch threads restored afterwards.
+
+    ``batched_cfg`` rebuilds every variant that has a ``batched`` parameter with batched=True.
+    """
+    if n < 1 or threads < 1:
+        raise ValueError(f"expected n >= 1 and threads >= 1, got n={n}, threads={threads}")
+    drivers: dict[str, PolicyDriver] = {}
+    tbl = table if table is not None else _zero_table(model)
+    for name, v in variants.items():
+        if batched_cfg and "batched" in type(v).defaults:
+            params = {k: val for k, val in v.config.items() if k != "name"}
+            v = type(v)(**{**params, "batched": True})
+        drivers[name] = PolicyDriver(model, v, tbl)
+    old = torch.get_num_threads()
+    torch.set_num_threads(threads)
+    try:
+        obs = _observations(16, seed)
+        for d in drivers.values():
+            for i in range(warmup):
+                d.act(obs[i % len(obs)])
+            d.reset()
+        names = list(drivers)
+        for i in range(n):
+            start = i % len(names)
+            for name in names[start:] + names[:start]:
+                drivers[name].act(obs[i % len(obs)])
+        return {name: statistics.median(d.latency_ms) for name, d in drivers.items()}
+    finally:
+        torch.set_num_threads(old)
+
+
+def latency_ratios(ms: dict[str, float]) -> dict[str, float]:
+    """lcs/none, cfg_action/none, cfg_latent/none, lcs/cfg_action (those present)."""
+    return {f"{a}/{b}": ms[a] / ms[b] for a, b in RATIOS if a in ms and b in ms and ms[b] > 0}
