@@ -287,3 +287,54 @@ def test_train_centroids_load_policy_pipeline(tmp_path, reg):
                        "--hidden", "16", "--seed", "1", "--threads", "1"]) == 0
     with pytest.raises(CheckpointError, match="was computed for checkpoint"):
         load_policy(other, tb, "lcs", reg)
+
+
+def test_openloop_collision_geometry_and_zero_error():
+    from lcs_sumo.policy.data import load_expert_data  # noqa: F401 (import check)
+    from lcs_sumo.policy.openloop_metrics import boxes_hit_pixels
+
+    mask = np.zeros((96, 96), np.uint8)
+    assert not boxes_hit_pixels(np.array([[2.0, 0.0], [4.0, 0.0]]), mask)
+    mask[84 - 16, 48] = 255  # a vehicle pixel 8 m straight ahead
+    straight = np.stack([np.arange(1, 11) * 1.0, np.zeros(10)], axis=1)
+    assert boxes_hit_pixels(straight, mask)
+    assert not boxes_hit_pixels(straight[:3], mask)  # stops 3 m ahead: front at 6.65 m
+    left = np.stack([np.arange(1, 11) * 1.0, np.full(10, 4.0)], axis=1)
+    assert not boxes_hit_pixels(left, mask)  # passes 4 m to the left
+
+
+def test_openloop_and_latents_cli(tmp_path):
+    from lcs_sumo.centroids import main as centroids_main
+    from lcs_sumo.latents import main as latents_main
+    from lcs_sumo.openloop import main as openloop_main
+    from lcs_sumo.policy.data import load_expert_data
+    from lcs_sumo.policy.openloop_metrics import openloop_metrics
+    from lcs_sumo.policy.synthetic import write_synthetic_dataset
+    from lcs_sumo.train import main as train_main
+    import json
+
+    data_dir = write_synthetic_dataset(tmp_path / "d", n_routes=4, samples_per_route=10)
+    data = load_expert_data(data_dir)
+    idx = np.arange(len(data))
+    perfect = openloop_metrics(data.path[idx], data.speed_wps[idx], data, idx)
+    assert perfect["l2_avg"] == 0.0 and perfect["path_ade"] == 0.0
+    assert perfect["collision_rate"] == perfect["expert_collision_rate"]
+
+    ck = tmp_path / "m" / "model.pt"
+    assert train_main(["--data", str(data_dir), "--out", str(ck), "--epochs", "1", "--quiet",
+                       "--hidden", "16", "--val-frac", "0.25", "--threads", "1"]) == 0
+    assert centroids_main(["--ckpt", str(ck), "--data", str(data_dir),
+                           "--out", str(ck.with_name("centroids.pt"))]) == 0
+    out = tmp_path / "ol"
+    assert openloop_main(["--data", str(data_dir), "--ckpt", str(ck), "--out", str(out),
+                          "--steering", "none,cfg_action,lcs", "--set", "cfg_action.w=1"]) == 0
+    res = json.loads((out / "openloop.json").read_text())
+    rows = res["checkpoints"][str(ck)]
+    assert set(rows) == {"none", "cfg_action", "lcs"} and rows["none"]["n_samples"] == 10
+    assert rows["cfg_action"]["steering"] == {"name": "cfg_action", "w": 1.0, "batched": False}
+    assert rows["cfg_action"]["l2_avg"] == pytest.approx(rows["none"]["l2_avg"], abs=1e-6)
+    assert "| lcs |" in (out / "openloop.md").read_text()
+    png = tmp_path / "lat.png"
+    assert latents_main(["--ckpt", str(ck), "--data", str(data_dir), "--out", str(png)]) == 0
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    assert json.loads(png.with_suffix(".json").read_text())["n"] == 10

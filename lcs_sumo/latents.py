@@ -1,0 +1,114 @@
+"""Latent geometry plot (paper Fig. 2): ``python -m lcs_sumo.latents --ckpt C --data D --out PNG``.
+
+Left: 2-D PCA (numpy SVD of the centred, flattened latents z = f(I, c) [30*H]) of held-out
+samples, coloured by their command; the command centroids are marked. Right: the command
+distribution of those samples. Also prints the explained variance of the two components and
+the ratio of between-centroid to within-command spread (a clustering score, higher = more
+separated). t-SNE is not included (no scikit-learn dependency).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from lcs_sumo.cli import main_guard
+from lcs_sumo.errors import InputFileError
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="python -m lcs_sumo.latents", description=__doc__.split("\n")[0])
+    p.add_argument("--ckpt", required=True)
+    p.add_argument("--data", required=True)
+    p.add_argument("--out", required=True, help="PNG path")
+    p.add_argument("--split", choices=("val", "train"), default="val")
+    p.add_argument("--max-samples", type=int, default=4000)
+    p.add_argument("--threads", type=int, default=2)
+    return p
+
+
+def pca_2d(z):
+    """(coords [N, 2], explained variance ratio [2]) by SVD of the centred matrix."""
+    import numpy as np
+
+    x = z - z.mean(0, keepdims=True)
+    _, s, vt = np.linalg.svd(x, full_matrices=False)
+    var = s ** 2
+    return x @ vt[:2].T, var[:2] / max(var.sum(), 1e-12)
+
+
+def separation_score(z, labels) -> float:
+    """Mean squared distance of command centroids to the global mean / mean within-command variance."""
+    import numpy as np
+
+    mu_g = z.mean(0)
+    cls = [c for c in np.unique(labels)]
+    between = np.mean([np.sum((z[labels == c].mean(0) - mu_g) ** 2) for c in cls])
+    within = np.mean([np.mean(np.sum((z[labels == c] - z[labels == c].mean(0)) ** 2, axis=1))
+                      for c in cls])
+    return float(between / max(within, 1e-12))
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    import torch
+
+    from lcs_sumo.commands import Command
+    from lcs_sumo.policy.checkpoint import load_checkpoint
+    from lcs_sumo.policy.data import load_expert_data, split_indices
+
+    torch.set_num_threads(max(1, args.threads))
+    ck = load_checkpoint(args.ckpt)
+    data = load_expert_data(args.data)
+    tr, va = split_indices(data, list(ck.summary.get("val_routes", [])))
+    idx = va if args.split == "val" else tr
+    if len(idx) < 3:
+        raise InputFileError(f"expected at least 3 {args.split} samples, got {len(idx)}")
+    if args.max_samples and len(idx) > args.max_samples:
+        idx = idx[np.linspace(0, len(idx) - 1, args.max_samples).astype(int)]
+    zs = []
+    with torch.inference_mode():
+        for s in range(0, len(idx), 256):
+            b = data.batch(idx[s:s + 256])
+            zs.append(ck.model.encode(b["bev"], b["speed"], b["command"]).flatten(1).numpy())
+    z = np.concatenate(zs).astype(np.float64)
+    labels = data.command[idx]
+    xy, evr = pca_2d(z)
+    score = separation_score(z, labels)
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.6), gridspec_kw={"width_ratios": [1.4, 1]})
+    cmap = plt.get_cmap("tab10")
+    present = [c for c in Command if c is not Command.NULL and np.any(labels == int(c))]
+    for c in present:
+        m = labels == int(c)
+        ax.scatter(xy[m, 0], xy[m, 1], s=5, alpha=0.5, color=cmap(int(c)), label=c.name.lower())
+        ax.scatter(*xy[m].mean(0), s=120, marker="X", color=cmap(int(c)), edgecolor="k")
+    ax.set_xlabel(f"PC1 ({100 * evr[0]:.1f}%)")
+    ax.set_ylabel(f"PC2 ({100 * evr[1]:.1f}%)")
+    ax.set_title(f"f(I, c) of {len(idx)} {args.split} samples (separation {score:.2f})")
+    ax.legend(fontsize=8, markerscale=3)
+    counts = [int(np.sum(data.command[idx] == int(c))) for c in Command if c is not Command.NULL]
+    names = [c.name.lower() for c in Command if c is not Command.NULL]
+    bx.bar(range(len(names)), counts, color=[cmap(i) for i in range(1, len(names) + 1)])
+    bx.set_xticks(range(len(names)), names, rotation=30, ha="right", fontsize=8)
+    bx.set_title("command distribution")
+    fig.tight_layout()
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    info = {"n": int(len(idx)), "split": args.split, "explained_variance": evr.tolist(),
+            "separation": score, "counts": dict(zip(names, counts)), "checkpoint": ck.sha256}
+    out.with_suffix(".json").write_text(json.dumps(info, indent=1))
+    print(f"wrote {out}: PC1+PC2 explain {100 * evr.sum():.1f}%, separation {score:.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main_guard(main))
