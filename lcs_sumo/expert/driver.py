@@ -225,13 +225,21 @@ class ExpertDriver:
 
     @staticmethod
     def _link_state(snap: Any, j) -> str:
-        """Signal state of the plan's link through junction ``j`` ('' when none is known)."""
-        best = ""
+        """Signal state of the plan's link through junction ``j`` ('' when none is known).
+
+        With no planned exit (the route ends at the junction) the most restrictive state of
+        the lane's links counts, so the expert still stops for red at the route's end.
+        """
+        worst = ""
         for sl in getattr(snap, "stop_lines", ()):
             if _edge(sl.lane_id) != j.in_edge:
                 continue
-            if _edge(sl.to_lane_id) == j.out_edge:
+            if j.out_edge and _edge(sl.to_lane_id) == j.out_edge:
                 return sl.state
-            if not best:
-                best = ""
-        return best
+            if not j.out_edge and (not worst or _rank(sl.state) > _rank(worst)):
+                worst = sl.state
+        return worst
+
+
+def _rank(state: str) -> int:
+    return 3 if state in "rRu" else 2 if state in "yY" else 1 if state == "g" else 0

@@ -92,6 +92,15 @@ class PlanView:
                     pass
             spans.append(JunctionSpan(float(a.s_end_m), float(max(b.s_start_m, a.s_end_m)),
                                       a.edge_id, b.edge_id, node_id, signalised))
+        if steps and net is not None:  # the route ends at a junction: stop there for red
+            last = steps[-1]
+            try:
+                node = net.getEdge(last.edge_id).getToNode()
+                if node.getType() in _TLS_TYPES:
+                    spans.append(JunctionSpan(float(last.s_end_m), float(last.s_end_m) + 10.0,
+                                              last.edge_id, "", node.getID(), True))
+            except Exception:
+                pass
         return spans
 
     def _limits(self, plan: Any, net: Any) -> np.ndarray:
@@ -108,6 +117,8 @@ class PlanView:
                 m = (self.s_m >= st.s_start_m) & (self.s_m <= st.s_end_m)
                 lim[m] = np.minimum(lim[m], v)
         for j in self.junctions:
+            if not j.out_edge:
+                continue
             m = (self.s_m >= j.s_entry_m - 1.0) & (self.s_m <= j.s_exit_m + 1.0)
             lim[m] = np.minimum(lim[m], p.junction_cap_mps)
         return np.minimum(lim, p.speed_cap_mps)

@@ -1,0 +1,206 @@
+"""Expert data collection: ``python -m lcs_sumo.collect --routes SUITE --out DIR``.
+
+Runs the privileged expert over every route of a suite, keeps a sample every K steps
+(default 5 = 4 Hz) and writes one shard per route (docs/ARCHITECTURE.md, Dataset):
+``DIR/shard_<route index>.npz`` + ``DIR/manifest.json``. Shards and the manifest are written
+atomically (tmp file + os.replace), the manifest after every shard, so an interrupted
+collection resumes: routes in ``done_routes`` are skipped. A route that ends in a collision
+is marked done with its status but contributes no samples; other failures (blocked,
+timeout, a SUMO crash) keep the samples gathered up to that point. Deterministic by seed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import io
+import json
+import os
+import sys
+import traceback
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from lcs_sumo.cli import main_guard
+from lcs_sumo.errors import InputFileError
+
+MANIFEST = "manifest.json"
+VERSION = 1
+
+
+def _atomic_write_bytes(path: Path, data: bytes) -> None:
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    with open(tmp, "wb") as f:
+        f.write(data)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def write_shard(path: Path, arrays: dict[str, np.ndarray]) -> str:
+    """Write a compressed npz atomically; returns its sha256."""
+    buf = io.BytesIO()
+    np.savez_compressed(buf, **arrays)
+    data = buf.getvalue()
+    _atomic_write_bytes(path, data)
+    return hashlib.sha256(data).hexdigest()
+
+
+def write_manifest(out: Path, manifest: dict[str, Any]) -> None:
+    manifest = dict(manifest)
+    manifest["shards"] = sorted(manifest["shards"], key=lambda s: s["file"])
+    _atomic_write_bytes(out / MANIFEST, (json.dumps(manifest, indent=1) + "\n").encode())
+
+
+def load_manifest(out: Path) -> dict[str, Any] | None:
+    p = out / MANIFEST
+    if not p.exists():
+        return None
+    try:
+        m = json.loads(p.read_text())
+    except json.JSONDecodeError as exc:
+        raise InputFileError(f"{p}: expected a JSON manifest, got invalid JSON ({exc.msg})") from None
+    if not isinstance(m, dict) or m.get("version") != VERSION:
+        raise InputFileError(f"{p}: expected manifest version {VERSION}, got {m.get('version')!r}")
+    return m
+
+
+def _collect_one(job: tuple) -> dict[str, Any]:
+    """Worker: one route -> plain dict (picklable), never raises."""
+    idx, route, config = job
+    from lcs_sumo.expert.collector import drive_route
+
+    try:
+        data = drive_route(route, config)
+        return {"idx": idx, "route_id": route.route_id, "status": data.status,
+                "arrays": data.arrays, "steps": data.steps, "sim_time_s": data.sim_time_s,
+                "wall_time_s": data.wall_time_s, "perturbations": data.perturbations,
+                "collision": data.collision, "error": ""}
+    except Exception as exc:  # a crashed route becomes a recorded status, not a dead run
+        return {"idx": idx, "route_id": route.route_id, "status": f"Crashed: {exc}",
+                "arrays": None, "steps": 0, "sim_time_s": 0.0, "wall_time_s": 0.0,
+                "perturbations": 0, "collision": "", "error": traceback.format_exc()}
+
+
+def collect(suite: str, out: str | Path, config: Any = None, limit: int | None = None,
+            workers: int = 1, progress: bool = True, log=None) -> dict[str, Any]:
+    """Collect (or resume) a data set; returns the final manifest."""
+    from lcs_sumo.expert.collector import CollectConfig
+    from lcs_sumo.observe.bev import BEV_CHANNELS, BevSpec
+    from lcs_sumo.routes.suite import load_suite
+
+    config = config or CollectConfig()
+    routes = load_suite(suite)
+    if limit is not None:
+        if limit < 1:
+            raise InputFileError(f"expected --limit >= 1, got {limit}")
+        routes = routes[:limit]
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    cfg = config.to_dict()
+    manifest = load_manifest(out)
+    if manifest is None:
+        manifest = {"version": VERSION, "suite": str(suite), "bev_channels": list(BEV_CHANNELS),
+                    "bev_shape": list(BevSpec().shape), "config": cfg, "shards": [],
+                    "done_routes": [], "route_status": {}}
+    elif manifest.get("config") != json.loads(json.dumps(cfg)):
+        raise InputFileError(f"{out / MANIFEST}: expected the same collection config to resume, "
+                             f"got {manifest.get('config')} vs {cfg}")
+    done = set(manifest["done_routes"])
+    todo = [(i, r, config) for i, r in enumerate(routes) if r.route_id not in done]
+    log = log or (lambda msg: print(msg, file=sys.stderr))
+    log(f"collect: {len(routes)} routes, {len(routes) - len(todo)} done, {len(todo)} to go")
+
+    def results():
+        if workers > 1 and len(todo) > 1:
+            import multiprocessing as mp
+
+            ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+            with ctx.Pool(min(workers, len(todo)), maxtasksperchild=4) as pool:
+                yield from pool.imap_unordered(_collect_one, todo)
+        else:
+            for job in todo:
+                yield _collect_one(job)
+
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(todo), unit="route", desc="collect", file=sys.stderr)
+    try:
+        for res in results():
+            _store(out, manifest, res, log)
+            if bar is not None:
+                bar.update(1)
+                bar.set_postfix(samples=sum(s["n"] for s in manifest["shards"]))
+    finally:
+        if bar is not None:
+            bar.close()
+    return manifest
+
+
+def _store(out: Path, manifest: dict[str, Any], res: dict[str, Any], log) -> None:
+    rid, status = res["route_id"], res["status"]
+    name = f"shard_{res['idx']:05d}.npz"
+    manifest["shards"] = [s for s in manifest["shards"] if s["file"] != name
+                          and rid not in s["routes"]]
+    arrays = res["arrays"]
+    keep = arrays is not None and status != "Failed: collision" and len(arrays["speed"]) > 0
+    if keep:
+        sha = write_shard(out / name, arrays)
+        manifest["shards"].append({"file": name, "n": int(len(arrays["speed"])), "sha256": sha,
+                                   "routes": [rid]})
+    elif (out / name).exists():
+        (out / name).unlink()
+    if status != "Completed":
+        log(f"collect: route {rid}: {status}" + (f" ({res['collision']})" if res["collision"]
+                                                   else "") + ("" if keep else "; samples dropped"))
+        if res["error"]:
+            log(res["error"].rstrip().splitlines()[-1])
+    manifest["route_status"][rid] = {
+        "status": status, "n": int(len(arrays["speed"])) if keep else 0, "kept": keep,
+        "steps": res["steps"], "sim_time_s": res["sim_time_s"],
+        "wall_time_s": round(res["wall_time_s"], 3), "perturbations": res["perturbations"],
+        "collision": res["collision"]}
+    if rid not in manifest["done_routes"]:
+        manifest["done_routes"].append(rid)
+    write_manifest(out, manifest)
+
+
+def main(argv: list[str] | None = None) -> int:
+    from lcs_sumo.expert.collector import CollectConfig
+    from lcs_sumo.expert.perturb import PerturbConfig
+
+    ap = argparse.ArgumentParser(prog="python -m lcs_sumo.collect", description=__doc__.split("\n")[0])
+    ap.add_argument("--routes", required=True, help="suite name (routes/<name>.rou.xml) or file")
+    ap.add_argument("--out", required=True, help="output directory (resumed if it has a manifest)")
+    ap.add_argument("--every", type=int, default=5, help="sample every K steps (5 = 4 Hz)")
+    ap.add_argument("--limit", type=int, default=None, help="only the first N routes")
+    ap.add_argument("--workers", type=int, default=1, help="processes (one SUMO each)")
+    ap.add_argument("--seed", type=int, default=0, help="perturbation seed")
+    ap.add_argument("--perturb-prob", type=float, default=PerturbConfig().prob,
+                    help="perturbation chance per segment (0 disables)")
+    ap.add_argument("--no-progress", action="store_true")
+    a = ap.parse_args(argv)
+    if a.every < 1:
+        raise InputFileError(f"expected --every >= 1, got {a.every}")
+    if a.workers < 1:
+        raise InputFileError(f"expected --workers >= 1, got {a.workers}")
+    try:
+        pc = PerturbConfig(prob=a.perturb_prob)
+    except ValueError as exc:
+        raise InputFileError(str(exc)) from None
+    cfg = CollectConfig(every=a.every, seed=a.seed, perturb=a.perturb_prob > 0, perturbation=pc)
+    m = collect(a.routes, a.out, cfg, limit=a.limit, workers=a.workers,
+                progress=not a.no_progress)
+    n = sum(s["n"] for s in m["shards"])
+    wall = sum(r["wall_time_s"] for r in m["route_status"].values())
+    print(f"{a.out}: {len(m['done_routes'])} routes done, {len(m['shards'])} shards, {n} samples"
+          + (f", {n / wall:.1f} samples/s of route wall time" if wall > 0 else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main_guard(main))

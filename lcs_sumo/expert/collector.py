@@ -1,0 +1,184 @@
+"""One route of expert data: a thin closed loop in run_episode's order (observe, act,
+control, simulate, check) that also perturbs the ego and keeps a sample every K steps.
+
+It reuses the world (WorldSession), the controller (TwoStageController) and the BEV
+(BevRenderer); the BEV is only rendered on sampled steps, since the expert does not use it.
+Collisions are checked here (SUMO's list plus an oriented-box test) because a route that ends
+in a collision is dropped from the data set.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import numpy as np
+
+from lcs_sumo.evaluate.driver import N_PATH, N_SPEED
+from lcs_sumo.expert.driver import ExpertDriver
+from lcs_sumo.expert.perturb import PerturbConfig, Perturber, route_rng
+
+
+@dataclass(frozen=True)
+class CollectConfig:
+    """every: sample every K simulation steps (5 -> 4 Hz at 0.05 s); seed: collection seed
+    (perturbations); perturb: on/off; max_time_s/time_per_m_s: episode cap [s] =
+    max_time_s + time_per_m_s * route length; blocked_s [s]: end when stopped that long;
+    done_margin_m [m]: route completed past 99 % and this close to its end (RC snaps to 100)."""
+
+    every: int = 5
+    seed: int = 0
+    perturb: bool = True
+    perturbation: PerturbConfig = field(default_factory=PerturbConfig)
+    max_time_s: float = 60.0
+    time_per_m_s: float = 0.35
+    blocked_s: float = 60.0
+    done_margin_m: float = 10.0
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.every, int) and self.every >= 1):
+            raise ValueError(f"expected every >= 1 (steps), got {self.every!r}")
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+@dataclass
+class RouteData:
+    """Samples of one route plus how the route ended (status as EpisodeResult's)."""
+
+    route_id: str
+    town: str
+    status: str
+    arrays: dict[str, np.ndarray]
+    steps: int = 0
+    sim_time_s: float = 0.0
+    wall_time_s: float = 0.0
+    perturbations: int = 0
+    collision: str = ""
+
+    @property
+    def n(self) -> int:
+        return int(len(self.arrays.get("speed", ())))
+
+
+def _corners(xy, yaw, length, width) -> np.ndarray:
+    c, s = np.cos(yaw), np.sin(yaw)
+    out = np.empty((len(xy), 4, 2))
+    for k, (a, b) in enumerate(((0.5, 0.5), (0.5, -0.5), (-0.5, -0.5), (-0.5, 0.5))):
+        out[:, k, 0] = xy[:, 0] + a * length * c - b * width * s
+        out[:, k, 1] = xy[:, 1] + a * length * s + b * width * c
+    return out
+
+
+def box_overlaps(ego_c: np.ndarray, others: np.ndarray) -> np.ndarray:
+    """Separating-axis test: ego corners (4, 2) vs others (K, 4, 2) -> (K,) bool."""
+    if len(others) == 0:
+        return np.zeros(0, dtype=bool)
+    hit = np.ones(len(others), dtype=bool)
+    polys = [np.broadcast_to(ego_c, others.shape), others]
+    for poly in polys:
+        for e in range(2):  # two edge directions per rectangle
+            ax = poly[:, e + 1] - poly[:, e]
+            ax = np.stack([-ax[:, 1], ax[:, 0]], axis=1)
+            pa = np.einsum("kij,kj->ki", np.broadcast_to(ego_c, others.shape), ax)
+            pb = np.einsum("kij,kj->ki", others, ax)
+            hit &= ~((pa.max(1) < pb.min(1)) | (pb.max(1) < pa.min(1)))
+    return hit
+
+
+def ego_collision(snap: Any, rear_to_centre_m: float) -> str:
+    """Id of an actor the ego touches ('' if none): SUMO's report, else box overlap."""
+    for col in snap.sumo_collisions:
+        return col[1] if col[0] == "ego" else col[0]
+    e = snap.ego
+    if e.speed_mps < 0.1:
+        return ""  # Bench2Drive ignores contacts while the ego stands
+    cxy = np.array([[e.x_m + rear_to_centre_m * math.cos(e.yaw_rad),
+                     e.y_m + rear_to_centre_m * math.sin(e.yaw_rad)]])
+    ego_c = _corners(cxy, np.array([e.yaw_rad]), np.array([snap.ego_length_m]),
+                     np.array([snap.ego_width_m]))[0]
+    for actors in (snap.vehicles, snap.persons):
+        if not len(actors):
+            continue
+        xy = np.asarray(actors.xy_m, dtype=np.float64)
+        near = np.hypot(*(xy - cxy[0]).T) < 12.0
+        if not near.any():
+            continue
+        oc = _corners(xy[near], np.asarray(actors.yaw_rad)[near], np.asarray(actors.length_m)[near],
+                      np.asarray(actors.width_m)[near])
+        hit = box_overlaps(ego_c, oc)
+        if hit.any():
+            return np.asarray(actors.ids)[near][int(np.argmax(hit))]
+    return ""
+
+
+def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
+                renderer: Any = None) -> RouteData:
+    """Run the expert on ``route`` once and return its samples (see module doc)."""
+    from lcs_sumo.control import TwoStageController
+    from lcs_sumo.observe.bev import BevRenderer
+    from lcs_sumo.world.session import WorldConfig, WorldSession
+
+    wc = world_config or WorldConfig()
+    t0 = time.perf_counter()
+    bev = renderer or BevRenderer(route.net_path)
+    drv, ctl = ExpertDriver(), TwoStageController()
+    drv.reset(route)
+    ctl.reset()
+    pert = Perturber(config.perturbation, route_rng(config.seed, route.seed, route.route_id))
+    seg_steps = max(1, int(round(config.perturbation.segment_s / wc.step_length_s)))
+    rear_to_centre = wc.wheelbase_m + wc.front_overhang_m - 0.5 * wc.ego_length_m
+    bufs: dict[str, list] = {k: [] for k in ("bev", "speed", "command", "path", "speed_wps")}
+    status, collision, n_pert = "Failed: route_timeout", "", 0
+    session = WorldSession(route, wc)
+    try:
+        snap = session.reset()
+        plan = session.plan
+        cap_steps = int((config.max_time_s + config.time_per_m_s * plan.length_m)
+                        / wc.step_length_s)
+        still, step = 0, 0
+        for step in range(cap_steps):
+            route_s = float(snap.extra.get("route_s_m", 0.0))
+            if route_s >= max(0.99 * plan.length_m, plan.length_m - config.done_margin_m):
+                status = "Completed"
+                break
+            wp = drv.plan_waypoints(snap, plan)
+            if step % config.every == 0:
+                bufs["bev"].append(bev.render(snap))
+                bufs["speed"].append(snap.ego.speed_mps)
+                bufs["command"].append(int(plan.command_at(route_s)))
+                bufs["path"].append(wp.path_m)
+                bufs["speed_wps"].append(wp.speed_m)
+            nxt, _ = ctl.step(snap.ego, wp, wc.step_length_s)
+            # perturb right before a sampled step, so the next sample sees the new state
+            if config.perturb and step % seg_steps == seg_steps - 1 and \
+                    (step + 1) % config.every == 0:
+                nxt, kind = pert.maybe(nxt, snap, route_s, plan.length_m)
+                n_pert += bool(kind)
+            snap = session.step(nxt)
+            collision = ego_collision(snap, rear_to_centre)
+            if collision:
+                status = "Failed: collision"
+                break
+            still = still + 1 if snap.ego.speed_mps < 0.1 else 0
+            if still * wc.step_length_s >= config.blocked_s:
+                status = "Failed: agent_blocked"
+                break
+        steps, sim_t = step, float(snap.time_s)
+    finally:
+        session.close()
+    n = len(bufs["speed"])
+    arrays = {
+        "bev": np.asarray(bufs["bev"], dtype=np.uint8).reshape((n,) + tuple(bev.spec.shape)),
+        "speed": np.asarray(bufs["speed"], dtype=np.float32).reshape(n),
+        "command": np.asarray(bufs["command"], dtype=np.int64).reshape(n),
+        "path": np.asarray(bufs["path"], dtype=np.float32).reshape(n, N_PATH, 2),
+        "speed_wps": np.asarray(bufs["speed_wps"], dtype=np.float32).reshape(n, N_SPEED, 2),
+        "route_id": np.asarray([route.route_id] * n, dtype=str).reshape(n),
+        "town": np.asarray([route.town] * n, dtype=str).reshape(n),
+    }
+    return RouteData(route.route_id, route.town, status, arrays, steps, sim_t,
+                     time.perf_counter() - t0, n_pert, collision)

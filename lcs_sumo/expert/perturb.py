@@ -1,0 +1,87 @@
+"""Ego-state perturbations for data collection: the expert's labels from a perturbed state
+teach recovery (lateral offset, heading error, speed error).
+
+Deterministic: one numpy Generator per route, seeded from the collection seed, the route's
+seed and a CRC of its id; the draw sequence does not depend on whether a draw was applied.
+"""
+
+from __future__ import annotations
+
+import math
+import zlib
+from dataclasses import dataclass
+
+import numpy as np
+
+from lcs_sumo.world.snapshot import EgoState
+
+KINDS = ("lateral", "heading", "speed")
+
+
+@dataclass(frozen=True)
+class PerturbConfig:
+    """prob: chance per segment of segment_s [s]; lateral_m [m], heading_deg [deg] and
+    speed_mps [m/s] are (min, max) magnitudes with a random sign; clear_m [m]: no other
+    actor may be this close to the perturbed ego; min_speed_mps [m/s]: only perturb a moving
+    ego; end_margin_m [m]: none this close to the route end."""
+
+    prob: float = 0.35
+    segment_s: float = 6.0
+    lateral_m: tuple[float, float] = (0.5, 2.0)
+    heading_deg: tuple[float, float] = (5.0, 15.0)
+    speed_mps: tuple[float, float] = (1.5, 4.0)
+    clear_m: float = 9.0
+    min_speed_mps: float = 1.0
+    end_margin_m: float = 25.0
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.prob <= 1.0:
+            raise ValueError(f"expected perturbation prob in [0, 1], got {self.prob}")
+        if not self.segment_s > 0:
+            raise ValueError(f"expected segment_s > 0 [s], got {self.segment_s}")
+
+
+def route_rng(seed: int, route_seed: int, route_id: str) -> np.random.Generator:
+    return np.random.default_rng([int(seed) & 0xFFFFFFFF, int(route_seed) & 0xFFFFFFFF,
+                                  zlib.crc32(route_id.encode())])
+
+
+class Perturber:
+    """``maybe(ego, snapshot, route_s_m, route_len_m) -> (EgoState, kind or '')`` once per
+    segment; call it at every segment boundary (the collector does so)."""
+
+    def __init__(self, config: PerturbConfig, rng: np.random.Generator):
+        self.config = config
+        self.rng = rng
+
+    def maybe(self, ego: EgoState, snap, route_s_m: float, route_len_m: float
+              ) -> tuple[EgoState, str]:
+        c, r = self.config, self.rng
+        u, k, mag, sign = r.random(), int(r.integers(3)), r.random(), 1.0 if r.random() < 0.5 else -1.0
+        if u >= c.prob or ego.speed_mps < c.min_speed_mps:
+            return ego, ""
+        if route_s_m > route_len_m - c.end_margin_m or str(snap.ego_lane_id).startswith(":"):
+            return ego, ""
+        kind = KINDS[k]
+        if kind == "lateral":
+            d = sign * (c.lateral_m[0] + mag * (c.lateral_m[1] - c.lateral_m[0]))
+            new = EgoState(ego.x_m - d * math.sin(ego.yaw_rad), ego.y_m + d * math.cos(ego.yaw_rad),
+                           ego.yaw_rad, ego.speed_mps, ego.steer_rad)
+        elif kind == "heading":
+            d = sign * math.radians(c.heading_deg[0] + mag * (c.heading_deg[1] - c.heading_deg[0]))
+            new = EgoState(ego.x_m, ego.y_m, ego.yaw_rad + d, ego.speed_mps, ego.steer_rad)
+        else:
+            d = sign * (c.speed_mps[0] + mag * (c.speed_mps[1] - c.speed_mps[0]))
+            new = EgoState(ego.x_m, ego.y_m, ego.yaw_rad, max(ego.speed_mps + d, 0.0),
+                           ego.steer_rad)
+        if not self._clear(new, snap):
+            return ego, ""
+        return new, kind
+
+    def _clear(self, ego: EgoState, snap) -> bool:
+        for actors in (snap.vehicles, snap.persons):
+            if len(actors):
+                d = np.hypot(*(np.asarray(actors.xy_m, dtype=np.float64) - (ego.x_m, ego.y_m)).T)
+                if float(d.min()) < self.config.clear_m:
+                    return False
+        return True
