@@ -36,6 +36,9 @@ def main(argv: list[str] | None = None) -> int:
 
     torch.set_num_threads(max(1, args.threads))
     ck = load_checkpoint(args.ckpt)
+    if ck.summary.get("complete") is False:
+        print(f"warning: {args.ckpt} is a partial checkpoint (training stopped after epoch "
+              f"{ck.summary.get('epochs_run')})", file=sys.stderr)
     data = load_expert_data(args.data, verify=not args.no_verify)
     if ck.data_sha256 and ck.data_sha256 != data.sha256:
         print(f"warning: {args.data} is not the dataset {args.ckpt} was trained on "

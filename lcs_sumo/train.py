@@ -60,8 +60,12 @@ def main(argv: list[str] | None = None) -> int:
     print(f"loaded {len(data)} samples from {args.data} "
           f"({data.bev_store.nbytes / 2**20:.0f} MiB bev{' bit-packed' if data.packed else ''})",
           file=sys.stderr)
+    def save_partial(model, partial: dict) -> None:  # keep the last finished epoch
+        save_checkpoint(args.out, model, data.sha256, {**partial, "data_dir": str(args.data)})
+
     try:
-        model, summary = train_policy(data, cfg, model_cfg, progress=not args.quiet)
+        model, summary = train_policy(data, cfg, model_cfg, progress=not args.quiet,
+                                      on_epoch=save_partial)
     except ValueError as exc:
         raise InputFileError(str(exc)) from None
     summary["data_dir"] = str(args.data)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -73,25 +74,56 @@ def _lr_lambda(total: int, warmup: int):
 
 @torch.no_grad()
 def evaluate_loss(model: DrivingPolicy, data: ExpertData, idx: np.ndarray, cfg: TrainConfig,
-                  batch_size: int = 256) -> float | None:
-    """Mean weighted loss with the recorded commands (no dropout); None when idx is empty."""
+                  batch_size: int = 256, null_command: bool = False) -> float | None:
+    """Mean weighted loss with the recorded commands (or all null with ``null_command``);
+    None when idx is empty."""
     if len(idx) == 0:
         return None
     model.eval()
     total, n = 0.0, 0
     for start in range(0, len(idx), batch_size):
         b = data.batch(idx[start:start + batch_size])
-        loss, _, _ = waypoint_loss(model, b, b["command"], cfg.w_path, cfg.w_speed)
+        cmd = torch.zeros_like(b["command"]) if null_command else b["command"]
+        loss, _, _ = waypoint_loss(model, b, cmd, cfg.w_path, cfg.w_speed)
         total += float(loss) * len(b["speed"])
         n += len(b["speed"])
     return total / n
 
 
 def train_policy(data: ExpertData, cfg: TrainConfig, model_cfg: PolicyConfig | None = None,
-                 progress: bool = True) -> tuple[DrivingPolicy, dict]:
-    """Train on the training routes of ``data``; returns (model in eval mode, summary dict)."""
-    torch.manual_seed(cfg.seed)
+                 progress: bool = True,
+                 on_epoch: Callable[[DrivingPolicy, dict], None] | None = None,
+                 ) -> tuple[DrivingPolicy, dict]:
+    """Train on the training routes of ``data``; returns (model in eval mode, summary dict).
+
+    ``on_epoch(model, partial_summary)`` runs after every epoch (the CLI saves a checkpoint
+    there, so an interrupted run keeps its last finished epoch).
+    """
+    was_deterministic = torch.are_deterministic_algorithms_enabled()
     torch.use_deterministic_algorithms(True, warn_only=True)
+    try:
+        return _train(data, cfg, model_cfg, progress, on_epoch)
+    finally:
+        torch.use_deterministic_algorithms(was_deterministic)
+
+
+def _summary(model: DrivingPolicy, cfg: TrainConfig, data: ExpertData, history: list[dict],
+             step: int, wall: float, n_seen: int, n_train: int, n_val: int,
+             val_routes: list[str], complete: bool) -> dict:
+    return {
+        "train_config": asdict(cfg), "model_config": model.config.to_dict(),
+        "epochs_run": len(history), "steps": step, "history": list(history),
+        "wall_time_s": wall, "samples_per_s": n_seen / wall if wall > 0 else 0.0,
+        "n_samples": len(data), "n_train": n_train, "n_val": n_val,
+        "val_routes": val_routes, "n_parameters": model.num_parameters(),
+        "torch_version": torch.__version__, "torch_threads": torch.get_num_threads(),
+        "complete": complete,
+    }
+
+
+def _train(data: ExpertData, cfg: TrainConfig, model_cfg: PolicyConfig | None, progress: bool,
+           on_epoch: Callable[[DrivingPolicy, dict], None] | None) -> tuple[DrivingPolicy, dict]:
+    torch.manual_seed(cfg.seed)
     val_routes = split_routes(data.route_id, cfg.val_frac, cfg.seed)
     train_idx, val_idx = split_indices(data, val_routes)
     if len(train_idx) == 0:
@@ -136,21 +168,23 @@ def train_policy(data: ExpertData, cfg: TrainConfig, model_cfg: PolicyConfig | N
         if n_ep == 0:
             break
         val = evaluate_loss(model, data, val_idx, cfg)
-        history.append({"epoch": epoch, "train_loss": sums[0] / n_ep,
-                        "train_path_loss": sums[1] / n_ep, "train_speed_loss": sums[2] / n_ep,
-                        "val_loss": val, "steps": step})
+        val_null = evaluate_loss(model, data, val_idx, cfg, null_command=True)
+        history.append({"epoch": epoch, "train_loss": float(sums[0] / n_ep),
+                        "train_path_loss": float(sums[1] / n_ep),
+                        "train_speed_loss": float(sums[2] / n_ep),
+                        "val_loss": val, "val_loss_null_command": val_null, "steps": step})
+        if on_epoch is not None:
+            on_epoch(model, _summary(model, cfg, data, history, step, time.perf_counter() - t0,
+                                     n_seen, len(train_idx), len(val_idx), val_routes, False))
+            model.train()
         if progress:
             val_txt = "n/a" if val is None else f"{val:.4f}"
-            bar.write(f"epoch {epoch}: train {sums[0] / n_ep:.4f}  val {val_txt}")
+            null_txt = "n/a" if val_null is None else f"{val_null:.4f}"
+            bar.write(f"epoch {epoch}: train {sums[0] / n_ep:.4f}  val {val_txt}  "
+                      f"val(null command) {null_txt}")
     bar.close()
     wall = time.perf_counter() - t0
     model.eval()
-    summary = {
-        "train_config": asdict(cfg), "model_config": model.config.to_dict(),
-        "epochs_run": len(history), "steps": step, "history": history,
-        "wall_time_s": wall, "samples_per_s": n_seen / wall if wall > 0 else 0.0,
-        "n_samples": len(data), "n_train": int(len(train_idx)), "n_val": int(len(val_idx)),
-        "val_routes": val_routes, "n_parameters": model.num_parameters(),
-        "torch_version": torch.__version__, "torch_threads": torch.get_num_threads(),
-    }
+    summary = _summary(model, cfg, data, history, step, wall, n_seen, len(train_idx),
+                       len(val_idx), val_routes, True)
     return model, summary
