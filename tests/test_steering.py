@@ -338,3 +338,18 @@ def test_openloop_and_latents_cli(tmp_path):
     assert latents_main(["--ckpt", str(ck), "--data", str(data_dir), "--out", str(png)]) == 0
     assert png.read_bytes()[:4] == b"\x89PNG"
     assert json.loads(png.with_suffix(".json").read_text())["n"] == 10
+
+
+def test_measure_latency_interleaved_and_restores_threads(reg):
+    from lcs_sumo.evaluate.driver import Driver
+    from lcs_sumo.policy.latency import latency_ratios, measure_latency
+
+    m = DrivingPolicy(PolicyConfig(hidden=16, n_heads=2)).eval()
+    assert isinstance(PolicyDriver(m, reg.create("none")), Driver)
+    before = torch.get_num_threads()
+    ms = measure_latency(m, {n: reg.create(n) for n in ["none", "cfg_action", "lcs"]}, n=20,
+                         threads=1, batched_cfg=True, warmup=3)
+    assert torch.get_num_threads() == before
+    assert set(ms) == {"none", "cfg_action", "lcs"} and all(v > 0 for v in ms.values())
+    ratios = latency_ratios(ms)
+    assert set(ratios) == {"lcs/none", "cfg_action/none", "lcs/cfg_action"}
