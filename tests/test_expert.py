@@ -113,3 +113,25 @@ def test_pedestrian_on_the_path_stops_the_ego():
     ped = (40.0, 0.0, 1.57, 0.5, 0.5, 0.0)
     end = _closed_loop(plan, [], persons=[ped])
     assert end.x_m + 3.6 < 40.0 - 0.25 and end.speed_mps < 0.1
+
+
+# -- closed loop in SUMO: the expert must drive the smoke suite cleanly --------------------
+
+def _smoke_routes():
+    from lcs_sumo.routes.suite import load_suite
+
+    return load_suite("smoke")
+
+
+@pytest.mark.parametrize("route", _smoke_routes(), ids=lambda r: r.route_id)
+def test_expert_completes_smoke_route_without_infraction(route):
+    from lcs_sumo.evaluate.episode import EpisodeConfig, run_episode
+
+    drv = ExpertDriver()
+    res = run_episode(route, drv, EpisodeConfig())
+    assert res.status == "Completed", (res.status, [(i.kind, i.time_s, i.other)
+                                                    for i in res.infractions])
+    assert res.rc == 100.0
+    assert res.infractions == []
+    # cheap per decision: the expert is not the bottleneck of collection
+    assert res.wall_time_s / max(res.steps, 1) < 0.01

@@ -16,7 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.evaluate.driver import N_PATH, N_SPEED
+from lcs_sumo.commands import Command
+from lcs_sumo.evaluate.driver import N_PATH, N_SPEED, Observation
 from lcs_sumo.expert.driver import ExpertDriver
 from lcs_sumo.expert.perturb import PerturbConfig, Perturber, route_rng
 
@@ -24,18 +25,13 @@ from lcs_sumo.expert.perturb import PerturbConfig, Perturber, route_rng
 @dataclass(frozen=True)
 class CollectConfig:
     """every: sample every K simulation steps (5 -> 4 Hz at 0.05 s); seed: collection seed
-    (perturbations); perturb: on/off; max_time_s/time_per_m_s: episode cap [s] =
-    max_time_s + time_per_m_s * route length; blocked_s [s]: end when stopped that long;
-    done_margin_m [m]: route completed past 99 % and this close to its end (RC snaps to 100)."""
+    (perturbations); perturb: on/off. Episodes end as run_episode's do (EpisodeMonitor:
+    completion, terminal infractions, time cap) or at the first collision."""
 
     every: int = 5
     seed: int = 0
     perturb: bool = True
     perturbation: PerturbConfig = field(default_factory=PerturbConfig)
-    max_time_s: float = 60.0
-    time_per_m_s: float = 0.35
-    blocked_s: float = 60.0
-    done_margin_m: float = 10.0
 
     def __post_init__(self) -> None:
         if not (isinstance(self.every, int) and self.every >= 1):
@@ -115,64 +111,97 @@ def ego_collision(snap: Any, rear_to_centre_m: float) -> str:
     return ""
 
 
+def _on_road(static: Any, ego: Any, wc: Any, margin_m: float = 0.2,
+             ahead_s: tuple[float, ...] = (0.0, 0.5, 1.0)) -> bool:
+    """The ego box, grown by margin_m [m] on every side, lies on the drivable area now and
+    after ahead_s [s] of straight motion (a heading error must not aim it off the road)."""
+    from lcs_sumo.world.collision import box_corners
+
+    d = wc.wheelbase_m + wc.front_overhang_m - 0.5 * wc.ego_length_m
+    c, s = math.cos(ego.yaw_rad), math.sin(ego.yaw_rad)
+    pts = []
+    for t_s in ahead_s:
+        fwd = d + ego.speed_mps * t_s
+        pts.append(box_corners(ego.x_m + fwd * c, ego.y_m + fwd * s, ego.yaw_rad,
+                               wc.ego_length_m + 2 * margin_m, wc.ego_width_m + 2 * margin_m))
+    return bool(np.all(static.drivable.lookup(np.concatenate(pts).astype(np.float64))))
+
+
 def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
                 renderer: Any = None) -> RouteData:
-    """Run the expert on ``route`` once and return its samples (see module doc)."""
+    """Run the expert on ``route`` once and return its samples (see module doc).
+
+    Mirrors :func:`lcs_sumo.evaluate.episode.run_episode`: command from the monitor's
+    progress, observe, act, control, (perturb), simulate, monitor. The route ends at the
+    first collision (its samples are then dropped by the caller) or when run_episode's
+    would: completion, a terminal infraction or the time cap.
+    """
     from lcs_sumo.control import TwoStageController
+    from lcs_sumo.evaluate.episode import Privileged
     from lcs_sumo.observe.bev import BevRenderer
+    from lcs_sumo.world.monitors import EpisodeMonitor, MonitorConfig
     from lcs_sumo.world.session import WorldConfig, WorldSession
 
     wc = world_config or WorldConfig()
     t0 = time.perf_counter()
-    bev = renderer or BevRenderer(route.net_path)
+    bev_r = renderer or BevRenderer(route.net_path)
+    blank = np.zeros(bev_r.spec.shape, dtype=np.uint8)
     drv, ctl = ExpertDriver(), TwoStageController()
-    drv.reset(route)
-    ctl.reset()
     pert = Perturber(config.perturbation, route_rng(config.seed, route.seed, route.route_id))
     seg_steps = max(1, int(round(config.perturbation.segment_s / wc.step_length_s)))
     rear_to_centre = wc.wheelbase_m + wc.front_overhang_m - 0.5 * wc.ego_length_m
     bufs: dict[str, list] = {k: [] for k in ("bev", "speed", "command", "path", "speed_wps")}
-    status, collision, n_pert = "Failed: route_timeout", "", 0
-    session = WorldSession(route, wc)
+    status, collision, n_pert, steps, sim_t = "Failed: route_timeout", "", 0, 0, 0.0
+    world = WorldSession(route, wc)
     try:
-        snap = session.reset()
-        plan = session.plan
-        cap_steps = int((config.max_time_s + config.time_per_m_s * plan.length_m)
-                        / wc.step_length_s)
-        still, step = 0, 0
+        snap = world.reset()
+        plan = world.plan
+        monitor = EpisodeMonitor(plan, world.static, world.libsumo, wc.step_length_s,
+                                 MonitorConfig(), t0_s=snap.time_s)
+        ctl.reset()
+        drv.reset(route)
+        cap_steps = int(math.ceil(monitor.time_cap_s / wc.step_length_s)) + 2
         for step in range(cap_steps):
-            route_s = float(snap.extra.get("route_s_m", 0.0))
-            if route_s >= max(0.99 * plan.length_m, plan.length_m - config.done_margin_m):
-                status = "Completed"
-                break
-            wp = drv.plan_waypoints(snap, plan)
-            if step % config.every == 0:
-                bufs["bev"].append(bev.render(snap))
+            route_s = monitor.progress_m
+            command = int(plan.command_at(route_s))
+            sample = step % config.every == 0
+            bev = bev_r.render(snap) if sample else blank  # the expert never reads the BEV
+            obs = Observation(bev, float(snap.ego.speed_mps), Command(command),
+                              Privileged(snap, plan, route, route_s, step))
+            wp = drv.act(obs)
+            if sample:
+                bufs["bev"].append(bev)
                 bufs["speed"].append(snap.ego.speed_mps)
-                bufs["command"].append(int(plan.command_at(route_s)))
+                bufs["command"].append(command)
                 bufs["path"].append(wp.path_m)
                 bufs["speed_wps"].append(wp.speed_m)
             nxt, _ = ctl.step(snap.ego, wp, wc.step_length_s)
             # perturb right before a sampled step, so the next sample sees the new state
             if config.perturb and step % seg_steps == seg_steps - 1 and \
                     (step + 1) % config.every == 0:
-                nxt, kind = pert.maybe(nxt, snap, route_s, plan.length_m)
+                nxt, kind = pert.maybe(nxt, snap, route_s, plan.length_m,
+                                       lambda e: _on_road(world.static, e, wc))
                 n_pert += bool(kind)
-            snap = session.step(nxt)
-            collision = ego_collision(snap, rear_to_centre)
+            snap = world.step(nxt)
+            reason = monitor.update(snap)
+            steps = step + 1
+            cols = [i for i in monitor.infractions if i.kind.startswith("collision")]
+            collision = cols[0].other if cols else ego_collision(snap, rear_to_centre)
             if collision:
                 status = "Failed: collision"
                 break
-            still = still + 1 if snap.ego.speed_mps < 0.1 else 0
-            if still * wc.step_length_s >= config.blocked_s:
-                status = "Failed: agent_blocked"
+            if reason is not None:
+                status = f"Failed: {reason}"
                 break
-        steps, sim_t = step, float(snap.time_s)
+            if monitor.rc >= 100.0:
+                status = "Completed"
+                break
+        sim_t = steps * wc.step_length_s
     finally:
-        session.close()
+        world.close()
     n = len(bufs["speed"])
     arrays = {
-        "bev": np.asarray(bufs["bev"], dtype=np.uint8).reshape((n,) + tuple(bev.spec.shape)),
+        "bev": np.asarray(bufs["bev"], dtype=np.uint8).reshape((n,) + tuple(bev_r.spec.shape)),
         "speed": np.asarray(bufs["speed"], dtype=np.float32).reshape(n),
         "command": np.asarray(bufs["command"], dtype=np.int64).reshape(n),
         "path": np.asarray(bufs["path"], dtype=np.float32).reshape(n, N_PATH, 2),
@@ -181,4 +210,4 @@ def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
         "town": np.asarray([route.town] * n, dtype=str).reshape(n),
     }
     return RouteData(route.route_id, route.town, status, arrays, steps, sim_t,
-                     time.perf_counter() - t0, n_pert, collision)
+                     time.perf_counter() - t0, n_pert, collision or "")

@@ -72,6 +72,7 @@ class ExpertDriver:
         self._committed: set[int] = set()
         self._wait_s = 0.0
         self._last_t: float | None = None
+        self._persons_prev: dict[str, tuple[float, float, float]] = {}
         self.last: dict[str, Any] = {}
         if route is not None:
             try:
@@ -164,17 +165,25 @@ class ExpertDriver:
         obstacles += hz.vehicle_obstacles(path_w, step, head, front, half_w, vxy, vyaw, vl, vw,
                                           vv, p)
         per = snap.persons
+        ped_caution = None
         if len(per):
-            pxy = np.asarray(per.xy_m, dtype=np.float64)
-            pk = np.hypot(*(pxy - xy).T) < 50.0
-            obstacles += hz.person_obstacles(path_w, step, front, half_w, pxy[pk],
-                                             np.asarray(per.yaw_rad, dtype=np.float64)[pk],
-                                             np.asarray(per.speed_mps, dtype=np.float64)[pk], p)
+            pxy_all = np.asarray(per.xy_m, dtype=np.float64)
+            pk = np.nonzero(np.hypot(*(pxy_all - xy).T) < 50.0)[0]
+            pxy, pyaw = pxy_all[pk], np.asarray(per.yaw_rad, dtype=np.float64)[pk]
+            myaw, mv = self._person_motion([per.ids[i] for i in pk], pxy, pyaw,
+                                           np.asarray(per.speed_mps, dtype=np.float64)[pk],
+                                           float(snap.time_s))
+            obstacles += hz.person_obstacles(path_w, step, front, half_w, pxy, myaw, mv, p)
+            ped_caution = hz.crossing_caution(path_w, step, head, half_w, pxy, pyaw, myaw, mv, p)
         obstacles += self._junction_obstacles(view, snap, path_w, path_s, s_ego + front, v,
                                               length, vxy, vyaw, vv, dt)
 
         n_ahead = int(look) + 2
         v_des = view.v_des_ahead(s_ego, n_ahead)
+        if ped_caution is not None:  # slow down toward a person about to cross [m/s]
+            d_stop = np.maximum(ped_caution - front - np.arange(n_ahead), 0.0)
+            v_des = np.minimum(v_des, np.sqrt(p.caution_speed_mps ** 2
+                                              + 2.0 * c.profile.decel_mps2 * d_stop))
         dist = rollout(v, v_des, obstacles, c.idm)
         path_e = to_ego_frame(path_w, ego.x_m, ego.y_m, ego.yaw_rad)
         binding = min(obstacles, key=lambda o: o.gap_m - 3.0 * o.speed_mps, default=None)
@@ -222,6 +231,22 @@ class ExpertDriver:
         elif not yielding:
             self._wait_s = 0.0
         return out
+
+    def _person_motion(self, ids: list[str], xy: np.ndarray, yaw: np.ndarray, speed: np.ndarray,
+                       t_s: float) -> tuple[np.ndarray, np.ndarray]:
+        """Heading [rad] and speed [m/s] of persons from their last positions: scenario
+        walkers are moved by moveToXY and report speed 0."""
+        prev = self._persons_prev
+        myaw, mv = yaw.copy(), speed.copy()
+        for k, pid in enumerate(ids):
+            old = prev.get(pid)
+            if old is not None and 0.0 < t_s - old[2] <= 0.5:
+                vx, vy = (xy[k, 0] - old[0]) / (t_s - old[2]), (xy[k, 1] - old[1]) / (t_s - old[2])
+                sp = math.hypot(vx, vy)
+                if sp > 0.2 and sp > mv[k]:
+                    myaw[k], mv[k] = math.atan2(vy, vx), sp
+        self._persons_prev = {pid: (xy[k, 0], xy[k, 1], t_s) for k, pid in enumerate(ids)}
+        return myaw, mv
 
     @staticmethod
     def _link_state(snap: Any, j) -> str:

@@ -24,7 +24,9 @@ class HazardParams:
     ped_margin_m [m] for persons, ped_horizon_s [s] how far persons are extrapolated,
     yield_gap_s [s] time gap a crossing vehicle must leave, yield_horizon_s [s] how far
     crossing vehicles are extrapolated, conflict_m [m] distance that counts as a conflict,
-    yellow_decel_mps2 [m/s^2] deceleration that still stops for yellow."""
+    yellow_decel_mps2 [m/s^2] deceleration that still stops for yellow; a person within
+    caution_lat_m [m] of the corridor edge facing or walking across the path slows the ego
+    to caution_speed_mps [m/s] there."""
 
     veh_margin_m: float = 0.35
     ped_margin_m: float = 1.0
@@ -34,6 +36,8 @@ class HazardParams:
     conflict_m: float = 2.2
     yellow_decel_mps2: float = 3.5
     stop_gap_m: float = 1.5
+    caution_lat_m: float = 3.0
+    caution_speed_mps: float = 4.0
 
 
 def box_samples(xy_m: np.ndarray, yaw_rad: np.ndarray, length_m: np.ndarray,
@@ -165,3 +169,28 @@ def must_yield(conflict_m: np.ndarray, conflict_s_m: np.ndarray, front_s_m: floa
         if t_other < t_clear + p.yield_gap_s:
             return True
     return False
+
+
+def crossing_caution(path_m: np.ndarray, step_m: float, path_heading: np.ndarray,
+                     ego_half_w_m: float, xy, facing_yaw, move_yaw, speed,
+                     p: HazardParams) -> float | None:
+    """Arc length [m] from the rear axle of the nearest person close to the path who faces
+    across it (or walks toward it), else None."""
+    if len(xy) == 0:
+        return None
+    d2 = ((xy[:, None, :] - path_m[None]) ** 2).sum(-1)
+    idx = d2.argmin(axis=1)
+    near = np.sqrt(d2[np.arange(len(xy)), idx]) < ego_half_w_m + p.caution_lat_m
+    best = None
+    for k in np.nonzero(near)[0]:
+        i = int(idx[k])
+        if i == 0:  # closest to the ego itself: beside or behind
+            continue
+        across = abs(math.cos(float(facing_yaw[k]) - float(path_heading[i]))) < 0.6
+        to_path = path_m[i] - xy[k]
+        walking_in = speed[k] > 0.3 and (math.cos(float(move_yaw[k])) * to_path[0]
+                                         + math.sin(float(move_yaw[k])) * to_path[1]) > 0
+        if across or walking_in:
+            s = i * step_m
+            best = s if best is None else min(best, s)
+    return best

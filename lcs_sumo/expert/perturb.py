@@ -25,8 +25,8 @@ class PerturbConfig:
     actor may be this close to the perturbed ego; min_speed_mps [m/s]: only perturb a moving
     ego; end_margin_m [m]: none this close to the route end."""
 
-    prob: float = 0.35
-    segment_s: float = 6.0
+    prob: float = 0.5
+    segment_s: float = 5.0
     lateral_m: tuple[float, float] = (0.5, 2.0)
     heading_deg: tuple[float, float] = (5.0, 15.0)
     speed_mps: tuple[float, float] = (1.5, 4.0)
@@ -54,8 +54,9 @@ class Perturber:
         self.config = config
         self.rng = rng
 
-    def maybe(self, ego: EgoState, snap, route_s_m: float, route_len_m: float
-              ) -> tuple[EgoState, str]:
+    def maybe(self, ego: EgoState, snap, route_s_m: float, route_len_m: float,
+              valid=None) -> tuple[EgoState, str]:
+        """``valid(EgoState) -> bool`` (optional) vetoes states, e.g. off the drivable area."""
         c, r = self.config, self.rng
         u, k, mag, sign = r.random(), int(r.integers(3)), r.random(), 1.0 if r.random() < 0.5 else -1.0
         if u >= c.prob or ego.speed_mps < c.min_speed_mps:
@@ -63,20 +64,24 @@ class Perturber:
         if route_s_m > route_len_m - c.end_margin_m or str(snap.ego_lane_id).startswith(":"):
             return ego, ""
         kind = KINDS[k]
+        for sgn in (sign, -sign):  # the other side when the first one is vetoed
+            new = self._apply(ego, kind, sgn * mag)
+            if self._clear(new, snap) and (valid is None or valid(new)):
+                return new, kind
+        return ego, ""
+
+    def _apply(self, ego: EgoState, kind: str, u: float) -> EgoState:
+        """u in [-1, 1]: signed position within the configured magnitude range."""
+        c, sign, mag = self.config, math.copysign(1.0, u), abs(u)
         if kind == "lateral":
             d = sign * (c.lateral_m[0] + mag * (c.lateral_m[1] - c.lateral_m[0]))
-            new = EgoState(ego.x_m - d * math.sin(ego.yaw_rad), ego.y_m + d * math.cos(ego.yaw_rad),
-                           ego.yaw_rad, ego.speed_mps, ego.steer_rad)
-        elif kind == "heading":
+            return EgoState(ego.x_m - d * math.sin(ego.yaw_rad), ego.y_m + d * math.cos(ego.yaw_rad),
+                            ego.yaw_rad, ego.speed_mps, ego.steer_rad)
+        if kind == "heading":
             d = sign * math.radians(c.heading_deg[0] + mag * (c.heading_deg[1] - c.heading_deg[0]))
-            new = EgoState(ego.x_m, ego.y_m, ego.yaw_rad + d, ego.speed_mps, ego.steer_rad)
-        else:
-            d = sign * (c.speed_mps[0] + mag * (c.speed_mps[1] - c.speed_mps[0]))
-            new = EgoState(ego.x_m, ego.y_m, ego.yaw_rad, max(ego.speed_mps + d, 0.0),
-                           ego.steer_rad)
-        if not self._clear(new, snap):
-            return ego, ""
-        return new, kind
+            return EgoState(ego.x_m, ego.y_m, ego.yaw_rad + d, ego.speed_mps, ego.steer_rad)
+        d = sign * (c.speed_mps[0] + mag * (c.speed_mps[1] - c.speed_mps[0]))
+        return EgoState(ego.x_m, ego.y_m, ego.yaw_rad, max(ego.speed_mps + d, 0.0), ego.steer_rad)
 
     def _clear(self, ego: EgoState, snap) -> bool:
         for actors in (snap.vehicles, snap.persons):
