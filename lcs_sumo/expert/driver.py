@@ -16,6 +16,7 @@ import numpy as np
 
 from lcs_sumo.evaluate.driver import Observation, Waypoints
 from lcs_sumo.expert import hazards as hz
+from lcs_sumo.expert import predict as pr
 from lcs_sumo.expert.idm import IdmParams, Obstacle, rollout
 from lcs_sumo.expert.labels import BLEND_M, blended_path, path_waypoints, speed_waypoints, to_ego_frame
 from lcs_sumo.expert.planview import PlanView, ProfileParams
@@ -25,7 +26,8 @@ from lcs_sumo.expert.planview import PlanView, ProfileParams
 class ExpertConfig:
     """wheelbase_m [m] (the bicycle's), step_m [m] path resolution, blend_m [m] recovery
     blend length, yield_zone_m [m] distance to a junction entry within which the yield rule
-    runs, creep_after_s [s] waiting time after which the yield rule relaxes."""
+    runs, creep_after_s [s] waiting time after which the yield rule relaxes, predict_s [s]
+    horizon and predict_margin_m [m] box margin of the predicted-conflict check."""
 
     wheelbase_m: float = 2.7
     step_m: float = 0.5
@@ -33,6 +35,8 @@ class ExpertConfig:
     yield_zone_m: float = 30.0
     creep_after_s: float = 4.0
     near_m: float = 70.0
+    predict_s: float = 2.0
+    predict_margin_m: float = 0.3
     idm: IdmParams = field(default_factory=IdmParams)
     profile: ProfileParams = field(default_factory=ProfileParams)
     hazards: hz.HazardParams = field(default_factory=hz.HazardParams)
@@ -73,6 +77,7 @@ class ExpertDriver:
         self._wait_s = 0.0
         self._last_t: float | None = None
         self._persons_prev: dict[str, tuple[float, float, float]] = {}
+        self._veh_prev: dict[str, tuple[float, float]] = {}
         self.last: dict[str, Any] = {}
         if route is not None:
             try:
@@ -160,8 +165,11 @@ class ExpertDriver:
             vl = np.asarray(veh.length_m, dtype=np.float64)[keep]
             vw = np.asarray(veh.width_m, dtype=np.float64)[keep]
             vv = np.asarray(veh.speed_mps, dtype=np.float64)[keep]
+            vids = [veh.ids[i] for i in np.nonzero(keep)[0]]
         else:
             vxy = np.zeros((0, 2)); vyaw = vl = vw = vv = np.zeros(0)
+            vids = []
+        vrate, self._veh_prev = pr.yaw_rates(vids, vyaw, float(snap.time_s), self._veh_prev)
         obstacles += hz.vehicle_obstacles(path_w, step, head, front, half_w, vxy, vyaw, vl, vw,
                                           vv, p)
         per = snap.persons
@@ -185,6 +193,11 @@ class ExpertDriver:
             v_des = np.minimum(v_des, np.sqrt(p.caution_speed_mps ** 2
                                               + 2.0 * c.profile.decel_mps2 * d_stop))
         dist = rollout(v, v_des, obstacles, c.idm)
+        conflict = self._predicted_conflict(path_w, step, dist, ego, length, width, vxy, vyaw,
+                                            vrate, vl, vw, vv)
+        if conflict is not None:
+            obstacles.append(conflict)
+            dist = rollout(v, v_des, obstacles, c.idm)
         path_e = to_ego_frame(path_w, ego.x_m, ego.y_m, ego.yaw_rad)
         binding = min(obstacles, key=lambda o: o.gap_m - 3.0 * o.speed_mps, default=None)
         self.last = {"s_m": s_ego, "n_obstacles": len(obstacles),
@@ -231,6 +244,36 @@ class ExpertDriver:
         elif not yielding:
             self._wait_s = 0.0
         return out
+
+    def _predicted_conflict(self, path_w: np.ndarray, step: float, dist: np.ndarray, ego: Any,
+                            length: float, width: float, xy, yaw, rate, vl, vw, vv
+                            ) -> Obstacle | None:
+        """A stop short of where the planned motion would meet a vehicle within
+        predict_s [s] (vehicles behind the rear axle are left out: they must yield)."""
+        c = self.config
+        if len(xy) == 0:
+            return None
+        rel = xy - (ego.x_m, ego.y_m)
+        fwd = rel[:, 0] * math.cos(ego.yaw_rad) + rel[:, 1] * math.sin(ego.yaw_rad)
+        k = (np.hypot(rel[:, 0], rel[:, 1]) < 25.0) & (fwd > -1.0)
+        if not k.any():
+            return None
+        n_t = int(round(c.predict_s / 0.25))
+        d = np.concatenate([[0.0], dist[:n_t]])
+        t = 0.25 * np.arange(n_t + 1)
+        s = np.arange(len(path_w)) * step
+        px, py = np.interp(d, s, path_w[:, 0]), np.interp(d, s, path_w[:, 1])
+        i1 = np.minimum((d / step).astype(int) + 1, len(path_w) - 1)
+        i0 = np.maximum(i1 - 1, 0)
+        pyaw = np.arctan2(path_w[i1, 1] - path_w[i0, 1], path_w[i1, 0] - path_w[i0, 0])
+        pyaw[0] = ego.yaw_rad
+        off = 0.5 * (length - c.wheelbase_m)  # rear axle -> box centre [m]
+        centre = np.stack([px + off * np.cos(pyaw), py + off * np.sin(pyaw)], 1)
+        hit = pr.first_conflict_s(centre, pyaw, t, length, width, xy[k], yaw[k], rate[k],
+                                  vl[k], vw[k], vv[k], c.predict_margin_m)
+        if hit < 0:
+            return None
+        return Obstacle(max(float(d[hit]) - 1.0, 0.0), 0.0, 0.5, "predicted")
 
     def _person_motion(self, ids: list[str], xy: np.ndarray, yaw: np.ndarray, speed: np.ndarray,
                        t_s: float) -> tuple[np.ndarray, np.ndarray]:
