@@ -25,17 +25,23 @@ from lcs_sumo.expert.perturb import PerturbConfig, Perturber, route_rng
 @dataclass(frozen=True)
 class CollectConfig:
     """every: sample every K simulation steps (5 -> 4 Hz at 0.05 s); seed: collection seed
-    (perturbations); perturb: on/off. Episodes end as run_episode's do (EpisodeMonitor:
+    (perturbations); perturb: on/off; once the ego has stood still for still_after_s [s],
+    only every still_thin-th sample is kept (long red lights and blocked routes would
+    otherwise flood the set with identical frames). Episodes end as run_episode's do (EpisodeMonitor:
     completion, terminal infractions, time cap) or at the first collision."""
 
     every: int = 5
     seed: int = 0
     perturb: bool = True
     perturbation: PerturbConfig = field(default_factory=PerturbConfig)
+    still_after_s: float = 5.0
+    still_thin: int = 4
 
     def __post_init__(self) -> None:
         if not (isinstance(self.every, int) and self.every >= 1):
             raise ValueError(f"expected every >= 1 (steps), got {self.every!r}")
+        if not (isinstance(self.still_thin, int) and self.still_thin >= 1):
+            raise ValueError(f"expected still_thin >= 1, got {self.still_thin!r}")
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -161,10 +167,13 @@ def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
         ctl.reset()
         drv.reset(route)
         cap_steps = int(math.ceil(monitor.time_cap_s / wc.step_length_s)) + 2
+        still_s = 0.0
         for step in range(cap_steps):
             route_s = monitor.progress_m
             command = int(plan.command_at(route_s))
-            sample = step % config.every == 0
+            still_s = still_s + wc.step_length_s if snap.ego.speed_mps < 0.1 else 0.0
+            every = config.every * (config.still_thin if still_s > config.still_after_s else 1)
+            sample = step % every == 0
             bev = bev_r.render(snap) if sample else blank  # the expert never reads the BEV
             obs = Observation(bev, float(snap.ego.speed_mps), Command(command),
                               Privileged(snap, plan, route, route_s, step))
