@@ -4,9 +4,12 @@ Runs the privileged expert over every route of a suite, keeps a sample every K s
 (default 5 = 4 Hz) and writes one shard per route (docs/ARCHITECTURE.md, Dataset):
 ``DIR/shard_<route index>.npz`` + ``DIR/manifest.json``. Shards and the manifest are written
 atomically (tmp file + os.replace), the manifest after every shard, so an interrupted
-collection resumes: routes in ``done_routes`` are skipped. A route that ends in a collision
-is marked done with its status but contributes no samples; other failures (blocked,
-timeout, a SUMO crash) keep the samples gathered up to that point. Deterministic by seed.
+collection resumes: routes in ``done_routes`` are skipped. A route ends at its first
+collision (box contact with a vehicle or person, or a non-junction SUMO report) and is then
+marked done with its status but contributes no samples; other failures (blocked, timeout,
+off-road, a SUMO crash) keep the samples gathered up to that point. ``route_status`` in the
+manifest records each route's status, sample count, perturbations and monitor infractions.
+Deterministic by seed.
 """
 
 from __future__ import annotations
@@ -77,11 +80,12 @@ def _collect_one(job: tuple) -> dict[str, Any]:
         return {"idx": idx, "route_id": route.route_id, "status": data.status,
                 "arrays": data.arrays, "steps": data.steps, "sim_time_s": data.sim_time_s,
                 "wall_time_s": data.wall_time_s, "perturbations": data.perturbations,
-                "collision": data.collision, "error": ""}
+                "collision": data.collision, "infractions": data.infractions, "error": ""}
     except Exception as exc:  # a crashed route becomes a recorded status, not a dead run
         return {"idx": idx, "route_id": route.route_id, "status": f"Crashed: {exc}",
                 "arrays": None, "steps": 0, "sim_time_s": 0.0, "wall_time_s": 0.0,
-                "perturbations": 0, "collision": "", "error": traceback.format_exc()}
+                "perturbations": 0, "collision": "", "infractions": [],
+                "error": traceback.format_exc()}
 
 
 def collect(suite: str, out: str | Path, config: Any = None, limit: int | None = None,
@@ -163,7 +167,7 @@ def _store(out: Path, manifest: dict[str, Any], res: dict[str, Any], log) -> Non
         "status": status, "n": int(len(arrays["speed"])) if keep else 0, "kept": keep,
         "steps": res["steps"], "sim_time_s": res["sim_time_s"],
         "wall_time_s": round(res["wall_time_s"], 3), "perturbations": res["perturbations"],
-        "collision": res["collision"]}
+        "collision": res["collision"], "infractions": res.get("infractions", [])}
     if rid not in manifest["done_routes"]:
         manifest["done_routes"].append(rid)
     write_manifest(out, manifest)

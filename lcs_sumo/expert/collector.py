@@ -60,6 +60,7 @@ class RouteData:
     wall_time_s: float = 0.0
     perturbations: int = 0
     collision: str = ""
+    infractions: list = field(default_factory=list)
 
     @property
     def n(self) -> int:
@@ -92,9 +93,15 @@ def box_overlaps(ego_c: np.ndarray, others: np.ndarray) -> np.ndarray:
 
 
 def ego_collision(snap: Any, rear_to_centre_m: float) -> str:
-    """Id of an actor the ego touches ('' if none): SUMO's report, else box overlap."""
+    """Id of an actor the ego touches ('' if none): SUMO's report, else box overlap.
+
+    SUMO's 'junction' reports are skipped: for the moved ego SUMO uses its own shape along
+    the matched internal lane, and it reports contacts there while the boxes are ~1 m apart
+    (seen on ped_grid/grid_tls double turn lanes); the box test below still catches real ones.
+    """
     for col in snap.sumo_collisions:
-        return col[1] if col[0] == "ego" else col[0]
+        if str(col[2]).lower() != "junction":
+            return col[1] if col[0] == "ego" else col[0]
     e = snap.ego
     if e.speed_mps < 0.1:
         return ""  # Bench2Drive ignores contacts while the ego stands
@@ -140,7 +147,10 @@ def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
     Mirrors :func:`lcs_sumo.evaluate.episode.run_episode`: command from the monitor's
     progress, observe, act, control, (perturb), simulate, monitor. The route ends at the
     first collision (its samples are then dropped by the caller) or when run_episode's
-    would: completion, a terminal infraction or the time cap.
+    would: completion, a terminal infraction or the time cap. "Collision" here means
+    contact with a vehicle or person (:func:`ego_collision`); leaving the drivable area
+    (the monitor's collision_layout) is logged in the status record but keeps the samples,
+    whose labels lead back to the lane.
     """
     from lcs_sumo.control import TwoStageController
     from lcs_sumo.evaluate.episode import Privileged
@@ -158,6 +168,7 @@ def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
     rear_to_centre = wc.wheelbase_m + wc.front_overhang_m - 0.5 * wc.ego_length_m
     bufs: dict[str, list] = {k: [] for k in ("bev", "speed", "command", "path", "speed_wps")}
     status, collision, n_pert, steps, sim_t = "Failed: route_timeout", "", 0, 0, 0.0
+    infractions: list = []
     world = WorldSession(route, wc)
     try:
         snap = world.reset()
@@ -194,8 +205,7 @@ def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
             snap = world.step(nxt)
             reason = monitor.update(snap)
             steps = step + 1
-            cols = [i for i in monitor.infractions if i.kind.startswith("collision")]
-            collision = cols[0].other if cols else ego_collision(snap, rear_to_centre)
+            collision = ego_collision(snap, rear_to_centre)
             if collision:
                 status = "Failed: collision"
                 break
@@ -206,6 +216,7 @@ def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
                 status = "Completed"
                 break
         sim_t = steps * wc.step_length_s
+        infractions = list(monitor.infractions)
     finally:
         world.close()
     n = len(bufs["speed"])
@@ -219,4 +230,5 @@ def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
         "town": np.asarray([route.town] * n, dtype=str).reshape(n),
     }
     return RouteData(route.route_id, route.town, status, arrays, steps, sim_t,
-                     time.perf_counter() - t0, n_pert, collision or "")
+                     time.perf_counter() - t0, n_pert, collision or "",
+                     [(i.kind, round(float(i.time_s), 2), str(i.other)) for i in infractions])

@@ -34,14 +34,45 @@ class ProfileParams:
     """Speed profile: speed_cap_mps [m/s] overall cap, junction_cap_mps [m/s] inside
     junctions, a_lat_mps2 [m/s^2] allowed lateral acceleration in curves, decel_mps2 [m/s^2]
     comfortable deceleration used to slow down ahead of curves, smooth_m [m] curvature
-    smoothing window."""
+    smoothing window, min_speed_mps [m/s] floor of the profile, max_curvature_1pm [1/m]:
+    sharper corners of the centreline are rounded (the car's turning circle is ~3.9 m)."""
 
     speed_cap_mps: float = 13.9
     junction_cap_mps: float = 9.0
     a_lat_mps2: float = 2.0
     decel_mps2: float = 1.5
     smooth_m: int = 5
-    min_speed_mps: float = 3.0
+    min_speed_mps: float = 2.5
+    max_curvature_1pm: float = 0.2
+
+
+def menger_curvature(p: np.ndarray) -> np.ndarray:
+    """Unsigned curvature [1/m] at each interior point of a polyline (0 at the ends)."""
+    a, b, c = p[:-2], p[1:-1], p[2:]
+    cross = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
+    den = (np.hypot(*(b - a).T) * np.hypot(*(c - b).T) * np.hypot(*(c - a).T))
+    k = 2.0 * np.abs(cross) / np.maximum(den, 1e-9)
+    return np.concatenate([[0.0], k, [0.0]])
+
+
+def smooth_corners(poly_m: np.ndarray, max_curvature_1pm: float, iters: int = 300,
+                   grow: int = 2) -> np.ndarray:
+    """Round the corners of a 1 m polyline sharper than max_curvature_1pm [1/m] by local
+    Laplacian smoothing (corners are cut toward their inside); the rest is untouched."""
+    p = poly_m.copy()
+    if len(p) < 5:
+        return p
+    kernel = np.ones(2 * grow + 1)
+    for _ in range(iters):
+        bad = menger_curvature(p) > max_curvature_1pm
+        if not bad.any():
+            break
+        m = np.convolve(bad.astype(float), kernel, mode="same") > 0
+        m[0] = m[-1] = False
+        q = p.copy()
+        q[1:-1] = 0.5 * p[1:-1] + 0.25 * (p[:-2] + p[2:])
+        p[m] = q[m]
+    return p
 
 
 class PlanView:
@@ -60,6 +91,7 @@ class PlanView:
         self.s_m = np.asarray(plan.s_m, dtype=np.float64)
         if self.poly_m.ndim != 2 or self.poly_m.shape[1] != 2 or len(self.poly_m) < 2:
             raise ValueError(f"expected a plan polyline of shape (N>=2, 2), got {self.poly_m.shape}")
+        self.poly_m = smooth_corners(self.poly_m, p.max_curvature_1pm)
         self.length_m = float(self.s_m[-1])
         d = np.diff(self.poly_m, axis=0)
         head = np.arctan2(d[:, 1], d[:, 0])
