@@ -109,6 +109,9 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
         manifest = {"version": VERSION, "suite": str(suite), "bev_channels": list(BEV_CHANNELS),
                     "bev_shape": list(BevSpec().shape), "config": cfg, "shards": [],
                     "done_routes": [], "route_status": {}}
+    elif manifest.get("suite") != str(suite):
+        raise InputFileError(f"{out / MANIFEST}: expected suite '{manifest.get('suite')}' to "
+                             f"resume, got '{suite}' (use another --out)")
     elif manifest.get("config") != json.loads(json.dumps(cfg)):
         raise InputFileError(f"{out / MANIFEST}: expected the same collection config to resume, "
                              f"got {manifest.get('config')} vs {cfg}")
