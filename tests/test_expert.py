@@ -129,11 +129,6 @@ def test_expert_completes_smoke_route_without_infraction(route):
 
     drv = ExpertDriver()
     res = run_episode(route, drv, EpisodeConfig())
-    if route.scenario == "lead_brake" and res.status == "Failed: agent_blocked":
-        # world.scenarios.LeadBrake holds the lead at speed 0 for good on a one-lane road:
-        # nobody can finish. The expert's part is to stop behind it without touching it.
-        assert not [i for i in res.infractions if i.kind.startswith("collision")]
-        pytest.xfail("LeadBrake never releases its stopped lead (scenario, not the expert)")
     assert res.status == "Completed", (res.status, [(i.kind, i.time_s, i.other)
                                                     for i in res.infractions])
     assert res.rc == 100.0

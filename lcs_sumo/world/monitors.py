@@ -24,6 +24,10 @@ from lcs_sumo.world.static import StaticNet, is_internal
 RED = frozenset("rRu")
 
 
+#: Growth of both boxes [m] before a SUMO "junction" collision report is believed.
+JUNCTION_MARGIN_M = 0.3
+
+
 @dataclass(frozen=True)
 class MonitorConfig:
     """Thresholds. time_cap_s None -> 300 s + length / (10% of the route's speed limit)."""
@@ -172,8 +176,16 @@ class EpisodeMonitor:
                 for k in np.nonzero(hit)[0]:
                     contacts[actors.ids[k]] = kind
         persons = set(snap.persons.ids)
+        near: set[str] | None = None
         for collider, victim, typ in snap.sumo_collisions:
             other = victim if collider == "ego" else collider
+            if typ == "junction" and other not in contacts:
+                # SUMO's junction check fires for a moved ego ~1 m clear of the other car:
+                # believe it only if the boxes, grown by JUNCTION_MARGIN_M, touch.
+                if near is None:
+                    near = self._near_boxes(snap, cx, cy)
+                if other not in near:
+                    continue
             is_ped = other in persons or other.startswith(("ped", "scn_ped")) or "ped" in typ.lower()
             contacts.setdefault(other, "collision_pedestrian" if is_ped else "collision_vehicle")
         t = snap.time_s
@@ -188,6 +200,16 @@ class EpisodeMonitor:
                 continue
             self._hits.append((ego.x_m, ego.y_m))
             self._add(kind, snap, other)
+
+    @staticmethod
+    def _near_boxes(snap: Snapshot, cx: float, cy: float) -> set[str]:
+        """Ids of vehicles whose boxes touch the ego's when both grow by JUNCTION_MARGIN_M."""
+        v, m = snap.vehicles, 2.0 * JUNCTION_MARGIN_M
+        if not len(v):
+            return set()
+        hit = overlaps(cx, cy, snap.ego.yaw_rad, snap.ego_length_m + m, snap.ego_width_m + m,
+                       v.xy_m, v.yaw_rad, v.length_m + m, v.width_m + m)
+        return {v.ids[k] for k in np.nonzero(hit)[0]}
 
     def _layout(self, snap: Snapshot, speed: float) -> None:
         ego, lane = snap.ego, snap.ego_lane_id

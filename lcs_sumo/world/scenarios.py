@@ -106,13 +106,21 @@ class LeadBrake(ScenarioActor):
     def start(self, ego: Any) -> None:
         self.gap_m = float(self.params.get("gap_m", 20.0))
         self.decel = float(self.params.get("decel_mps2", 6.0))
+        # After stopping, the lead waits hold_s [s] and drives on (as Bench2Drive's hard-brake
+        # lead does): a lead that never moves again would end every route as agent_blocked.
+        self.hold_steps = int(float(self.params.get("hold_s", 5.0)) / 0.05)
+        self.stopped_at: int | None = None
+        self.released = False
         s0 = float(self.plan.s_m[0]) + 3.0 + 4.0  # about the ego's front at reset
         self.ok = self._add_car("scn_lead", s0 + self.gap_m + 5.0)
         if self.ok:
             self.ls.vehicle.setColor("scn_lead", (255, 160, 0, 255))
 
     def update(self, step: int, route_s: float, ego: Any, ego_lane_id: str) -> None:
-        if not self.ok or self.triggered:
+        if not self.ok or self.released:
+            return
+        if self.triggered:
+            self._maybe_release(step)
             return
         lead_s = self._actor_s("scn_lead")
         if lead_s is None:
@@ -128,6 +136,23 @@ class LeadBrake(ScenarioActor):
             return
         gap = lead_s - 5.0 - (route_s + 2.3)  # lead rear to ego front
         self.ls.vehicle.setSpeed("scn_lead", max(0.0, ego.speed_mps + 0.5 * (self.gap_m - gap)))
+
+
+    def _maybe_release(self, step: int) -> None:
+        v = self.ls.vehicle
+        try:
+            speed = v.getSpeed("scn_lead")
+        except Exception:  # the lead left the simulation
+            self.released = True
+            return
+        if self.stopped_at is None:
+            if speed < 0.1:
+                self.stopped_at = step
+            return
+        if step - self.stopped_at >= self.hold_steps:
+            v.setSpeedMode("scn_lead", 31)
+            v.setSpeed("scn_lead", -1.0)  # back to SUMO's own car following
+            self.released = True
 
 
 class CutIn(ScenarioActor):

@@ -16,7 +16,7 @@ import numpy as np
 from lcs_sumo.errors import RouteFileError
 from lcs_sumo.world.static import StaticNet
 
-VEHICLES = {"none": 0, "light": 10, "medium": 30, "dense": 60}
+VEHICLES = {"none": 0, "light": 15, "medium": 40, "dense": 80}
 PEDESTRIANS = {"none": 0, "light": 4, "medium": 10, "dense": 20}
 REF_LANE_LENGTH_M = 12000.0  # a network with this much car lane gets the nominal counts
 RESPAWN_EVERY = 20  # steps between count checks (1 s at 0.05 s)
