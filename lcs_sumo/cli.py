@@ -19,6 +19,7 @@ def main_guard(main: Callable[[list[str] | None], int], argv: list[str] | None =
     except KeyboardInterrupt:
         print(f"{prog}: interrupted; finished results are kept", file=sys.stderr)
         return 130
-    except (FileNotFoundError, PermissionError, IsADirectoryError) as exc:
+    except (FileNotFoundError, PermissionError, IsADirectoryError, FileExistsError,
+            NotADirectoryError) as exc:  # e.g. --out naming an existing file
         print(f"error: {exc}", file=sys.stderr)
         return 2
