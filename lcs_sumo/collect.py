@@ -65,7 +65,9 @@ def load_manifest(out: Path) -> dict[str, Any] | None:
         m = json.loads(p.read_text())
     except json.JSONDecodeError as exc:
         raise InputFileError(f"{p}: expected a JSON manifest, got invalid JSON ({exc.msg})") from None
-    if not isinstance(m, dict) or m.get("version") != VERSION:
+    if not isinstance(m, dict):
+        raise InputFileError(f"{p}: expected a JSON object manifest, got {type(m).__name__}")
+    if m.get("version") != VERSION:
         raise InputFileError(f"{p}: expected manifest version {VERSION}, got {m.get('version')!r}")
     return m
 
@@ -102,6 +104,8 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
             raise InputFileError(f"expected --limit >= 1, got {limit}")
         routes = routes[:limit]
     out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise InputFileError(f"expected --out to be a directory, got the existing file '{out}'")
     out.mkdir(parents=True, exist_ok=True)
     cfg = config.to_dict()
     manifest = load_manifest(out)
