@@ -13,6 +13,7 @@ import hashlib
 import json
 import os
 import pickle
+import warnings
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -54,7 +55,9 @@ def safe_torch_load(path: str | Path, what: str = "checkpoint") -> dict:
     if not path.is_file():
         raise CheckpointError(f"expected a {what} file, got missing path {path}")
     try:
-        obj = torch.load(path, map_location="cpu", weights_only=True)
+        with warnings.catch_warnings():  # torch warns on foreign pickles before refusing them
+            warnings.simplefilter("ignore")
+            obj = torch.load(path, map_location="cpu", weights_only=True)
     except (RuntimeError, pickle.UnpicklingError, EOFError, zipfile.BadZipFile, OSError,
             ValueError, AttributeError, TypeError) as exc:
         msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
@@ -110,8 +113,9 @@ def load_checkpoint(path: str | Path) -> LoadedCheckpoint:
         model = DrivingPolicy(config)
         model.load_state_dict(obj["state_dict"])
     except (KeyError, TypeError, ValueError, RuntimeError) as exc:
-        msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        raise CheckpointError(f"{path}: checkpoint does not fit the model ({msg[:160]})") from None
+        # load_state_dict puts the missing/unexpected keys on later lines: keep them, one line
+        msg = " ".join(str(exc).split()) or type(exc).__name__
+        raise CheckpointError(f"{path}: checkpoint does not fit the model ({msg[:240]})") from None
     model.eval()
     return LoadedCheckpoint(model=model, config=config, data_sha256=str(obj.get("data_sha256", "")),
                             summary=dict(obj.get("summary") or {}), sha256=checkpoint_hash(path),
