@@ -11,6 +11,7 @@ import sys
 import warnings
 
 from lcs_sumo.cli import main_guard
+from lcs_sumo.errors import LcsError
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -27,6 +28,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    for flag, value in (("--batch-size", args.batch_size), ("--threads", args.threads)):
+        if value < 1:
+            raise LcsError(f"expected {flag} >= 1, got {value}")
+    from lcs_sumo.train import check_out_path
+
+    check_out_path(args.out, "--out")
     import torch
 
     from lcs_sumo.commands import Command

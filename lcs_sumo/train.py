@@ -36,6 +36,19 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def check_out_path(out: str, flag: str) -> None:
+    """Fail before any work when a file cannot be written at ``out``."""
+    p = Path(out)
+    if p.is_dir():
+        raise InputFileError(f"expected {flag} to be a file path, got the directory '{out}'")
+    for parent in p.parents:
+        if parent.exists():
+            if not parent.is_dir():
+                raise InputFileError(f"expected {flag} inside a directory, got '{out}' under "
+                                     f"the file '{parent}'")
+            break
+
+
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     import torch
@@ -47,6 +60,10 @@ def main(argv: list[str] | None = None) -> int:
 
     if args.threads < 1:
         raise InputFileError(f"expected --threads >= 1, got {args.threads}")
+    heads = PolicyConfig().n_heads
+    if args.hidden is not None and (args.hidden < 1 or args.hidden % heads):
+        raise InputFileError(f"expected --hidden >= 1 and divisible by {heads}, got {args.hidden}")
+    check_out_path(args.out, "--out")
     torch.set_num_threads(args.threads)
     try:
         cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, lr=args.lr,
