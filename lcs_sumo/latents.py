@@ -53,6 +53,9 @@ def separation_score(z, labels) -> float:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    for flag, value, low in (("--max-samples", args.max_samples, 0), ("--threads", args.threads, 1)):
+        if value < low:
+            raise InputFileError(f"expected {flag} >= {low}, got {value}")
     import matplotlib
 
     matplotlib.use("Agg")

@@ -57,6 +57,10 @@ def _table_for(ckpt: Path) -> Path:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    for flag, value, low in (("--batch-size", args.batch_size, 1), ("--threads", args.threads, 1),
+                             ("--max-samples", args.max_samples, 0)):
+        if value < low:
+            raise InputFileError(f"expected {flag} >= {low}, got {value}")
     import numpy as np
     import torch
 
