@@ -64,10 +64,12 @@ def main(argv: list[str] | None = None) -> int:
                     f"with {opts}")
         print(f"wrote {len(routes)} routes to {args.out}")
     elif args.cmd == "summary":
-        from lcs_sumo.routes.suite import load_suite
+        from lcs_sumo.routes.suite import check_routes, load_suite
         from lcs_sumo.routes.summary import format_summary, summarize
 
-        s = summarize(load_suite(args.routes))
+        routes = load_suite(args.routes)
+        check_routes(routes, args.routes)  # names the route and network on a bad edge
+        s = summarize(routes)
         print(json.dumps(s, indent=2) if args.json else format_summary(s))
     else:
         from lcs_sumo.paths import routes_dir

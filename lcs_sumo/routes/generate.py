@@ -111,9 +111,13 @@ def generate_routes(net_path: str | Path, n: int, seed: int, town: str | None = 
     town = town or net_path.name.split(".")[0]
     prefix = prefix or f"{town}_{split}"
     rng = random.Random(f"{seed}:{town}:{split}")
-    starts = [e for e in net.getEdges() if netinfo.drivable(e) and netinfo.successors(e)]
-    if not starts:
+    drivable = [e for e in net.getEdges() if netinfo.drivable(e)]
+    if not drivable:
         raise NetworkError(f"expected passenger-drivable edges in '{net_path}', got none")
+    starts = [e for e in drivable if netinfo.successors(e)]
+    if not starts:
+        raise NetworkError(f"expected junctions joining passenger edges in '{net_path}', got "
+                           f"{len(drivable)} drivable edge(s) with no successors")
     has_crossings = any(e.getFunction() == "crossing" for e in net.getEdges())
     used = set(exclude or ())
     out: list[RouteSpec] = []

@@ -172,6 +172,21 @@ def load_suite(name_or_path: str | os.PathLike) -> list[RouteSpec]:
     return specs
 
 
+def check_routes(routes: list[RouteSpec], source: str | os.PathLike = "") -> None:
+    """Plan every route on its network (cheap: ~1 ms a route), so a route whose town, network
+    or edges are wrong fails with one line before any simulation starts."""
+    from lcs_sumo.errors import LcsError
+
+    where = f"{source}: " if str(source) else ""
+    for r in routes:
+        try:
+            r.plan()
+        except LcsError as exc:
+            net = r.net or f"town '{r.town}'"
+            raise RouteFileError(f"{where}route '{r.route_id}' cannot be planned on {net}: "
+                                 f"{exc}") from None
+
+
 def write_suite(routes: list[RouteSpec], path: str | os.PathLike, header: str = "") -> Path:
     """Write routes as a suite file; ``header`` becomes an XML comment at the top."""
     path = Path(path)
