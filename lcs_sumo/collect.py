@@ -95,7 +95,7 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
     """Collect (or resume) a data set; returns the final manifest."""
     from lcs_sumo.expert.collector import CollectConfig
     from lcs_sumo.observe.bev import BEV_CHANNELS, BevSpec
-    from lcs_sumo.routes.suite import load_suite
+    from lcs_sumo.routes.suite import check_routes, load_suite
 
     config = config or CollectConfig()
     routes = load_suite(suite)
@@ -103,6 +103,7 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
         if limit < 1:
             raise InputFileError(f"expected --limit >= 1, got {limit}")
         routes = routes[:limit]
+    check_routes(routes, suite)  # bad edges/town fail now instead of as Crashed routes
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise InputFileError(f"expected --out to be a directory, got the existing file '{out}'")

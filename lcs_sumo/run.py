@@ -88,7 +88,7 @@ def suite_label(name: str) -> str:
 
 
 def load_routes(args: argparse.Namespace) -> list[Any]:
-    from lcs_sumo.routes.suite import load_suite
+    from lcs_sumo.routes.suite import check_routes, load_suite
 
     if not args.routes:
         raise LcsError("expected --routes SUITE (e.g. --routes town_all), got none")
@@ -99,6 +99,7 @@ def load_routes(args: argparse.Namespace) -> list[Any]:
         routes = routes[: args.limit]
     if not routes:
         raise LcsError(f"expected at least one route in suite '{args.routes}', got none")
+    check_routes(routes, args.routes)  # bad edges/town: one line now, not Crashed records later
     return routes
 
 
