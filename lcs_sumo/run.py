@@ -88,7 +88,7 @@ def suite_label(name: str) -> str:
 
 
 def load_routes(args: argparse.Namespace) -> list[Any]:
-    from lcs_sumo.routes.suite import check_routes, load_suite
+    from lcs_sumo.routes.suite import load_suite
 
     if not args.routes:
         raise LcsError("expected --routes SUITE (e.g. --routes town_all), got none")
@@ -99,7 +99,6 @@ def load_routes(args: argparse.Namespace) -> list[Any]:
         routes = routes[: args.limit]
     if not routes:
         raise LcsError(f"expected at least one route in suite '{args.routes}', got none")
-    check_routes(routes, args.routes)  # bad edges/town: one line now, not Crashed records later
     return routes
 
 
@@ -201,6 +200,9 @@ def plan(args: argparse.Namespace, variants: list[tuple[str, dict]], registry: A
     routes = load_routes(args)
     policies = resolve_policies(args)
     episode = episode_kwargs(args.decision_every, not args.no_media, args.time_cap_s)
+    from lcs_sumo.routes.suite import check_routes
+
+    check_routes(routes, args.routes)  # bad edges/town: one line now, not Crashed records later
     out = Path(args.out) if args.out else default_root / suite_label(args.routes)
     check_out_dir(out, args.resume)
     validate_policies(policies, variants, registry)
