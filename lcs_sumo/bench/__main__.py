@@ -1,0 +1,143 @@
+"""``python -m lcs_sumo.bench [--quick] [--json] [--out reports/bench]``: measure, print a table.
+
+Writes OUT/bench.json and OUT/bench.md. ``--quick`` shrinks every sample so the whole run
+stays under about 2 minutes; ``--json`` prints one JSON object instead of the table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from lcs_sumo.cli import main_guard
+from lcs_sumo.errors import CheckpointError
+
+VARIANTS = ("none", "cfg_action", "cfg_latent", "lcs")
+
+
+def _default_policy() -> tuple[list, Any, Any]:
+    from lcs_sumo.evaluate.tasks import PolicySpec
+    from lcs_sumo.policy.centroids import CentroidTable
+    from lcs_sumo.policy.checkpoint import load_checkpoint
+    from lcs_sumo.policy.driver import default_checkpoints
+
+    found = default_checkpoints(existing_only=True)
+    if not found:
+        raise CheckpointError("no shipped model under models/default/seed*/ (see "
+                              "models/default/MODEL_CARD.md for the commands that build it)")
+    seed, ck, tb = found[0]
+    loaded = load_checkpoint(ck)
+    table = CentroidTable.load(tb, loaded.sha256)
+    policies = [PolicySpec(s, str(c), str(t)) for s, c, t in found]
+    return policies, loaded.model, table
+
+
+def _latency(model: Any, table: Any, n: int) -> dict[str, Any]:
+    from lcs_sumo.policy.latency import latency_ratios, measure_latency
+    from lcs_sumo.steering.registry import SteeringRegistry
+
+    reg = SteeringRegistry()
+    variants = {v: reg.create(v) for v in VARIANTS}
+    out: dict[str, Any] = {}
+    for mode, batched in (("sequential", False), ("batched", True)):
+        ms = measure_latency(model, variants, n=n, threads=1, batched_cfg=batched, table=table)
+        out[mode] = {"latency_ms": ms, "ratios": latency_ratios(ms)}
+    return out
+
+
+def run_bench(quick: bool) -> dict[str, Any]:
+    from lcs_sumo.bench.closed_loop import bench_closed_loop
+    from lcs_sumo.bench.sim_step import bench_sim_step
+    from lcs_sumo.observe.benchmark import bench_bev
+    from lcs_sumo.towns import town_net_path
+
+    t0 = time.perf_counter()
+    policies, model, table = _default_policy()
+    res: dict[str, Any] = {
+        "date": time.strftime("%Y-%m-%d %H:%M:%S %Z"), "quick": quick,
+        "machine": f"{platform.node()} {platform.machine()} {platform.processor() or ''}".strip(),
+        "python": platform.python_version(),
+    }
+    import os
+
+    res["cpus"] = os.cpu_count()
+    lat = _latency(model, table, n=100 if quick else 300)
+    res["latency_ms"] = lat["sequential"]["latency_ms"]
+    res["ratios"] = lat["sequential"]["ratios"]
+    res["latency_batched_cfg"] = lat["batched"]
+    bev_net = town_net_path("spider_town")
+    res["bev"] = bench_bev(bev_net, n_vehicles=100, frames=200 if quick else 500)
+    res["sim_step"] = bench_sim_step(town_net_path("highway_town"), counts=(50, 100, 200),
+                                     steps=150 if quick else 400)
+    res["closed_loop"] = bench_closed_loop("town_all", n_routes=2 if quick else 6,
+                                           variants=list(VARIANTS), policies=policies,
+                                           n_seeds=len(policies))
+    res["bench_wall_s"] = time.perf_counter() - t0
+    return res
+
+
+def to_markdown(r: dict[str, Any]) -> str:
+    lines = [f"# lcs_sumo benchmark ({r['date']}, {r['machine']}, {r['cpus']} CPUs"
+             f"{', quick' if r['quick'] else ''})", "",
+             "## Decision latency [ms per decision, batch 1, 1 torch thread, median]", "",
+             "| CFG passes | " + " | ".join(VARIANTS) + " | lcs/none | cfg_action/none | "
+             "cfg_latent/none | lcs/cfg_action |", "|---" * (len(VARIANTS) + 5) + "|"]
+    for mode in ("sequential", "batched"):
+        d = r["latency_batched_cfg"] if mode == "batched" else {"latency_ms": r["latency_ms"],
+                                                               "ratios": r["ratios"]}
+        ms, ra = d["latency_ms"], d["ratios"]
+        lines.append(f"| {mode} | " + " | ".join(f"{ms[v]:.2f}" for v in VARIANTS) + " | "
+                     + " | ".join(f"{ra.get(k, float('nan')):.2f}" for k in (
+                         "lcs/none", "cfg_action/none", "cfg_latent/none", "lcs/cfg_action"))
+                     + " |")
+    b = r["bev"]
+    lines += ["", "## BEV render [ms per frame, 100 vehicles]", "",
+              f"mean {b['ms_per_frame_mean']:.3f}, p50 {b['ms_per_frame_p50']:.3f}, "
+              f"p95 {b['ms_per_frame_p95']:.3f}", "",
+              "## SUMO simulationStep [ms]", "", "| vehicles (target) | vehicles (mean) | p50 | "
+              "mean |", "|---|---|---|---|"]
+    for s in r["sim_step"]:
+        lines.append(f"| {s['vehicles_target']} | {s['vehicles_mean']:.0f} | "
+                     f"{s['step_ms_p50']:.3f} | {s['step_ms_mean']:.3f} |")
+    c = r["closed_loop"]
+    lines += ["", "## Closed loop (real SUMO + shipped policy, all four variants)", "",
+              "| workers | episodes | wall [s] | steps/s per worker | real-time factor per "
+              "worker |", "|---|---|---|---|---|"]
+    for run in c["runs"]:
+        lines.append(f"| {run['workers']} | {run['episodes']} | {run['wall_s']:.1f} | "
+                     f"{run['steps_per_s_per_worker']:.0f} | {run['rtf_per_worker']:.1f} |")
+    if "scaling_2_over_1" in c:
+        est = c["main_job_estimate_s"]
+        lines += ["", f"Scaling 2 workers / 1 worker: {c['scaling_2_over_1']:.2f}", "",
+                  f"Default main job (`python -m lcs_sumo.run --routes town_all`), extrapolated: "
+                  f"**{est / 60:.1f} min** ({c['main_job_basis']})."]
+    lines += ["", f"Benchmark wall time: {r['bench_wall_s']:.0f} s", ""]
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m lcs_sumo.bench", description=__doc__)
+    p.add_argument("--quick", action="store_true", help="small samples, under ~2 minutes")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--out", default=None, help="folder for bench.json/bench.md "
+                   "(default reports/bench)")
+    a = p.parse_args(argv)
+    from lcs_sumo.paths import reports_dir
+
+    res = run_bench(a.quick)
+    out = Path(a.out) if a.out else reports_dir() / "bench"
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "bench.json").write_text(json.dumps(res, indent=1, sort_keys=True) + "\n")
+    md = to_markdown(res)
+    (out / "bench.md").write_text(md)
+    print(json.dumps(res, sort_keys=True) if a.json else md)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main_guard(main))

@@ -1,0 +1,71 @@
+"""Closed-loop throughput with 1 and 2 workers, and the main job's extrapolated duration.
+
+The same sample of tasks (routes x variants, training seed 0) runs through the real runner
+(process pool, real SUMO, the shipped policy) once per worker count, into throw-away folders.
+Per-worker steps/s and real-time factor come from the records; the main job estimate is
+sum over variants of (mean episode wall time) x routes x seeds / (workers x scaling efficiency).
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+
+def sample_routes(suite: str, k: int, seed: int = 0) -> tuple[list[Any], int]:
+    """k routes drawn without replacement by a seeded generator, and the suite size."""
+    from lcs_sumo.routes.suite import load_suite
+
+    routes = load_suite(suite)
+    idx = np.random.default_rng(seed).choice(len(routes), size=min(k, len(routes)), replace=False)
+    return [routes[i] for i in sorted(idx)], len(routes)
+
+
+def _run(tasks: list, workers: int, out: Path) -> dict[str, Any]:
+    from lcs_sumo.evaluate.runner import RunConfig, run_tasks
+    from lcs_sumo.evaluate.store import RecordStore
+
+    t0 = time.perf_counter()
+    run_tasks(RunConfig(suite="bench", tasks=tasks, out_dir=out, workers=workers,
+                        progress=False, report=False, media=False))
+    wall = time.perf_counter() - t0
+    rows = [r["row"] for r in RecordStore(out).load_records()]
+    steps = sum(int(r["steps"]) for r in rows)
+    sim = sum(float(r["sim_time_s"]) for r in rows)
+    return {"workers": workers, "episodes": len(rows), "wall_s": wall, "steps": steps,
+            "sim_time_s": sim, "steps_per_s_per_worker": steps / wall / workers,
+            "rtf_per_worker": sim / wall / workers,
+            "crashed": sum(str(r["status"]).startswith("Crashed") for r in rows),
+            "episode_wall_s": {v: float(np.mean([r["wall_time_s"] for r in rows
+                                                 if r["variant"] == v]))
+                               for v in sorted({r["variant"] for r in rows})}}
+
+
+def bench_closed_loop(suite: str, n_routes: int, variants: list[str], policies: list,
+                      n_seeds: int, workers=(1, 2)) -> dict[str, Any]:
+    """Run the sample once per worker count; return per-run figures and the estimate."""
+    from lcs_sumo.evaluate.tasks import DEFAULT_PARAMS, make_tasks, variant_param_names
+
+    routes, suite_size = sample_routes(suite, n_routes)
+    var_params = [(v, {k: DEFAULT_PARAMS[k] for k in variant_param_names(v)}) for v in variants]
+    tasks = make_tasks(routes, var_params, policies[:1], episode={"capture_frames": False})
+    runs = []
+    with tempfile.TemporaryDirectory(prefix="lcs_bench_") as tmp:
+        for w in workers:
+            runs.append(_run(tasks, w, Path(tmp) / f"w{w}"))
+    by_w = {r["workers"]: r for r in runs}
+    out: dict[str, Any] = {"sample_routes": [r.route_id for r in routes], "runs": runs}
+    if 1 in by_w and 2 in by_w:
+        scaling = by_w[2]["steps"] / by_w[2]["wall_s"] / (by_w[1]["steps"] / by_w[1]["wall_s"])
+        out["scaling_2_over_1"] = scaling
+        per_route_s = sum(by_w[1]["episode_wall_s"].values())  # one route, every variant
+        est = per_route_s * suite_size * n_seeds / scaling
+        out["main_job_estimate_s"] = est
+        out["main_job_basis"] = (f"{len(routes)} of {suite_size} {suite} routes x "
+                                 f"{len(variants)} variants, 1 worker measured; x {n_seeds} "
+                                 f"seeds, 2 workers at the measured scaling {scaling:.2f}")
+    return out
