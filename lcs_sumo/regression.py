@@ -69,7 +69,10 @@ def run_suite(pinned: list[str], out_dir: Path, workers: int = 2) -> dict[str, d
         raise LcsError(f"expected the shipped model seed {SEED} under models/default, got none")
     ck, tb = shipped[SEED]
     variants = [(v, {k: DEFAULT_PARAMS[k] for k in variant_param_names(v)}) for v in VARIANTS]
-    tasks = make_tasks(regression_routes(pinned), variants, [PolicySpec(SEED, str(ck), str(tb))])
+    from lcs_sumo.run import DEFAULT_DECISION_EVERY, episode_kwargs
+
+    tasks = make_tasks(regression_routes(pinned), variants, [PolicySpec(SEED, str(ck), str(tb))],
+                       episode=episode_kwargs(DEFAULT_DECISION_EVERY, media=False))
     run_tasks(RunConfig(suite="regression", tasks=tasks, out_dir=out_dir, workers=workers,
                         progress=False, report=False, media=False))
     return figures(pd.read_csv(out_dir / "results.csv"))

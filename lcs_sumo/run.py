@@ -27,6 +27,10 @@ from lcs_sumo.evaluate.executors import POOL_NAMES
 from lcs_sumo.evaluate.tasks import DEFAULT_PARAMS, PolicySpec, make_tasks, variant_param_names
 
 DEFAULT_STEERING = "none,cfg_action,cfg_latent,lcs"
+#: Policy decisions every 2nd 0.05 s step (10 Hz); control and simulation run at 20 Hz.
+#: SimLingo decides every frame; at 20 Hz the default main job does not fit its 30-minute
+#: budget on 2 cores. ``--decision-every 1`` restores it.
+DEFAULT_DECISION_EVERY = 2
 #: Frame capture for failure videos: every 4th step (the worker keeps the last 30 s).
 FRAME_EVERY_STEPS = 4
 
@@ -58,8 +62,9 @@ def add_run_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--retry-crashed", action="store_true", help="with --resume, also rerun "
                    "tasks recorded as Crashed")
     p.add_argument("--limit", type=int, default=None, help="keep the first K routes of the suite")
-    p.add_argument("--decision-every", type=int, default=None, help="policy decision every K "
-                   "simulation steps (default: the episode's)")
+    p.add_argument("--decision-every", type=int, default=DEFAULT_DECISION_EVERY,
+                   help="policy decision every K 0.05 s simulation steps (default "
+                   f"{DEFAULT_DECISION_EVERY}: 10 Hz decisions, 20 Hz control)")
     p.add_argument("--time-cap-s", type=float, default=None, help="episode time cap [s] "
                    "(default: the route's, Bench2Drive-style)")
     p.add_argument("--no-media", action="store_true", help="no videos/trajectory plots of "

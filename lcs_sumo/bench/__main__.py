@@ -31,10 +31,12 @@ def _default_policy() -> tuple[list, Any, Any]:
         raise CheckpointError("no shipped model under models/default/seed*/ (see "
                               "models/default/MODEL_CARD.md for the commands that build it)")
     seed, ck, tb = found[0]
+    from lcs_sumo.policy.traced import TracedPolicy
+
     loaded = load_checkpoint(ck)
     table = CentroidTable.load(tb, loaded.sha256)
     policies = [PolicySpec(s, str(c), str(t)) for s, c, t in found]
-    return policies, loaded.model, table
+    return policies, TracedPolicy(loaded.model), table  # as load_policy drives it
 
 
 def _latency(model: Any, table: Any, n: int) -> dict[str, Any]:
@@ -74,9 +76,11 @@ def run_bench(quick: bool) -> dict[str, Any]:
     res["bev"] = bench_bev(bev_net, n_vehicles=100, frames=200 if quick else 500)
     res["sim_step"] = bench_sim_step(town_net_path("highway_town"), counts=(50, 100, 200),
                                      steps=150 if quick else 400)
-    res["closed_loop"] = bench_closed_loop("town_all", n_routes=2 if quick else 6,
-                                           variants=list(VARIANTS), policies=policies,
-                                           n_seeds=len(policies))
+    from lcs_sumo.run import DEFAULT_DECISION_EVERY, episode_kwargs
+
+    res["closed_loop"] = bench_closed_loop(
+        "town_all", n_routes=3 if quick else 8, variants=list(VARIANTS), policies=policies,
+        n_seeds=len(policies), episode=episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
     res["bench_wall_s"] = time.perf_counter() - t0
     return res
 

@@ -46,19 +46,23 @@ def _run(tasks: list, workers: int, out: Path) -> dict[str, Any]:
 
 
 def bench_closed_loop(suite: str, n_routes: int, variants: list[str], policies: list,
-                      n_seeds: int, workers=(1, 2)) -> dict[str, Any]:
-    """Run the sample once per worker count; return per-run figures and the estimate."""
+                      n_seeds: int, workers=(1, 2), episode: dict | None = None) -> dict[str, Any]:
+    """Run the sample once per worker count; return per-run figures and the estimate.
+
+    ``episode``: EpisodeConfig keyword arguments (the main job's defaults, frame capture
+    included, so the estimate covers what ``python -m lcs_sumo.run`` really does)."""
     from lcs_sumo.evaluate.tasks import DEFAULT_PARAMS, make_tasks, variant_param_names
 
     routes, suite_size = sample_routes(suite, n_routes)
     var_params = [(v, {k: DEFAULT_PARAMS[k] for k in variant_param_names(v)}) for v in variants]
-    tasks = make_tasks(routes, var_params, policies[:1], episode={"capture_frames": False})
+    tasks = make_tasks(routes, var_params, policies[:1], episode=episode)
     runs = []
     with tempfile.TemporaryDirectory(prefix="lcs_bench_") as tmp:
         for w in workers:
             runs.append(_run(tasks, w, Path(tmp) / f"w{w}"))
     by_w = {r["workers"]: r for r in runs}
-    out: dict[str, Any] = {"sample_routes": [r.route_id for r in routes], "runs": runs}
+    out: dict[str, Any] = {"sample_routes": [r.route_id for r in routes], "runs": runs,
+                           "episode": dict(episode or {})}
     if 1 in by_w and 2 in by_w:
         scaling = by_w[2]["steps"] / by_w[2]["wall_s"] / (by_w[1]["steps"] / by_w[1]["wall_s"])
         out["scaling_2_over_1"] = scaling

@@ -110,6 +110,22 @@ def resample_path(path_m: np.ndarray, spacing_m: float) -> np.ndarray:
     return np.stack([np.interp(q, s, pts[:, 0]), np.interp(q, s, pts[:, 1])], axis=1)
 
 
+def aim_point(path_m: np.ndarray, index: int, spacing_m: float) -> tuple[int, np.ndarray]:
+    """``resample_path(path_m, spacing_m)[min(index, last)]`` without building the whole
+    resampled path (one interpolation instead of ~200 points per control step)."""
+    pts = np.concatenate([np.zeros((1, 2)), np.asarray(path_m, dtype=np.float64)], axis=0)
+    seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    keep = np.concatenate([[True], seg > 1e-9])
+    pts, seg = pts[keep], seg[seg > 1e-9]
+    if len(pts) < 2:
+        return 0, pts[0]
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    last = len(np.arange(0.0, s[-1] + 1e-9, spacing_m)) - 1
+    idx = min(index, last)
+    q = idx * spacing_m
+    return idx, np.array([np.interp(q, s, pts[:, 0]), np.interp(q, s, pts[:, 1])])
+
+
 def aim_index(speed_mps: float, config: TrackerConfig) -> int:
     """SimLingo's aim index on the resampled path: clip(0.9755 * v_kmh + 1.915, 24, 105)."""
     raw = config.aim_gain * speed_mps * 3.6 + config.aim_offset
@@ -161,9 +177,8 @@ class PIDTracker(AbstractTracker):
     def steer(self, path_m: np.ndarray, speed_mps: float) -> float:
         """Front-wheel angle [rad] toward the aim point on ``path_m`` (N, 2) [m]."""
         c = self.config
-        path = resample_path(_check_waypoints("path_m", path_m, 1), c.resample_m)
-        idx = min(aim_index(speed_mps, c), len(path) - 1)
-        aim = path[idx]
+        idx, aim = aim_point(_check_waypoints("path_m", path_m, 1), aim_index(speed_mps, c),
+                             c.resample_m)
         error = 0.0 if idx == 0 else wrap_angle_rad(math.atan2(aim[1], aim[0]))
         steer_norm = float(np.clip(self._lat.step(error * c.lat_error_scale), -1.0, 1.0))
         self.last.update(aim_x_m=float(aim[0]), aim_y_m=float(aim[1]), heading_error_rad=error,

@@ -16,7 +16,7 @@ import numpy as np
 
 from lcs_sumo.commands import Command
 from lcs_sumo.errors import LcsError, SimulationError
-from lcs_sumo.evaluate.driver import Observation
+from lcs_sumo.evaluate.driver import Observation, Waypoints
 from lcs_sumo.records import TRACE_COLUMNS, EpisodeResult
 from lcs_sumo.world.snapshot import Snapshot
 
@@ -54,6 +54,16 @@ class Privileged:
     route: Any
     route_s_m: float
     step: int
+
+
+def _reframe(wp: Waypoints, pose: tuple[float, float, float], ego: Any) -> Waypoints:
+    """Waypoints decided at ``pose`` (x [m], y [m], yaw [rad]) in the current ego frame."""
+    from lcs_sumo.control.geometry import ego_to_world, world_to_ego
+
+    def move(p: np.ndarray) -> np.ndarray:
+        return world_to_ego(ego_to_world(p, *pose), ego.x_m, ego.y_m, ego.yaw_rad)
+
+    return Waypoints(move(wp.path_m), move(wp.speed_m))
 
 
 def _default_controller() -> Any:
@@ -111,7 +121,10 @@ def run_episode(route: Any, driver: Any, config: EpisodeConfig | None = None,
             if decide:  # 1. observe, 2. act
                 obs = Observation(bev, float(ego.speed_mps), Command(command),
                                   Privileged(snap, plan, route, route_s, step))
-                waypoints = driver.act(obs)
+                decided = driver.act(obs)
+                waypoints, decided_at = decided, (ego.x_m, ego.y_m, ego.yaw_rad)
+            elif config.decision_every > 1:  # held waypoints, seen from where the ego is now
+                waypoints = _reframe(decided, decided_at, ego)
             if grab:
                 frames.append({"step": step, "bev": bev, "command": int(command),
                                "speed_mps": float(ego.speed_mps),

@@ -110,7 +110,9 @@ def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_na
             "centroids": None if table_path is None else str(table_path),
             "centroids_sha256": None if table_path is None else checkpoint_hash(table_path),
             "training_seed": ck.summary.get("train_config", {}).get("seed")}
-    driver = PolicyDriver(ck.model, variant, table, info=info)
+    from lcs_sumo.policy.traced import TracedPolicy
+
+    driver = PolicyDriver(TracedPolicy(ck.model), variant, table, info=info)
     driver.warmup()
     return driver
 
