@@ -6,7 +6,7 @@
 # Then the open-loop table and the latent-geometry plot for the model card.
 set -euo pipefail
 DATA=${DATA:-data/train}
-EPOCHS=${EPOCHS:-8}
+EPOCHS=${EPOCHS:-6}
 python -m lcs_sumo.collect --routes train --out "$DATA" --workers 2 --no-progress
 for s in 0 1 2; do
   python -m lcs_sumo.train --data "$DATA" --out "models/default/seed$s/model.pt" \
