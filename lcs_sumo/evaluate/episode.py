@@ -126,7 +126,7 @@ def run_episode(route: Any, driver: Any, config: EpisodeConfig | None = None,
             elif config.decision_every > 1:  # held waypoints, seen from where the ego is now
                 waypoints = _reframe(decided, decided_at, ego)
             if grab:
-                frames.append({"step": step, "bev": bev, "command": int(command),
+                frames.append({"step": step, "t": snap.time_s, "bev": bev, "command": int(command),
                                "speed_mps": float(ego.speed_mps),
                                "path_m": np.asarray(waypoints.path_m).copy()})
             new_ego, accel = controller.step(ego, waypoints, config.dt_s)  # 3. control

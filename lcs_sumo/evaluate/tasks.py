@@ -142,8 +142,9 @@ def make_tasks(
 # -- the task function that workers run ------------------------------------------------------
 #: Policies kept per worker: (checkpoint, table, variant, params) -> PolicyDriver.
 _MAX_CACHED_DRIVERS = 8
-#: Failure videos show the last 30 s before the route ended [s].
-FRAME_WINDOW_S = 30.0
+#: Failure videos show the last 15 s before the route ended [s] (short, and each one
+#: costs encoding time in the worker).
+FRAME_WINDOW_S = 15.0
 
 
 def _versions() -> dict[str, str]:

@@ -8,18 +8,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure
 
 from lcs_sumo.metrics.route import MetricInputError
 from lcs_sumo.records import Infraction
 
 MARGIN_M = 40.0
-INFRACTION_MARKERS: dict[str, str] = {
-    "collision_pedestrian": "X", "collision_vehicle": "X", "collision_layout": "X", "red_light": "s",
-    "stop_sign": "s", "scenario_timeout": "D", "yield_emergency": "D", "route_deviation": "^",
-    "agent_blocked": "v", "route_timeout": "P",
-}
 
 
 def _read_net(net: Any) -> Any:
@@ -58,11 +51,26 @@ def _takes_internal(net: Any) -> bool:
         return False
 
 
+#: Raster of the trajectory figure [px per m] and its size cap [px per side].
+PX_PER_M = 3.0
+MAX_SIDE_PX = 1400
+_KIND_COLOURS = {"collision": (0, 0, 220), "red_light": (0, 0, 160), "route_deviation": (160, 0, 160),
+                 "agent_blocked": (0, 120, 220), "route_timeout": (90, 90, 90)}
+
+
+def _colour(kind: str) -> tuple[int, int, int]:
+    return next((c for k, c in _KIND_COLOURS.items() if kind.startswith(k)), (0, 0, 0))
+
+
 def plot_trajectory(net: Any, route_xy: np.ndarray, trace: dict[str, np.ndarray],
                     infractions: Iterable[Infraction], out_path, title: str = "",
                     events: Sequence[Any] = ()) -> Path:
-    """PNG of one route: grey lanes, planned polyline (blue), ego trace (coloured by time),
-    infraction markers by kind and, optionally, command events (``CommandOutcome``)."""
+    """PNG of one route: grey lanes, planned polyline (blue), ego trace (yellow -> red over
+    time), infractions (labelled markers) and command events (green ok, red wrong, grey not
+    reached), with a 50 m scale bar. Drawn with OpenCV: the runner writes one per failed
+    route, and a matplotlib figure cost 1-3 s each on the 2-core machine."""
+    import cv2
+
     route_xy = np.asarray(route_xy, dtype=float)
     if route_xy.ndim != 2 or route_xy.shape[1] < 2:
         raise MetricInputError(f"expected a route polyline of shape (N, 2), got {route_xy.shape}")
@@ -71,36 +79,45 @@ def plot_trajectory(net: Any, route_xy: np.ndarray, trace: dict[str, np.ndarray]
     pts = np.concatenate([route_xy[:, :2], np.stack([x, y], axis=1)]) if x.size else route_xy[:, :2]
     pts = pts[np.isfinite(pts).all(axis=1)]
     lo, hi = pts.min(axis=0) - MARGIN_M, pts.max(axis=0) + MARGIN_M
-    fig = Figure(figsize=(8, 8))
-    ax = fig.add_subplot(1, 1, 1)
-    for s in lane_shapes(_read_net(net), (lo[0], lo[1], hi[0], hi[1])):
-        ax.plot(s[:, 0], s[:, 1], color="0.75", lw=0.8, zorder=1)
-    ax.plot(route_xy[:, 0], route_xy[:, 1], color="tab:blue", lw=2.5, alpha=0.6, label="planned route", zorder=2)
-    ax.plot(route_xy[0, 0], route_xy[0, 1], "o", color="tab:blue", ms=7, zorder=3)
+    scale = min(PX_PER_M, MAX_SIDE_PX / max(float((hi - lo).max()), 1.0))
+    top = 40  # title band [px]
+    w, h = int((hi[0] - lo[0]) * scale) + 1, int((hi[1] - lo[1]) * scale) + 1
+    img = np.full((h + top, w, 3), 255, np.uint8)
+
+    def px(xy: np.ndarray) -> np.ndarray:  # network [m] -> pixel (y up)
+        xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+        return np.stack([(xy[:, 0] - lo[0]) * scale, top + (hi[1] - xy[:, 1]) * scale],
+                        axis=1).round().astype(np.int32)
+
+    lanes = [px(s) for s in lane_shapes(_read_net(net), (lo[0], lo[1], hi[0], hi[1]))]
+    cv2.polylines(img, lanes, False, (190, 190, 190), 1, cv2.LINE_AA)
+    cv2.polylines(img, [px(route_xy[:, :2])], False, (200, 120, 30), 5, cv2.LINE_AA)
+    cv2.circle(img, tuple(int(v) for v in px(route_xy[0, :2])[0]), 7, (200, 120, 30), -1)
     if x.size:
-        t = np.asarray(trace.get("t", np.arange(x.size)), dtype=float)
-        sc = ax.scatter(x, y, c=t, cmap="autumn", s=4, zorder=4, label="ego trace")
-        fig.colorbar(sc, ax=ax, shrink=0.7, label="t [s]")
-    seen: set[str] = set()
-    for inf in infractions:
-        lab = inf.kind if inf.kind not in seen else None
-        seen.add(inf.kind)
-        ax.scatter([inf.x_m], [inf.y_m], marker=INFRACTION_MARKERS.get(inf.kind, "*"), s=90, color="black",
-                   edgecolor="white", zorder=6, label=lab)
+        tp = px(np.stack([x, y], axis=1))
+        n = len(tp)
+        for i in range(0, n - 1, max(1, n // 400)):  # colour by time: yellow -> red
+            f = i / max(n - 1, 1)
+            j = min(i + max(1, n // 400), n - 1)
+            cv2.line(img, tuple(int(v) for v in tp[i]), tuple(int(v) for v in tp[j]),
+                     (0, int(220 * (1 - f)), 255), 2, cv2.LINE_AA)
     for ev in events:
-        if np.isfinite(getattr(ev, "x_m", np.nan)):
+        ex = getattr(ev, "x_m", None)  # NaN in memory, None after a JSON round trip
+        if ex is not None and np.isfinite(float(ex)):
             ok = getattr(ev, "success", None)
-            ax.scatter([ev.x_m], [ev.y_m], marker="o", s=50, zorder=5, facecolor="none",
-                       edgecolor="green" if ok else ("red" if ok is False else "grey"))
-    ax.set_xlim(lo[0], hi[0])
-    ax.set_ylim(lo[1], hi[1])
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.set_title(title)
-    ax.legend(loc="best", fontsize=8)
+            col = (0, 160, 0) if ok else ((0, 0, 220) if ok is False else (128, 128, 128))
+            cv2.circle(img, tuple(int(v) for v in px([ex, ev.y_m])[0]), 8, col, 2, cv2.LINE_AA)
+    for inf in infractions:
+        c = tuple(int(v) for v in px([inf.x_m, inf.y_m])[0])
+        cv2.drawMarker(img, c, _colour(inf.kind), cv2.MARKER_TILTED_CROSS, 18, 3)
+        cv2.putText(img, inf.kind, (c[0] + 10, c[1] - 8), cv2.FONT_HERSHEY_SIMPLEX, 0.45,
+                    _colour(inf.kind), 1, cv2.LINE_AA)
+    bar = int(50 * scale)
+    cv2.line(img, (10, h + top - 15), (10 + bar, h + top - 15), (0, 0, 0), 3)
+    cv2.putText(img, "50 m", (14, h + top - 22), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1)
+    cv2.putText(img, title[:140], (8, 26), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (0, 0, 0), 1, cv2.LINE_AA)
     out = Path(out_path)
     out.parent.mkdir(parents=True, exist_ok=True)
-    FigureCanvasAgg(fig)
-    fig.savefig(out, dpi=110, bbox_inches="tight")
+    if not cv2.imwrite(str(out), img):
+        raise OSError(f"could not write {out}")
     return out
