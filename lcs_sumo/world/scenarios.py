@@ -26,7 +26,8 @@ NO_ACTOR_TAGS = frozenset({
     "", "none", "route", "free", "turn_left", "turn_right", "left_turn", "right_turn",
     "straight", "go_straight", "roundabout", "highway_merge", "merge", "dense_traffic",
     "lane_change", "lane_follow", "follow", "signalized", "unsignalized", "t_junction",
-    "junction", "intersection", "pedestrians", "traffic",
+    "junction", "intersection", "pedestrians", "traffic", "unprotected_left",
+    "lane_change_turn_lane",
 })
 
 
