@@ -3,7 +3,7 @@
 The same sample of tasks (routes x variants, training seed 0) runs through the real runner
 (process pool, real SUMO, the shipped policy) once per worker count, into throw-away folders.
 Per-worker steps/s and real-time factor come from the records; the main job estimate is
-sum over variants of (mean episode wall time) x routes x seeds / (workers x scaling efficiency).
+sum over variants of (mean episode wall time with 2 workers) x routes x seeds / 2 workers.
 """
 
 from __future__ import annotations
@@ -64,12 +64,13 @@ def bench_closed_loop(suite: str, n_routes: int, variants: list[str], policies: 
     out: dict[str, Any] = {"sample_routes": [r.route_id for r in routes], "runs": runs,
                            "episode": dict(episode or {})}
     if 1 in by_w and 2 in by_w:
-        scaling = by_w[2]["steps"] / by_w[2]["wall_s"] / (by_w[1]["steps"] / by_w[1]["wall_s"])
-        out["scaling_2_over_1"] = scaling
-        per_route_s = sum(by_w[1]["episode_wall_s"].values())  # one route, every variant
-        est = per_route_s * suite_size * n_seeds / scaling
-        out["main_job_estimate_s"] = est
+        out["scaling_2_over_1"] = (by_w[2]["steps"] / by_w[2]["wall_s"]) / (
+            by_w[1]["steps"] / by_w[1]["wall_s"])
+        # Episode times from the 2-worker run already include the two workers' contention;
+        # a long suite has no idle tail, so wall = sum of episode times / 2 (+ start-up).
+        per_route_s = sum(by_w[2]["episode_wall_s"].values())  # one route, every variant
+        out["main_job_estimate_s"] = per_route_s * suite_size * n_seeds / 2
         out["main_job_basis"] = (f"{len(routes)} of {suite_size} {suite} routes x "
-                                 f"{len(variants)} variants, 1 worker measured; x {n_seeds} "
-                                 f"seeds, 2 workers at the measured scaling {scaling:.2f}")
+                                 f"{len(variants)} variants, episode times with 2 workers; x "
+                                 f"{n_seeds} seeds / 2 workers; a small sample, so a rough guide")
     return out

@@ -40,14 +40,16 @@ def _measure(net_path: str, n: int, steps: int, seed: int, queue) -> None:
 
         for _ in range(n):
             add_one()
+        def top_up() -> None:  # running + waiting to depart, so pending ones are not doubled
+            for _ in range(max(0, n - libsumo.simulation.getMinExpectedNumber())):
+                add_one()
+
         for _ in range(400):  # let them in
             libsumo.simulationStep()
-            for _ in range(n - libsumo.vehicle.getIDCount()):
-                add_one()
+            top_up()
         times, counts = [], []
         for _ in range(steps):
-            for _ in range(max(0, n - libsumo.vehicle.getIDCount())):
-                add_one()
+            top_up()
             t0 = time.perf_counter()
             libsumo.simulationStep()
             times.append((time.perf_counter() - t0) * 1e3)
