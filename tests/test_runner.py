@@ -43,6 +43,11 @@ def fake_episode(task) -> EpisodeResult:
         os.kill(os.getpid(), signal.SIGKILL)
     if os.environ.get("LCS_TEST_SLEEP_S"):
         time.sleep(float(os.environ["LCS_TEST_SLEEP_S"]))
+    gate = os.environ.get("LCS_TEST_GATE_DIR")
+    if gate:  # once 4 records exist, hold further tasks (up to 60 s) so Ctrl-C lands mid-run
+        t_end = time.monotonic() + 60
+        while len(list(Path(gate).glob("*.json"))) >= 4 and time.monotonic() < t_end:
+            time.sleep(0.05)
     h = zlib.crc32(task.task_id.encode())
     n = 40
     t = np.arange(n) * 0.05
@@ -235,7 +240,7 @@ sys.exit(130 if outcome.interrupted else 0)
 
 def test_ctrl_c_keeps_records_and_writes_partial_results_flagged_incomplete(tmp_path):
     out = tmp_path / "run"
-    env = dict(os.environ, LCS_TEST_SLEEP_S="0.2")
+    env = dict(os.environ, LCS_TEST_SLEEP_S="0.2", LCS_TEST_GATE_DIR=str(out / "records"))
     code = _INTERRUPTED_RUN.format(tests=str(Path(__file__).parent), out=str(out))
     proc = subprocess.Popen([sys.executable, "-c", code], env=env, stderr=subprocess.PIPE,
                             text=True)
