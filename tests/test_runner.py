@@ -44,8 +44,9 @@ def fake_episode(task) -> EpisodeResult:
     if os.environ.get("LCS_TEST_SLEEP_S"):
         time.sleep(float(os.environ["LCS_TEST_SLEEP_S"]))
     gate = os.environ.get("LCS_TEST_GATE_DIR")
-    if gate:  # once 4 records exist, hold further tasks (up to 60 s) so Ctrl-C lands mid-run
-        t_end = time.monotonic() + 60
+    if gate:  # once 4 records exist, hold further tasks (up to 8 s) so Ctrl-C lands mid-run;
+        # the runner lets running tasks finish after Ctrl-C, so the hold must end by itself
+        t_end = time.monotonic() + 8
         while len(list(Path(gate).glob("*.json"))) >= 4 and time.monotonic() < t_end:
             time.sleep(0.05)
     h = zlib.crc32(task.task_id.encode())
@@ -248,7 +249,7 @@ def test_ctrl_c_keeps_records_and_writes_partial_results_flagged_incomplete(tmp_
     while len(RecordStore(out).valid_ids()) < 4 and time.monotonic() < deadline:
         time.sleep(0.05)
     proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
+    _, err = proc.communicate(timeout=120)
     assert proc.returncode == 130, err
     assert "INCOMPLETE" in err and "--resume" in err
     summary = json.loads((out / "summary.json").read_text())
