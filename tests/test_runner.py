@@ -243,8 +243,11 @@ def test_ctrl_c_keeps_records_and_writes_partial_results_flagged_incomplete(tmp_
     out = tmp_path / "run"
     env = dict(os.environ, LCS_TEST_SLEEP_S="0.2", LCS_TEST_GATE_DIR=str(out / "records"))
     code = _INTERRUPTED_RUN.format(tests=str(Path(__file__).parent), out=str(out))
+    # a shell's Ctrl-C reaches a process with the default disposition; do not inherit
+    # whatever the test process has (an ignored SIGINT survives exec)
     proc = subprocess.Popen([sys.executable, "-c", code], env=env, stderr=subprocess.PIPE,
-                            text=True)
+                            text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 60
     while len(RecordStore(out).valid_ids()) < 4 and time.monotonic() < deadline:
         time.sleep(0.05)
