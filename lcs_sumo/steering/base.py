@@ -121,3 +121,29 @@ def encode_pair(model: Any, bev: torch.Tensor, speed: torch.Tensor, command: tor
         return model.encode(bev, speed, null), model.encode(bev, speed, command)
     z = model.encode(torch.cat([bev, bev]), torch.cat([speed, speed]), torch.cat([null, command]))
     return z.chunk(2, dim=0)
+
+
+class GuidanceScaleVariant(SteeringVariant):
+    """Shared rules of the two-pass CFG variants: parameters ``w`` and ``batched``, and one
+    pass at w = 1 (both formulas then reduce to g(f(I, c)), so the second pass is skipped)."""
+
+    defaults: ClassVar[dict[str, Any]] = {"w": 3.0, "batched": False}
+
+    def validate(self) -> None:
+        self._require_finite("w")
+
+    @property
+    def num_passes(self) -> int:
+        return 1 if self._params["w"] == 1.0 else 2
+
+    def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
+                table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
+        if self._params["w"] == 1.0:
+            return model.decode(model.encode(bev, speed, command))
+        z0, zc = encode_pair(model, bev, speed, command, self._params["batched"])
+        return self.combine(model, z0, zc, self._params["w"])
+
+    @abstractmethod
+    def combine(self, model: Any, z0: torch.Tensor, zc: torch.Tensor, w: float
+                ) -> tuple[torch.Tensor, torch.Tensor]:
+        """Waypoints (path, speed) from the unconditional and conditional latents."""

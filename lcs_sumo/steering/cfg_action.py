@@ -11,28 +11,16 @@ from typing import Any
 
 import torch
 
-from lcs_sumo.steering.base import SteeringVariant, encode_pair
+from lcs_sumo.steering.base import GuidanceScaleVariant
 
 
-class CfgAction(SteeringVariant):
+class CfgAction(GuidanceScaleVariant):
     """Action-space CFG: Y_0 + w (Y_c - Y_0)."""
 
     name = "cfg_action"
-    defaults: dict[str, Any] = {"w": 3.0, "batched": False}
 
-    def validate(self) -> None:
-        self._require_finite("w")
-
-    @property
-    def num_passes(self) -> int:
-        return 1 if self._params["w"] == 1.0 else 2
-
-    def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
-                table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
-        w = self._params["w"]
-        if w == 1.0:
-            return model.decode(model.encode(bev, speed, command))
-        z0, zc = encode_pair(model, bev, speed, command, self._params["batched"])
+    def combine(self, model: Any, z0: torch.Tensor, zc: torch.Tensor, w: float
+                ) -> tuple[torch.Tensor, torch.Tensor]:
         if self._params["batched"]:
             path, spd = model.decode(torch.cat([z0, zc]))
             (p0, pc), (s0, sc) = path.chunk(2), spd.chunk(2)

@@ -10,26 +10,14 @@ from typing import Any
 
 import torch
 
-from lcs_sumo.steering.base import SteeringVariant, encode_pair
+from lcs_sumo.steering.base import GuidanceScaleVariant
 
 
-class CfgLatent(SteeringVariant):
+class CfgLatent(GuidanceScaleVariant):
     """Latent-space CFG: g(z_0 + w (z_c - z_0))."""
 
     name = "cfg_latent"
-    defaults: dict[str, Any] = {"w": 3.0, "batched": False}
 
-    def validate(self) -> None:
-        self._require_finite("w")
-
-    @property
-    def num_passes(self) -> int:
-        return 1 if self._params["w"] == 1.0 else 2
-
-    def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
-                table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
-        w = self._params["w"]
-        if w == 1.0:
-            return model.decode(model.encode(bev, speed, command))
-        z0, zc = encode_pair(model, bev, speed, command, self._params["batched"])
+    def combine(self, model: Any, z0: torch.Tensor, zc: torch.Tensor, w: float
+                ) -> tuple[torch.Tensor, torch.Tensor]:
         return model.decode(z0 + w * (zc - z0))
