@@ -56,6 +56,14 @@ class Privileged:
     step: int
 
 
+def end_status(reason: str | None, rc: float) -> str | None:
+    """The status an episode ends with after a step, or None while it goes on: a terminal
+    infraction ("Failed: <reason>") first, then route completion (RC 100, "Completed")."""
+    if reason is not None:
+        return f"Failed: {reason}"
+    return "Completed" if rc >= 100.0 else None
+
+
 def _reframe(wp: Waypoints, pose: tuple[float, float, float], ego: Any) -> Waypoints:
     """Waypoints decided at ``pose`` (x [m], y [m], yaw [rad]) in the current ego frame."""
     from lcs_sumo.control.geometry import ego_to_world, world_to_ego
@@ -142,11 +150,8 @@ def run_episode(route: Any, driver: Any, config: EpisodeConfig | None = None,
             edges_seen.append(snap.ego_lane_id)
             ego = new_ego
             steps = step + 1
-            if reason is not None:
-                status = f"Failed: {reason}"
-                break
-            if monitor.rc >= 100.0:
-                status = "Completed"
+            status = end_status(reason, monitor.rc)
+            if status is not None:
                 break
         else:
             monitor._end("route_timeout", snap, f"cap {monitor.time_cap_s:.0f} s")

@@ -153,7 +153,7 @@ def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
     whose labels lead back to the lane.
     """
     from lcs_sumo.control import TwoStageController
-    from lcs_sumo.evaluate.episode import Privileged
+    from lcs_sumo.evaluate.episode import Privileged, end_status
     from lcs_sumo.observe.bev import BevRenderer
     from lcs_sumo.world.monitors import EpisodeMonitor, MonitorConfig
     from lcs_sumo.world.session import WorldConfig, WorldSession
@@ -209,11 +209,9 @@ def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
             if collision:
                 status = "Failed: collision"
                 break
-            if reason is not None:
-                status = f"Failed: {reason}"
-                break
-            if monitor.rc >= 100.0:
-                status = "Completed"
+            ended = end_status(reason, monitor.rc)
+            if ended is not None:
+                status = ended
                 break
         sim_t = steps * wc.step_length_s
         infractions = list(monitor.infractions)
