@@ -67,6 +67,8 @@ def add_run_arguments(p: argparse.ArgumentParser) -> None:
                    f"{DEFAULT_DECISION_EVERY}: 10 Hz decisions, 20 Hz control)")
     p.add_argument("--time-cap-s", type=float, default=None, help="episode time cap [s] "
                    "(default: the route's, Bench2Drive-style)")
+    p.add_argument("--backend", default="auto", help="model runtime: auto (ONNX Runtime when "
+                   "installed, else TorchScript), onnxruntime, torchscript or eager")
     p.add_argument("--no-media", action="store_true", help="no videos/trajectory plots of "
                    "failed routes (and no frame capture)")
     p.add_argument("--no-report", action="store_true", help="skip tables/ and plots/")
@@ -130,6 +132,8 @@ def resolve_policies(args: argparse.Namespace) -> list[PolicySpec]:
         if unknown:
             raise CheckpointError(f"expected seeds among {sorted(shipped)}, got {unknown}")
         specs = [shipped[s] for s in wanted]
+    backend = getattr(args, "backend", "auto")
+    specs = [dataclasses.replace(s, backend=backend) for s in specs]
     for spec in specs:
         for what, path in (("checkpoint", spec.ckpt), ("centroid table", spec.table)):
             if not Path(path).is_file():
@@ -183,7 +187,7 @@ def validate_policies(policies: list[PolicySpec], variants: list[tuple[str, dict
     torch.set_num_threads(1)  # the parent forks workers later: no intra-op thread pool here
     for spec in policies:
         for name, params in variants:
-            load_policy(spec.ckpt, spec.table, name, registry, **params)
+            load_policy(spec.ckpt, spec.table, name, registry, backend=spec.backend, **params)
 
 
 def plan(args: argparse.Namespace, variants: list[tuple[str, dict]], registry: Any,

@@ -31,25 +31,33 @@ def _default_policy() -> tuple[list, Any, Any]:
         raise CheckpointError("no shipped model under models/default/seed*/ (see "
                               "models/default/MODEL_CARD.md for the commands that build it)")
     seed, ck, tb = found[0]
-    from lcs_sumo.policy.traced import TracedPolicy
-
     loaded = load_checkpoint(ck)
     table = CentroidTable.load(tb, loaded.sha256)
     policies = [PolicySpec(s, str(c), str(t)) for s, c, t in found]
-    return policies, TracedPolicy(loaded.model), table  # as load_policy drives it
+    return policies, loaded.model, table
 
 
-def _latency(model: Any, table: Any, n: int) -> dict[str, Any]:
+def _latency(model: Any, table: Any, n: int, backend: str) -> dict[str, Any]:
+    """Per-variant decision latency on ``backend`` (wrapped as load_policy wraps it)."""
+    from lcs_sumo.policy.driver import wrap_model
     from lcs_sumo.policy.latency import latency_ratios, measure_latency
     from lcs_sumo.steering.registry import SteeringRegistry
 
     reg = SteeringRegistry()
     variants = {v: reg.create(v) for v in VARIANTS}
+    wrapped = wrap_model(model, backend)
     out: dict[str, Any] = {}
     for mode, batched in (("sequential", False), ("batched", True)):
-        ms = measure_latency(model, variants, n=n, threads=1, batched_cfg=batched, table=table)
+        ms = measure_latency(wrapped, variants, n=n, threads=1, batched_cfg=batched, table=table)
         out[mode] = {"latency_ms": ms, "ratios": latency_ratios(ms)}
     return out
+
+
+def _backends() -> list[str]:
+    """The default runtime first (what the runner uses), then TorchScript for comparison."""
+    from lcs_sumo.policy import onnx_backend
+
+    return ["onnxruntime", "torchscript"] if onnx_backend.available() else ["torchscript"]
 
 
 def run_bench(quick: bool) -> dict[str, Any]:
@@ -68,10 +76,12 @@ def run_bench(quick: bool) -> dict[str, Any]:
     import os
 
     res["cpus"] = os.cpu_count()
-    lat = _latency(model, table, n=100 if quick else 300)
+    by_backend = {b: _latency(model, table, 100 if quick else 300, b) for b in _backends()}
+    res["backend"], lat = next(iter(by_backend.items()))
     res["latency_ms"] = lat["sequential"]["latency_ms"]
     res["ratios"] = lat["sequential"]["ratios"]
     res["latency_batched_cfg"] = lat["batched"]
+    res["latency_by_backend"] = by_backend
     bev_net = town_net_path("spider_town")
     res["bev"] = bench_bev(bev_net, n_vehicles=100, frames=200 if quick else 500)
     res["sim_step"] = bench_sim_step(town_net_path("highway_town"), counts=(50, 100, 200),
@@ -88,17 +98,20 @@ def run_bench(quick: bool) -> dict[str, Any]:
 def to_markdown(r: dict[str, Any]) -> str:
     lines = [f"# lcs_sumo benchmark ({r['date']}, {r['machine']}, {r['cpus']} CPUs"
              f"{', quick' if r['quick'] else ''})", "",
-             "## Decision latency [ms per decision, batch 1, 1 torch thread, median]", "",
-             "| CFG passes | " + " | ".join(VARIANTS) + " | lcs/none | cfg_action/none | "
-             "cfg_latent/none | lcs/cfg_action |", "|---" * (len(VARIANTS) + 5) + "|"]
-    for mode in ("sequential", "batched"):
-        d = r["latency_batched_cfg"] if mode == "batched" else {"latency_ms": r["latency_ms"],
-                                                               "ratios": r["ratios"]}
-        ms, ra = d["latency_ms"], d["ratios"]
-        lines.append(f"| {mode} | " + " | ".join(f"{ms[v]:.2f}" for v in VARIANTS) + " | "
-                     + " | ".join(f"{ra.get(k, float('nan')):.2f}" for k in (
-                         "lcs/none", "cfg_action/none", "cfg_latent/none", "lcs/cfg_action"))
-                     + " |")
+             "## Decision latency [ms per decision, batch 1, 1 thread, median]", "",
+             f"The runner uses `{r.get('backend', 'torchscript')}` (`--backend auto`).", "",
+             "| backend | CFG passes | " + " | ".join(VARIANTS) + " | lcs/none | cfg_action/none | "
+             "cfg_latent/none | lcs/cfg_action |", "|---" * (len(VARIANTS) + 6) + "|"]
+    by_backend = r.get("latency_by_backend") or {r.get("backend", "torchscript"): {
+        "sequential": {"latency_ms": r["latency_ms"], "ratios": r["ratios"]},
+        "batched": r["latency_batched_cfg"]}}
+    for backend, modes in by_backend.items():
+        for mode in ("sequential", "batched"):
+            ms, ra = modes[mode]["latency_ms"], modes[mode]["ratios"]
+            lines.append(f"| {backend} | {mode} | " + " | ".join(f"{ms[v]:.2f}" for v in VARIANTS)
+                         + " | " + " | ".join(f"{ra.get(k, float('nan')):.2f}" for k in (
+                             "lcs/none", "cfg_action/none", "cfg_latent/none", "lcs/cfg_action"))
+                         + " |")
     b = r["bev"]
     lines += ["", "## BEV render [ms per frame, 100 vehicles]", "",
               f"mean {b['ms_per_frame_mean']:.3f}, p50 {b['ms_per_frame_p50']:.3f}, "

@@ -31,11 +31,13 @@ _UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
 
 @dataclass(frozen=True)
 class PolicySpec:
-    """Which trained model drives: its training seed label, checkpoint and centroid table."""
+    """Which trained model drives: its training seed label, checkpoint and centroid table,
+    and the runtime that executes it (lcs_sumo.policy.driver.BACKENDS)."""
 
     seed: int
     ckpt: str
     table: str
+    backend: str = "auto"
 
 
 @dataclass(frozen=True)
@@ -76,6 +78,7 @@ class EvalTask:
             "seed": self.policy.seed,
             "ckpt": self.policy.ckpt,
             "table": self.policy.table,
+            "backend": self.policy.backend,
             "episode": dict(self.episode),
         }
 
@@ -225,6 +228,12 @@ class EpisodeWorker:
             import torch
 
             torch.set_num_threads(self.threads)
+            try:  # OpenCV's own pool (BEV warps, video) would contend with the other workers
+                import cv2
+
+                cv2.setNumThreads(self.threads)
+            except ImportError:
+                pass
             self._threads_set = True
 
     def driver(self, task: EvalTask) -> Any:
@@ -232,7 +241,8 @@ class EpisodeWorker:
         from lcs_sumo.policy.driver import load_policy
         from lcs_sumo.steering.registry import SteeringRegistry
 
-        key = (task.policy.ckpt, task.policy.table, task.variant, task.params)
+        key = (task.policy.ckpt, task.policy.table, task.policy.backend, task.variant,
+               task.params)
         if key not in self._drivers:
             if self._registry is None:
                 self._registry = SteeringRegistry()
@@ -240,7 +250,7 @@ class EpisodeWorker:
                 self._drivers.pop(next(iter(self._drivers)))
             self._drivers[key] = load_policy(
                 task.policy.ckpt, task.policy.table, task.variant, self._registry,
-                **task.params_dict,
+                backend=task.policy.backend, **task.params_dict,
             )
         return self._drivers[key]
 

@@ -23,6 +23,8 @@ from lcs_sumo.steering.checker import EncoderCounter
 
 BEV_SHAPE = (8, 96, 96)
 DEFAULT_SEEDS = (0, 1, 2)
+#: How the network runs: "auto" is ONNX Runtime when installed, else TorchScript.
+BACKENDS = ("auto", "onnxruntime", "torchscript", "eager")
 
 
 class ObservationError(LcsError, ValueError):
@@ -90,11 +92,37 @@ class PolicyDriver:
         return {"steering": self.variant.config, **self.info}
 
 
+def wrap_model(model: torch.nn.Module, backend: str = "auto") -> Any:
+    """The module behind ``backend`` (see BACKENDS); all keep DrivingPolicy's encode/decode."""
+    from lcs_sumo.errors import UnknownNameError
+    from lcs_sumo.policy import onnx_backend
+    from lcs_sumo.policy.traced import TracedPolicy
+
+    if backend not in BACKENDS:
+        raise UnknownNameError("model backend", backend, BACKENDS)
+    if backend == "auto":
+        backend = "onnxruntime" if onnx_backend.available() else "torchscript"
+    if backend == "onnxruntime":
+        if not onnx_backend.available():
+            raise LcsError("expected onnxruntime and onnx for --backend onnxruntime, got them "
+                           "missing (pip install -e .)")
+        return onnx_backend.OrtPolicy(model)
+    return TracedPolicy(model) if backend == "torchscript" else model.eval()
+
+
+def backend_name(model: Any) -> str:
+    """Which runtime a wrapped model uses ("onnxruntime", "torchscript" or "eager")."""
+    from lcs_sumo.policy.traced import TracedPolicy
+
+    return getattr(model, "backend", "torchscript" if isinstance(model, TracedPolicy) else "eager")
+
+
 def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_name: str,
-                registry: Any = None, **params: Any) -> PolicyDriver:
+                registry: Any = None, backend: str = "auto", **params: Any) -> PolicyDriver:
     """Checkpoint + centroid table (verified to belong to it) + variant -> PolicyDriver.
 
-    ``table_path`` may be None only for variants that do not need the table.
+    ``table_path`` may be None only for variants that do not need the table; ``backend``
+    picks the runtime (BACKENDS).
     """
     from lcs_sumo.policy.centroids import CentroidTable
     from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint
@@ -110,10 +138,12 @@ def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_na
             "centroids": None if table_path is None else str(table_path),
             "centroids_sha256": None if table_path is None else checkpoint_hash(table_path),
             "training_seed": ck.summary.get("train_config", {}).get("seed")}
-    from lcs_sumo.policy.traced import TracedPolicy
-
-    driver = PolicyDriver(TracedPolicy(ck.model), variant, table, info=info)
+    model = wrap_model(ck.model, backend)
+    info["backend"] = backend_name(model)
+    driver = PolicyDriver(model, variant, table, info=info)
     driver.warmup()
+    if getattr(model, "fallback_reason", None):  # some batch size fell back to TorchScript
+        driver.info["backend_fallback"] = model.fallback_reason
     return driver
 
 

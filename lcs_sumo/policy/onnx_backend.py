@@ -1,0 +1,132 @@
+"""ONNX Runtime view of a DrivingPolicy: the same encode/decode, about 2.3x cheaper per call.
+
+At batch 1 the policy's FLOPs are small and most of a TorchScript call is per-operator
+dispatch; ONNX Runtime's CPU executor runs the same graph with far less of it (measured with
+1 thread on the 2-core dev machine: encode 0.63 -> 0.27 ms, decode 0.044 -> 0.014 ms).
+
+The graph is exported in memory from the already loaded (``weights_only``) checkpoint, so
+nothing but our own tensors is ever deserialised, and there is one source of truth for the
+weights. One session per batch size, built on first use (as TracedPolicy does); each is
+checked against the eager module on its first inputs, and a batch size whose export or
+check fails keeps the TorchScript path. Inputs and outputs stay torch tensors, so steering
+variants (and plugins) see no difference.
+"""
+
+from __future__ import annotations
+
+import io
+import warnings
+from typing import Any
+
+import torch
+
+from lcs_sumo.policy.traced import TracedPolicy
+
+#: Largest |ORT - eager| accepted on the check inputs (float32 graphs, different kernels).
+_ATOL = 1e-4
+_OPSET = 17
+
+
+def available() -> bool:
+    """True when onnxruntime and onnx (needed by torch's exporter) import."""
+    try:
+        import onnx  # noqa: F401
+        import onnxruntime  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _session(module: torch.nn.Module, args: tuple, names: list[str], threads: int) -> Any:
+    import onnxruntime as ort
+
+    buf = io.BytesIO()
+    # the first call may come from inside the driver's inference_mode: export outside it
+    args = tuple(a.clone() for a in args)
+    with torch.inference_mode(False), torch.no_grad(), warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # exporter deprecation / tracer notes: expected
+        torch.onnx.export(module, args, buf, dynamo=False, opset_version=_OPSET,
+                          input_names=names)
+    opts = ort.SessionOptions()
+    opts.intra_op_num_threads = max(1, threads)
+    opts.inter_op_num_threads = 1
+    opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+    opts.log_severity_level = 3
+    return ort.InferenceSession(buf.getvalue(), opts, providers=["CPUExecutionProvider"])
+
+
+class _Runner:
+    """One ORT session: torch tensors in, torch tensors out (names fixed at export)."""
+
+    def __init__(self, session: Any):
+        self.session = session
+        self.names = [i.name for i in session.get_inputs()]  # unused inputs are pruned
+
+    def __call__(self, feeds: dict[str, torch.Tensor]) -> list[torch.Tensor]:
+        arrays = {k: feeds[k].numpy() for k in self.names}
+        return [torch.from_numpy(a) for a in self.session.run(None, arrays)]
+
+
+class OrtPolicy(TracedPolicy):
+    """Duck-types DrivingPolicy's ``encode``/``decode`` on ONNX Runtime (TorchScript fallback)."""
+
+    backend = "onnxruntime"
+
+    def __init__(self, model: torch.nn.Module, threads: int | None = None):
+        super().__init__(model)
+        self.threads = int(threads or torch.get_num_threads())
+        self._ort_enc: dict[int, Any] = {}
+        self._ort_dec: dict[int, Any] = {}
+        self.fallback_reason: str | None = None
+
+    def _build(self, module: torch.nn.Module, args: tuple, names: list[str]) -> Any:
+        """A checked runner for this batch size, or False (keep TorchScript)."""
+        try:
+            runner = _Runner(_session(module, args, names, self.threads))
+            got = runner(dict(zip(names, args)))
+        except Exception as exc:  # noqa: BLE001 - an unexportable graph falls back, never crashes
+            self.fallback_reason = f"{type(exc).__name__}: {exc}"
+            return False
+        with torch.no_grad():
+            ref = module(*args)
+        ref = ref if isinstance(ref, tuple) else (ref,)
+        same = len(ref) == len(got) and all(
+            a.shape == b.shape and torch.allclose(a, b, atol=_ATOL) for a, b in zip(ref, got))
+        if not same:
+            self.fallback_reason = "onnxruntime output differs from the eager module"
+        return runner if same else False
+
+    def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
+        key = int(bev.shape[0])
+        run = self._ort_enc.get(key)
+        if run is None:
+            run = self._ort_enc[key] = self._build(
+                self._enc_module, (bev, speed.float(), command.long()), ["bev", "speed", "command"])
+        if run is False:
+            return super().encode(bev, speed, command)
+        return run({"bev": _c(bev, torch.uint8), "speed": _c(speed, torch.float32),
+                    "command": _c(command, torch.int64)})[0]
+
+    def decode(self, z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        key = int(z.shape[0])
+        run = self._ort_dec.get(key)
+        if run is None:
+            run = self._ort_dec[key] = self._build(self._dec_module, (z.float(),), ["z"])
+        if run is False:
+            return super().decode(z)
+        path, speed = run({"z": _c(z, torch.float32)})
+        return path, speed
+
+    @property
+    def backends(self) -> dict[str, str]:
+        """Which runtime serves each (kind, batch size) built so far."""
+        out = {f"encode@{k}": ("onnxruntime" if v else "torchscript") for k, v in self._ort_enc.items()}
+        out.update({f"decode@{k}": ("onnxruntime" if v else "torchscript")
+                    for k, v in self._ort_dec.items()})
+        return out
+
+
+def _c(t: torch.Tensor, dtype: torch.dtype) -> torch.Tensor:
+    """Contiguous CPU tensor of ``dtype`` (what .numpy() hands to ORT without a copy)."""
+    return t.detach().to(dtype=dtype, device="cpu").contiguous()
+

@@ -1,0 +1,103 @@
+"""The ONNX Runtime backend: same numbers as the eager policy, a safe fallback, and the
+backend the runner uses by default (and records)."""
+
+from __future__ import annotations
+
+import pytest
+import torch
+
+from lcs_sumo.errors import UnknownNameError
+from lcs_sumo.policy import onnx_backend
+from lcs_sumo.policy.driver import backend_name, load_policy, wrap_model
+from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+from lcs_sumo.policy.traced import TracedPolicy
+
+pytestmark = pytest.mark.skipif(not onnx_backend.available(), reason="onnxruntime not installed")
+
+
+def _inputs(b: int, seed: int) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    g = torch.Generator().manual_seed(seed)
+    bev = torch.randint(0, 2, (b, 8, 96, 96), generator=g, dtype=torch.uint8) * 255
+    return bev, torch.rand(b, generator=g) * 10, torch.randint(0, 7, (b,), generator=g)
+
+
+def _trained_like_model() -> DrivingPolicy:
+    """A model whose FiLM tables are not zero (fresh ones start as identity)."""
+    torch.manual_seed(0)
+    model = DrivingPolicy(PolicyConfig()).eval()
+    with torch.no_grad():
+        for stage in model.stages:
+            stage.film.weight.normal_(0.0, 0.3)
+    return model
+
+
+def test_ort_policy_matches_eager_at_batch_1_and_2():
+    model = _trained_like_model()
+    fast = onnx_backend.OrtPolicy(model, threads=1)
+    for b, seed in ((1, 0), (2, 1), (1, 2)):
+        bev, speed, cmd = _inputs(b, seed)
+        with torch.inference_mode():  # as the driver calls it
+            z_ref, z = model.encode(bev, speed, cmd), fast.encode(bev, speed, cmd)
+            assert z.dtype == torch.float32 and z.shape == z_ref.shape
+            assert torch.allclose(z_ref, z, atol=1e-4)
+            for a, c in zip(model.decode(z_ref), fast.decode(z)):
+                assert torch.allclose(a, c, atol=1e-4)
+    assert fast.backends == {"encode@1": "onnxruntime", "encode@2": "onnxruntime",
+                             "decode@1": "onnxruntime", "decode@2": "onnxruntime"}
+    assert fast.fallback_reason is None
+    # the command matters through the ORT graph too (FiLM and query embeddings)
+    bev, speed, _ = _inputs(1, 3)
+    with torch.inference_mode():
+        z_left = fast.encode(bev, speed, torch.tensor([1]))
+        z_right = fast.encode(bev, speed, torch.tensor([2]))
+    assert not torch.allclose(z_left, z_right, atol=1e-3)
+
+
+def test_export_failure_falls_back_to_torchscript(monkeypatch):
+    model = _trained_like_model()
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("exporter exploded")
+
+    monkeypatch.setattr(onnx_backend, "_session", broken)
+    fast = onnx_backend.OrtPolicy(model, threads=1)
+    bev, speed, cmd = _inputs(1, 4)
+    with torch.inference_mode():
+        z = fast.encode(bev, speed, cmd)
+        assert torch.allclose(z, model.encode(bev, speed, cmd), atol=1e-5)
+    assert fast.backends["encode@1"] == "torchscript"
+    assert "exporter exploded" in fast.fallback_reason
+
+
+def test_wrap_model_backends_and_unknown_name():
+    model = _trained_like_model()
+    assert backend_name(wrap_model(model, "auto")) == "onnxruntime"
+    assert isinstance(wrap_model(model, "torchscript"), TracedPolicy)
+    assert backend_name(wrap_model(model, "eager")) == "eager"
+    with pytest.raises(UnknownNameError, match="unknown model backend 'onnx'"):
+        wrap_model(model, "onnx")
+
+
+def test_shipped_policy_loads_on_onnxruntime_and_counts_passes():
+    from lcs_sumo.commands import Command
+    from lcs_sumo.evaluate.driver import Observation
+    from lcs_sumo.policy.driver import default_checkpoints
+
+    found = default_checkpoints(existing_only=True)
+    if not found:
+        pytest.skip("no shipped checkpoint")
+    _, ck, tb = found[0]
+    bev = (_inputs(1, 5)[0][0]).numpy()
+    obs = Observation(bev=bev, speed_mps=4.0, command=Command.LEFT)
+    out = {}
+    for backend in ("onnxruntime", "torchscript"):
+        for name, passes in (("lcs", 1), ("cfg_action", 2)):
+            driver = load_policy(ck, tb, name, backend=backend)
+            assert driver.describe()["backend"] == backend
+            wp = driver.act(obs)
+            assert driver.encoder_calls == passes  # the ORT graph is still counted per pass
+            out[backend, name] = wp
+    for name in ("lcs", "cfg_action"):
+        a, b = out["onnxruntime", name], out["torchscript", name]
+        assert abs(a.path_m - b.path_m).max() < 1e-3
+        assert abs(a.speed_m - b.speed_m).max() < 1e-3
