@@ -211,3 +211,19 @@ def test_gif_fallback_and_runner_media_adapter(tmp_path):
     res.trace = {"x": xy[:, 0], "y": xy[:, 1] + 0.5, "t": np.arange(len(xy)) * 0.1}
     out = media.plot_trajectory(res, spec, tmp_path / "traj.png")
     assert out.stat().st_size > 5000
+
+
+def test_video_palette_equals_painting_channels_in_order():
+    """The one-look-up colouring must match painting channel 0..7 in order (later on top)."""
+    import cv2
+
+    from lcs_sumo.report import video
+
+    rng = np.random.default_rng(3)
+    bev = (rng.random((8, 96, 96)) < 0.3).astype(np.uint8) * 255
+    painted = np.zeros((96, 96, 3), np.uint8)
+    for k, rgb in enumerate(video.CHANNEL_RGB):
+        painted[bev[k] > 0] = rgb
+    img = video.compose_frame({"bev": bev, "command": 1, "speed_mps": 0.0})
+    expect = cv2.resize(painted, (288, 288), interpolation=cv2.INTER_NEAREST)
+    assert np.array_equal(img[:288], expect)
