@@ -8,6 +8,7 @@ assume one call per 0.05 s simulation step (20 Hz), SimLingo's rate.
 
 from __future__ import annotations
 
+import bisect
 import math
 from collections import deque
 from dataclasses import dataclass
@@ -110,39 +111,70 @@ def resample_path(path_m: np.ndarray, spacing_m: float) -> np.ndarray:
     return np.stack([np.interp(q, s, pts[:, 0]), np.interp(q, s, pts[:, 1])], axis=1)
 
 
-def aim_point(path_m: np.ndarray, index: int, spacing_m: float) -> tuple[int, np.ndarray]:
+def aim_point(path_m: np.ndarray, index: int, spacing_m: float) -> tuple[int, tuple[float, float]]:
     """``resample_path(path_m, spacing_m)[min(index, last)]`` without building the whole
-    resampled path (one interpolation instead of ~200 points per control step)."""
-    pts = np.concatenate([np.zeros((1, 2)), np.asarray(path_m, dtype=np.float64)], axis=0)
-    seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
-    keep = np.concatenate([[True], seg > 1e-9])
-    pts, seg = pts[keep], seg[seg > 1e-9]
-    if len(pts) < 2:
-        return 0, pts[0]
-    s = np.concatenate([[0.0], np.cumsum(seg)])
-    last = len(np.arange(0.0, s[-1] + 1e-9, spacing_m)) - 1
+    resampled path (one interpolation instead of ~200 points per control step).
+
+    Pure Python on the ~20 points: numpy's per-call overhead dominated at this size. Every
+    float operation mirrors ``resample_path`` (norm as sqrt(dx*dx + dy*dy), sequential cumsum,
+    ``np.interp``'s rule), so the result is bitwise the same.
+    """
+    px, py, s = [0.0], [0.0], [0.0]
+    prev_x, prev_y = 0.0, 0.0
+    for x, y in np.asarray(path_m, dtype=np.float64).tolist():
+        dx, dy = x - prev_x, y - prev_y
+        seg = math.sqrt(dx * dx + dy * dy)
+        prev_x, prev_y = x, y
+        if seg > 1e-9:  # drop repeated points, as resample_path does
+            px.append(x)
+            py.append(y)
+            s.append(s[-1] + seg)
+    if len(s) < 2:
+        return 0, (px[0], py[0])
+    last = math.ceil((s[-1] + 1e-9) / spacing_m) - 1  # len(np.arange(0, s[-1] + 1e-9, spacing)) - 1
     idx = min(index, last)
     q = idx * spacing_m
-    return idx, np.array([np.interp(q, s, pts[:, 0]), np.interp(q, s, pts[:, 1])])
+    return idx, (_interp(q, s, px), _interp(q, s, py))
+
+
+def _interp(x: float, xp: list[float], fp: list[float]) -> float:
+    """``np.interp(x, xp, fp)`` for one point on increasing ``xp`` (numpy's exact formula)."""
+    if x < xp[0]:
+        return fp[0]
+    if x > xp[-1]:
+        return fp[-1]
+    j = bisect.bisect_right(xp, x) - 1
+    if j == len(xp) - 1 or xp[j] == x:
+        return fp[j]
+    slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j])
+    return slope * (x - xp[j]) + fp[j]
+
+
+def _clip(x: float, lo: float, hi: float) -> float:
+    """``np.clip`` on a scalar without numpy's call overhead (same rule: NaN propagates, a
+    value equal to a bound is kept, so -0.0 stays -0.0)."""
+    x = lo if (x < lo or lo != lo) else x
+    return hi if (x > hi or hi != hi) else x
 
 
 def aim_index(speed_mps: float, config: TrackerConfig) -> int:
     """SimLingo's aim index on the resampled path: clip(0.9755 * v_kmh + 1.915, 24, 105)."""
     raw = config.aim_gain * speed_mps * 3.6 + config.aim_offset
-    return int(np.clip(raw, config.aim_min, config.aim_max))
+    return int(_clip(raw, config.aim_min, config.aim_max))
 
 
 def target_speed_mps(speed_m: np.ndarray, config: TrackerConfig) -> float:
     """Target speed [m/s] = |wp[0] - wp[2]| / (2 dt) on the speed waypoints (DESIGN §3)."""
     wp = np.asarray(speed_m, dtype=np.float64)
-    return float(np.linalg.norm(wp[0] - wp[2]) / (2.0 * config.speed_wp_dt_s))
+    d = wp[0] - wp[2]
+    return math.sqrt(d.dot(d)) / (2.0 * config.speed_wp_dt_s)  # = np.linalg.norm(d), bitwise
 
 
 def _check_waypoints(name: str, arr: np.ndarray, min_rows: int) -> np.ndarray:
     a = np.asarray(arr, dtype=np.float64)
     if a.ndim != 2 or a.shape[1] != 2 or a.shape[0] < min_rows:
         raise ControlInputError(f"expected {name} of shape (N>={min_rows}, 2), got {a.shape}")
-    if not np.all(np.isfinite(a)):
+    if not np.isfinite(a).all():
         raise ControlInputError(f"expected finite {name}, got NaN/inf values")
     return a
 
@@ -180,7 +212,7 @@ class PIDTracker(AbstractTracker):
         idx, aim = aim_point(_check_waypoints("path_m", path_m, 1), aim_index(speed_mps, c),
                              c.resample_m)
         error = 0.0 if idx == 0 else wrap_angle_rad(math.atan2(aim[1], aim[0]))
-        steer_norm = float(np.clip(self._lat.step(error * c.lat_error_scale), -1.0, 1.0))
+        steer_norm = float(_clip(self._lat.step(error * c.lat_error_scale), -1.0, 1.0))
         self.last.update(aim_x_m=float(aim[0]), aim_y_m=float(aim[1]), heading_error_rad=error,
                          steer_norm=steer_norm)
         return steer_norm * c.max_steer_rad
@@ -190,8 +222,8 @@ class PIDTracker(AbstractTracker):
         c = self.config
         target = target_speed_mps(_check_waypoints("speed_m", speed_m, 3), c)
         brake = target < c.brake_speed_mps or speed_mps / max(target, 1e-6) > c.brake_ratio
-        delta = float(np.clip(target - speed_mps, 0.0, c.clip_delta_mps))
-        throttle = float(np.clip(self._lon.step(delta), 0.0, c.clip_throttle))
+        delta = float(_clip(target - speed_mps, 0.0, c.clip_delta_mps))
+        throttle = float(_clip(self._lon.step(delta), 0.0, c.clip_throttle))
         if brake:
             throttle = 0.0
             accel = -c.brake_decel_mps2
