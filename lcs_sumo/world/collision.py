@@ -11,13 +11,20 @@ import math
 import numpy as np
 
 
-def box_corners(cx: float, cy: float, yaw: float, length: float, width: float) -> np.ndarray:
-    """(4, 2) corners [m] of a box centred at (cx, cy) with heading yaw [rad]."""
+def corner_points(cx: float, cy: float, yaw: float, length: float,
+                  width: float) -> list[tuple[float, float]]:
+    """The 4 corners [m] of ``box_corners`` as float pairs (same order, same arithmetic),
+    for per-step code that looks them up one by one."""
     c, s = math.cos(yaw), math.sin(yaw)
     hl, hw = length / 2.0, width / 2.0
-    u, v = np.array([c, s]) * hl, np.array([-s, c]) * hw
-    ctr = np.array([cx, cy])
-    return np.stack([ctr + u + v, ctr + u - v, ctr - u - v, ctr - u + v])
+    ux, uy, vx, vy = c * hl, s * hl, -s * hw, c * hw
+    return [(cx + ux + vx, cy + uy + vy), (cx + ux - vx, cy + uy - vy),
+            (cx - ux - vx, cy - uy - vy), (cx - ux + vx, cy - uy + vy)]
+
+
+def box_corners(cx: float, cy: float, yaw: float, length: float, width: float) -> np.ndarray:
+    """(4, 2) corners [m] of a box centred at (cx, cy) with heading yaw [rad]."""
+    return np.array(corner_points(cx, cy, yaw, length, width), dtype=np.float64)
 
 
 def overlaps(cx: float, cy: float, yaw: float, length: float, width: float,

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from lcs_sumo.records import Infraction
-from lcs_sumo.world.collision import box_corners, overlaps
+from lcs_sumo.world.collision import corner_points, overlaps
 from lcs_sumo.world.outcomes import CommandTracker
 from lcs_sumo.world.snapshot import Snapshot
 from lcs_sumo.world.static import StaticNet, is_internal
@@ -215,9 +215,9 @@ class EpisodeMonitor:
         ego, lane = snap.ego, snap.ego_lane_id
         cx, cy = snap.extra["box_xy_m"]
         dr = self.static.drivable
-        corners = box_corners(cx, cy, ego.yaw_rad, snap.ego_length_m, snap.ego_width_m)
-        out_c = int((~dr.lookup(corners, dilated=True)).sum())
-        centre_ok = bool(dr.lookup(np.array([[cx, cy]]))[0])
+        corners = corner_points(cx, cy, ego.yaw_rad, snap.ego_length_m, snap.ego_width_m)
+        out_c = sum(not dr.contains(x, y, dilated=True) for x, y in corners)
+        centre_ok = dr.contains(cx, cy)
         # moveToXY loses the lane for a few frames at some junction exits: '' alone counts
         # only when it lasts (then the ego is > match threshold from every lane)
         self._no_lane = self._no_lane + 1 if not lane else 0

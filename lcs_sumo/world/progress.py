@@ -6,6 +6,8 @@ the windowed match is far off (the ego left the route or jumped).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 
@@ -19,26 +21,29 @@ class RouteProjector:
             raise ValueError(f"expected polyline (N>=2, 2) and s (N,), got {self.p.shape}, {self.s.shape}")
         self.d = np.diff(self.p, axis=0)
         self.l2 = np.maximum((self.d ** 2).sum(axis=1), 1e-12)
+        # x and y as separate contiguous columns: the per-step search then needs no (N, 2)
+        # temporaries or axis reductions (same arithmetic, bitwise the same result)
+        self._ax, self._ay = self.p[:-1, 0].copy(), self.p[:-1, 1].copy()
+        self._dx, self._dy = self.d[:, 0].copy(), self.d[:, 1].copy()
         self.back, self.ahead = back, ahead
 
-    def _search(self, xy: np.ndarray, lo: int, hi: int) -> tuple[float, float, int]:
-        a, d, l2 = self.p[lo:hi], self.d[lo:hi], self.l2[lo:hi]
-        t = np.clip(((xy - a) * d).sum(axis=1) / l2, 0.0, 1.0)
-        q = a + t[:, None] * d
-        dist2 = ((q - xy) ** 2).sum(axis=1)
-        k = int(np.argmin(dist2))
+    def _search(self, x: float, y: float, lo: int, hi: int) -> tuple[float, float, int]:
+        ax, ay, dx, dy = self._ax[lo:hi], self._ay[lo:hi], self._dx[lo:hi], self._dy[lo:hi]
+        t = np.clip(((x - ax) * dx + (y - ay) * dy) / self.l2[lo:hi], 0.0, 1.0)
+        dist2 = (ax + t * dx - x) ** 2 + (ay + t * dy - y) ** 2
+        k = int(dist2.argmin())
         i = lo + k
         s = self.s[i] + t[k] * (self.s[i + 1] - self.s[i])
-        return float(s), float(np.sqrt(dist2[k])), i
+        return float(s), math.sqrt(dist2[k]), i
 
     def project(self, xy_m, index_hint: int) -> tuple[float, float, int]:
         """-> (s [m], distance to the polyline [m], segment index) near ``index_hint``."""
-        xy = np.asarray(xy_m, dtype=np.float64)
+        x, y = float(xy_m[0]), float(xy_m[1])
         n = len(self.d)
         lo, hi = max(0, index_hint - self.back), min(n, index_hint + self.ahead)
-        s, dist, i = self._search(xy, lo, hi)
+        s, dist, i = self._search(x, y, lo, hi)
         if dist > 8.0 and (lo > 0 or hi < n):
-            s2, dist2, i2 = self._search(xy, 0, n)
+            s2, dist2, i2 = self._search(x, y, 0, n)
             if dist2 < dist - 1.0:
                 return s2, dist2, i2
         return s, dist, i

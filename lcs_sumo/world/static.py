@@ -53,6 +53,16 @@ class DrivableRaster:
         out[ok] = m[r[ok], c[ok]]
         return out
 
+    def contains(self, x_m: float, y_m: float, dilated: bool = False) -> bool:
+        """``lookup`` for one point, without numpy's per-call overhead (monitors ask 5 points
+        a step). Same cells: the float index is truncated toward zero like ``astype``."""
+        m = self.mask_dilated if dilated else self.mask
+        c = (x_m - self.x0_m) / self.res_m
+        r = (y_m - self.y0_m) / self.res_m
+        if not (-1.0 < c < m.shape[1] and -1.0 < r < m.shape[0]):  # also NaN -> outside
+            return False
+        return bool(m[int(r), int(c)])
+
 
 @dataclass(frozen=True)
 class StaticNet:
