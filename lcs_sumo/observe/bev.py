@@ -17,7 +17,7 @@ import numpy as np
 
 from lcs_sumo.errors import LcsError
 from lcs_sumo.observe.static_map import STATIC_CHANNELS, StaticMap, load_static_map
-from lcs_sumo.world.snapshot import Snapshot
+from lcs_sumo.world.snapshot import EgoState, Snapshot
 
 BEV_CHANNELS = ("drivable", "lane_lines", "vehicles", "pedestrians", "tl_red", "tl_yellow",
                 "tl_green", "ego")
@@ -100,6 +100,7 @@ class BevRenderer:
         s = self.spec
         self._ch = {name: s.index(name) for name in s.channels}
         self._static_idx = [self._ch[n] for n in STATIC_CHANNELS]
+        self._ego_cache: dict[tuple[float, float], np.ndarray | None] = {}
 
     def _crop_matrix(self, x_m: float, y_m: float, yaw_rad: float) -> np.ndarray:
         """Affine map from output pixel (col, row) to static-map pixel (col, row)."""
@@ -122,11 +123,12 @@ class BevRenderer:
         row = s.ego_row - fwd / s.m_per_px
         return np.round(np.stack([col, row], axis=-1) * _SCALE).astype(np.int32)
 
-    def _boxes(self, layer: np.ndarray, xy_m: np.ndarray, yaw_rad: np.ndarray,
-               length_m: np.ndarray, width_m: np.ndarray, ego, min_side_m: float = 0.0) -> None:
-        """Fill oriented boxes (centres (N, 2) [m], yaw [rad], sizes [m]) into ``layer``."""
+    def _box_px(self, xy_m: np.ndarray, yaw_rad: np.ndarray, length_m: np.ndarray,
+                width_m: np.ndarray, ego, min_side_m: float = 0.0) -> np.ndarray | None:
+        """Corners (K, 4, 2) of the oriented boxes in view, in fixed-point output pixels
+        (col, row) before rounding; None when no box is in view."""
         if len(xy_m) == 0:
-            return
+            return None
         s = self.spec
         c, n = math.cos(ego.yaw_rad), math.sin(ego.yaw_rad)
         xy = np.asarray(xy_m, dtype=np.float64)
@@ -139,19 +141,45 @@ class BevRenderer:
                 & (fwd + reach > (s.ego_row - s.height_px) * s.m_per_px)
                 & (np.abs(left) - reach < max(s.ego_col, s.width_px - s.ego_col) * s.m_per_px))
         if not near.any():
-            return
+            return None
         rel = np.asarray(yaw_rad, dtype=np.float64)[near] - ego.yaw_rad
         ca, sa = np.cos(rel)[:, None], np.sin(rel)[:, None]
         corner_l = half_l[near][:, None] * _CORNER_L
         corner_w = half_w[near][:, None] * _CORNER_W
         scale = _SCALE / s.m_per_px
-        pts = np.empty((len(rel), 4, 2), dtype=np.int32)
-        pts[..., 0] = np.rint((s.ego_col - left[near][:, None] / s.m_per_px) * _SCALE
-                              - (sa * corner_l + ca * corner_w) * scale)
-        pts[..., 1] = np.rint((s.ego_row - fwd[near][:, None] / s.m_per_px) * _SCALE
-                              - (ca * corner_l - sa * corner_w) * scale)
-        for poly in pts:
+        pts = np.empty((len(rel), 4, 2), dtype=np.float64)
+        pts[..., 0] = ((s.ego_col - left[near][:, None] / s.m_per_px) * _SCALE
+                       - (sa * corner_l + ca * corner_w) * scale)
+        pts[..., 1] = ((s.ego_row - fwd[near][:, None] / s.m_per_px) * _SCALE
+                       - (ca * corner_l - sa * corner_w) * scale)
+        return pts
+
+    def _boxes(self, layer: np.ndarray, xy_m: np.ndarray, yaw_rad: np.ndarray,
+               length_m: np.ndarray, width_m: np.ndarray, ego, min_side_m: float = 0.0) -> None:
+        """Fill oriented boxes (centres (N, 2) [m], yaw [rad], sizes [m]) into ``layer``."""
+        pts = self._box_px(xy_m, yaw_rad, length_m, width_m, ego, min_side_m)
+        if pts is not None:
+            self._fill(layer, np.rint(pts).astype(np.int32))
+
+    @staticmethod
+    def _fill(layer: np.ndarray, polys: np.ndarray) -> None:
+        for poly in polys:
             cv2.fillConvexPoly(layer, poly, 255, lineType=cv2.LINE_8, shift=_SHIFT)
+
+    def _ego_polys(self, length_m: float, width_m: float) -> np.ndarray | None:
+        """The ego box's pixels, the same in every frame (heading up at the ego pixel):
+        computed once per ego size at the origin pose, where the frame change is exact.
+        None (draw it per frame) if a corner lies within 1e-6 fixed-point px of a rounding
+        boundary, where a pose's float error could round it differently."""
+        key = (length_m, width_m)
+        if key not in self._ego_cache:
+            centre_fwd = length_m / 2.0 - self.spec.ego_rear_overhang_m
+            origin = EgoState(0.0, 0.0, 0.0, 0.0)
+            pts = self._box_px(np.array([[centre_fwd, 0.0]]), np.array([0.0]),
+                               np.array([length_m]), np.array([width_m]), origin)
+            safe = pts is not None and np.abs(pts - np.floor(pts) - 0.5).min() > 1e-6
+            self._ego_cache[key] = np.rint(pts).astype(np.int32) if safe else None
+        return self._ego_cache[key]
 
     def render(self, snapshot: Snapshot) -> np.ndarray:
         """Rasterise one snapshot -> (8, H, W) uint8, values 0 or 255."""
@@ -175,10 +203,14 @@ class BevRenderer:
                 if name is not None:
                     cv2.line(out[self._ch[name]], seg[0], seg[1], 255,
                              thickness=s.stop_line_px, lineType=cv2.LINE_8, shift=_SHIFT)
-        centre_fwd = snapshot.ego_length_m / 2.0 - s.ego_rear_overhang_m
-        c, n = math.cos(ego.yaw_rad), math.sin(ego.yaw_rad)
-        self._boxes(out[self._ch["ego"]],
-                    np.array([[ego.x_m + centre_fwd * c, ego.y_m + centre_fwd * n]]),
-                    np.array([ego.yaw_rad]), np.array([snapshot.ego_length_m]),
-                    np.array([snapshot.ego_width_m]), ego)
+        ego_polys = self._ego_polys(snapshot.ego_length_m, snapshot.ego_width_m)
+        if ego_polys is not None:
+            self._fill(out[self._ch["ego"]], ego_polys)
+        else:
+            centre_fwd = snapshot.ego_length_m / 2.0 - s.ego_rear_overhang_m
+            c, n = math.cos(ego.yaw_rad), math.sin(ego.yaw_rad)
+            self._boxes(out[self._ch["ego"]],
+                        np.array([[ego.x_m + centre_fwd * c, ego.y_m + centre_fwd * n]]),
+                        np.array([ego.yaw_rad]), np.array([snapshot.ego_length_m]),
+                        np.array([snapshot.ego_width_m]), ego)
         return out
