@@ -109,6 +109,9 @@ class WorldSession:
         self._seg = 0
         self._route_s = 0.0
         self._sizes: dict[str, tuple[float, float]] = {}
+        self._stop_x: np.ndarray | None = None  # static.stop_line_xy_m columns (per reset)
+        self._stop_y: np.ndarray | None = None
+        self._stop_cache: dict[tuple[int, str], StopLine] = {}
         self._ego: EgoState | None = None
 
     # -- lifecycle -------------------------------------------------------------------------
@@ -145,6 +148,8 @@ class WorldSession:
             self._add_ego()
             self._step, self._seg, self._route_s = 0, 0, 0.0
             self._sizes = {}
+            self._stop_x = self._stop_y = None
+            self._stop_cache = {}
             density = self.config.density or self.route.density
             self.traffic = BackgroundTraffic(self.static, self.route, self.plan, density,
                                              pedestrians=self.config.pedestrians)
@@ -265,20 +270,24 @@ class WorldSession:
         return sz
 
     def _vehicles(self, ids: tuple[str, ...], fx: float, fy: float) -> tuple[Actors, float]:
-        v, r = self._ls.vehicle, self.config.actor_radius_m
+        # ~2-3 libsumo getters per background vehicle per step: the getters are bound once
+        # (variable subscriptions were measured slower: they cost more inside simulationStep
+        # and in building their result dicts than they save here)
+        v, r, sizes = self._ls.vehicle, self.config.actor_radius_m, self._sizes
+        get_speed, get_position, get_angle = v.getSpeed, v.getPosition, v.getAngle
         out_ids, xy, yaw, ln, wd, sp = [], [], [], [], [], []
         tot, n = 0.0, 0
         for aid in ids:
             if aid == EGO_ID:
                 continue
-            speed = v.getSpeed(aid)
+            speed = get_speed(aid)
             tot += speed
             n += 1
-            x, y = v.getPosition(aid)
+            x, y = get_position(aid)
             if abs(x - fx) > r or abs(y - fy) > r:
                 continue
-            a = math.radians(90.0 - v.getAngle(aid))
-            length, width = self._size(v, aid)
+            a = math.radians(90.0 - get_angle(aid))
+            length, width = sizes.get(aid) or self._size(v, aid)
             out_ids.append(aid)
             xy.append((x - 0.5 * length * math.cos(a), y - 0.5 * length * math.sin(a)))
             yaw.append(a)
@@ -308,17 +317,24 @@ class WorldSession:
         st = self.static
         if not st.stop_lines:
             return ()
-        d = np.abs(st.stop_line_xy_m - (fx, fy)).max(axis=1)
-        near = np.nonzero(d <= self.config.stop_line_radius_m)[0]
+        if self._stop_x is None:  # the midpoints as 1-D columns: no (K, 2) temporaries per step
+            self._stop_x = st.stop_line_xy_m[:, 0].copy()
+            self._stop_y = st.stop_line_xy_m[:, 1].copy()
+        r = self.config.stop_line_radius_m
+        near = np.flatnonzero((np.abs(self._stop_x - fx) <= r) & (np.abs(self._stop_y - fy) <= r))
         states: dict[str, str] = {}
         out = []
-        for k in near:
+        for k in near.tolist():
             info = st.stop_lines[k]
             sig = states.get(info.tls_id)
             if sig is None:
                 sig = states[info.tls_id] = self._ls.trafficlight.getRedYellowGreenState(info.tls_id)
             ch = sig[info.link_index] if info.link_index < len(sig) else "o"
-            out.append(StopLine(info.lane_id, info.via_lane_id, info.to_lane_id, ch, info.xy_m))
+            line = self._stop_cache.get((k, ch))  # StopLine is frozen: reuse it per state
+            if line is None:
+                line = self._stop_cache[(k, ch)] = StopLine(
+                    info.lane_id, info.via_lane_id, info.to_lane_id, ch, info.xy_m)
+            out.append(line)
         return tuple(out)
 
     def _collisions(self) -> tuple[tuple[str, str, str], ...]:
