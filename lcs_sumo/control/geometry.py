@@ -47,12 +47,19 @@ def world_to_ego(xy_m: np.ndarray, x_m: float, y_m: float, yaw_rad: float) -> np
     """Points (N, 2) in network coordinates [m] -> ego frame (x forward, y left) [m]."""
     c, s = math.cos(yaw_rad), math.sin(yaw_rad)
     d = np.asarray(xy_m, dtype=np.float64) - (x_m, y_m)
-    return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], axis=-1)
+    dx, dy = d[..., 0], d[..., 1]
+    out = np.empty(d.shape)  # filled per column: cheaper than np.stack on small arrays
+    out[..., 0] = c * dx + s * dy
+    out[..., 1] = -s * dx + c * dy
+    return out
 
 
 def ego_to_world(xy_m: np.ndarray, x_m: float, y_m: float, yaw_rad: float) -> np.ndarray:
     """Points (N, 2) in the ego frame [m] -> network coordinates [m]."""
     c, s = math.cos(yaw_rad), math.sin(yaw_rad)
     p = np.asarray(xy_m, dtype=np.float64)
-    return np.stack([x_m + c * p[..., 0] - s * p[..., 1], y_m + s * p[..., 0] + c * p[..., 1]],
-                    axis=-1)
+    px, py = p[..., 0], p[..., 1]
+    out = np.empty(p.shape[:-1] + (2,))
+    out[..., 0] = x_m + c * px - s * py
+    out[..., 1] = y_m + s * px + c * py
+    return out

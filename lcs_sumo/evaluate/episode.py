@@ -68,10 +68,12 @@ def _reframe(wp: Waypoints, pose: tuple[float, float, float], ego: Any) -> Waypo
     """Waypoints decided at ``pose`` (x [m], y [m], yaw [rad]) in the current ego frame."""
     from lcs_sumo.control.geometry import ego_to_world, world_to_ego
 
-    def move(p: np.ndarray) -> np.ndarray:
-        return world_to_ego(ego_to_world(p, *pose), ego.x_m, ego.y_m, ego.yaw_rad)
-
-    return Waypoints(move(wp.path_m), move(wp.speed_m))
+    # both sets in one pair of transforms (every point is transformed on its own: same numbers)
+    pts = np.concatenate([np.asarray(wp.path_m, dtype=np.float64),
+                          np.asarray(wp.speed_m, dtype=np.float64)])
+    moved = world_to_ego(ego_to_world(pts, *pose), ego.x_m, ego.y_m, ego.yaw_rad)
+    n = len(wp.path_m)
+    return Waypoints(moved[:n], moved[n:])
 
 
 def _default_controller() -> Any:
@@ -105,7 +107,7 @@ def run_episode(route: Any, driver: Any, config: EpisodeConfig | None = None,
     wall0 = time.perf_counter()
     world = WorldSession(route, _world_config(controller, config), plan=plan)
     plan = world.plan
-    cols: dict[str, list] = {k: [] for k in TRACE_COLUMNS}
+    rows: list[tuple] = []  # one TRACE_COLUMNS row per step, split into columns at the end
     edges_seen: list[str] = []
     frames: list[dict] = []
     status, steps = "Failed: route_timeout", 0
@@ -145,8 +147,7 @@ def run_episode(route: Any, driver: Any, config: EpisodeConfig | None = None,
             row = (snap.time_s, new_ego.x_m, new_ego.y_m, new_ego.yaw_rad, new_ego.speed_mps,
                    accel, new_ego.speed_mps * yaw_rate, yaw_rate, int(command), monitor.progress_m,
                    ex["bg_mean_speed_mps"], 1 if monitor.on_route else 0)
-            for k, v in zip(TRACE_COLUMNS, row):
-                cols[k].append(v)
+            rows.append(row)
             edges_seen.append(snap.ego_lane_id)
             ego = new_ego
             steps = step + 1
@@ -164,8 +165,9 @@ def run_episode(route: Any, driver: Any, config: EpisodeConfig | None = None,
         raise
     finally:
         world.close()
+    cols = list(zip(*rows)) if rows else [()] * len(TRACE_COLUMNS)
     trace = {k: np.asarray(v, dtype=np.float64 if k not in ("command", "on_route_lanes") else np.int64)
-             for k, v in cols.items()}
+             for k, v in zip(TRACE_COLUMNS, cols)}
     meta = {"density": config.density or route.density, "seed": int(route.seed),
             "split": route.split, "held_out": bool(_held_out(is_held_out, route.town)),
             "time_cap_s": monitor.time_cap_s, "decision_every": config.decision_every,
