@@ -172,7 +172,10 @@ def episode_kwargs(decision_every: int | None, media: bool, time_cap_s: float | 
             raise LcsError(f"expected --time-cap-s > 0, got {time_cap_s}")
         kw["time_cap_s"] = float(time_cap_s)
     if media:
-        wanted = {"capture_frames": True, "frame_every": FRAME_EVERY_STEPS}
+        from lcs_sumo.evaluate.tasks import FRAME_WINDOW_S
+
+        wanted = {"capture_frames": True, "frame_every": FRAME_EVERY_STEPS,
+                  "frame_window_s": FRAME_WINDOW_S}
         kw.update({k: v for k, v in wanted.items() if k in fields})
     return kw
 

@@ -57,6 +57,11 @@ def test_decision_every_frames_and_latency(net):
     frames = res.meta["frames"]
     assert [f["step"] for f in frames] == list(range(0, 60, 10))
     assert frames[0]["bev"].shape[0] == 8 and frames[0]["path_m"].shape == (20, 2)
+    # a frame window keeps only the last frames (1.0 s at one frame per 0.5 s: 2 + 1)
+    windowed = EpisodeConfig(decision_every=4, capture_frames=True, frame_every=10,
+                             time_cap_s=3.0, frame_window_s=1.0)
+    res = run_episode(fixture_route(net, ("A0A1", "A1A2")), driver, windowed)
+    assert [f["step"] for f in res.meta["frames"]] == [30, 40, 50]
 
 
 def test_bad_config_and_sumo_failure(net):

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections import deque
 from dataclasses import dataclass
 from typing import Any
 
@@ -24,7 +25,8 @@ from lcs_sumo.world.snapshot import Snapshot
 @dataclass(frozen=True)
 class EpisodeConfig:
     """dt_s [s] simulation step; decision_every: steps per driver call; time_cap_s [s]
-    overrides the route's cap; capture_frames keeps BEV frames every frame_every steps;
+    overrides the route's cap; capture_frames keeps BEV frames every frame_every steps, only
+    the last frame_window_s [s] of them when set (a 500 s route would hold ~180 MB otherwise);
     density overrides the route's traffic density ('none' = no background traffic)."""
 
     dt_s: float = 0.05
@@ -32,6 +34,7 @@ class EpisodeConfig:
     time_cap_s: float | None = None
     capture_frames: bool = False
     frame_every: int = 2
+    frame_window_s: float | None = None
     density: str | None = None
     pedestrians: bool = True
     scenarios: bool = True
@@ -109,7 +112,9 @@ def run_episode(route: Any, driver: Any, config: EpisodeConfig | None = None,
     plan = world.plan
     rows: list[tuple] = []  # one TRACE_COLUMNS row per step, split into columns at the end
     edges_seen: list[str] = []
-    frames: list[dict] = []
+    frames: Any = []
+    if config.capture_frames and config.frame_window_s is not None:
+        frames = deque(maxlen=int(math.ceil(config.frame_window_s / (config.dt_s * config.frame_every))) + 1)
     status, steps = "Failed: route_timeout", 0
     try:
         snap = world.reset()
@@ -173,7 +178,7 @@ def run_episode(route: Any, driver: Any, config: EpisodeConfig | None = None,
             "time_cap_s": monitor.time_cap_s, "decision_every": config.decision_every,
             "params": dict(getattr(route, "params", {}) or {}), "lanes": edges_seen}
     if config.capture_frames:
-        meta["frames"] = frames
+        meta["frames"] = list(frames)
     result = EpisodeResult(
         route_id=route.route_id, town=route.town, scenario=route.scenario, status=status,
         rc=float(monitor.rc), route_length_m=float(plan.length_m),
