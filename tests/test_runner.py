@@ -262,3 +262,22 @@ def test_ctrl_c_keeps_records_and_writes_partial_results_flagged_incomplete(tmp_
     assert set(df["task_id"]) == kept and len(kept) >= 4
     outcome = run_tasks(_config(out, resume=True))
     assert outcome.complete and outcome.ran == 20 - len(kept)
+
+
+def test_worker_loads_each_policy_once_across_route_cycles(monkeypatch, tmp_path):
+    """Tasks come route by route through every (variant, seed): the default job's 12 pairs
+    must each load once per worker, not once per task (a small FIFO cache thrashed)."""
+    import lcs_sumo.policy.driver as policy_driver
+    from lcs_sumo.evaluate.tasks import EpisodeWorker
+
+    loads = []
+    monkeypatch.setattr(policy_driver, "load_policy",
+                        lambda ck, tb, name, reg, backend="auto", **kw: loads.append((ck, name)) or object())
+    variants = [("none", {}), ("cfg_action", {"w": 3.0}), ("cfg_latent", {"w": 3.0}),
+                ("lcs", {"gamma": 0.1})]
+    policies = [PolicySpec(s, f"m{s}.pt", f"c{s}.pt") for s in range(3)]
+    worker = EpisodeWorker(str(tmp_path))
+    tasks = make_tasks(ROUTES, variants, policies)
+    drivers = [worker.driver(t) for t in tasks]
+    assert len(loads) == 12 and len(set(loads)) == 12
+    assert len({id(d) for d in drivers}) == 12

@@ -143,8 +143,11 @@ def make_tasks(
 
 
 # -- the task function that workers run ------------------------------------------------------
-#: Policies kept per worker: (checkpoint, table, variant, params) -> PolicyDriver.
-_MAX_CACHED_DRIVERS = 8
+#: Policies kept per worker: (checkpoint, table, backend, variant, params) -> PolicyDriver,
+#: least recently used dropped first. Tasks come route by route, each route cycling through
+#: every (variant, seed): the default job has 12 such pairs, and a cache smaller than the
+#: cycle reloads (checkpoint + ONNX export, ~0.12 s) before every task.
+_MAX_CACHED_DRIVERS = 32
 #: Failure videos show the last 15 s before the route ended [s] (short, and each one
 #: costs encoding time in the worker).
 FRAME_WINDOW_S = 15.0
@@ -243,7 +246,9 @@ class EpisodeWorker:
 
         key = (task.policy.ckpt, task.policy.table, task.policy.backend, task.variant,
                task.params)
-        if key not in self._drivers:
+        if key in self._drivers:
+            self._drivers[key] = self._drivers.pop(key)  # most recently used last
+        else:
             if self._registry is None:
                 self._registry = SteeringRegistry()
             if len(self._drivers) >= _MAX_CACHED_DRIVERS:
