@@ -187,7 +187,12 @@ def validate_policies(policies: list[PolicySpec], variants: list[tuple[str, dict
 
     from lcs_sumo.policy.driver import load_policy
 
-    torch.set_num_threads(1)  # the parent forks workers later: no intra-op thread pool here
+    import cv2
+
+    # the parent forks workers later: no intra-op thread pools here; forked workers inherit
+    # these caps (1 thread each: 2 workers on 2 cores, no oversubscription)
+    torch.set_num_threads(1)
+    cv2.setNumThreads(1)
     for spec in policies:
         for name, params in variants:
             load_policy(spec.ckpt, spec.table, name, registry, backend=spec.backend, **params)

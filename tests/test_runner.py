@@ -281,3 +281,32 @@ def test_worker_loads_each_policy_once_across_route_cycles(monkeypatch, tmp_path
     drivers = [worker.driver(t) for t in tasks]
     assert len(loads) == 12 and len(set(loads)) == 12
     assert len({id(d) for d in drivers}) == 12
+
+
+def test_forked_workers_do_not_hang_after_parent_used_thread_pools(tmp_path):
+    """Forked workers whose parent already ran torch's and OpenCV's thread pools (as pytest's
+    process, or a notebook, has) must still start, load a policy and finish. Setting
+    cv2.setNumThreads inside such a worker hung it forever."""
+    script = f"""
+import sys
+sys.path.insert(0, {str(Path(__file__).parent)!r})
+import cv2, numpy as np, torch
+from lcs_sumo.evaluate.executors.process import ProcessPool
+from lcs_sumo.evaluate.executors.base import Task
+from lcs_sumo.evaluate.tasks import EpisodeWorker, make_tasks
+from lcs_sumo.policy.model import DrivingPolicy
+from test_runner import ROUTES, VARIANTS, POLICIES, fake_episode
+img = np.random.rand(1500, 1500).astype(np.float32)
+cv2.warpAffine(img, np.float32([[1, 0, 1], [0, 1, 1]]), (1500, 1500))  # OpenCV pool up
+m = DrivingPolicy().eval()
+with torch.no_grad():
+    m.encode(torch.zeros(8, 8, 96, 96, dtype=torch.uint8), torch.zeros(8), torch.zeros(8, dtype=torch.long))
+worker = EpisodeWorker({str(tmp_path)!r}, episode_fn=fake_episode)
+tasks = make_tasks(ROUTES[:2], VARIANTS, POLICIES[:1])
+outs = ProcessPool(2).map(Task(worker), tasks)
+print("done", sum(o.ok for o in outs))
+"""
+    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert "done 4" in proc.stdout

@@ -231,12 +231,8 @@ class EpisodeWorker:
             import torch
 
             torch.set_num_threads(self.threads)
-            try:  # OpenCV's own pool (BEV warps, video) would contend with the other workers
-                import cv2
-
-                cv2.setNumThreads(self.threads)
-            except ImportError:
-                pass
+            # (not cv2.setNumThreads here: in a forked worker whose parent already ran
+            # OpenCV's pool it hangs; lcs_sumo.run caps OpenCV in the parent before forking)
             self._threads_set = True
 
     def driver(self, task: EvalTask) -> Any:
