@@ -112,3 +112,14 @@ def test_sweep_cli_shares_one_store(tmp_path, checkpoint):
     assert table["complete"].all() and (table["tasks"] == 1).all()
     assert (out / "plots" / "sweep_gamma.png").is_file()
     assert len(list((out / "records").glob("*.json"))) == 3
+
+
+def test_ray_executor_gives_the_process_pool_results(tmp_path, checkpoint):
+    """The optional Ray executor (pip install ".[ray]") runs the same episodes: same rows."""
+    pytest.importorskip("ray")
+    ray_out, proc_out = tmp_path / "ray", tmp_path / "process"
+    proc = _run(ray_out, checkpoint, "--executor", "ray", "--workers", "2", "--no-media")
+    assert proc.returncode == 0, proc.stderr
+    proc = _run(proc_out, checkpoint, "--workers", "2", "--no-media")
+    assert proc.returncode == 0, proc.stderr
+    pd.testing.assert_frame_equal(_results(ray_out), _results(proc_out))

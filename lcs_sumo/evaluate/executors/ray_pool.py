@@ -2,7 +2,9 @@
 
 Ray is set up only here, only when this pool is chosen, and only from explicit arguments: a
 new local instance on loopback (``address="local"``) with ``num_cpus = max_workers``, no
-dashboard; cluster environment variables are not read. A Ray that was already initialised
+dashboard; cluster environment variables are not read. A local instance's workers get this
+process's ``sys.path`` (as forked process-pool workers do), so task functions from modules
+that are importable here but not installed (a script folder, a test directory) load there. A Ray that was already initialised
 by the caller is used as is and never shut down by us. One actor per worker keeps the task
 function (and its caches) for its lifetime, like a process-pool worker; an actor that dies
 under an item turns that item into a ``WorkerDied`` outcome and is replaced.
@@ -11,6 +13,8 @@ under an item turns that item into a ``WorkerDied`` outcome and is replaced.
 from __future__ import annotations
 
 import importlib
+import os
+import sys
 from typing import Any
 
 from lcs_sumo.errors import LcsError
@@ -54,11 +58,16 @@ class RayPool(WorkerPool):
     def _ensure_ray(self) -> None:
         ray = self._ray
         if not ray.is_initialized():
+            extra: dict[str, Any] = {}
+            if self._address == "local":
+                path = os.pathsep.join(p for p in sys.path if p)
+                extra["runtime_env"] = {"env_vars": {"PYTHONPATH": path}}
             ray.init(
                 address=self._address,
                 num_cpus=self._max_workers,
                 include_dashboard=False,
                 log_to_driver=False,
+                **extra,
             )
             self._started_here = True
 
