@@ -51,6 +51,9 @@ def test_ort_policy_matches_eager_at_batch_1_and_2():
         z_left = fast.encode(bev, speed, torch.tensor([1]))
         z_right = fast.encode(bev, speed, torch.tensor([2]))
     assert not torch.allclose(z_left, z_right, atol=1e-3)
+    # a float 0/255 raster goes through the same uint8 graph
+    with torch.inference_mode():
+        assert torch.equal(fast.encode(bev.float(), speed, torch.tensor([1])), z_left)
 
 
 def test_export_failure_falls_back_to_torchscript(monkeypatch):

@@ -79,11 +79,12 @@ class OrtPolicy(TracedPolicy):
         self._ort_dec: dict[int, Any] = {}
         self.fallback_reason: str | None = None
 
-    def _build(self, module: torch.nn.Module, args: tuple, names: list[str]) -> Any:
-        """A checked runner for this batch size, or False (keep TorchScript)."""
+    def _build(self, module: torch.nn.Module, feeds: dict[str, torch.Tensor]) -> Any:
+        """A checked runner for these inputs' batch size, or False (keep TorchScript)."""
+        args = tuple(feeds.values())
         try:
-            runner = _Runner(_session(module, args, names, self.threads))
-            got = runner(dict(zip(names, args)))
+            runner = _Runner(_session(module, args, list(feeds), self.threads))
+            got = runner(feeds)
         except Exception as exc:  # noqa: BLE001 - an unexportable graph falls back, never crashes
             self.fallback_reason = f"{type(exc).__name__}: {exc}"
             return False
@@ -97,25 +98,27 @@ class OrtPolicy(TracedPolicy):
         return runner if same else False
 
     def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
-        key = int(bev.shape[0])
-        run = self._ort_enc.get(key)
-        if run is None:
-            run = self._ort_enc[key] = self._build(
-                self._enc_module, (bev, speed.float(), command.long()), ["bev", "speed", "command"])
-        if run is False:
-            return super().encode(bev, speed, command)
-        return run({"bev": _c(bev, torch.uint8), "speed": _c(speed, torch.float32),
-                    "command": _c(command, torch.int64)})[0]
+        feeds = {"bev": _c(bev, torch.uint8), "speed": _c(speed, torch.float32),
+                 "command": _c(command, torch.int64)}  # the graph's input types
+        run = self._runner(self._ort_enc, self._enc_module, feeds)
+        return super().encode(bev, speed, command) if run is False else run(feeds)[0]
 
     def decode(self, z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        key = int(z.shape[0])
-        run = self._ort_dec.get(key)
-        if run is None:
-            run = self._ort_dec[key] = self._build(self._dec_module, (z.float(),), ["z"])
+        feeds = {"z": _c(z, torch.float32)}
+        run = self._runner(self._ort_dec, self._dec_module, feeds)
         if run is False:
             return super().decode(z)
-        path, speed = run({"z": _c(z, torch.float32)})
+        path, speed = run(feeds)
         return path, speed
+
+    def _runner(self, cache: dict[int, Any], module: torch.nn.Module,
+                feeds: dict[str, torch.Tensor]) -> Any:
+        """The runner for this batch size (built and checked on first use), or False."""
+        key = int(next(iter(feeds.values())).shape[0])
+        run = cache.get(key)
+        if run is None:
+            run = cache[key] = self._build(module, feeds)
+        return run
 
     @property
     def backends(self) -> dict[str, str]:
