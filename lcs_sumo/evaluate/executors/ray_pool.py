@@ -4,10 +4,11 @@ Ray is set up only here, only when this pool is chosen, and only from explicit a
 new local instance on loopback (``address="local"``) with ``num_cpus = max_workers``, no
 dashboard; cluster environment variables are not read. A local instance's workers get this
 process's ``sys.path`` (as forked process-pool workers do), so task functions from modules
-that are importable here but not installed (a script folder, a test directory) load there. A Ray that was already initialised
-by the caller is used as is and never shut down by us. One actor per worker keeps the task
-function (and its caches) for its lifetime, like a process-pool worker; an actor that dies
-under an item turns that item into a ``WorkerDied`` outcome and is replaced.
+that are importable here but not installed (a script folder, a test directory) load there.
+A Ray that was already initialised by the caller is used as is and never shut down by us.
+One actor per worker keeps the task function (and its caches) for its lifetime, like a
+process-pool worker; an actor that dies under an item turns that item into a
+``WorkerDied`` outcome and is replaced.
 """
 
 from __future__ import annotations
