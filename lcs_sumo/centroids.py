@@ -11,7 +11,7 @@ import sys
 import warnings
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.errors import LcsError
+from lcs_sumo.core.errors import LcsError
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -36,8 +36,8 @@ def main(argv: list[str] | None = None) -> int:
     check_out_path(args.out, "--out")
     import torch
 
-    from lcs_sumo.commands import Command
-    from lcs_sumo.policy.centroids import compute_centroids
+    from lcs_sumo.core.commands import Command
+    from lcs_sumo.policy.centroid_table import compute_centroids
     from lcs_sumo.policy.checkpoint import load_checkpoint
     from lcs_sumo.policy.data import load_expert_data, split_indices
 

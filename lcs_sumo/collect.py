@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.errors import InputFileError
+from lcs_sumo.core.errors import InputFileError
 
 MANIFEST = "manifest.json"
 VERSION = 1

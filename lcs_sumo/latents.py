@@ -15,7 +15,7 @@ import sys
 from pathlib import Path
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.errors import InputFileError
+from lcs_sumo.core.errors import InputFileError
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -63,7 +63,7 @@ def main(argv: list[str] | None = None) -> int:
     import numpy as np
     import torch
 
-    from lcs_sumo.commands import Command
+    from lcs_sumo.core.commands import Command
     from lcs_sumo.policy.checkpoint import load_checkpoint
     from lcs_sumo.policy.data import load_expert_data, split_indices
 

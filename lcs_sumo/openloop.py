@@ -13,7 +13,7 @@ import sys
 from pathlib import Path
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.errors import InputFileError
+from lcs_sumo.core.errors import InputFileError
 
 COLUMNS = ("l2_1s", "l2_2s", "l2_2.5s", "l2_avg", "path_ade", "collision_rate")
 
@@ -65,10 +65,10 @@ def main(argv: list[str] | None = None) -> int:
     import torch
 
     from lcs_sumo.paths import reports_dir
-    from lcs_sumo.policy.centroids import CentroidTable
+    from lcs_sumo.policy.centroid_table import CentroidTable
     from lcs_sumo.policy.checkpoint import load_checkpoint
     from lcs_sumo.policy.data import load_expert_data, split_indices
-    from lcs_sumo.policy.driver import default_checkpoints
+    from lcs_sumo.policy.policy_driver import default_checkpoints
     from lcs_sumo.policy.openloop_metrics import openloop_metrics, predict_all
     from lcs_sumo.steering.registry import SteeringRegistry
 

@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.errors import LcsError
+from lcs_sumo.core.errors import LcsError
 
 VARIANTS: tuple[str, ...] = ("none", "lcs")
 SEED = 0
@@ -62,7 +62,7 @@ def run_suite(pinned: list[str], out_dir: Path, workers: int = 2) -> dict[str, d
 
     from lcs_sumo.evaluate.runner import RunConfig, run_tasks
     from lcs_sumo.evaluate.tasks import DEFAULT_PARAMS, PolicySpec, make_tasks, variant_param_names
-    from lcs_sumo.policy.driver import default_checkpoints
+    from lcs_sumo.policy.policy_driver import default_checkpoints
 
     shipped = {s: (c, t) for s, c, t in default_checkpoints(existing_only=True)}
     if SEED not in shipped:

@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.errors import CheckpointError, LcsError
+from lcs_sumo.core.errors import CheckpointError, LcsError
 from lcs_sumo.evaluate.executors import POOL_NAMES
 from lcs_sumo.evaluate.tasks import DEFAULT_PARAMS, PolicySpec, make_tasks, variant_param_names
 
@@ -121,7 +121,7 @@ def resolve_policies(args: argparse.Namespace) -> list[PolicySpec]:
         if args.table:
             raise LcsError("expected --table only together with --ckpt")
         wanted = None if args.seeds is None else _int_list(args.seeds, "--seeds")
-        from lcs_sumo.policy.driver import default_checkpoints
+        from lcs_sumo.policy.policy_driver import default_checkpoints
 
         shipped = {int(s): PolicySpec(int(s), str(c), str(t)) for s, c, t in default_checkpoints()}
         if not shipped:
@@ -185,7 +185,7 @@ def validate_policies(policies: list[PolicySpec], variants: list[tuple[str, dict
     """Load every (model, variant) once here, so a bad table or parameter fails before SUMO."""
     import torch
 
-    from lcs_sumo.policy.driver import load_policy
+    from lcs_sumo.policy.policy_driver import load_policy
 
     import cv2
 
@@ -203,7 +203,7 @@ def plan(args: argparse.Namespace, variants: list[tuple[str, dict]], registry: A
     """Validate everything the command names; the RunConfig to execute."""
     from lcs_sumo.evaluate.executors.ray_pool import import_ray
     from lcs_sumo.evaluate.runner import RunConfig, check_out_dir
-    from lcs_sumo.errors import UnknownNameError
+    from lcs_sumo.core.errors import UnknownNameError
 
     if args.executor not in POOL_NAMES:
         raise UnknownNameError("executor", args.executor, POOL_NAMES)

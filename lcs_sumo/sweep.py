@@ -19,7 +19,7 @@ from typing import Any
 import pandas as pd
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.errors import LcsError
+from lcs_sumo.core.errors import LcsError
 from lcs_sumo.evaluate.store import atomic_write
 
 #: Which variants a parameter steers (DESIGN §2).
@@ -107,7 +107,7 @@ def plot_sweep_table(table: pd.DataFrame, param: str, path: Path,
 
 
 def main(argv: list[str] | None = None) -> int:
-    from lcs_sumo.errors import UnknownNameError
+    from lcs_sumo.core.errors import UnknownNameError
     from lcs_sumo.evaluate.runner import results_frame, run_tasks
     from lcs_sumo.evaluate.store import RecordStore
     from lcs_sumo.paths import reports_dir

@@ -21,7 +21,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from lcs_sumo.errors import InputFileError, LcsError, NetworkError, UnknownNameError
+from lcs_sumo.core.errors import InputFileError, LcsError, NetworkError, UnknownNameError
 from lcs_sumo.paths import networks_dir
 
 TOOLS = ("netconvert", "netgenerate")

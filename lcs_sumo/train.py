@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.errors import InputFileError
+from lcs_sumo.core.errors import InputFileError
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -10,9 +10,9 @@ import sys
 import numpy as np
 import pytest
 
-from lcs_sumo.errors import NetworkError
+from lcs_sumo.core.errors import NetworkError
 from lcs_sumo.observe import BEV_CHANNELS, BevRenderer, BevSpec, load_static_map
-from lcs_sumo.world.snapshot import Actors, EgoState, Snapshot, StopLine
+from lcs_sumo.core.snapshot import Actors, EgoState, Snapshot, StopLine
 
 NORTH, EAST = math.pi / 2, 0.0
 # netgenerate grid, 2 car lanes + sidewalk per direction: the northbound edge A0A1 has its

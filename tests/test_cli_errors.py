@@ -40,7 +40,7 @@ def g(tmp_path_factory) -> Path:
     """Bad inputs (and one tiny valid checkpoint + table pair) in one folder."""
     import torch
 
-    from lcs_sumo.policy.centroids import CentroidTable
+    from lcs_sumo.policy.centroid_table import CentroidTable
     from lcs_sumo.policy.checkpoint import save_checkpoint
     from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
 

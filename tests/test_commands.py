@@ -10,8 +10,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lcs_sumo.commands import Command, command_events
-from lcs_sumo.errors import NetworkError
+from lcs_sumo.core.commands import Command
+from lcs_sumo.routes.plan import command_events
+from lcs_sumo.core.errors import NetworkError
 from lcs_sumo.routes.plan import RoutePlan, load_net
 
 NETCONVERT = os.path.join(os.path.dirname(sys.executable), "netconvert")

@@ -9,21 +9,23 @@ import pytest
 
 from lcs_sumo.control import (
     BicycleConfig,
-    ControlInputError,
     KinematicBicycle,
     PIDTracker,
     TrackerConfig,
     TwoStageController,
     aim_index,
+    target_speed_mps,
+)
+from lcs_sumo.core.errors import ControlInputError
+from lcs_sumo.core.geometry import (
     ego_to_world,
     front_bumper_xy,
     nav_deg_to_yaw,
-    target_speed_mps,
     world_to_ego,
     yaw_to_nav_deg,
 )
-from lcs_sumo.evaluate.driver import Waypoints
-from lcs_sumo.world.snapshot import EgoState
+from lcs_sumo.core.driving import Waypoints
+from lcs_sumo.core.snapshot import EgoState
 
 DT = 0.05
 

@@ -36,7 +36,7 @@ def checkpoint(tmp_path_factory) -> Path:
         return shipped
     import torch
 
-    from lcs_sumo.policy.centroids import CentroidTable
+    from lcs_sumo.policy.centroid_table import CentroidTable
     from lcs_sumo.policy.checkpoint import save_checkpoint
     from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
 

@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from lcs_sumo.commands import Command
-from lcs_sumo.errors import SimulationError
+from lcs_sumo.core.commands import Command
+from lcs_sumo.core.errors import SimulationError
 from lcs_sumo.evaluate.episode import EpisodeConfig, run_episode
-from lcs_sumo.records import TRACE_COLUMNS, EpisodeResult
-from lcs_sumo.world.testing import FixedWaypointsDriver, RouteFollowDriver, arc_path, build_grid_net, fixture_route
+from lcs_sumo.core.records import TRACE_COLUMNS, EpisodeResult
+from lcs_sumo.testing.fixtures import FixedWaypointsDriver, RouteFollowDriver, arc_path, build_grid_net, fixture_route
 
 
 @pytest.fixture(scope="module")

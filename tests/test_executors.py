@@ -7,7 +7,7 @@ import signal
 
 import pytest
 
-from lcs_sumo.errors import LcsError, UnknownNameError
+from lcs_sumo.core.errors import LcsError, UnknownNameError
 from lcs_sumo.evaluate.executors import ProcessPool, SequentialPool, Task, make_pool
 
 

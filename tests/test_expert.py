@@ -7,10 +7,10 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from lcs_sumo.evaluate.driver import Observation
-from lcs_sumo.commands import Command
+from lcs_sumo.core.driving import Observation
+from lcs_sumo.core.commands import Command
 from lcs_sumo.expert import ExpertDriver
-from lcs_sumo.world.snapshot import Actors, EgoState, Snapshot, StopLine
+from lcs_sumo.core.snapshot import Actors, EgoState, Snapshot, StopLine
 
 
 def straight_plan(length_m: float = 200.0, junction_at_m: float | None = None):

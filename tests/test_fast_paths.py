@@ -42,10 +42,10 @@ def test_aim_point_equals_resampled_index():
 
 
 def test_reframed_waypoints_stay_put_in_the_world():
-    from lcs_sumo.control.geometry import ego_to_world
-    from lcs_sumo.evaluate.driver import Waypoints
+    from lcs_sumo.core.geometry import ego_to_world
+    from lcs_sumo.core.driving import Waypoints
     from lcs_sumo.evaluate.episode import _reframe
-    from lcs_sumo.world.snapshot import EgoState
+    from lcs_sumo.core.snapshot import EgoState
 
     path = np.stack([np.arange(1, 21, dtype=float), np.zeros(20)], axis=1)
     spd = np.stack([np.arange(1, 11, dtype=float), np.zeros(10)], axis=1)

@@ -11,7 +11,7 @@ import pytest
 
 from lcs_sumo.metrics import aggregate, comfort, efficiency, route, stats
 from lcs_sumo.metrics.adherence import adherence_counts, confusion_matrix
-from lcs_sumo.records import CommandOutcome, EpisodeResult, Infraction
+from lcs_sumo.core.records import CommandOutcome, EpisodeResult, Infraction
 
 
 def make_result(rc=100.0, infractions=(), driven=100.0, outside=0.0, status="Completed",

@@ -7,7 +7,7 @@ import time
 import pytest
 import torch
 
-from lcs_sumo.errors import CheckpointError
+from lcs_sumo.core.errors import CheckpointError
 from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint, save_checkpoint
 from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
 

@@ -9,13 +9,13 @@ import math
 import numpy as np
 import pytest
 
-from lcs_sumo.commands import Command
+from lcs_sumo.core.commands import Command
 from lcs_sumo.evaluate.episode import EpisodeConfig, run_episode
 from lcs_sumo.world.collision import overlaps
 from lcs_sumo.world.monitors import EpisodeMonitor, MonitorConfig
 from lcs_sumo.world.session import WorldSession
-from lcs_sumo.world.snapshot import EgoState
-from lcs_sumo.world.testing import (FixedWaypointsDriver, RouteFollowDriver, WorldPathDriver,
+from lcs_sumo.core.snapshot import EgoState
+from lcs_sumo.testing.fixtures import (FixedWaypointsDriver, RouteFollowDriver, WorldPathDriver,
                                     arc_path, build_grid_net, fixture_route)
 
 

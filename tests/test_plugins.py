@@ -8,10 +8,10 @@ import textwrap
 import numpy as np
 import torch
 
-from lcs_sumo.commands import Command
-from lcs_sumo.evaluate.driver import Observation
-from lcs_sumo.policy.centroids import CentroidTable
-from lcs_sumo.policy.driver import PolicyDriver
+from lcs_sumo.core.commands import Command
+from lcs_sumo.core.driving import Observation
+from lcs_sumo.policy.centroid_table import CentroidTable
+from lcs_sumo.policy.policy_driver import PolicyDriver
 from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
 from lcs_sumo.steering.checker import check_variant
 from lcs_sumo.steering.registry import SteeringRegistry, format_steering_list

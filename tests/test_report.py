@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 
 from lcs_sumo.metrics import aggregate
-from lcs_sumo.records import CommandOutcome, EpisodeResult, Infraction
+from lcs_sumo.core.records import CommandOutcome, EpisodeResult, Infraction
 from lcs_sumo.report import plots, tables
 
 

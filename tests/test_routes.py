@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from lcs_sumo.commands import COMMANDS, Command
-from lcs_sumo.errors import RouteFileError
+from lcs_sumo.core.commands import COMMANDS, Command
+from lcs_sumo.core.errors import RouteFileError
 from lcs_sumo.paths import routes_dir
 from lcs_sumo.routes import netinfo
 from lcs_sumo.routes.generate import generate_routes

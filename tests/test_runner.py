@@ -19,11 +19,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from lcs_sumo.errors import LcsError, SimulationError
+from lcs_sumo.core.errors import LcsError, SimulationError
 from lcs_sumo.evaluate.runner import TIMING_COLUMNS, RunConfig, run_tasks
 from lcs_sumo.evaluate.store import RecordStore
 from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks, task_id
-from lcs_sumo.records import TRACE_COLUMNS, EpisodeResult, Infraction
+from lcs_sumo.core.records import TRACE_COLUMNS, EpisodeResult, Infraction
 from lcs_sumo.routes.suite import RouteSpec
 
 ROUTES = [RouteSpec(f"r{i}", "grid_tls", ("a", "b"), "turn_left", "light", i, "eval") for i in range(5)]
@@ -267,7 +267,7 @@ def test_ctrl_c_keeps_records_and_writes_partial_results_flagged_incomplete(tmp_
 def test_worker_loads_each_policy_once_across_route_cycles(monkeypatch, tmp_path):
     """Tasks come route by route through every (variant, seed): the default job's 12 pairs
     must each load once per worker, not once per task (a small FIFO cache thrashed)."""
-    import lcs_sumo.policy.driver as policy_driver
+    import lcs_sumo.policy.policy_driver as policy_driver
     from lcs_sumo.evaluate.tasks import EpisodeWorker
 
     loads = []

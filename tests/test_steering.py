@@ -11,13 +11,12 @@ import numpy as np
 import pytest
 import torch
 
-from lcs_sumo.commands import Command
-from lcs_sumo.errors import CheckpointError, UnknownNameError
-from lcs_sumo.evaluate.driver import Observation, Waypoints
-from lcs_sumo.policy.centroids import CentroidTable, compute_centroids
-from lcs_sumo.policy.driver import ObservationError, PolicyDriver, load_policy
+from lcs_sumo.core.commands import Command
+from lcs_sumo.core.errors import CheckpointError, SteeringError, UnknownNameError
+from lcs_sumo.core.driving import Observation, Waypoints
+from lcs_sumo.policy.centroid_table import CentroidTable, compute_centroids
+from lcs_sumo.policy.policy_driver import ObservationError, PolicyDriver, load_policy
 from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
-from lcs_sumo.steering.base import SteeringError
 from lcs_sumo.steering.checker import VariantCheckError, check_variant
 from lcs_sumo.steering.registry import SteeringRegistry, format_steering_list
 
@@ -184,7 +183,7 @@ def test_registry_names_lookup_and_errors(reg):
     with pytest.raises(SteeringError, match="finite"):
         reg.create("lcs", gamma=float("nan"))
     with pytest.raises(SteeringError, match="SteeringVariant subclass"):
-        reg.get("lcs_sumo.commands:Command")
+        reg.get("lcs_sumo.core.commands:Command")
     with pytest.raises(SteeringError, match="cannot import"):
         reg.get("no_such_pkg_xyz.mod:Thing")
     rows = reg.describe()
@@ -341,7 +340,7 @@ def test_openloop_and_latents_cli(tmp_path):
 
 
 def test_measure_latency_interleaved_and_restores_threads(reg):
-    from lcs_sumo.evaluate.driver import Driver
+    from lcs_sumo.core.driving import Driver
     from lcs_sumo.policy.latency import latency_ratios, measure_latency
 
     m = DrivingPolicy(PolicyConfig(hidden=16, n_heads=2)).eval()

@@ -12,7 +12,7 @@ import sumolib
 
 from lcs_sumo import towns
 from lcs_sumo.cli import main_guard
-from lcs_sumo.errors import UnknownNameError
+from lcs_sumo.core.errors import UnknownNameError
 
 TOWNS = towns.list_towns()
 REQUIRED = set(towns.FEATURES)

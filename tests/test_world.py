@@ -8,10 +8,10 @@ import math
 import numpy as np
 import pytest
 
-from lcs_sumo.errors import SimulationError
+from lcs_sumo.core.errors import SimulationError
 from lcs_sumo.world.session import WorldConfig, WorldSession
-from lcs_sumo.world.snapshot import EgoState
-from lcs_sumo.world.testing import build_grid_net, fixture_route
+from lcs_sumo.core.snapshot import EgoState
+from lcs_sumo.testing.fixtures import build_grid_net, fixture_route
 
 
 @pytest.fixture(scope="module")
@@ -118,7 +118,7 @@ def test_lead_brake_actor_stops_after_trigger(net):
 
 def test_unknown_scenario_warns_not_crashes(net, caplog):
     route = fixture_route(net, ("A0A1", "A1A2"), scenario="lead_brak")
-    with caplog.at_level(logging.WARNING, logger="lcs_sumo.world.scenarios"):
+    with caplog.at_level(logging.WARNING, logger="lcs_sumo.world.scenario_actors"):
         with WorldSession(route) as world:
             world.reset()
             world.step(_ghost(world, 4.0))

@@ -10,7 +10,7 @@ from abc import ABC, abstractmethod
 
 import numpy as np
 
-from lcs_sumo.world.snapshot import EgoState
+from lcs_sumo.core.snapshot import EgoState
 
 
 class AbstractTracker(ABC):

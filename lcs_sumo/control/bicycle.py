@@ -10,8 +10,9 @@ import math
 from dataclasses import dataclass
 
 from lcs_sumo.control.base import AbstractMotionModel
-from lcs_sumo.control.geometry import ControlInputError, wrap_angle_rad
-from lcs_sumo.world.snapshot import EgoState
+from lcs_sumo.core.errors import ControlInputError
+from lcs_sumo.core.geometry import wrap_angle_rad
+from lcs_sumo.core.snapshot import EgoState
 
 
 @dataclass(frozen=True)

@@ -8,10 +8,10 @@ from __future__ import annotations
 
 from lcs_sumo.control.base import AbstractMotionModel, AbstractTracker
 from lcs_sumo.control.bicycle import KinematicBicycle
-from lcs_sumo.control.geometry import ControlInputError
+from lcs_sumo.core.errors import ControlInputError
 from lcs_sumo.control.tracker import PIDTracker
-from lcs_sumo.evaluate.driver import Waypoints
-from lcs_sumo.world.snapshot import EgoState
+from lcs_sumo.core.driving import Waypoints
+from lcs_sumo.core.snapshot import EgoState
 
 
 class TwoStageController:

@@ -16,7 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from lcs_sumo.control.base import AbstractTracker
-from lcs_sumo.control.geometry import ControlInputError, wrap_angle_rad
+from lcs_sumo.core.errors import ControlInputError
+from lcs_sumo.core.geometry import wrap_angle_rad
 
 
 class WindowPID:

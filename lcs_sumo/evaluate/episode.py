@@ -1,7 +1,7 @@
 """One closed-loop episode: observe, act, control, simulate, monitor, in that fixed order.
 
 The driver is asked every ``decision_every`` steps; its last waypoints are reused in between.
-Any SUMO failure surfaces as :class:`lcs_sumo.errors.SimulationError` (the runner records it
+Any SUMO failure surfaces as :class:`lcs_sumo.core.errors.SimulationError` (the runner records it
 as "Crashed: ..."); a route that fails is a normal result with status "Failed: <reason>".
 """
 
@@ -15,11 +15,11 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.commands import Command
-from lcs_sumo.errors import LcsError, SimulationError
-from lcs_sumo.evaluate.driver import Observation, Waypoints
-from lcs_sumo.records import TRACE_COLUMNS, EpisodeResult
-from lcs_sumo.world.snapshot import Snapshot
+from lcs_sumo.core.commands import Command
+from lcs_sumo.core.errors import LcsError, SimulationError
+from lcs_sumo.core.driving import Observation, Waypoints
+from lcs_sumo.core.records import TRACE_COLUMNS, EpisodeResult
+from lcs_sumo.core.snapshot import Snapshot
 
 
 @dataclass(frozen=True)
@@ -69,7 +69,7 @@ def end_status(reason: str | None, rc: float) -> str | None:
 
 def _reframe(wp: Waypoints, pose: tuple[float, float, float], ego: Any) -> Waypoints:
     """Waypoints decided at ``pose`` (x [m], y [m], yaw [rad]) in the current ego frame."""
-    from lcs_sumo.control.geometry import ego_to_world, world_to_ego
+    from lcs_sumo.core.geometry import ego_to_world, world_to_ego
 
     # both sets in one pair of transforms (every point is transformed on its own: same numbers)
     pts = np.concatenate([np.asarray(wp.path_m, dtype=np.float64),

@@ -22,7 +22,7 @@ from typing import Any
 
 import pandas as pd
 
-from lcs_sumo.errors import LcsError
+from lcs_sumo.core.errors import LcsError
 from lcs_sumo.evaluate.executors import Task, TaskOutcome, make_pool
 from lcs_sumo.evaluate.store import RecordStore, atomic_write, atomic_write_json
 from lcs_sumo.evaluate.tasks import EpisodeWorker, EvalTask, crash_record

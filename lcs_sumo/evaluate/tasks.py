@@ -14,7 +14,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from lcs_sumo.errors import LcsError
+from lcs_sumo.core.errors import LcsError
 
 #: The tunable steering parameters the runner passes on (DESIGN §2 defaults).
 DEFAULT_PARAMS: dict[str, float] = {"gamma": 0.1, "w": 3.0}
@@ -32,7 +32,7 @@ _UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
 @dataclass(frozen=True)
 class PolicySpec:
     """Which trained model drives: its training seed label, checkpoint and centroid table,
-    and the runtime that executes it (lcs_sumo.policy.driver.BACKENDS)."""
+    and the runtime that executes it (lcs_sumo.policy.policy_driver.BACKENDS)."""
 
     seed: int
     ckpt: str
@@ -167,7 +167,7 @@ def _versions() -> dict[str, str]:
 
 def crashed_result(task: EvalTask, status: str) -> Any:
     """An EpisodeResult for a task that produced none (scores 0 everywhere)."""
-    from lcs_sumo.records import EpisodeResult
+    from lcs_sumo.core.records import EpisodeResult
 
     r = task.route
     return EpisodeResult(
@@ -237,7 +237,7 @@ class EpisodeWorker:
 
     def driver(self, task: EvalTask) -> Any:
         """The policy driver for (checkpoint, table, variant, params), loaded once per worker."""
-        from lcs_sumo.policy.driver import load_policy
+        from lcs_sumo.policy.policy_driver import load_policy
         from lcs_sumo.steering.registry import SteeringRegistry
 
         key = (task.policy.ckpt, task.policy.table, task.policy.backend, task.variant,

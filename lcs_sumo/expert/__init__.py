@@ -3,7 +3,7 @@
 Data collection is :mod:`lcs_sumo.collect`.
 """
 
-from lcs_sumo.expert.driver import ExpertConfig, ExpertDriver
+from lcs_sumo.expert.expert_driver import ExpertConfig, ExpertDriver
 from lcs_sumo.expert.idm import IdmParams, Obstacle, idm_accel, rollout
 from lcs_sumo.expert.planview import JunctionSpan, PlanView, ProfileParams
 

@@ -16,9 +16,9 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.commands import Command
-from lcs_sumo.evaluate.driver import N_PATH, N_SPEED, Observation
-from lcs_sumo.expert.driver import ExpertDriver
+from lcs_sumo.core.commands import Command
+from lcs_sumo.core.driving import N_PATH, N_SPEED, Observation
+from lcs_sumo.expert.expert_driver import ExpertDriver
 from lcs_sumo.expert.perturb import PerturbConfig, Perturber, route_rng
 
 

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from lcs_sumo.evaluate.driver import N_PATH, N_SPEED, PATH_SPACING_M
+from lcs_sumo.core.driving import N_PATH, N_SPEED, PATH_SPACING_M
 
 #: Default distance [m] over which the path blends from the ego position into the centreline.
 BLEND_M = 7.0

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lcs_sumo.world.snapshot import EgoState
+from lcs_sumo.core.snapshot import EgoState
 
 KINDS = ("lateral", "heading", "speed")
 

@@ -13,9 +13,9 @@ from collections.abc import Iterable
 
 import numpy as np
 
-from lcs_sumo.commands import COMMANDS, Command
-from lcs_sumo.metrics.route import MetricInputError
-from lcs_sumo.records import CommandOutcome
+from lcs_sumo.core.commands import COMMANDS, Command
+from lcs_sumo.core.errors import MetricInputError
+from lcs_sumo.core.records import CommandOutcome
 
 #: Column labels of :func:`confusion_matrix`.
 CONFUSION_COLUMNS: tuple[str, ...] = tuple(c.name for c in COMMANDS) + ("other", "not_reached")

@@ -17,11 +17,10 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from lcs_sumo.commands import COMMANDS
-from lcs_sumo.errors import LcsError
+from lcs_sumo.core.commands import COMMANDS
+from lcs_sumo.core.errors import LcsError, MetricInputError
 from lcs_sumo.metrics import adherence, comfort, efficiency, route, stats
-from lcs_sumo.metrics.route import MetricInputError
-from lcs_sumo.records import INFRACTION_KINDS, EpisodeResult
+from lcs_sumo.core.records import INFRACTION_KINDS, EpisodeResult
 
 CMD_NAMES: tuple[str, ...] = tuple(c.name for c in COMMANDS)
 RESULT_COLUMNS: tuple[str, ...] = (

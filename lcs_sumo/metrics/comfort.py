@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from lcs_sumo.metrics.route import MetricInputError
+from lcs_sumo.core.errors import MetricInputError
 
 COMFORT_MODES: tuple[str, ...] = ("physical", "b2d")
 SAVGOL_WINDOW = 7

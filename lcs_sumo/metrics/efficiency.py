@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lcs_sumo.metrics.route import MetricInputError
+from lcs_sumo.core.errors import MetricInputError
 
 N_CHECKPOINTS = 20
 MAX_VALUE = 1000.0

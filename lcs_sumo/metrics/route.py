@@ -1,4 +1,4 @@
-"""Per-route scores from one :class:`~lcs_sumo.records.EpisodeResult` (DESIGN.md §6).
+"""Per-route scores from one :class:`~lcs_sumo.core.records.EpisodeResult` (DESIGN.md §6).
 
 Bench2Drive's definitions: DS = RC x P with P the product of the penalty factors of the
 route's infractions times (1 - pct/100), pct = share of the driven distance outside route
@@ -14,8 +14,8 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 
-from lcs_sumo.errors import LcsError
-from lcs_sumo.records import INFRACTION_KINDS, EpisodeResult, Infraction
+from lcs_sumo.core.errors import MetricInputError
+from lcs_sumo.core.records import INFRACTION_KINDS, EpisodeResult, Infraction
 
 #: Bench2Drive penalty factor per penalised infraction kind.
 PENALTY_FACTORS: dict[str, float] = {
@@ -30,10 +30,6 @@ PENALTY_FACTORS: dict[str, float] = {
 
 #: RC at or above this counts as a completed route (float noise tolerance) [%].
 RC_COMPLETE = 100.0 - 1e-6
-
-
-class MetricInputError(LcsError, ValueError):
-    """A result or table handed to the metrics that they cannot score."""
 
 
 def _check_kind(kind: str) -> None:

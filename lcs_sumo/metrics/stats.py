@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lcs_sumo.metrics.route import MetricInputError
+from lcs_sumo.core.errors import MetricInputError
 
 N_RESAMPLES = 2000
 CI_LEVEL = 0.95

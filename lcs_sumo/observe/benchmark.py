@@ -18,9 +18,9 @@ from pathlib import Path
 import numpy as np
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.errors import NetworkError
+from lcs_sumo.core.errors import NetworkError
 from lcs_sumo.observe.bev import BevRenderer, BevSpec
-from lcs_sumo.world.snapshot import Actors, EgoState, Snapshot, StopLine
+from lcs_sumo.core.snapshot import Actors, EgoState, Snapshot, StopLine
 
 
 def _lane_pose(net_path: str) -> tuple[float, float, float]:

@@ -3,7 +3,7 @@
 Static layers (drivable area, lane boundaries) come from a per-town map rasterised once
 (:mod:`lcs_sumo.observe.static_map`); each frame is one ``cv2.warpAffine`` crop of that map
 in the ego frame plus ``cv2.fillConvexPoly`` for actors. Only the read-only
-:class:`~lcs_sumo.world.snapshot.Snapshot` is used. No route is drawn.
+:class:`~lcs_sumo.core.snapshot.Snapshot` is used. No route is drawn.
 """
 
 from __future__ import annotations
@@ -15,9 +15,9 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from lcs_sumo.errors import LcsError
+from lcs_sumo.core.errors import BevSpecError
 from lcs_sumo.observe.static_map import STATIC_CHANNELS, StaticMap, load_static_map
-from lcs_sumo.world.snapshot import EgoState, Snapshot
+from lcs_sumo.core.snapshot import EgoState, Snapshot
 
 BEV_CHANNELS = ("drivable", "lane_lines", "vehicles", "pedestrians", "tl_red", "tl_yellow",
                 "tl_green", "ego")
@@ -27,10 +27,6 @@ _SHIFT = 2  # sub-pixel bits for actor polygons
 _SCALE = 1 << _SHIFT
 _CORNER_L = np.array([1.0, 1.0, -1.0, -1.0])  # box corners in units of half length / width
 _CORNER_W = np.array([1.0, -1.0, -1.0, 1.0])
-
-
-class BevSpecError(LcsError, ValueError):
-    """A BEV spec that cannot describe a raster."""
 
 
 @dataclass(frozen=True)

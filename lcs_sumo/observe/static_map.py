@@ -16,7 +16,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from lcs_sumo.errors import NetworkError
+from lcs_sumo.core.errors import NetworkError
 
 STATIC_CHANNELS = ("drivable", "lane_lines")
 MAX_MAP_PX = 16384  # per side: 8.2 km at 0.5 m/px

@@ -21,7 +21,7 @@ from typing import Any
 
 import torch
 
-from lcs_sumo.errors import CheckpointError
+from lcs_sumo.core.errors import CheckpointError
 from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
 
 FORMAT = "lcs_sumo.policy"

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from lcs_sumo.errors import InputFileError
+from lcs_sumo.core.errors import InputFileError
 
 BEV_SHAPE = (8, 96, 96)
 _KEYS = ("bev", "speed", "command", "path", "speed_wps", "route_id", "town")

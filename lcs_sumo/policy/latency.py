@@ -13,9 +13,9 @@ from typing import Any
 import numpy as np
 import torch
 
-from lcs_sumo.commands import COMMANDS
-from lcs_sumo.evaluate.driver import Observation
-from lcs_sumo.policy.driver import PolicyDriver
+from lcs_sumo.core.commands import COMMANDS
+from lcs_sumo.core.driving import Observation
+from lcs_sumo.policy.policy_driver import PolicyDriver
 from lcs_sumo.steering.base import SteeringVariant
 
 RATIOS = (("lcs", "none"), ("cfg_action", "none"), ("cfg_latent", "none"),
@@ -35,7 +35,7 @@ def _observations(k: int, seed: int) -> list[Observation]:
 
 
 def _zero_table(model: Any) -> Any:
-    from lcs_sumo.policy.centroids import CentroidTable
+    from lcs_sumo.policy.centroid_table import CentroidTable
 
     shape = tuple(model.latent_shape)
     return CentroidTable(delta=torch.zeros(7, *shape), mu=torch.zeros(7, *shape),

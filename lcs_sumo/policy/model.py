@@ -20,8 +20,8 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from lcs_sumo.commands import NUM_COMMAND_TOKENS
-from lcs_sumo.errors import CheckpointError
+from lcs_sumo.core.commands import NUM_COMMAND_TOKENS
+from lcs_sumo.core.errors import CheckpointError
 
 N_PATH_TOKENS = 20
 N_SPEED_TOKENS = 10

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lcs_sumo.commands import Command
+from lcs_sumo.core.commands import Command
 from lcs_sumo.policy.data import BEV_SHAPE, sha256_file
 
 _CURVATURE = {Command.LEFT: 0.08, Command.RIGHT: -0.08}  # [1/m]

@@ -18,7 +18,7 @@ import torch
 import torch.nn.functional as F
 from tqdm import tqdm
 
-from lcs_sumo.commands import Command
+from lcs_sumo.core.commands import Command
 from lcs_sumo.policy.data import ExpertData, split_indices, split_routes
 from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
 

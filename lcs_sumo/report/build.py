@@ -8,7 +8,7 @@ from typing import Any
 
 import pandas as pd
 
-from lcs_sumo.errors import InputFileError
+from lcs_sumo.core.errors import InputFileError
 from lcs_sumo.metrics import aggregate
 from lcs_sumo.report import plots, tables
 

@@ -6,7 +6,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from lcs_sumo.records import EpisodeResult
+from lcs_sumo.core.records import EpisodeResult
 from lcs_sumo.report import trajectory, video
 
 

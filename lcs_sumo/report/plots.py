@@ -16,7 +16,7 @@ from matplotlib.figure import Figure
 from lcs_sumo.metrics import aggregate
 from lcs_sumo.metrics.adherence import CONFUSION_COLUMNS, CONFUSION_ROWS
 from lcs_sumo.metrics.aggregate import CMD_NAMES, PARAM_PREFIX
-from lcs_sumo.metrics.route import MetricInputError
+from lcs_sumo.core.errors import MetricInputError
 
 
 def _save(fig: Figure, out_path) -> Path:

@@ -9,8 +9,8 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.metrics.route import MetricInputError
-from lcs_sumo.records import Infraction
+from lcs_sumo.core.errors import MetricInputError
+from lcs_sumo.core.records import Infraction
 
 MARGIN_M = 40.0
 

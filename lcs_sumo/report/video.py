@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from lcs_sumo.commands import PHRASES, Command
-from lcs_sumo.metrics.route import MetricInputError
+from lcs_sumo.core.commands import PHRASES, Command
+from lcs_sumo.core.errors import MetricInputError
 
 BEV_SHAPE = (8, 96, 96)
 EGO_ROW, EGO_COL, M_PER_PX = 84, 48, 0.5

@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.errors import LcsError
+from lcs_sumo.core.errors import LcsError
 
 
 class _ArgError(LcsError):

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from lcs_sumo.commands import COMMANDS, Command
-from lcs_sumo.errors import NetworkError
+from lcs_sumo.core.commands import COMMANDS, Command
+from lcs_sumo.core.errors import NetworkError
 from lcs_sumo.routes.generate import GenConfig, generate_routes
 from lcs_sumo.routes.suite import RouteSpec, write_suite
 

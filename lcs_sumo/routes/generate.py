@@ -7,7 +7,7 @@ exits share the command), every lane change has room, and the last maneuver ends
 before the route end. Among ``candidates`` valid walks the one scoring highest under the
 per-command ``weights`` wins, which lets a suite builder bias towards rare commands.
 Scenario tags and their ``scenario_params`` come from the route's geometry
-(:mod:`lcs_sumo.routes.scenarios`). Everything is drawn from one ``random.Random`` seeded by
+(:mod:`lcs_sumo.routes.scenario_tags`). Everything is drawn from one ``random.Random`` seeded by
 (seed, town), so the same arguments give the same routes.
 """
 
@@ -18,11 +18,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from lcs_sumo.commands import Command
-from lcs_sumo.errors import NetworkError
+from lcs_sumo.core.commands import Command
+from lcs_sumo.core.errors import NetworkError
 from lcs_sumo.routes import netinfo
 from lcs_sumo.routes.plan import RoutePlan, load_net
-from lcs_sumo.routes.scenarios import pick_scenario
+from lcs_sumo.routes.scenario_tags import pick_scenario
 from lcs_sumo.routes.suite import RouteSpec, SPLITS
 
 

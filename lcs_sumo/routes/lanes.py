@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.errors import NetworkError
+from lcs_sumo.core.errors import NetworkError
 from lcs_sumo.routes import netinfo
 
 LC_LEN_M = 15.0  # length of one lane change [m]

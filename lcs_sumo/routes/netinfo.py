@@ -12,7 +12,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from lcs_sumo.errors import NetworkError
+from lcs_sumo.core.errors import NetworkError
 
 VCLASS = "passenger"
 

@@ -36,7 +36,7 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.commands import Command
+from lcs_sumo.core.commands import Command
 from lcs_sumo.routes import netinfo
 from lcs_sumo.routes.lanes import change_windows, check_edges, edge_points, plan_lanes
 from lcs_sumo.routes.netinfo import load_net

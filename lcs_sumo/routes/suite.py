@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from lcs_sumo.errors import RouteFileError
+from lcs_sumo.core.errors import RouteFileError
 
 DENSITIES = ("light", "medium", "dense")
 SPLITS = ("train", "eval")
@@ -175,7 +175,7 @@ def load_suite(name_or_path: str | os.PathLike) -> list[RouteSpec]:
 def check_routes(routes: list[RouteSpec], source: str | os.PathLike = "") -> None:
     """Plan every route on its network (cheap: ~1 ms a route), so a route whose town, network
     or edges are wrong fails with one line before any simulation starts."""
-    from lcs_sumo.errors import LcsError
+    from lcs_sumo.core.errors import LcsError
 
     where = f"{source}: " if str(source) else ""
     for r in routes:

@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.commands import COMMANDS
+from lcs_sumo.core.commands import COMMANDS
 from lcs_sumo.routes.suite import RouteSpec
 
 

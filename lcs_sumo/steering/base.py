@@ -20,11 +20,7 @@ from typing import Any, ClassVar
 
 import torch
 
-from lcs_sumo.errors import LcsError
-
-
-class SteeringError(LcsError, ValueError):
-    """A variant was configured or called wrongly (unknown parameter, missing table...)."""
+from lcs_sumo.core.errors import SteeringError
 
 
 def _coerce(variant: str, key: str, default: Any, value: Any) -> Any:
@@ -52,7 +48,7 @@ class SteeringVariant(ABC):
     name: ClassVar[str] = ""
     #: Known constructor parameters and their defaults (JSON-able scalars).
     defaults: ClassVar[dict[str, Any]] = {}
-    #: Whether ``predict`` reads the centroid table (lcs_sumo.policy.centroids).
+    #: Whether ``predict`` reads the centroid table (lcs_sumo.policy.centroid_table).
     needs_table: ClassVar[bool] = False
 
     def __init__(self, **params: Any):

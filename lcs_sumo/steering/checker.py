@@ -12,13 +12,9 @@ from typing import Any
 
 import torch
 
-from lcs_sumo.commands import NUM_COMMAND_TOKENS
-from lcs_sumo.errors import LcsError
+from lcs_sumo.core.commands import NUM_COMMAND_TOKENS
+from lcs_sumo.core.errors import LcsError, VariantCheckError
 from lcs_sumo.steering.base import SteeringVariant
-
-
-class VariantCheckError(LcsError):
-    """A steering variant breaks the SteeringVariant contract."""
 
 
 class EncoderCounter:
@@ -51,7 +47,7 @@ def _fail(cls: type, msg: str) -> None:
 def check_variant(cls: type, params: dict[str, Any] | None = None, batch: int = 2,
                   seed: int = 0) -> SteeringVariant:
     """Run the contract checks on ``cls`` (constructed with ``params`` or its defaults)."""
-    from lcs_sumo.policy.centroids import CentroidTable
+    from lcs_sumo.policy.centroid_table import CentroidTable
     from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
 
     if not (isinstance(cls, type) and issubclass(cls, SteeringVariant)):

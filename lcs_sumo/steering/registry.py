@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from importlib import metadata
 from typing import Any
 
-from lcs_sumo.errors import UnknownNameError
+from lcs_sumo.core.errors import UnknownNameError
 from lcs_sumo.steering.base import SteeringError, SteeringVariant
 
 GROUP = "lcs_sumo.steering"

@@ -15,10 +15,10 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.records import Infraction
+from lcs_sumo.core.records import Infraction
 from lcs_sumo.world.collision import corner_points, overlaps
 from lcs_sumo.world.outcomes import CommandTracker
-from lcs_sumo.world.snapshot import Snapshot
+from lcs_sumo.core.snapshot import Snapshot
 from lcs_sumo.world.static import StaticNet, is_internal
 
 RED = frozenset("rRu")

@@ -11,8 +11,8 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from lcs_sumo.commands import Command
-from lcs_sumo.records import CommandOutcome
+from lcs_sumo.core.commands import Command
+from lcs_sumo.core.records import CommandOutcome
 
 DIR_COMMAND = {"s": Command.STRAIGHT, "l": Command.LEFT, "L": Command.LEFT, "r": Command.RIGHT,
                "R": Command.RIGHT, "t": Command.LEFT}

@@ -16,9 +16,9 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.errors import LcsError, SimulationError
-from lcs_sumo.world.progress import RouteProjector
-from lcs_sumo.world.snapshot import Actors, EgoState, Snapshot, StopLine
+from lcs_sumo.core.errors import LcsError, SimulationError
+from lcs_sumo.core.projection import RouteProjector
+from lcs_sumo.core.snapshot import Actors, EgoState, Snapshot, StopLine
 from lcs_sumo.world.static import StaticNet, build_static
 
 EGO_ID = "ego"
@@ -134,7 +134,7 @@ class WorldSession:
 
     def reset(self) -> Snapshot:
         """(Re)start the simulation, insert the ego at the route start and the actors."""
-        from lcs_sumo.world.scenarios import make_scenario
+        from lcs_sumo.world.scenario_actors import make_scenario
         from lcs_sumo.world.traffic import BackgroundTraffic
 
         self.close()

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.errors import RouteFileError
+from lcs_sumo.core.errors import RouteFileError
 from lcs_sumo.world.static import StaticNet
 
 VEHICLES = {"none": 0, "light": 15, "medium": 40, "dense": 80}

@@ -5,7 +5,7 @@
 
 from __future__ import annotations
 
-from lcs_sumo.errors import UnknownNameError
+from lcs_sumo.core.errors import UnknownNameError
 from lcs_sumo.evaluate.executors.base import Task, TaskOutcome, WorkerPool, run_item
 from lcs_sumo.evaluate.executors.process import ProcessPool
 from lcs_sumo.evaluate.executors.sequential import SequentialPool

@@ -16,7 +16,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from lcs_sumo.errors import LcsError
+from lcs_sumo.core.errors import LcsError
 
 #: Called in the parent process as each item finishes (for records and progress bars).
 OutcomeCallback = Callable[["TaskOutcome"], None]

@@ -18,7 +18,7 @@ import os
 import sys
 from typing import Any
 
-from lcs_sumo.errors import LcsError
+from lcs_sumo.core.errors import LcsError
 from lcs_sumo.evaluate.executors.base import (
     OutcomeCallback,
     Task,

@@ -47,3 +47,27 @@ class CheckpointError(InputFileError):
 
 class SimulationError(LcsError):
     """SUMO failed while an episode ran."""
+
+
+class ControlInputError(LcsError, ValueError):
+    """A controller or motion-model input (config value, waypoint array, dt) is invalid."""
+
+
+class MetricInputError(LcsError, ValueError):
+    """A result or table handed to the metrics that they cannot score."""
+
+
+class ObservationError(LcsError, ValueError):
+    """An observation the policy cannot read (wrong raster shape or dtype)."""
+
+
+class BevSpecError(LcsError, ValueError):
+    """A BEV spec that cannot describe a raster."""
+
+
+class SteeringError(LcsError, ValueError):
+    """A variant was configured or called wrongly (unknown parameter, missing table...)."""
+
+
+class VariantCheckError(LcsError):
+    """A steering variant breaks the SteeringVariant contract."""

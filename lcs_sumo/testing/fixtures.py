@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.evaluate.driver import N_PATH, N_SPEED, SPEED_DT_S, Observation, Waypoints
+from lcs_sumo.core.driving import N_PATH, N_SPEED, SPEED_DT_S, Observation, Waypoints
 
 
 def build_grid_net(out_dir: str | Path, name: str = "grid", lanes: int = 2, length_m: float = 100.0,
@@ -69,7 +69,7 @@ class RouteFollowDriver:
         self.calls = 0
 
     def _route_path(self, obs: Observation, offset_m: float) -> np.ndarray:
-        from lcs_sumo.control.geometry import world_to_ego
+        from lcs_sumo.core.geometry import world_to_ego
 
         pr = obs.privileged
         ego, plan = pr.snapshot.ego, pr.plan
@@ -124,7 +124,7 @@ class WorldPathDriver(RouteFollowDriver):
         self.active = False
 
     def act(self, obs: Observation) -> Waypoints:
-        from lcs_sumo.control.geometry import world_to_ego
+        from lcs_sumo.core.geometry import world_to_ego
 
         self.calls += 1
         self.active = self.active or obs.privileged.route_s_m >= self.from_s

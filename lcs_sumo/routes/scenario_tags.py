@@ -22,7 +22,7 @@ import math
 import random
 from typing import Any
 
-from lcs_sumo.commands import Command
+from lcs_sumo.core.commands import Command
 from lcs_sumo.routes import netinfo
 
 LEAD_GAP_M = 20.0

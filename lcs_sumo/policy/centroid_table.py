@@ -16,8 +16,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from lcs_sumo.commands import Command, NUM_COMMAND_TOKENS
-from lcs_sumo.errors import CheckpointError
+from lcs_sumo.core.commands import Command, NUM_COMMAND_TOKENS
+from lcs_sumo.core.errors import CheckpointError
 from lcs_sumo.policy.checkpoint import atomic_torch_save, safe_torch_load
 
 FORMAT = "lcs_sumo.centroids"

@@ -16,8 +16,8 @@ from typing import Any
 import numpy as np
 import torch
 
-from lcs_sumo.errors import CheckpointError, LcsError
-from lcs_sumo.evaluate.driver import Observation, Waypoints
+from lcs_sumo.core.errors import CheckpointError, LcsError, ObservationError
+from lcs_sumo.core.driving import Observation, Waypoints
 from lcs_sumo.steering.base import SteeringVariant
 from lcs_sumo.steering.checker import EncoderCounter
 
@@ -27,12 +27,8 @@ DEFAULT_SEEDS = (0, 1, 2)
 BACKENDS = ("auto", "onnxruntime", "torchscript", "eager")
 
 
-class ObservationError(LcsError, ValueError):
-    """An observation the policy cannot read (wrong raster shape or dtype)."""
-
-
 class PolicyDriver:
-    """Implements lcs_sumo.evaluate.driver.Driver for a DrivingPolicy and a SteeringVariant."""
+    """Implements lcs_sumo.core.driving.Driver for a DrivingPolicy and a SteeringVariant."""
 
     def __init__(self, model: torch.nn.Module, variant: SteeringVariant, table: Any = None,
                  info: dict | None = None):
@@ -79,7 +75,7 @@ class PolicyDriver:
 
     def warmup(self, n: int = 3) -> None:
         """A few throw-away decisions (first torch calls are slow), then reset the counters."""
-        from lcs_sumo.commands import Command
+        from lcs_sumo.core.commands import Command
 
         obs = Observation(bev=np.zeros(BEV_SHAPE, np.uint8), speed_mps=0.0,
                           command=Command.LANEFOLLOW)
@@ -94,7 +90,7 @@ class PolicyDriver:
 
 def wrap_model(model: torch.nn.Module, backend: str = "auto") -> Any:
     """The module behind ``backend`` (see BACKENDS); all keep DrivingPolicy's encode/decode."""
-    from lcs_sumo.errors import UnknownNameError
+    from lcs_sumo.core.errors import UnknownNameError
     from lcs_sumo.policy import onnx_backend
     from lcs_sumo.policy.traced import TracedPolicy
 
@@ -124,7 +120,7 @@ def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_na
     ``table_path`` may be None only for variants that do not need the table; ``backend``
     picks the runtime (BACKENDS).
     """
-    from lcs_sumo.policy.centroids import CentroidTable
+    from lcs_sumo.policy.centroid_table import CentroidTable
     from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint
     from lcs_sumo.steering.registry import SteeringRegistry
 

@@ -1,13 +1,15 @@
 """Navigation commands: CARLA RoadOption ids, SimLingo phrases, the null command.
 
 ``Command.NULL`` (0) is the dropout token: it means "no command" to the policy.
-Route -> command events derivation lives in :mod:`lcs_sumo.routes.plan` and is re-exported
-here as :func:`command_events`.
+Which command a route gives where (its command events) is derived from the network in
+:mod:`lcs_sumo.routes.plan`.
 """
 
 from __future__ import annotations
 
 from enum import IntEnum
+
+from lcs_sumo.core.errors import UnknownNameError
 
 
 class Command(IntEnum):
@@ -39,8 +41,6 @@ NUM_COMMAND_TOKENS = len(Command)
 
 def parse_command(value: str | int) -> Command:
     """Accept an id, a name (case-insensitive) or a phrase."""
-    from lcs_sumo.errors import UnknownNameError
-
     if isinstance(value, int) or (isinstance(value, str) and value.isdigit()):
         try:
             return Command(int(value))
@@ -53,11 +53,3 @@ def parse_command(value: str | int) -> Command:
         if phrase and phrase == value.strip().lower():
             return cmd
     raise UnknownNameError("command", value, Command.__members__)
-
-
-def __getattr__(name: str):  # lazy re-export, keeps this module import-light
-    if name in ("command_events", "CommandEvent"):
-        from lcs_sumo.routes import plan
-
-        return getattr(plan, "command_events" if name == "command_events" else "CommandEvent")
-    raise AttributeError(name)

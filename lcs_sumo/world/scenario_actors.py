@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.world.progress import RouteProjector
+from lcs_sumo.core.projection import RouteProjector
 from lcs_sumo.world.static import StaticNet
 
 log = logging.getLogger(__name__)

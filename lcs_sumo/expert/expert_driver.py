@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.evaluate.driver import Observation, Waypoints
+from lcs_sumo.core.driving import Observation, Waypoints
 from lcs_sumo.expert import hazards as hz
 from lcs_sumo.expert import predict as pr
 from lcs_sumo.expert.idm import IdmParams, Obstacle, rollout
@@ -53,7 +53,7 @@ def _edge(lane_id: str) -> str:
 
 
 class ExpertDriver:
-    """Privileged driver; implements :class:`lcs_sumo.evaluate.driver.Driver`.
+    """Privileged driver; implements :class:`lcs_sumo.core.driving.Driver`.
 
     Needs ``obs.privileged`` with ``snapshot`` (Snapshot) and ``plan`` (RoutePlan); ``net``
     (sumolib) is optional (speed limits, signalised nodes) and otherwise loaded from the

@@ -10,7 +10,7 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from lcs_sumo.commands import Command
+from lcs_sumo.core.commands import Command
 
 N_PATH = 20  # path waypoints, 1 m apart
 N_SPEED = 10  # speed waypoints, 0.25 s apart (0.25 .. 2.5 s)

@@ -11,11 +11,6 @@ import math
 
 import numpy as np
 
-from lcs_sumo.errors import LcsError
-
-
-class ControlInputError(LcsError, ValueError):
-    """A controller or motion-model input (config value, waypoint array, dt) is invalid."""
 
 
 def wrap_angle_rad(angle_rad: float) -> float:
