@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 import subprocess
 import sys
@@ -10,10 +11,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lcs_sumo.core.commands import Command
-from lcs_sumo.routes.plan import command_events
+from lcs_sumo.core.commands import Command, executed_command, heading_command, movement_command
 from lcs_sumo.core.errors import NetworkError
-from lcs_sumo.routes.plan import RoutePlan, load_net
+from lcs_sumo.routes.plan import RoutePlan, command_events, load_net
 
 NETCONVERT = os.path.join(os.path.dirname(sys.executable), "netconvert")
 
@@ -182,3 +182,28 @@ def test_bad_routes_raise(cross):
         command_events(cross, ["SC", "nope"])
     with pytest.raises(NetworkError, match="empty"):
         command_events(cross, [])
+
+
+@pytest.mark.parametrize("direction,dyaw_deg,expected", [
+    ("s", 80.0, Command.STRAIGHT),  # the link's direction wins over the heading change
+    ("l", 0.0, Command.LEFT), ("L", 0.0, Command.LEFT), ("t", 0.0, Command.LEFT),
+    ("r", 0.0, Command.RIGHT), ("R", 0.0, Command.RIGHT),
+    (None, 45.0, Command.STRAIGHT), (None, 46.0, Command.LEFT), (None, -46.0, Command.RIGHT),
+    ("", -30.0, Command.STRAIGHT),
+])
+def test_movement_command_direction_table_then_heading(direction, dyaw_deg, expected):
+    assert movement_command(direction, math.radians(dyaw_deg)) is expected
+    if direction is None:
+        assert heading_command(math.radians(dyaw_deg)) is expected
+
+
+def test_executed_command_equals_commanded_exactly_on_success():
+    L, R, S = Command.LEFT, Command.RIGHT, Command.STRAIGHT
+    assert executed_command(L, True, R) == int(L)  # as planned wins over the heading class
+    assert executed_command(L, False, R) == int(R)
+    assert executed_command(L, False, L) == 0  # another exit of the same direction: "other"
+    assert executed_command(Command.CHANGELANELEFT, False, Command.CHANGELANELEFT) == 0
+    for cmd in (L, R, S):
+        for moved in (L, R, S):
+            for ok in (True, False):
+                assert (executed_command(cmd, ok, moved) == int(cmd)) == ok

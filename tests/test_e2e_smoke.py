@@ -84,6 +84,17 @@ def test_smoke_run_files_columns_statuses_and_repeatability(tmp_path, checkpoint
     assert record["task"]["params"] == {"gamma": 0.1}
     assert record["result"]["meta"]["driver"]["steering"]["gamma"] == 0.1
     assert "trace" not in record["result"] and "frames" not in record["result"]["meta"]
+    # one executed-maneuver rule: executed == commanded exactly when the event succeeded, so
+    # the confusion matrix's diagonal is the adherence numerator
+    for path in (a / "records").glob("*.json"):
+        for ev in json.loads(path.read_text())["result"]["events"]:
+            if ev["success"] is not None:
+                assert (ev["executed"] == ev["command"]) == ev["success"], (path.name, ev)
+    for _, row in df.iterrows():
+        m = json.loads(row["confusion"])
+        ok = sum(int(row[f"ev_{name}_ok"]) for name in
+                 ("LEFT", "RIGHT", "STRAIGHT", "LANEFOLLOW", "CHANGELANELEFT", "CHANGELANERIGHT"))
+        assert sum(m[i][i] for i in range(6)) == ok, row["task_id"]
 
     proc = _run(b, checkpoint, "--executor", "sequential", "--no-media", "--no-report")
     assert proc.returncode == 0, proc.stderr

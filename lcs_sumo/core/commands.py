@@ -7,6 +7,7 @@ Which command a route gives where (its command events) is derived from the netwo
 
 from __future__ import annotations
 
+import math
 from enum import IntEnum
 
 from lcs_sumo.core.errors import UnknownNameError
@@ -53,3 +54,35 @@ def parse_command(value: str | int) -> Command:
         if phrase and phrase == value.strip().lower():
             return cmd
     raise UnknownNameError("command", value, Command.__members__)
+
+
+# -- the command rule: which command a junction movement is ---------------------------------
+#: SUMO connection direction -> command (``t``, a U-turn, counts as LEFT in right-hand traffic).
+DIRECTION_COMMANDS: dict[str, Command] = {
+    "s": Command.STRAIGHT, "l": Command.LEFT, "L": Command.LEFT,
+    "r": Command.RIGHT, "R": Command.RIGHT, "t": Command.LEFT,
+}
+#: A heading change within this bound [rad] is STRAIGHT (45 deg).
+STRAIGHT_BOUND_RAD = math.radians(45.0)
+
+
+def heading_command(dyaw_rad: float) -> Command:
+    """The command of a heading change [rad] (left positive): within +-45 deg STRAIGHT."""
+    if abs(dyaw_rad) <= STRAIGHT_BOUND_RAD:
+        return Command.STRAIGHT
+    return Command.LEFT if dyaw_rad > 0 else Command.RIGHT
+
+
+def movement_command(direction: str | None, dyaw_rad: float) -> Command:
+    """The command of a junction movement: SUMO's direction char, else the heading change."""
+    return DIRECTION_COMMANDS.get(direction or "") or heading_command(dyaw_rad)
+
+
+def executed_command(commanded: Command | int, as_planned: bool, movement: Command | int) -> int:
+    """What the ego did at an event, consistent with success: ``commanded`` exactly when it
+    did what the plan asked; otherwise the movement it made, or 0 ("other") where that
+    movement has the commanded name but is not the planned one (another exit of the same
+    direction, a lane change that did not reach the target lane)."""
+    if as_planned:
+        return int(commanded)
+    return 0 if int(movement) == int(commanded) else int(movement)

@@ -53,8 +53,10 @@ class Infraction:
 class CommandOutcome:
     """One command event and what the ego actually did there.
 
-    executed: Command id of the maneuver performed (the exit taken / lane reached), or -1 when
-    the ego never got there (route ended before). success is None when not reached.
+    executed: Command id of the maneuver performed, equal to ``command`` exactly when
+    ``success`` (see :func:`lcs_sumo.core.commands.executed_command`); 0 for a movement of
+    the commanded name that is not the planned one; -1 when the ego never got there (route
+    ended before). success is None when not reached.
     """
 
     index: int

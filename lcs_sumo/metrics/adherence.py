@@ -1,7 +1,10 @@
 """Command adherence: did the ego do what each reached command asked?
 
 An event is *reached* when the world recorded what the ego did there (``executed != -1``
-and ``success`` not None); adherence per command = executed-as-commanded / reached.
+and ``success`` not None); adherence per command = successes / reached. The world records
+``executed == command`` exactly for successes (one rule, in
+:func:`lcs_sumo.core.commands.executed_command`), so the matrix's diagonal is adherence's
+numerator.
 The confusion matrix has rows commanded 1..6 (LEFT..CHANGELANERIGHT) and columns executed
 1..6, then ``other`` (an executed id outside 1..6, e.g. 0 when no maneuver was recognised),
 then ``not_reached`` (excluded from adherence).

@@ -1,6 +1,7 @@
 """Route plans: lane-level centreline, lane steps and navigation-command events of a route.
 
-Command rules (DESIGN.md §4, right-hand traffic):
+Command rules (right-hand traffic; the direction table and the 45 deg heading rule are
+:func:`lcs_sumo.core.commands.movement_command`, shared with adherence):
 
 * Junction with more than one non-U-turn passenger successor of the incoming edge: the
   connection direction of the planned lane gives the command (``s`` STRAIGHT, ``l``/``L``
@@ -36,7 +37,7 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.core.commands import Command
+from lcs_sumo.core.commands import Command, heading_command, movement_command
 from lcs_sumo.routes import netinfo
 from lcs_sumo.routes.lanes import change_windows, check_edges, edge_points, plan_lanes
 from lcs_sumo.routes.netinfo import load_net
@@ -44,10 +45,7 @@ from lcs_sumo.routes.netinfo import load_net
 __all__ = ["CommandEvent", "LaneStep", "RoutePlan", "command_events", "load_net"]
 
 ANNOUNCE_M = 40.0
-_STRAIGHT_RAD = math.radians(45.0)
 _BEND_RAD = math.radians(30.0)  # a one-successor node bending this much is a LANEFOLLOW event
-_DIR_COMMAND = {"s": Command.STRAIGHT, "l": Command.LEFT, "L": Command.LEFT,
-                "r": Command.RIGHT, "R": Command.RIGHT, "t": Command.LEFT}
 
 
 @dataclass(frozen=True)
@@ -78,12 +76,6 @@ class CommandEvent:
     ambiguous: bool = False  # another allowed exit maps to the same command
 
 
-def _angle_command(angle_rad: float) -> Command:
-    if abs(angle_rad) <= _STRAIGHT_RAD:
-        return Command.STRAIGHT
-    return Command.LEFT if angle_rad > 0 else Command.RIGHT
-
-
 def _junction_command(net: Any, edge: Any, conn: Any) -> tuple[Command, tuple[str, ...], bool] | None:
     """(command, allowed exits, ambiguous) at the end of ``edge``; None if no event."""
     succ = netinfo.successors(edge)
@@ -98,9 +90,9 @@ def _junction_command(net: Any, edge: Any, conn: Any) -> tuple[Command, tuple[st
     cmds = {}
     for to, conns in succ.items():
         d = conns[0].getDirection()
-        cmds[to] = _DIR_COMMAND.get(d) or _angle_command(angles[to])
+        cmds[to] = movement_command(d, angles[to])
     chosen = conn.getTo().getID()
-    cmd = _DIR_COMMAND.get(direction) or _angle_command(netinfo.turn_angle_rad(edge, conn.getTo()))
+    cmd = movement_command(direction, netinfo.turn_angle_rad(edge, conn.getTo()))
     if direction == "t":
         return Command.LEFT, exits, False
     straight = [to for to, c in cmds.items() if c is Command.STRAIGHT]
@@ -270,7 +262,7 @@ def _raw_events(net: Any, objs: list, steps: list, marks: list, cum: np.ndarray)
             while k < n and objs[k].getID() in ring:
                 k += 1
             if k < n:
-                cmd = _angle_command(netinfo.turn_angle_rad(e, objs[k]))
+                cmd = heading_command(netinfo.turn_angle_rad(e, objs[k]))
                 exit_edge, end = objs[k].getID(), float(cum[marks[k][0]])
                 lane = steps[k].entry
             else:  # route ends on the ring: follow it

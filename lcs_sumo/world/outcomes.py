@@ -1,9 +1,15 @@
 """What the ego actually did at each command event (per-command adherence).
 
-Turns: the exit edge taken after the junction; executed = the direction of that connection
-(heading change when no connection exists); success = taken exit is the planned one.
-Lane changes: whether the ego reached the target lane index on the event's edge before the
-end of the change window. Follow-the-road: success if it stayed on the route through it.
+One rule for adherence and the confusion matrix (:func:`lcs_sumo.core.commands.executed_command`):
+an event succeeds when the ego did what the plan asked, and ``executed`` equals the command
+exactly then. Otherwise ``executed`` names the movement made (SUMO's connection direction,
+the heading change where no connection exists), or 0 ("other") when that movement bears the
+commanded name but is not the planned one.
+
+Turns: success = the exit edge taken is the planned one. Roundabouts: judged at the ring
+exit, movement = overall heading change. Lane changes: success = the target lane index was
+reached on the event's edge before the window ended. Follow-the-road: success if the ego
+stayed on the route through it.
 """
 
 from __future__ import annotations
@@ -11,20 +17,10 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from lcs_sumo.core.commands import Command
+from lcs_sumo.core.commands import Command, executed_command, heading_command, movement_command
 from lcs_sumo.core.records import CommandOutcome
 
-DIR_COMMAND = {"s": Command.STRAIGHT, "l": Command.LEFT, "L": Command.LEFT, "r": Command.RIGHT,
-               "R": Command.RIGHT, "t": Command.LEFT}
 LANE_CHANGES = (Command.CHANGELANELEFT, Command.CHANGELANERIGHT)
-
-
-def heading_command(dyaw_rad: float) -> Command:
-    if dyaw_rad > math.radians(45):
-        return Command.LEFT
-    if dyaw_rad < -math.radians(45):
-        return Command.RIGHT
-    return Command.STRAIGHT
 
 
 class CommandTracker:
@@ -57,17 +53,17 @@ class CommandTracker:
                     d.setdefault(to_edge, link[6])
             self.dirs[ev.from_edge] = d
 
-    def _resolve(self, ev: Any, executed: int, success: bool, t: float, x: float, y: float) -> None:
+    def _resolve(self, ev: Any, movement: Command | int, success: bool, t: float, x: float,
+                 y: float) -> None:
         if ev.index not in self.out:
-            self.out[ev.index] = CommandOutcome(ev.index, int(ev.command), int(executed), success,
+            executed = executed_command(ev.command, success, movement)
+            self.out[ev.index] = CommandOutcome(ev.index, int(ev.command), executed, success,
                                                 float(ev.decision_s_m), t, x, y)
 
-    def executed_dir(self, from_edge: str, to_edge: str, yaw_in: float, yaw_out: float) -> int:
-        ch = self.dirs.get(from_edge, {}).get(to_edge)
-        if ch in DIR_COMMAND:
-            return int(DIR_COMMAND[ch])
+    def movement(self, from_edge: str, to_edge: str, yaw_in: float, yaw_out: float) -> Command:
+        """The command of the movement from ``from_edge`` to ``to_edge`` (link, else heading)."""
         dy = (yaw_out - yaw_in + math.pi) % (2 * math.pi) - math.pi
-        return int(heading_command(dy))
+        return movement_command(self.dirs.get(from_edge, {}).get(to_edge), dy)
 
     def on_edge_change(self, prev_edge: str, new_edge: str, yaw_in: float, yaw_out: float,
                        t: float, x: float, y: float) -> None:
@@ -84,16 +80,11 @@ class CommandTracker:
                     if new_edge in ring:
                         continue
                     dy = (yaw_out - self.ring_yaw[ev.index] + math.pi) % (2 * math.pi) - math.pi
-                    taken = int(heading_command(dy))
-                    if new_edge == ev.to_edge:
-                        taken = int(ev.command)
-                    self._resolve(ev, taken, new_edge == ev.to_edge, t, x, y)
+                    self._resolve(ev, heading_command(dy), new_edge == ev.to_edge, t, x, y)
                     continue
             if ev.from_edge != prev_edge:
                 continue
-            taken = self.executed_dir(prev_edge, new_edge, yaw_in, yaw_out)
-            if new_edge == ev.to_edge:
-                taken = int(ev.command)
+            taken = self.movement(prev_edge, new_edge, yaw_in, yaw_out)
             self._resolve(ev, taken, new_edge == ev.to_edge, t, x, y)
 
     def on_step(self, route_s: float, lane_id: str, on_route: bool, t: float, x: float,
@@ -114,16 +105,14 @@ class CommandTracker:
                 if route_s >= ev.end_s_m or left_edge:
                     ok = self.lc_reached.get(ev.index, False)
                     first, last = self.lc_first.get(ev.index), self.lc_last.get(ev.index)
-                    if ok:
-                        executed = int(ev.command)
-                    elif first is None or last == first:
-                        executed = int(Command.LANEFOLLOW)
+                    if first is None or last == first:
+                        moved = Command.LANEFOLLOW
                     else:
-                        executed = int(Command.CHANGELANELEFT if last > first else Command.CHANGELANERIGHT)
-                    self._resolve(ev, executed, ok, t, x, y)
+                        moved = Command.CHANGELANELEFT if last > first else Command.CHANGELANERIGHT
+                    self._resolve(ev, moved, ok, t, x, y)
             elif ev.command == Command.LANEFOLLOW and ev.kind != "roundabout":
                 if route_s >= ev.end_s_m and on_route:
-                    self._resolve(ev, int(Command.LANEFOLLOW), True, t, x, y)
+                    self._resolve(ev, Command.LANEFOLLOW, True, t, x, y)
 
     def outcomes(self) -> list[CommandOutcome]:
         """One outcome per event, in order; never reached -> executed -1, success None."""
