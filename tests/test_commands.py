@@ -13,6 +13,7 @@ import pytest
 
 from lcs_sumo.core.commands import Command, executed_command, heading_command, movement_command
 from lcs_sumo.core.errors import NetworkError
+from lcs_sumo.core.projection import RouteProjector
 from lcs_sumo.routes.plan import RoutePlan, command_events, load_net
 
 NETCONVERT = os.path.join(os.path.dirname(sys.executable), "netconvert")
@@ -74,8 +75,10 @@ def test_polyline_and_project(cross):
     assert np.allclose(steps[:-1], 1.0) and plan.s_m[-1] == pytest.approx(plan.length_m)
     assert plan.polyline_m.shape == (len(plan.s_m), 2)
     p = plan.point_at(100.0)
-    s, d = plan.project(p + np.array([1.5, 0.0]), s_hint=95.0)  # SC runs north: x is lateral
-    assert s == pytest.approx(100.0, abs=0.2) and d == pytest.approx(1.5, abs=0.05)
+    projector = RouteProjector(plan.polyline_m, plan.s_m)
+    q = p + np.array([1.5, 0.0])  # SC runs north: x is lateral
+    for s, d, _ in (projector.project(q, 95), projector.project_global(q)):
+        assert s == pytest.approx(100.0, abs=0.2) and d == pytest.approx(1.5, abs=0.05)
     # the centreline ends on the exit lane, heading west
     assert plan.polyline_m[-1, 0] < plan.polyline_m[-20, 0]
     assert [st.edge_id for st in plan.lanes] == ["SC", "CW"]

@@ -1,7 +1,9 @@
-"""Where the ego is along its route: windowed projection onto the 1 m route polyline.
+"""Where a point is along a route: windowed projection onto a route polyline.
 
-A step only searches a window around the last index (cheap); a global search runs only when
-the windowed match is far off (the ego left the route or jumped).
+The one projector of the package: the world session (route progress), the scenario actors,
+the expert and the tests all use it. A step only searches a window around the last index
+(cheap); a global search runs only when the windowed match is far off (the ego left the
+route or jumped), or when there is no previous index yet (:meth:`RouteProjector.project_global`).
 """
 
 from __future__ import annotations
@@ -35,6 +37,10 @@ class RouteProjector:
         i = lo + k
         s = self.s[i] + t[k] * (self.s[i + 1] - self.s[i])
         return float(s), math.sqrt(dist2[k]), i
+
+    def project_global(self, xy_m) -> tuple[float, float, int]:
+        """-> (s [m], distance to the polyline [m], segment index), searching every segment."""
+        return self._search(float(xy_m[0]), float(xy_m[1]), 0, len(self.d))
 
     def project(self, xy_m, index_hint: int) -> tuple[float, float, int]:
         """-> (s [m], distance to the polyline [m], segment index) near ``index_hint``."""

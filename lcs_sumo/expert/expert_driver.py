@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from lcs_sumo.core.driving import Observation, Waypoints
+from lcs_sumo.core.projection import RouteProjector
 from lcs_sumo.expert import hazards as hz
 from lcs_sumo.expert import predict as pr
 from lcs_sumo.expert.idm import IdmParams, Obstacle, rollout
@@ -72,7 +73,8 @@ class ExpertDriver:
         self._net = None
         self._view: PlanView | None = None
         self._plan_key: int | None = None
-        self._s_m: float | None = None
+        self._projector: RouteProjector | None = None
+        self._seg: int | None = None
         self._committed: set[int] = set()
         self._wait_s = 0.0
         self._last_t: float | None = None
@@ -92,35 +94,18 @@ class ExpertDriver:
         if self._view is None or self._plan_key != id(plan):
             self._view = PlanView(plan, net if net is not None else self._net, self.config.profile)
             self._plan_key = id(plan)
-            self._s_m = None
+            # the plan polyline is 1 m apart: search 10 m back and 40 m ahead of the last match
+            self._projector = RouteProjector(self._view.poly_m, self._view.s_m, back=10, ahead=40)
+            self._seg = None
         return self._view
 
-    def _project(self, view: PlanView, xy: np.ndarray) -> float:
-        """Arc length [m] of the ego on the plan, searched near the previous value."""
-        if self._s_m is None:
-            lo, hi = 0, len(view.s_m)
+    def _project(self, xy: np.ndarray) -> float:
+        """Arc length [m] of the ego on the plan, searched near the previous match."""
+        if self._seg is None:
+            s, _, self._seg = self._projector.project_global(xy)
         else:
-            lo = view.index_at(self._s_m - 10.0)
-            hi = view.index_at(self._s_m + 40.0) + 2
-        seg = view.poly_m[lo:hi]
-        i = lo + int(np.argmin(((seg - xy) ** 2).sum(axis=1)))
-        j0, j1 = max(i - 1, 0), min(i + 1, len(view.s_m) - 1)
-        best_s, best_d = float(view.s_m[i]), float(np.hypot(*(view.poly_m[i] - xy)))
-        for a in (j0, i):
-            b = a + 1
-            if b > j1:
-                continue
-            d = view.poly_m[b] - view.poly_m[a]
-            L2 = float(d @ d)
-            if L2 < 1e-12:
-                continue
-            u = min(max(float((xy - view.poly_m[a]) @ d) / L2, 0.0), 1.0)
-            q = view.poly_m[a] + u * d
-            dist = float(np.hypot(*(xy - q)))
-            if dist < best_d:
-                best_d, best_s = dist, float(view.s_m[a] + u * math.sqrt(L2))
-        self._s_m = best_s
-        return best_s
+            s, _, self._seg = self._projector.project(xy, self._seg)
+        return s
 
     # -- decision ---------------------------------------------------------------------------
     def act(self, obs: Observation) -> Waypoints:
@@ -138,7 +123,7 @@ class ExpertDriver:
         ego = snap.ego
         v = max(float(ego.speed_mps), 0.0)
         xy = np.array([ego.x_m, ego.y_m], dtype=np.float64)
-        s_ego = self._project(view, xy)
+        s_ego = self._project(xy)
         dt = 0.0 if self._last_t is None else max(float(snap.time_s) - self._last_t, 0.0)
         self._last_t = float(snap.time_s)
 

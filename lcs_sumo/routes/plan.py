@@ -211,29 +211,6 @@ class RoutePlan:
                 return st
         return self.lanes[-1] if s_m >= self.length_m else None
 
-    def project(self, xy: Any, s_hint: float | None = None, window_m: float = 30.0
-                ) -> tuple[float, float]:
-        """Nearest centreline point to ``xy`` [m]: (s [m], unsigned lateral distance [m]).
-
-        Searches ``s_hint +- window_m`` [m] (whole route when ``s_hint`` is None), so a route
-        that passes the same place twice projects onto the stretch the ego is on.
-        """
-        p = np.asarray(xy, dtype=float)[:2]
-        if s_hint is None:
-            lo, hi = 0, len(self.s_m) - 1
-        else:
-            lo = int(np.searchsorted(self.s_m, s_hint - window_m, side="left"))
-            hi = int(np.searchsorted(self.s_m, s_hint + window_m, side="right"))
-            lo, hi = max(0, min(lo, len(self.s_m) - 2)), min(len(self.s_m) - 1, max(hi, lo + 1))
-        a, b = self.polyline_m[lo:hi], self.polyline_m[lo + 1:hi + 1]
-        d = b - a
-        ll = np.maximum((d * d).sum(axis=1), 1e-12)
-        t = np.clip(((p - a) * d).sum(axis=1) / ll, 0.0, 1.0)
-        q = a + t[:, None] * d
-        dist = np.hypot(*(q - p).T)
-        k = int(np.argmin(dist))
-        s0, s1 = self.s_m[lo + k], self.s_m[lo + k + 1]
-        return float(s0 + t[k] * (s1 - s0)), float(dist[k])
 
 
 def _raw_events(net: Any, objs: list, steps: list, marks: list, cum: np.ndarray) -> list[dict]:
