@@ -26,6 +26,7 @@ from lcs_sumo.core.geometry import (
 )
 from lcs_sumo.core.driving import Waypoints
 from lcs_sumo.core.snapshot import EgoState
+from lcs_sumo.core.vehicle import VehicleSpec
 
 DT = 0.05
 
@@ -91,7 +92,12 @@ def test_bad_inputs_raise():
     with pytest.raises(ControlInputError, match="expected dt_s > 0"):
         tr.track(arc_path(10, True), straight_speed_wps(1), 1.0, 0.0)
     with pytest.raises(ControlInputError, match="expected wheelbase_m > 0"):
-        BicycleConfig(wheelbase_m=0.0)
+        BicycleConfig(vehicle=VehicleSpec(wheelbase_m=0.0))
+    with pytest.raises(ControlInputError, match="expected wheelbase"):
+        VehicleSpec(length_m=3.0, wheelbase_m=2.7, front_overhang_m=0.95)
+    car = VehicleSpec()
+    assert car.rear_overhang_m + car.rear_to_front_m == pytest.approx(car.length_m)
+    assert car.rear_to_centre_m == pytest.approx(car.length_m / 2 - car.rear_overhang_m)
 
 
 def test_bicycle_limits():
@@ -170,7 +176,7 @@ def test_geometry_conversions():
     assert yaw_to_nav_deg(-math.pi / 2) == pytest.approx(180.0)  # south
     for yaw in (-3.0, -1.0, 0.0, 0.5, 2.9):
         assert nav_deg_to_yaw(yaw_to_nav_deg(yaw)) == pytest.approx(yaw)
-    fx, fy = front_bumper_xy(EgoState(1.0, 2.0, math.pi / 2, 0.0), 2.7, 0.9)
+    fx, fy = front_bumper_xy(EgoState(1.0, 2.0, math.pi / 2, 0.0), VehicleSpec(4.6, 1.9, 2.7, 0.9))
     assert (fx, fy) == pytest.approx((1.0, 5.6))
     pts = np.array([[3.0, 4.0], [-1.0, 2.0]])
     ego = world_to_ego(pts, 1.0, 1.0, 0.7)

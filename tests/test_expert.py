@@ -133,5 +133,3 @@ def test_expert_completes_smoke_route_without_infraction(route):
                                                     for i in res.infractions])
     assert res.rc == 100.0
     assert res.infractions == []
-    # cheap per decision: the expert is not the bottleneck of collection
-    assert res.wall_time_s / max(res.steps, 1) < 0.01

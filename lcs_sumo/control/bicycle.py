@@ -13,13 +13,14 @@ from lcs_sumo.control.base import AbstractMotionModel
 from lcs_sumo.core.errors import ControlInputError
 from lcs_sumo.core.geometry import wrap_angle_rad
 from lcs_sumo.core.snapshot import EgoState
+from lcs_sumo.core.vehicle import EGO_VEHICLE, VehicleSpec
 
 
 @dataclass(frozen=True)
 class BicycleConfig:
     """Limits of a mid-size passenger car.
 
-    wheelbase_m [m]; max_accel_mps2 / max_brake_mps2 [m/s^2] (positive numbers; 8 m/s^2 is
+    vehicle: the car's dimensions (its wheelbase_m [m] sets the turning rate); max_accel_mps2 / max_brake_mps2 [m/s^2] (positive numbers; 8 m/s^2 is
     about a full stop on dry asphalt); max_steer_rad [rad] front-wheel angle (0.6 rad = 34 deg,
     a ~3.9 m rear-axle turning radius at 2.7 m wheelbase); max_steer_rate_radps [rad/s] of the
     front-wheel angle (1.2 rad/s, a quick evasive steering-wheel rate; 0.7 rad/s made
@@ -27,7 +28,7 @@ class BicycleConfig:
     Speed never goes negative (no reverse).
     """
 
-    wheelbase_m: float = 2.7
+    vehicle: VehicleSpec = EGO_VEHICLE
     max_accel_mps2: float = 3.0
     max_brake_mps2: float = 8.0
     max_steer_rad: float = 0.6
@@ -35,7 +36,9 @@ class BicycleConfig:
     max_speed_mps: float = 40.0
 
     def __post_init__(self) -> None:
-        for name in ("wheelbase_m", "max_accel_mps2", "max_brake_mps2", "max_steer_rad",
+        if not isinstance(self.vehicle, VehicleSpec):
+            raise ControlInputError(f"expected a VehicleSpec, got {type(self.vehicle).__name__}")
+        for name in ("max_accel_mps2", "max_brake_mps2", "max_steer_rad",
                      "max_steer_rate_radps", "max_speed_mps"):
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
@@ -71,7 +74,7 @@ class KinematicBicycle(AbstractMotionModel):
         v0 = max(state.speed_mps, 0.0)
         v1 = min(max(v0 + accel * dt_s, 0.0), c.max_speed_mps)
         v_mean = 0.5 * (v0 + v1)
-        dyaw = v_mean * math.tan(steer) / c.wheelbase_m * dt_s
+        dyaw = v_mean * math.tan(steer) / c.vehicle.wheelbase_m * dt_s
         heading = state.yaw_rad + 0.5 * dyaw
         return EgoState(
             x_m=state.x_m + v_mean * dt_s * math.cos(heading),

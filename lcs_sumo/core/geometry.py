@@ -28,14 +28,20 @@ def nav_deg_to_yaw(nav_deg: float) -> float:
     return wrap_angle_rad(math.radians(90.0 - nav_deg))
 
 
-def front_bumper_xy(state, wheelbase_m: float, front_overhang_m: float) -> tuple[float, float]:
-    """Front bumper centre [m] of an ego whose ``state`` (EgoState) is at the rear axle.
+def ahead_xy(x_m: float, y_m: float, yaw_rad: float, d_m: float) -> tuple[float, float]:
+    """The point ``d_m`` [m] ahead of (x_m, y_m) along ``yaw_rad`` [rad]."""
+    return (x_m + d_m * math.cos(yaw_rad), y_m + d_m * math.sin(yaw_rad))
 
-    front = rear_axle + (wheelbase + front_overhang) * (cos yaw, sin yaw); this is the point
-    ``traci.vehicle.moveToXY`` places.
-    """
-    d = wheelbase_m + front_overhang_m
-    return (state.x_m + d * math.cos(state.yaw_rad), state.y_m + d * math.sin(state.yaw_rad))
+
+def front_bumper_xy(state, vehicle) -> tuple[float, float]:
+    """Front bumper centre [m] of a car (a :class:`~lcs_sumo.core.vehicle.VehicleSpec`) whose
+    ``state`` (EgoState) is at the rear axle: the point ``moveToXY`` places."""
+    return ahead_xy(state.x_m, state.y_m, state.yaw_rad, vehicle.rear_to_front_m)
+
+
+def box_centre_xy(state, vehicle) -> tuple[float, float]:
+    """Box centre [m] of a car whose ``state`` (EgoState) is at the rear axle."""
+    return ahead_xy(state.x_m, state.y_m, state.yaw_rad, vehicle.rear_to_centre_m)
 
 
 def world_to_ego(xy_m: np.ndarray, x_m: float, y_m: float, yaw_rad: float) -> np.ndarray:

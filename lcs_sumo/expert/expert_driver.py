@@ -16,6 +16,7 @@ import numpy as np
 
 from lcs_sumo.core.driving import Observation, Waypoints
 from lcs_sumo.core.projection import RouteProjector
+from lcs_sumo.core.vehicle import EGO_VEHICLE, VehicleSpec
 from lcs_sumo.expert import hazards as hz
 from lcs_sumo.expert import predict as pr
 from lcs_sumo.expert.idm import IdmParams, Obstacle, rollout
@@ -25,12 +26,12 @@ from lcs_sumo.expert.planview import PlanView, ProfileParams
 
 @dataclass(frozen=True)
 class ExpertConfig:
-    """wheelbase_m [m] (the bicycle's), step_m [m] path resolution, blend_m [m] recovery
+    """vehicle: the ego's dimensions (the world's and the bicycle's), step_m [m] path resolution, blend_m [m] recovery
     blend length, yield_zone_m [m] distance to a junction entry within which the yield rule
     runs, creep_after_s [s] waiting time after which the yield rule relaxes, predict_s [s]
     horizon and predict_margin_m [m] box margin of the predicted-conflict check."""
 
-    wheelbase_m: float = 2.7
+    vehicle: VehicleSpec = EGO_VEHICLE
     step_m: float = 0.5
     blend_m: float = BLEND_M
     yield_zone_m: float = 30.0
@@ -128,7 +129,7 @@ class ExpertDriver:
         self._last_t = float(snap.time_s)
 
         length, width = float(snap.ego_length_m), float(snap.ego_width_m)
-        front = 0.5 * (length + c.wheelbase_m)  # rear axle -> front bumper [m]
+        front = c.vehicle.rear_to_front_m
         half_w = 0.5 * width
         look = float(np.clip(4.0 * v + 12.0, 40.0, 70.0))
         step = c.step_m
@@ -252,7 +253,7 @@ class ExpertDriver:
         i0 = np.maximum(i1 - 1, 0)
         pyaw = np.arctan2(path_w[i1, 1] - path_w[i0, 1], path_w[i1, 0] - path_w[i0, 0])
         pyaw[0] = ego.yaw_rad
-        off = 0.5 * (length - c.wheelbase_m)  # rear axle -> box centre [m]
+        off = self.config.vehicle.rear_to_centre_m
         centre = np.stack([px + off * np.cos(pyaw), py + off * np.sin(pyaw)], 1)
         hit = pr.first_conflict_s(centre, pyaw, t, length, width, xy[k], yaw[k], rate[k],
                                   vl[k], vw[k], vv[k], c.predict_margin_m)

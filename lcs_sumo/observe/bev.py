@@ -18,6 +18,7 @@ import numpy as np
 from lcs_sumo.core.errors import BevSpecError
 from lcs_sumo.observe.static_map import STATIC_CHANNELS, StaticMap, load_static_map
 from lcs_sumo.core.snapshot import EgoState, Snapshot
+from lcs_sumo.core.vehicle import EGO_VEHICLE
 
 BEV_CHANNELS = ("drivable", "lane_lines", "vehicles", "pedestrians", "tl_red", "tl_yellow",
                 "tl_green", "ego")
@@ -48,7 +49,7 @@ class BevSpec:
     ego_row: int = 84
     ego_col: int = 48
     channels: tuple[str, ...] = BEV_CHANNELS
-    ego_rear_overhang_m: float = 0.95  # WorldConfig: 4.6 - 2.7 wheelbase - 0.95 front
+    ego_rear_overhang_m: float = EGO_VEHICLE.rear_overhang_m
     min_person_m: float = 1.0
     stop_line_px: int = 2
 

@@ -19,11 +19,14 @@ from typing import Any
 import numpy as np
 import torch
 
+from lcs_sumo.core.vehicle import EGO_VEHICLE
+
 T_INDEX = {"l2_1s": 3, "l2_2s": 7, "l2_2.5s": 9}
 VEHICLE_CHANNEL = 2
 M_PER_PX = 0.5
 EGO_ROW, EGO_COL = 84, 48
-EGO_LENGTH_M, EGO_WIDTH_M, EGO_REAR_OVERHANG_M = 4.6, 1.9, 0.95
+EGO_LENGTH_M, EGO_WIDTH_M = EGO_VEHICLE.length_m, EGO_VEHICLE.width_m
+EGO_REAR_OVERHANG_M = EGO_VEHICLE.rear_overhang_m
 
 
 def boxes_hit_pixels(traj_m: np.ndarray, vehicle_mask: np.ndarray) -> bool:
