@@ -285,7 +285,7 @@ class ExpertDriver:
         the lane's links counts, so the expert still stops for red at the route's end.
         """
         worst = ""
-        for sl in getattr(snap, "stop_lines", ()):
+        for sl in snap.stop_lines:
             if _edge(sl.lane_id) != j.in_edge:
                 continue
             if j.out_edge and _edge(sl.to_lane_id) == j.out_edge:

@@ -110,7 +110,7 @@ class PlanView:
         return k
 
     def _junctions(self, plan: Any, net: Any) -> list[JunctionSpan]:
-        steps = [st for st in getattr(plan, "lanes", []) if not str(st.edge_id).startswith(":")]
+        steps = [st for st in plan.lanes if not str(st.edge_id).startswith(":")]
         spans: list[JunctionSpan] = []
         for a, b in zip(steps[:-1], steps[1:]):
             if a.edge_id == b.edge_id:
@@ -139,7 +139,7 @@ class PlanView:
         p = self.params
         lim = np.full(len(self.s_m), p.speed_cap_mps)
         if net is not None:
-            for st in getattr(plan, "lanes", []):
+            for st in plan.lanes:
                 if str(st.edge_id).startswith(":"):
                     continue
                 try:

@@ -73,7 +73,7 @@ class CentroidTable:
         return table
 
     def check_model(self, model: torch.nn.Module) -> None:
-        shape = tuple(getattr(model, "latent_shape", self.latent_shape))
+        shape = tuple(model.latent_shape)
         if shape != self.latent_shape:
             raise CheckpointError(f"expected a model with latent shape {self.latent_shape} for "
                                   f"this centroid table, got {shape}")
@@ -85,7 +85,7 @@ def compute_centroids(model: torch.nn.Module, data, idx: np.ndarray, ckpt_sha256
     """One pass of f(I_i, c_i) over ``data`` rows ``idx`` (the training split)."""
     from tqdm import tqdm
 
-    if hasattr(model, "eval"):
+    if isinstance(model, torch.nn.Module):
         model.eval()
     idx = np.asarray(idx)
     if len(idx) == 0:

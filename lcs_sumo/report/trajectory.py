@@ -18,14 +18,9 @@ MARGIN_M = 40.0
 def _read_net(net: Any) -> Any:
     if not isinstance(net, (str, Path)):
         return net  # already a sumolib net
-    try:
-        from lcs_sumo.routes.netinfo import load_net  # per-process cache, internal lanes
+    from lcs_sumo.routes.netinfo import load_net  # per-process cache, internal lanes
 
-        return load_net(net)
-    except ImportError:
-        import sumolib
-
-        return sumolib.net.readNet(str(net), withInternal=True)
+    return load_net(net)
 
 
 def lane_shapes(net: Any, bbox: tuple[float, float, float, float] | None = None) -> list[np.ndarray]:
