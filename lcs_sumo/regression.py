@@ -61,14 +61,16 @@ def run_suite(pinned: list[str], out_dir: Path, workers: int = 2) -> dict[str, d
     import pandas as pd
 
     from lcs_sumo.evaluate.runner import RunConfig, run_tasks
-    from lcs_sumo.evaluate.tasks import DEFAULT_PARAMS, PolicySpec, make_tasks, variant_param_names
+    from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
     from lcs_sumo.policy.policy_driver import default_checkpoints
+    from lcs_sumo.steering.registry import SteeringRegistry
+    from lcs_sumo.steering.spec import resolve_steering
 
     shipped = {s: (c, t) for s, c, t in default_checkpoints(existing_only=True)}
     if SEED not in shipped:
         raise LcsError(f"expected the shipped model seed {SEED} under models/default, got none")
     ck, tb = shipped[SEED]
-    variants = [(v, {k: DEFAULT_PARAMS[k] for k in variant_param_names(v)}) for v in VARIANTS]
+    variants = resolve_steering(",".join(VARIANTS), SteeringRegistry())
     from lcs_sumo.run import DEFAULT_DECISION_EVERY, episode_kwargs
 
     tasks = make_tasks(regression_routes(pinned), variants, [PolicySpec(SEED, str(ck), str(tb))],

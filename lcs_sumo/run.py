@@ -2,7 +2,8 @@
 
     python -m lcs_sumo.run                      # = --routes town_all, all defaults
     python -m lcs_sumo.run --routes smoke --steering none,lcs --seeds 0 --workers 2
-    python -m lcs_sumo.run --list-steering
+    python -m lcs_sumo.run --routes smoke --steering lcs:gamma=0.2,cfg_action:w=2,none
+    python -m lcs_sumo.run --list-steering      # variants and their parameters
 
 Every task (route x variant x training seed) writes OUT/records/<task_id>.json as it ends;
 OUT defaults to reports/runs/<suite>. Rerunning into a folder with records needs --resume
@@ -23,8 +24,9 @@ from typing import Any
 
 from lcs_sumo.cli import main_guard
 from lcs_sumo.core.errors import CheckpointError, LcsError
-from lcs_sumo.evaluate.executors import POOL_NAMES
-from lcs_sumo.evaluate.tasks import DEFAULT_PARAMS, PolicySpec, make_tasks, variant_param_names
+from lcs_sumo.evaluate.executors import EXECUTORS, check_executor
+from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
+from lcs_sumo.steering.spec import SteeringSpec
 
 DEFAULT_STEERING = "none,cfg_action,cfg_latent,lcs"
 #: Policy decisions every 2nd 0.05 s step (10 Hz); control and simulation run at 20 Hz.
@@ -56,7 +58,7 @@ def add_run_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--table", default=None, help="centroid table (default: centroids.pt next "
                    "to --ckpt)")
     p.add_argument("--workers", type=int, default=None, help="parallel episodes (default: CPUs)")
-    p.add_argument("--executor", default="process", help=f"one of {', '.join(POOL_NAMES)}")
+    p.add_argument("--executor", default="process", help=f"one of {', '.join(EXECUTORS.names())}")
     p.add_argument("--out", default=None, help="run folder (default: reports/runs/<suite>)")
     p.add_argument("--resume", action="store_true", help="run only tasks without a valid record")
     p.add_argument("--retry-crashed", action="store_true", help="with --resume, also rerun "
@@ -78,11 +80,15 @@ def add_run_arguments(p: argparse.ArgumentParser) -> None:
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m lcs_sumo.run", description=__doc__.split("\n")[0])
     add_run_arguments(p)
-    p.add_argument("--steering", default=DEFAULT_STEERING, help="comma-separated variant names "
-                   "or module:attr strings")
-    p.add_argument("--gamma", type=float, default=DEFAULT_PARAMS["gamma"], help="LCS strength")
-    p.add_argument("--w", type=float, default=DEFAULT_PARAMS["w"], help="CFG guidance scale")
-    p.add_argument("--list-steering", action="store_true", help="list installed variants, exit")
+    p.add_argument("--steering", default=DEFAULT_STEERING, help="comma-separated variants, "
+                   "each a name or module:attr with optional parameters, e.g. "
+                   f"lcs:gamma=0.2,cfg_action:w=2,batched=true,none (default: {DEFAULT_STEERING})")
+    p.add_argument("--gamma", type=float, default=None, help="shorthand: gamma of every variant "
+                   "that declares it (LCS strength)")
+    p.add_argument("--w", type=float, default=None, help="shorthand: w of every variant that "
+                   "declares it (CFG guidance scale)")
+    p.add_argument("--list-steering", action="store_true", help="list installed variants and "
+                   "their parameters, exit")
     return p
 
 
@@ -132,7 +138,9 @@ def resolve_policies(args: argparse.Namespace) -> list[PolicySpec]:
         if unknown:
             raise CheckpointError(f"expected seeds among {sorted(shipped)}, got {unknown}")
         specs = [shipped[s] for s in wanted]
-    backend = getattr(args, "backend", "auto")
+    from lcs_sumo.policy.policy_driver import BACKENDS
+
+    backend = BACKENDS.check(getattr(args, "backend", "auto"))
     specs = [dataclasses.replace(s, backend=backend) for s in specs]
     for spec in specs:
         for what, path in (("checkpoint", spec.ckpt), ("centroid table", spec.table)):
@@ -141,17 +149,12 @@ def resolve_policies(args: argparse.Namespace) -> list[PolicySpec]:
     return specs
 
 
-def resolve_variants(names: list[str], registry: Any, values: dict[str, float]
-                     ) -> list[tuple[str, dict[str, float]]]:
-    """(name, params) per variant; only the parameters each variant's constructor takes."""
-    if not names:
-        raise LcsError("expected at least one steering variant, got none")
-    out = []
-    for name in names:
-        factory = registry.get(name)  # UnknownNameError with a suggestion
-        keys = variant_param_names(name, factory)
-        out.append((name, {k: float(values[k]) for k in keys if k in values}))
-    return out
+def resolve_variants(args: argparse.Namespace, registry: Any) -> list[SteeringSpec]:
+    """The checked steering specs of ``--steering``, with ``--gamma`` / ``--w`` applied to
+    every variant that declares them (a key set in the spec itself wins)."""
+    from lcs_sumo.steering.spec import resolve_steering
+
+    return resolve_steering(args.steering, registry, {"gamma": args.gamma, "w": args.w})
 
 
 def episode_kwargs(decision_every: int | None, media: bool, time_cap_s: float | None = None
@@ -180,7 +183,7 @@ def episode_kwargs(decision_every: int | None, media: bool, time_cap_s: float | 
     return kw
 
 
-def validate_policies(policies: list[PolicySpec], variants: list[tuple[str, dict]],
+def validate_policies(policies: list[PolicySpec], variants: list[SteeringSpec],
                       registry: Any) -> None:
     """Load every (model, variant) once here, so a bad table or parameter fails before SUMO."""
     import torch
@@ -194,21 +197,17 @@ def validate_policies(policies: list[PolicySpec], variants: list[tuple[str, dict
     torch.set_num_threads(1)
     cv2.setNumThreads(1)
     for spec in policies:
-        for name, params in variants:
-            load_policy(spec.ckpt, spec.table, name, registry, backend=spec.backend, **params)
+        for steering in variants:
+            load_policy(spec.ckpt, spec.table, steering.name, registry, backend=spec.backend,
+                        **steering.params_dict)
 
 
-def plan(args: argparse.Namespace, variants: list[tuple[str, dict]], registry: Any,
+def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
          default_root: Path, extra: dict[str, Any]):
     """Validate everything the command names; the RunConfig to execute."""
-    from lcs_sumo.evaluate.executors.ray_pool import import_ray
     from lcs_sumo.evaluate.runner import RunConfig, check_out_dir
-    from lcs_sumo.core.errors import UnknownNameError
 
-    if args.executor not in POOL_NAMES:
-        raise UnknownNameError("executor", args.executor, POOL_NAMES)
-    if args.executor == "ray":
-        import_ray()
+    check_executor(args.executor)
     workers = (os.cpu_count() or 1) if args.workers is None else args.workers
     if workers < 1:
         raise LcsError(f"expected --workers >= 1, got {workers}")
@@ -228,7 +227,8 @@ def plan(args: argparse.Namespace, variants: list[tuple[str, dict]], registry: A
         suite=args.routes, tasks=tasks, out_dir=out, executor=args.executor, workers=workers,
         resume=args.resume, retry_crashed=args.retry_crashed, progress=not args.no_progress,
         report=not args.no_report, media=not args.no_media,
-        extra={"variants": [[n, p] for n, p in variants], "seeds": [s.seed for s in policies],
+        extra={"variants": [[v.name, v.params_dict] for v in variants],
+               "steering": [str(v) for v in variants], "seeds": [s.seed for s in policies],
                "checkpoints": [dataclasses.asdict(s) for s in policies], "episode": episode,
                "limit": args.limit, **extra},
     )
@@ -243,7 +243,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.list_steering:
         print(format_steering_list(registry))
         return 0
-    variants = resolve_variants(_csv(args.steering), registry, {"gamma": args.gamma, "w": args.w})
+    variants = resolve_variants(args, registry)
     config = plan(args, variants, registry, reports_dir() / "runs", {"command": sys.argv[1:]})
     from lcs_sumo.evaluate.runner import run_tasks
 

@@ -1,7 +1,11 @@
-"""Sweep one steering parameter over values: DS and SR against gamma (LCS) or w (CFG).
+"""Sweep one steering parameter over values: DS and SR against gamma (LCS), w (CFG), ...
 
     python -m lcs_sumo.sweep --param gamma --values 0.05,0.1,0.3,0.5 --routes town_all
     python -m lcs_sumo.sweep --param w --values 1,2,3,5 --routes smoke --seeds 0
+    python -m lcs_sumo.sweep --param w --values 1,3 --steering cfg_action:batched=true
+
+Any parameter the chosen variants declare can be swept; without --steering, the variants of
+the default run that declare it are swept (gamma: lcs; w: cfg_action, cfg_latent).
 
 All values share one run folder (default reports/sweeps/<suite>_<param>), so --resume
 continues an interrupted sweep and a value added later runs only its own tasks. Writes the
@@ -19,24 +23,20 @@ from typing import Any
 import pandas as pd
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.core.errors import LcsError
+from lcs_sumo.core.errors import LcsError, UnknownNameError
 from lcs_sumo.evaluate.store import atomic_write
-
-#: Which variants a parameter steers (DESIGN §2).
-SWEEP_VARIANTS: dict[str, tuple[str, ...]] = {
-    "gamma": ("lcs",),
-    "w": ("cfg_action", "cfg_latent"),
-}
 
 
 def build_parser() -> argparse.ArgumentParser:
     from lcs_sumo.run import add_run_arguments
 
     p = argparse.ArgumentParser(prog="python -m lcs_sumo.sweep", description=__doc__.split("\n")[0])
-    p.add_argument("--param", required=True, help=f"one of {', '.join(SWEEP_VARIANTS)}")
+    p.add_argument("--param", required=True, help="a parameter the variants declare, e.g. "
+                   "gamma or w (python -m lcs_sumo.run --list-steering)")
     p.add_argument("--values", required=True, help="comma-separated values, e.g. 0.05,0.1,0.3")
-    p.add_argument("--steering", default=None, help="variants to sweep (default: lcs for gamma, "
-                   "cfg_action,cfg_latent for w)")
+    p.add_argument("--steering", default=None, help="variant specs to sweep, e.g. "
+                   "cfg_action:batched=true (default: the default run's variants that declare "
+                   "--param)")
     add_run_arguments(p)
     return p
 
@@ -49,6 +49,34 @@ def parse_values(text: str) -> list[float]:
     if not values:
         raise LcsError("expected at least one value in --values, got none")
     return sorted(set(values))
+
+
+def sweep_specs(param: str, values: list[float], steering: str | None, registry: Any
+                ) -> list[Any]:
+    """One checked SteeringSpec per (variant, value); every variant must declare ``param``."""
+    from lcs_sumo.run import DEFAULT_STEERING
+    from lcs_sumo.steering.spec import build_spec, parse_steering, variant_class
+
+    items = parse_steering(steering or DEFAULT_STEERING)
+    classes = [variant_class(registry, name) for name, _ in items]
+    if steering is None:
+        known = {k for cls in classes for k in cls.parameters}
+        if param not in known:
+            raise UnknownNameError("sweep parameter", param, known)
+        chosen = [(name, cls, texts) for (name, texts), cls in zip(items, classes)
+                  if param in cls.parameters]
+    else:
+        chosen = [(name, cls, texts) for (name, texts), cls in zip(items, classes)]
+    specs = []
+    for name, cls, texts in chosen:
+        if param not in cls.parameters:
+            raise LcsError(f"expected variants that take '{param}', got '{name}'")
+        if param in texts:
+            raise LcsError(f"expected {param} only in --values, got it in --steering '{name}'")
+        fixed = cls.parse_params(texts)
+        specs += [build_spec(registry, name, {**fixed, param: v}, record=(param,))
+                  for v in values]
+    return specs
 
 
 def sweep_table(df: pd.DataFrame, tasks: list, param: str) -> pd.DataFrame:
@@ -107,26 +135,16 @@ def plot_sweep_table(table: pd.DataFrame, param: str, path: Path,
 
 
 def main(argv: list[str] | None = None) -> int:
-    from lcs_sumo.core.errors import UnknownNameError
     from lcs_sumo.evaluate.runner import results_frame, run_tasks
     from lcs_sumo.evaluate.store import RecordStore
     from lcs_sumo.paths import reports_dir
-    from lcs_sumo.run import plan, resolve_variants, suite_label
+    from lcs_sumo.run import plan, suite_label
     from lcs_sumo.steering.registry import SteeringRegistry
 
     args = build_parser().parse_args(argv)
-    if args.param not in SWEEP_VARIANTS:
-        raise UnknownNameError("sweep parameter", args.param, SWEEP_VARIANTS)
     values = parse_values(args.values)
-    names = ([n.strip() for n in args.steering.split(",") if n.strip()] if args.steering
-             else list(SWEEP_VARIANTS[args.param]))
     registry = SteeringRegistry()
-    variants = []
-    for value in values:
-        for name, params in resolve_variants(names, registry, {args.param: value}):
-            if args.param not in params:
-                raise LcsError(f"expected variants that take '{args.param}', got '{name}'")
-            variants.append((name, params))
+    variants = sweep_specs(args.param, values, args.steering, registry)
     if args.out is None:
         args.out = str(reports_dir() / "sweeps" / f"{suite_label(args.routes or '')}_{args.param}")
     config = plan(args, variants, registry, reports_dir() / "sweeps",

@@ -1,4 +1,5 @@
-"""A third-party steering variant installed as its own distribution is found and drives."""
+"""A third-party steering variant installed as its own distribution is found and drives, and
+its own declared parameters are set from the command line like the built-ins'."""
 
 from __future__ import annotations
 
@@ -6,6 +7,7 @@ import json
 import textwrap
 
 import numpy as np
+import pytest
 import torch
 
 from lcs_sumo.core.commands import Command
@@ -18,15 +20,38 @@ from lcs_sumo.steering.registry import SteeringRegistry, format_steering_list
 
 PLUGIN = '''
 """Demo plugin: conditional latent scaled toward zero (a throw-away variant)."""
-from lcs_sumo.steering.base import SteeringVariant
+from lcs_sumo.steering.base import Param, SteeringVariant
 
 
 class ShrinkSteering(SteeringVariant):
+    """Declares its parameter the short way: a defaults dict (typed by the default)."""
+
     name = "demo_shrink"
     defaults = {"alpha": 0.5}
 
     def predict(self, model, bev, speed, command, table=None):
         return model.decode(self._params["alpha"] * model.encode(bev, speed, command))
+
+
+class BlendSteering(SteeringVariant):
+    """Declares typed, checked parameters: z = beta z_c + (1 - beta) z_0."""
+
+    name = "demo_blend"
+    parameters = {
+        "beta": Param(float, 0.5, "weight of the conditional latent",
+                      check=lambda b: 0.0 <= b <= 1.0, expect="in [0, 1]"),
+        "gamma": Param(float, 0.0, "unused here; shows that --gamma reaches plugins"),
+    }
+
+    @property
+    def num_passes(self):
+        return 2
+
+    def predict(self, model, bev, speed, command, table=None):
+        b = self._params["beta"]
+        zc = model.encode(bev, speed, command)
+        z0 = model.encode(bev, speed, command * 0)
+        return model.decode(b * zc + (1.0 - b) * z0)
 '''
 
 
@@ -39,7 +64,8 @@ def _install_plugin(root, monkeypatch):
     info.mkdir()
     (info / "METADATA").write_text("Metadata-Version: 2.1\nName: lcs-demo-plugin\nVersion: 0.3.1\n")
     (info / "entry_points.txt").write_text(
-        "[lcs_sumo.steering]\ndemo_shrink = lcs_demo_plugin.variant:ShrinkSteering\n")
+        "[lcs_sumo.steering]\ndemo_shrink = lcs_demo_plugin.variant:ShrinkSteering\n"
+        "demo_blend = lcs_demo_plugin.variant:BlendSteering\n")
     (info / "RECORD").write_text("")
     monkeypatch.syspath_prepend(str(root))
 
@@ -49,8 +75,11 @@ def test_registry_finds_plugin_and_driver_uses_it(tmp_path, monkeypatch):
     reg = SteeringRegistry()
     assert "demo_shrink" in reg.names() and "lcs" in reg.names()
     assert ("demo_shrink", "lcs-demo-plugin", "0.3.1") in reg.describe()
-    assert any(line.split() == ["demo_shrink", "lcs-demo-plugin", "0.3.1"]
-               for line in format_steering_list(reg).splitlines())
+    lines = format_steering_list(reg).splitlines()
+    assert ["demo_shrink", "lcs-demo-plugin", "0.3.1", "alpha:", "float", "=", "0.5"] in [
+        line.split() for line in lines]
+    assert any(line.split()[:5] == ["demo_blend", "lcs-demo-plugin", "0.3.1", "beta:", "float"]
+               for line in lines)
     variant = reg.create("demo_shrink", alpha=0.25)
     assert json.loads(json.dumps(variant.config)) == {"name": "demo_shrink", "alpha": 0.25}
     check_variant(reg.get("demo_shrink"))
@@ -78,3 +107,47 @@ def test_module_attr_string_needs_no_registration(tmp_path, monkeypatch):
     cls = reg.get("lcs_demo_plugin.variant:ShrinkSteering")
     assert cls.name == "demo_shrink" and reg.create(
         "lcs_demo_plugin.variant:ShrinkSteering").config["alpha"] == 0.5
+
+
+def test_plugin_parameters_come_from_the_spec(tmp_path, monkeypatch):
+    from lcs_sumo.core.errors import SteeringError
+    from lcs_sumo.steering.spec import SteeringSpec, resolve_steering
+
+    _install_plugin(tmp_path, monkeypatch)
+    reg = SteeringRegistry()
+    check_variant(reg.get("demo_blend"))
+    got = resolve_steering("demo_blend:beta=0.25,demo_shrink:alpha=0.1,lcs", reg,
+                           {"gamma": 0.3, "w": None})
+    assert got == [SteeringSpec("demo_blend", (("beta", 0.25), ("gamma", 0.3))),
+                   SteeringSpec("demo_shrink", (("alpha", 0.1),)),
+                   SteeringSpec("lcs", (("gamma", 0.3),))]
+    with pytest.raises(SteeringError, match=r"demo_blend: expected beta to be in \[0, 1\], got 2"):
+        resolve_steering("demo_blend:beta=2", reg)
+    with pytest.raises(SteeringError, match="valid parameters: beta, gamma; did you mean 'beta'"):
+        resolve_steering("demo_blend:betta=0.3", reg)
+
+
+def test_plugin_spec_carried_through_a_real_run(tmp_path, monkeypatch):
+    """``--steering demo_blend:beta=0.25`` on a real smoke route: the worker rebuilds the
+    plugin variant from the task's spec; the record and results carry beta."""
+    import pandas as pd
+
+    from lcs_sumo.policy.policy_driver import default_checkpoints
+    from lcs_sumo.run import main
+
+    if not default_checkpoints(existing_only=True):
+        pytest.skip("no shipped checkpoints")
+    (tmp_path / "plugin").mkdir()
+    _install_plugin(tmp_path / "plugin", monkeypatch)
+    out = tmp_path / "run"
+    assert main(["--routes", "smoke", "--steering", "demo_blend:beta=0.25", "--seeds", "0",
+                 "--limit", "1", "--no-media", "--executor", "sequential", "--no-progress",
+                 "--no-report", "--out", str(out)]) == 0
+    df = pd.read_csv(out / "results.csv")
+    assert df["task_id"].tolist() == ["smoke_00_grid_tls__demo_blend__beta0.25_gamma0__s0"]
+    assert df["param_beta"].tolist() == [0.25] and df["param_gamma"].tolist() == [0.0]
+    record = json.loads((out / "records" / f"{df['task_id'][0]}.json").read_text())
+    assert record["task"]["steering"] == "demo_blend:beta=0.25,gamma=0"
+    assert record["result"]["meta"]["driver"]["steering"] == {"name": "demo_blend",
+                                                              "beta": 0.25, "gamma": 0.0}
+    assert not record["status"].startswith("Crashed")

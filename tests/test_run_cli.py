@@ -56,6 +56,12 @@ def test_missing_checkpoint(suite, tmp_path):
 
 def test_bad_options_are_one_line_errors(suite, tmp_path):
     _one_line_error(_run("--routes", str(suite), "--executor", "threads"), "unknown executor")
+    _one_line_error(_run("--routes", str(suite), "--executor", "proces"),
+                    "unknown executor 'proces'; did you mean 'process'?")
+    _one_line_error(_run("--routes", str(suite), "--steering", "none", "--backend", "torchscrpt"),
+                    "unknown model backend 'torchscrpt'; did you mean 'torchscript'?")
+    _one_line_error(_run("--routes", str(suite), "--steering", "none", "--backend", "onnx"),
+                    "unknown model backend 'onnx'; known: auto, eager, onnxruntime, torchscript")
     _one_line_error(_run("--routes", str(suite), "--seeds", "0,x"), "integers")
     _one_line_error(_run("--routes", str(suite), "--limit", "0"), "--limit")
     try:
@@ -64,10 +70,58 @@ def test_bad_options_are_one_line_errors(suite, tmp_path):
         _one_line_error(_run("--routes", str(suite), "--executor", "ray"), "pip install .[ray]")
 
 
-def test_list_steering_lists_the_builtin_variants():
+def test_list_steering_lists_the_builtin_variants_and_parameters():
     proc = _run("--list-steering")
     assert proc.returncode == 0, proc.stderr
     lines = [line for line in proc.stdout.splitlines() if line.strip()]
     names = {line.split()[0] for line in lines}
     assert set(BUILTIN) <= names
     assert all("lcs_sumo" in line for line in lines if line.split()[0] in BUILTIN)
+    by_name = {line.split()[0]: line for line in lines}
+    assert by_name["lcs"].endswith("gamma: float = 0.1")
+    assert by_name["cfg_latent"].endswith("w: float = 3, batched: bool = false")
+
+
+def test_misspelt_spec_key_names_the_valid_one():
+    """The spec is checked before anything else: one line naming gamma, exit 2."""
+    proc = _run("--routes", "smoke", "--steering", "lcs:gama=0.2")
+    line = _one_line_error(proc, "unknown parameter 'gama'", "valid parameters: gamma",
+                           "did you mean 'gamma'?")
+    assert line == ("error: unknown parameter 'gama' for steering variant 'lcs'; valid "
+                    "parameters: gamma; did you mean 'gamma'?")
+    _one_line_error(_run("--routes", "smoke", "--steering", "cfg_action:w=two"),
+                    "cfg_action: expected w to be a number, got 'two'")
+    _one_line_error(_run("--routes", "smoke", "--steering", "lcs,lcsx:gamma=1"),
+                    "unknown steering variant 'lcsx'; did you mean 'lcs'?")
+
+
+def test_spec_carried_through_a_real_smoke_run(tmp_path):
+    """Specs cross the process pool inside the tasks; the workers rebuild the variants with
+    them; ids, results and records carry the parameters."""
+    import json
+
+    import pandas as pd
+
+    from lcs_sumo.policy.policy_driver import default_checkpoints
+
+    if not default_checkpoints(existing_only=True):
+        pytest.skip("no shipped checkpoints")
+    out = tmp_path / "run"
+    proc = _run("--routes", "smoke", "--steering", "lcs:gamma=0.2,cfg_action:w=2", "--seeds",
+                "0", "--limit", "1", "--no-media", "--workers", "2", "--no-progress",
+                "--no-report", "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    df = pd.read_csv(out / "results.csv").set_index("variant")
+    assert sorted(df["task_id"]) == ["smoke_00_grid_tls__cfg_action__w2__s0",
+                                     "smoke_00_grid_tls__lcs__gamma0.2__s0"]
+    assert df.loc["lcs", "param_gamma"] == 0.2 and df.loc["cfg_action", "param_w"] == 2.0
+    assert pd.isna(df.loc["lcs", "param_w"]) and pd.isna(df.loc["cfg_action", "param_gamma"])
+    assert "param_batched" not in df.columns
+    for variant, config in (("lcs", {"name": "lcs", "gamma": 0.2}),
+                            ("cfg_action", {"name": "cfg_action", "w": 2.0, "batched": False})):
+        rec = json.loads((out / "records" / f"{df.loc[variant, 'task_id']}.json").read_text())
+        assert not rec["status"].startswith("Crashed"), rec["status"]
+        assert rec["result"]["meta"]["driver"]["steering"] == config
+    run = json.loads((out / "run.json").read_text())
+    assert sorted(run["steering"]) == [
+        "cfg_action:w=2", "lcs:gamma=0.2"]

@@ -3,6 +3,7 @@ batched == sequential, registry look-ups, checker, centroid tables, PolicyDriver
 
 from __future__ import annotations
 
+import math
 import subprocess
 import sys
 import warnings
@@ -17,8 +18,10 @@ from lcs_sumo.core.driving import Observation, Waypoints
 from lcs_sumo.policy.centroid_table import CentroidTable, compute_centroids
 from lcs_sumo.policy.policy_driver import ObservationError, PolicyDriver, load_policy
 from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+from lcs_sumo.steering.base import Param, SteeringVariant
 from lcs_sumo.steering.checker import VariantCheckError, check_variant
 from lcs_sumo.steering.registry import SteeringRegistry, format_steering_list
+from lcs_sumo.steering.spec import SteeringSpec, parse_steering, resolve_steering
 
 H = 4
 BUILTIN = ["cfg_action", "cfg_latent", "lcs", "lcs_uncond", "none"]
@@ -189,7 +192,10 @@ def test_registry_names_lookup_and_errors(reg):
     rows = reg.describe()
     assert [r[0] for r in rows] == BUILTIN and all(r[1] == "lcs_sumo" for r in rows)
     lines = format_steering_list(reg).splitlines()
-    assert len(lines) == 5 and lines[2].split() == ["lcs", "lcs_sumo", rows[2][2]]
+    assert len(lines) == 5
+    assert lines[2].split() == ["lcs", "lcs_sumo", rows[2][2], "gamma:", "float", "=", "0.1"]
+    assert lines[0].split()[3:] == ["w:", "float", "=", "3,", "batched:", "bool", "=", "false"]
+    assert lines[4].split()[3:] == ["-"]
 
 
 def test_registry_imports_variant_modules_lazily():
@@ -352,3 +358,100 @@ def test_measure_latency_interleaved_and_restores_threads(reg):
     assert set(ms) == {"none", "cfg_action", "lcs"} and all(v > 0 for v in ms.values())
     ratios = latency_ratios(ms)
     assert set(ratios) == {"lcs/none", "cfg_action/none", "lcs/cfg_action"}
+
+
+# -- declared parameters and --steering specs ------------------------------------------------
+def test_declared_parameters_are_the_one_table(reg):
+    assert dict(reg.get("lcs").defaults) == {"gamma": 0.1}
+    assert dict(reg.get("cfg_latent").defaults) == {"w": 3.0, "batched": False}
+    assert dict(reg.get("none").parameters) == {}
+    p = reg.get("cfg_action").parameters
+    assert p["w"].type is float and p["w"].recorded and not p["batched"].recorded
+    with pytest.raises(TypeError, match="gamma to be finite, got inf"):  # default checked
+        type("BadDefault", (reg.get("lcs"),),
+             {"parameters": {"gamma": Param(float, float("inf"), check=math.isfinite,
+                                            expect="finite")}})
+    with pytest.raises(TypeError, match="bool, int, float or str"):
+        Param(list, [])
+
+    class Legacy(reg.get("none")):  # a plugin written against a defaults dict
+        name = "legacy"
+        defaults = {"k": 2, "mode": "a", "on": True}
+
+    assert {k: p.type for k, p in Legacy.parameters.items()} == {"k": int, "mode": str, "on": bool}
+    assert Legacy(k=3.0).config == {"name": "legacy", "k": 3, "mode": "a", "on": True}
+    with pytest.raises(SteeringError, match="expected k to be an integer"):
+        Legacy(k=2.5)
+
+
+def test_spec_text_parses_into_checked_specs(reg):
+    assert parse_steering("lcs:gamma=0.1,cfg_action:w=3,batched=true,none") == [
+        ("lcs", {"gamma": "0.1"}), ("cfg_action", {"w": "3", "batched": "true"}), ("none", {})]
+    specs = resolve_steering("lcs:gamma=0.2,cfg_action:w=2,batched=yes,none", reg)
+    assert specs == [SteeringSpec("lcs", (("gamma", 0.2),)),
+                     SteeringSpec("cfg_action", (("batched", True), ("w", 2.0))),
+                     SteeringSpec("none")]
+    assert [str(s) for s in specs] == ["lcs:gamma=0.2", "cfg_action:batched=true,w=2", "none"]
+    # defaults: the recorded knobs only (what task ids and results carried before specs)
+    assert resolve_steering("none,cfg_action,cfg_latent,lcs", reg) == [
+        SteeringSpec("none"), SteeringSpec("cfg_action", (("w", 3.0),)),
+        SteeringSpec("cfg_latent", (("w", 3.0),)), SteeringSpec("lcs", (("gamma", 0.1),))]
+    # one config, one spec: a switch at its default is left out
+    assert resolve_steering("cfg_action:batched=false", reg) == resolve_steering("cfg_action", reg)
+    # shorthands reach every variant that declares the key; a key in the spec wins
+    got = resolve_steering("lcs,lcs_uncond:gamma=0.3,cfg_latent,none", reg,
+                           {"gamma": 0.5, "w": 4.0})
+    assert [s.params_dict for s in got] == [{"gamma": 0.5}, {"gamma": 0.3}, {"w": 4.0}, {}]
+    by_path = resolve_steering("lcs_sumo.steering.lcs:LatentCentroidSteering:gamma=0.4", reg)
+    assert by_path == [SteeringSpec("lcs_sumo.steering.lcs:LatentCentroidSteering",
+                                    (("gamma", 0.4),))]
+    # the spec rebuilds the variant it describes
+    assert reg.create(specs[1].name, **specs[1].params_dict).config == {
+        "name": "cfg_action", "w": 2.0, "batched": True}
+
+
+@pytest.mark.parametrize("text,error,needle", [
+    ("lcs:gama=0.2", SteeringError, "unknown parameter 'gama' for steering variant 'lcs'; "
+                                    "valid parameters: gamma; did you mean 'gamma'?"),
+    ("cfg_action:ww=2", SteeringError, "valid parameters: batched, w; did you mean 'w'?"),
+    ("none:gamma=1", SteeringError, "valid parameters: (none)"),
+    ("lcs:gamma=abc", SteeringError, "lcs: expected gamma to be a number, got 'abc'"),
+    ("lcs:gamma=nan", SteeringError, "lcs: expected gamma to be finite, got nan"),
+    ("cfg_latent:w=inf", SteeringError, "expected w to be finite, got inf"),
+    ("cfg_action:batched=maybe", SteeringError, "expected batched to be true/false"),
+    ("lcs:gamma", SteeringError, "expected KEY=VALUE after 'lcs:', got 'gamma'"),
+    ("w=2,cfg_action", SteeringError, "expected a variant name before 'w=2'"),
+    ("cfg_action:w=2,w=3", SteeringError, "expected w once for 'cfg_action'"),
+    ("lcs:=2", SteeringError, "expected KEY=VALUE"),
+    (" , ", SteeringError, "at least one steering variant"),
+    ("lsc:gamma=0.2", UnknownNameError, "unknown steering variant 'lsc'; did you mean 'lcs'?"),
+])
+def test_bad_specs_are_one_line_errors(reg, text, error, needle):
+    with pytest.raises(error) as exc:
+        resolve_steering(text, reg)
+    assert needle in str(exc.value) and "\n" not in str(exc.value)
+
+
+def test_default_specs_keep_task_ids_and_result_columns(reg):
+    from lcs_sumo.evaluate.tasks import EpisodeWorker, PolicySpec, build_record, make_tasks
+    from lcs_sumo.routes.suite import RouteSpec
+    from lcs_sumo.run import DEFAULT_STEERING
+
+    route = RouteSpec("r7", "grid_tls", ("a", "b"), "none", "light", 0, "eval")
+    tasks = make_tasks([route], resolve_steering(DEFAULT_STEERING, reg), [PolicySpec(0, "m", "c")])
+    assert [t.task_id for t in tasks] == ["r7__cfg_action__w3__s0", "r7__cfg_latent__w3__s0",
+                                          "r7__lcs__gamma0.1__s0", "r7__none__s0"]
+    assert make_tasks([route], [("lcs", {"gamma": 0.1})], [PolicySpec(0, "m", "c")]) == tasks[2:3]
+    switched = make_tasks([route], resolve_steering("cfg_action:batched=true", reg),
+                          [PolicySpec(0, "m", "c")])
+    assert switched[0].task_id == "r7__cfg_action__batchedtrue_w3__s0"
+    from lcs_sumo.evaluate.tasks import crashed_result
+
+    row = build_record(tasks[2], crashed_result(tasks[2], "Crashed: x"))["row"]
+    assert row["param_gamma"] == 0.1 and not any(k.startswith("param_") and k != "param_gamma"
+                                                  for k in row)
+    assert build_record(tasks[3], crashed_result(tasks[3], "Crashed: x"))["task"]["params"] == {}
+    rec = build_record(switched[0], crashed_result(switched[0], "Crashed: x"))
+    assert rec["row"]["param_batched"] is True and rec["task"]["steering"] == \
+        "cfg_action:batched=true,w=3"
+    assert EpisodeWorker("x").__getstate__()["_drivers"] == {}

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import logging
 import math
 
 import numpy as np
 import pytest
 
-from lcs_sumo.core.errors import SimulationError
+from lcs_sumo.core.errors import SimulationError, UnknownNameError
 from lcs_sumo.world.session import WorldConfig, WorldSession
 from lcs_sumo.core.snapshot import EgoState
 from lcs_sumo.testing.fixtures import build_grid_net, fixture_route
@@ -116,11 +115,33 @@ def test_lead_brake_actor_stops_after_trigger(net):
         assert after and after[-1] < 0.5  # braked to a stop
 
 
-def test_unknown_scenario_warns_not_crashes(net, caplog):
+def test_unknown_scenario_tag_is_an_error_naming_the_nearest(net):
+    import libsumo
+
     route = fixture_route(net, ("A0A1", "A1A2"), scenario="lead_brak")
-    with caplog.at_level(logging.WARNING, logger="lcs_sumo.world.scenario_actors"):
-        with WorldSession(route) as world:
+    with WorldSession(route) as world:
+        with pytest.raises(UnknownNameError, match="unknown scenario tag 'lead_brak'; "
+                                                   "did you mean 'lead_brake'"):
             world.reset()
-            world.step(_ghost(world, 4.0))
-            assert world.scenario is None
-    assert "unknown scenario tag 'lead_brak'" in caplog.text
+        assert not libsumo.simulation.isLoaded()  # the failed reset closed SUMO
+
+
+def test_scenario_tags_cover_every_route_file_tag():
+    """The actor registry knows every tag a route file may hold (and nothing else), each
+    actor tag loads its class, the maneuver-only tags have none."""
+    import re
+
+    from lcs_sumo.paths import routes_dir
+    from lcs_sumo.routes.suite import SCENARIOS
+    from lcs_sumo.world.scenario_actors import MANEUVER_TAGS, SCENARIO_TAGS, ScenarioActor
+
+    assert SCENARIO_TAGS.names() == sorted(SCENARIOS)
+    used = {m for f in routes_dir().glob("*.rou.xml")
+            for m in re.findall(r'key="scenario" value="([^"]*)"', f.read_text())}
+    assert used and used <= set(SCENARIO_TAGS.names())
+    for tag in SCENARIO_TAGS.names():
+        cls = SCENARIO_TAGS.get(tag)
+        if tag in MANEUVER_TAGS:
+            assert cls is None
+        else:
+            assert issubclass(cls, ScenarioActor) and cls.tag == tag

@@ -51,10 +51,12 @@ def bench_closed_loop(suite: str, n_routes: int, variants: list[str], policies: 
 
     ``episode``: EpisodeConfig keyword arguments (the main job's defaults, frame capture
     included, so the estimate covers what ``python -m lcs_sumo.run`` really does)."""
-    from lcs_sumo.evaluate.tasks import DEFAULT_PARAMS, make_tasks, variant_param_names
+    from lcs_sumo.evaluate.tasks import make_tasks
+    from lcs_sumo.steering.registry import SteeringRegistry
+    from lcs_sumo.steering.spec import resolve_steering
 
     routes, suite_size = sample_routes(suite, n_routes)
-    var_params = [(v, {k: DEFAULT_PARAMS[k] for k in variant_param_names(v)}) for v in variants]
+    var_params = resolve_steering(",".join(variants), SteeringRegistry())
     tasks = make_tasks(routes, var_params, policies[:1], episode=episode)
     runs = []
     with tempfile.TemporaryDirectory(prefix="lcs_bench_") as tmp:

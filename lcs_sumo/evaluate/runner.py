@@ -186,6 +186,8 @@ def expected_tasks(tasks: list[EvalTask]) -> list[dict[str, Any]]:
 def variant_labels(tasks: list[EvalTask]) -> dict[str, str]:
     """task id -> summary label: the variant, plus ``[k=v]`` where a run holds several
     parameter settings of one variant (a sweep), so they are summarised separately."""
+    from lcs_sumo.steering.spec import format_value
+
     settings: dict[str, set] = {}
     for t in tasks:
         settings.setdefault(t.variant, set()).add(t.params)
@@ -193,7 +195,7 @@ def variant_labels(tasks: list[EvalTask]) -> dict[str, str]:
     for t in tasks:
         label = t.variant
         if len(settings[t.variant]) > 1:
-            label += "[" + ",".join(f"{k}={v:g}" for k, v in t.params) + "]"
+            label += "[" + ",".join(f"{k}={format_value(v)}" for k, v in t.params) + "]"
         labels[t.task_id] = label
     return labels
 

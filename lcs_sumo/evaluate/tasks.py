@@ -1,38 +1,29 @@
-"""The unit of evaluation work: one (route, steering variant + params, training seed).
+"""The unit of evaluation work: one (route, steering spec, training seed).
 
 A task is plain, frozen, picklable data, so it can be sent to any worker and written into its
-record; its id is deterministic, so a rerun or ``--resume`` finds the same record again.
-Only the parameters a variant actually takes go into its id: ``none`` has no gamma, so the
-``none`` tasks of a gamma sweep are shared, not duplicated.
+record; its id is deterministic, so a rerun or ``--resume`` finds the same record again. The
+steering part is a lcs_sumo.steering.spec.SteeringSpec, checked against the variant's declared
+parameters before any task exists; its recorded parameters are what the id carries: ``none``
+has no gamma, so the ``none`` tasks of a gamma sweep are shared, not duplicated.
 """
 
 from __future__ import annotations
 
-import inspect
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from lcs_sumo.core.errors import LcsError
+from lcs_sumo.steering.spec import SteeringSpec, format_value
 
-#: The tunable steering parameters the runner passes on (DESIGN §2 defaults).
-DEFAULT_PARAMS: dict[str, float] = {"gamma": 0.1, "w": 3.0}
-#: Fallback when a variant's constructor cannot be inspected.
-_PARAMS_BY_NAME: dict[str, tuple[str, ...]] = {
-    "none": (),
-    "cfg_action": ("w",),
-    "cfg_latent": ("w",),
-    "lcs": ("gamma",),
-    "lcs_uncond": ("gamma",),
-}
 _UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
 
 
 @dataclass(frozen=True)
 class PolicySpec:
     """Which trained model drives: its training seed label, checkpoint and centroid table,
-    and the runtime that executes it (lcs_sumo.policy.policy_driver.BACKENDS)."""
+    and the runtime that executes it (a name in lcs_sumo.policy.policy_driver.BACKENDS)."""
 
     seed: int
     ckpt: str
@@ -42,11 +33,10 @@ class PolicySpec:
 
 @dataclass(frozen=True)
 class EvalTask:
-    """One episode to run. ``route`` is a RouteSpec; ``params`` sorted (name, value) pairs."""
+    """One episode to run. ``route`` is a RouteSpec, ``steering`` the checked variant spec."""
 
     route: Any
-    variant: str
-    params: tuple[tuple[str, float], ...]
+    steering: SteeringSpec
     policy: PolicySpec
     episode: tuple[tuple[str, Any], ...] = ()  # EpisodeConfig keyword arguments
 
@@ -55,8 +45,17 @@ class EvalTask:
         return self.policy.seed
 
     @property
-    def params_dict(self) -> dict[str, float]:
-        return dict(self.params)
+    def variant(self) -> str:
+        return self.steering.name
+
+    @property
+    def params(self) -> tuple[tuple[str, Any], ...]:
+        """The spec's recorded parameters, sorted (key, value) pairs."""
+        return self.steering.params
+
+    @property
+    def params_dict(self) -> dict[str, Any]:
+        return dict(self.steering.params)
 
     @property
     def task_id(self) -> str:
@@ -75,6 +74,7 @@ class EvalTask:
             "split": getattr(r, "split", ""),
             "variant": self.variant,
             "params": self.params_dict,
+            "steering": str(self.steering),
             "seed": self.policy.seed,
             "ckpt": self.policy.ckpt,
             "table": self.policy.table,
@@ -83,12 +83,7 @@ class EvalTask:
         }
 
 
-def format_value(value: float) -> str:
-    """Short, stable text for a parameter value: 0.1 -> '0.1', 3.0 -> '3'."""
-    return f"{float(value):g}"
-
-
-def task_id(route_id: str, variant: str, params: Mapping[str, float], seed: int) -> str:
+def task_id(route_id: str, variant: str, params: Mapping[str, Any], seed: int) -> str:
     """Deterministic, file-name-safe id, e.g. ``r003__lcs__gamma0.1__s0``."""
     parts = [route_id, variant]
     if params:
@@ -97,41 +92,25 @@ def task_id(route_id: str, variant: str, params: Mapping[str, float], seed: int)
     return "__".join(_UNSAFE.sub("-", p) for p in parts)
 
 
-def variant_param_names(name: str, factory: Any = None) -> tuple[str, ...]:
-    """Which of gamma / w a variant takes: its ``defaults`` table (SteeringVariant), else its
-    constructor's signature, else its known name."""
-    defaults = getattr(factory, "defaults", None)
-    if isinstance(defaults, dict):
-        return tuple(sorted(k for k in defaults if k in DEFAULT_PARAMS))
-    if factory is not None:
-        try:
-            sig = inspect.signature(factory)
-        except (TypeError, ValueError):
-            sig = None
-        if sig is not None:
-            names = [p for p in sig.parameters if p in DEFAULT_PARAMS]
-            if names or not any(
-                p.kind == p.VAR_KEYWORD for p in sig.parameters.values()
-            ):
-                return tuple(sorted(names))
-    return _PARAMS_BY_NAME.get(name, ())
-
-
 def make_tasks(
     routes: Iterable[Any],
-    variants: Iterable[tuple[str, Mapping[str, float]]],
+    variants: Iterable[SteeringSpec | tuple[str, Mapping[str, Any]]],
     policies: Iterable[PolicySpec],
     episode: Mapping[str, Any] | None = None,
 ) -> list[EvalTask]:
-    """The cross product routes x variants x policies, sorted by task id, without duplicates."""
+    """The cross product routes x variants x policies, sorted by task id, without duplicates.
+
+    ``variants``: SteeringSpecs (lcs_sumo.steering.spec.resolve_steering), or (name, params)
+    pairs taken as given (the worker checks them when it builds the variant)."""
     episode_items = tuple(sorted((episode or {}).items()))
     tasks: dict[str, EvalTask] = {}
     policies = list(policies)
-    variants = list(variants)
+    specs = [v if isinstance(v, SteeringSpec) else SteeringSpec(v[0], tuple(sorted(v[1].items())))
+             for v in variants]
     for route in routes:
-        for name, params in variants:
+        for spec in specs:
             for policy in policies:
-                t = EvalTask(route, name, tuple(sorted(params.items())), policy, episode_items)
+                t = EvalTask(route, spec, policy, episode_items)
                 other = tasks.get(t.task_id)
                 if other is not None and other != t:
                     raise LcsError(
@@ -236,12 +215,12 @@ class EpisodeWorker:
             self._threads_set = True
 
     def driver(self, task: EvalTask) -> Any:
-        """The policy driver for (checkpoint, table, variant, params), loaded once per worker."""
+        """The policy driver for (checkpoint, table, backend, steering spec), loaded once per
+        worker; the variant is rebuilt from the spec's parameters."""
         from lcs_sumo.policy.policy_driver import load_policy
         from lcs_sumo.steering.registry import SteeringRegistry
 
-        key = (task.policy.ckpt, task.policy.table, task.policy.backend, task.variant,
-               task.params)
+        key = (task.policy.ckpt, task.policy.table, task.policy.backend, task.steering)
         if key in self._drivers:
             self._drivers[key] = self._drivers.pop(key)  # most recently used last
         else:

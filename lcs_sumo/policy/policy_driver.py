@@ -18,13 +18,20 @@ import torch
 
 from lcs_sumo.core.errors import CheckpointError, LcsError, ObservationError
 from lcs_sumo.core.driving import Observation, Waypoints
+from lcs_sumo.core.registry import Registry
 from lcs_sumo.steering.base import SteeringVariant
 from lcs_sumo.steering.checker import EncoderCounter
 
 BEV_SHAPE = (8, 96, 96)
 DEFAULT_SEEDS = (0, 1, 2)
-#: How the network runs: "auto" is ONNX Runtime when installed, else TorchScript.
-BACKENDS = ("auto", "onnxruntime", "torchscript", "eager")
+#: How the network runs: name -> wrapper factory ``f(model) -> encode/decode module``;
+#: "auto" is ONNX Runtime when installed, else TorchScript.
+BACKENDS = Registry("model backend", {
+    "auto": f"{__name__}:auto_backend",
+    "onnxruntime": f"{__name__}:onnxruntime_backend",
+    "torchscript": "lcs_sumo.policy.traced:TracedPolicy",
+    "eager": f"{__name__}:eager_backend",
+})
 
 
 class PolicyDriver:
@@ -88,22 +95,33 @@ class PolicyDriver:
         return {"steering": self.variant.config, **self.info}
 
 
-def wrap_model(model: torch.nn.Module, backend: str = "auto") -> Any:
-    """The module behind ``backend`` (see BACKENDS); all keep DrivingPolicy's encode/decode."""
-    from lcs_sumo.core.errors import UnknownNameError
+def onnxruntime_backend(model: torch.nn.Module) -> Any:
+    """ONNX Runtime (lcs_sumo.policy.onnx_backend); a one-line LcsError when not installed."""
     from lcs_sumo.policy import onnx_backend
-    from lcs_sumo.policy.traced import TracedPolicy
 
-    if backend not in BACKENDS:
-        raise UnknownNameError("model backend", backend, BACKENDS)
-    if backend == "auto":
-        backend = "onnxruntime" if onnx_backend.available() else "torchscript"
-    if backend == "onnxruntime":
-        if not onnx_backend.available():
-            raise LcsError("expected onnxruntime and onnx for --backend onnxruntime, got them "
-                           "missing (pip install -e .)")
-        return onnx_backend.OrtPolicy(model)
-    return TracedPolicy(model) if backend == "torchscript" else model.eval()
+    if not onnx_backend.available():
+        raise LcsError("expected onnxruntime and onnx for --backend onnxruntime, got them "
+                       "missing (pip install -e .)")
+    return onnx_backend.OrtPolicy(model)
+
+
+def auto_backend(model: torch.nn.Module) -> Any:
+    """ONNX Runtime when installed, else TorchScript."""
+    from lcs_sumo.policy import onnx_backend
+
+    name = "onnxruntime" if onnx_backend.available() else "torchscript"
+    return BACKENDS.get(name)(model)
+
+
+def eager_backend(model: torch.nn.Module) -> torch.nn.Module:
+    """The module itself, in eval mode."""
+    return model.eval()
+
+
+def wrap_model(model: torch.nn.Module, backend: str = "auto") -> Any:
+    """The module behind ``backend`` (a BACKENDS name); all keep DrivingPolicy's
+    encode/decode."""
+    return BACKENDS.get(backend)(model)
 
 
 def backend_name(model: Any) -> str:
@@ -118,7 +136,7 @@ def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_na
     """Checkpoint + centroid table (verified to belong to it) + variant -> PolicyDriver.
 
     ``table_path`` may be None only for variants that do not need the table; ``backend``
-    picks the runtime (BACKENDS).
+    picks the runtime (a BACKENDS name).
     """
     from lcs_sumo.policy.centroid_table import CentroidTable
     from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint

@@ -2,13 +2,16 @@
 
 A variant turns a policy ``model`` (anything with ``encode(bev, speed, command) -> z`` and
 ``decode(z) -> (path, speed_wps)``, see lcs_sumo.policy.model) and, if it needs one, a
-centroid table into guided waypoints. Constructor arguments are checked against the class's
-``defaults`` (an unknown key is an error naming the valid ones) and frozen into ``config``,
+centroid table into guided waypoints. Each class declares its parameters once, in
+``parameters`` (name -> :class:`Param`: type, default, check); that declaration is the only
+table of them: constructor arguments, ``--steering lcs:gamma=0.2`` specs
+(lcs_sumo.steering.spec), task ids and ``--list-steering`` all read it. Arguments are checked
+against it (an unknown key is an error naming the valid ones) and frozen into ``config``,
 which the runner saves with every result. ``num_passes`` is the number of encoder passes per
 decision; it drops to 1 where the method would change nothing (CFG at w = 1 equals the
 conditional output), so the wasted pass is skipped. Stateful variants clear state only in
 ``reset()``. Paper: "Latent-Centroid Steering: Single-Pass Classifier-Free Guidance for
-Command-Aligned Autonomous Driving" (shared/paper/lcs_paper.tex), DESIGN.md section 2.
+Command-Aligned Autonomous Driving", Sec. III.
 """
 
 from __future__ import annotations
@@ -16,63 +19,165 @@ from __future__ import annotations
 import difflib
 import math
 from abc import ABC, abstractmethod
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
 from typing import Any, ClassVar
 
 import torch
 
 from lcs_sumo.core.errors import SteeringError
+from lcs_sumo.steering.spec import format_value
+
+_TRUE = ("true", "1", "yes", "on")
+_FALSE = ("false", "0", "no", "off")
 
 
-def _coerce(variant: str, key: str, default: Any, value: Any) -> Any:
-    """Type-check ``value`` against the type of its default (bool, int, float, str)."""
-    if isinstance(default, bool):
+@dataclass(frozen=True)
+class Param:
+    """One declared variant parameter.
+
+    type: bool, int, float or str. check: optional test of a typed value; ``expect`` says
+    what it wants ("finite"), for the error. recorded: part of the task id and the results
+    row even at its default (the tuning knobs, gamma and w); a switch that leaves the
+    waypoints alone (``batched``) appears there only when set to something else.
+    """
+
+    type: type
+    default: Any
+    help: str = ""
+    check: Callable[[Any], bool] | None = None
+    expect: str = ""
+    recorded: bool = True
+
+    def __post_init__(self) -> None:
+        if self.type not in (bool, int, float, str):
+            raise TypeError(f"expected Param type bool, int, float or str, got {self.type!r}")
+
+    @property
+    def type_name(self) -> str:
+        return self.type.__name__
+
+
+def finite(default: float, help: str = "") -> Param:
+    """A float parameter that must be finite (gamma, w)."""
+    return Param(float, default, help, check=math.isfinite, expect="finite")
+
+
+def coerce(variant: str, key: str, param: Param, value: Any) -> Any:
+    """``value`` as ``param.type`` (no text parsing: that is :func:`parse_value`), checked."""
+    kind = param.type
+    if kind is bool:
         if not isinstance(value, bool):
             raise SteeringError(f"{variant}: expected {key} to be true/false, got {value!r}")
-        return value
-    if isinstance(default, (int, float)):
+    elif kind in (int, float):
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise SteeringError(f"{variant}: expected {key} to be a number, got {value!r}")
-        if isinstance(default, float):
-            return float(value)
-        if not float(value).is_integer():
-            raise SteeringError(f"{variant}: expected {key} to be an integer, got {value!r}")
-        return int(value)
-    if isinstance(default, str) and not isinstance(value, str):
+        if kind is int:
+            if not (math.isfinite(value) and float(value).is_integer()):
+                raise SteeringError(f"{variant}: expected {key} to be an integer, got {value!r}")
+            value = int(value)
+        else:
+            value = float(value)
+    elif not isinstance(value, str):
         raise SteeringError(f"{variant}: expected {key} to be a string, got {value!r}")
+    if param.check is not None and not param.check(value):
+        raise SteeringError(f"{variant}: expected {key} to be {param.expect or 'valid'}, "
+                            f"got {format_value(value)}")
     return value
 
 
+def parse_value(variant: str, key: str, param: Param, text: str) -> Any:
+    """Command-line text for ``param`` -> a typed, checked value."""
+    kind, raw = param.type, text.strip()
+    value: Any = raw
+    if kind is bool:
+        low = raw.lower()
+        if low not in _TRUE + _FALSE:
+            raise SteeringError(f"{variant}: expected {key} to be true/false, got '{text}'")
+        value = low in _TRUE
+    elif kind in (int, float):
+        try:
+            value = float(raw)
+        except ValueError:
+            raise SteeringError(f"{variant}: expected {key} to be a number, got '{text}'") from None
+    return coerce(variant, key, param, value)
+
+
+def unknown_parameter(variant: str, key: str, known: Mapping[str, Any]) -> SteeringError:
+    """The one-line error for a key the variant does not declare."""
+    valid = ", ".join(sorted(known)) or "(none)"
+    close = difflib.get_close_matches(key, list(known), n=1)
+    hint = f"; did you mean '{close[0]}'?" if close else ""
+    return SteeringError(f"unknown parameter '{key}' for steering variant '{variant}'; "
+                         f"valid parameters: {valid}{hint}")
+
+
 class SteeringVariant(ABC):
-    """Base class; subclasses set ``name``, ``defaults`` (known params) and ``predict``."""
+    """Base class; subclasses set ``name``, ``parameters`` and ``predict``.
+
+    A class that sets only ``defaults`` (a dict of JSON-able scalars) gets ``parameters``
+    derived from it, each typed by its default; ``defaults`` is always the derived view
+    {name: default} of ``parameters``.
+    """
 
     name: ClassVar[str] = ""
-    #: Known constructor parameters and their defaults (JSON-able scalars).
-    defaults: ClassVar[dict[str, Any]] = {}
+    #: The declared parameters: name -> Param (the single source of truth).
+    parameters: ClassVar[Mapping[str, Param]] = MappingProxyType({})
+    #: {name: default}, derived from ``parameters``.
+    defaults: ClassVar[Mapping[str, Any]] = MappingProxyType({})
     #: Whether ``predict`` reads the centroid table (lcs_sumo.policy.centroid_table).
     needs_table: ClassVar[bool] = False
 
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        own = cls.__dict__
+        label = own.get("name") or cls.__name__
+        if "parameters" not in own and "defaults" in own:
+            legacy = dict(own["defaults"])
+            bad = {k: v for k, v in legacy.items() if type(v) not in (bool, int, float, str)}
+            if bad:
+                raise TypeError(f"{label}: expected bool/int/float/str defaults, got {bad}")
+            cls.parameters = {k: Param(type(v), v) for k, v in legacy.items()}
+        params = {}
+        for key, p in dict(cls.parameters).items():
+            if not isinstance(p, Param):
+                raise TypeError(f"{label}: expected parameters[{key!r}] to be a Param, got {p!r}")
+            try:
+                coerce(label, key, p, p.default)  # a default must pass its own check
+            except SteeringError as exc:
+                raise TypeError(f"bad default: {exc}") from None
+            params[key] = p
+        cls.parameters = MappingProxyType(params)
+        cls.defaults = MappingProxyType({k: p.default for k, p in params.items()})
+
+    @classmethod
+    def label(cls) -> str:
+        return cls.name or cls.__name__
+
+    @classmethod
+    def parse_params(cls, texts: Mapping[str, str]) -> dict[str, Any]:
+        """{key: command-line text} -> typed, checked values (unknown keys are errors)."""
+        out = {}
+        for key, text in texts.items():
+            if key not in cls.parameters:
+                raise unknown_parameter(cls.label(), key, cls.parameters)
+            out[key] = parse_value(cls.label(), key, cls.parameters[key], text)
+        return out
+
     def __init__(self, **params: Any):
-        label = self.name or type(self).__name__
-        unknown = sorted(set(params) - set(self.defaults))
+        label = self.label()
+        unknown = sorted(set(params) - set(self.parameters))
         if unknown:
-            valid = ", ".join(sorted(self.defaults)) or "(none)"
-            close = difflib.get_close_matches(unknown[0], list(self.defaults), n=1)
-            hint = f"; did you mean '{close[0]}'?" if close else ""
-            raise SteeringError(f"unknown parameter '{unknown[0]}' for steering variant "
-                                f"'{label}'; valid parameters: {valid}{hint}")
+            raise unknown_parameter(label, unknown[0], self.parameters)
         merged = dict(self.defaults)
         for key, value in params.items():
-            merged[key] = _coerce(label, key, self.defaults[key], value)
+            merged[key] = coerce(label, key, self.parameters[key], value)
         self._params = merged
         self.validate()
 
     def validate(self) -> None:
-        """Hook for range checks on ``self._params`` (raise SteeringError)."""
-
-    def _require_finite(self, *keys: str) -> None:
-        for key in keys:
-            if not math.isfinite(self._params[key]):
-                raise SteeringError(f"{self.name}: expected a finite {key}, got {self._params[key]}")
+        """Hook for checks across parameters on ``self._params`` (raise SteeringError)."""
 
     @property
     def config(self) -> dict[str, Any]:
@@ -123,10 +228,11 @@ class GuidanceScaleVariant(SteeringVariant):
     """Shared rules of the two-pass CFG variants: parameters ``w`` and ``batched``, and one
     pass at w = 1 (both formulas then reduce to g(f(I, c)), so the second pass is skipped)."""
 
-    defaults: ClassVar[dict[str, Any]] = {"w": 3.0, "batched": False}
-
-    def validate(self) -> None:
-        self._require_finite("w")
+    parameters = {
+        "w": finite(3.0, "guidance scale (1 = the conditional policy)"),
+        "batched": Param(bool, False, "both encoder passes as one batch of two",
+                         recorded=False),
+    }
 
     @property
     def num_passes(self) -> int:

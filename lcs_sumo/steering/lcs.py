@@ -10,18 +10,15 @@ from typing import Any
 
 import torch
 
-from lcs_sumo.steering.base import SteeringVariant
+from lcs_sumo.steering.base import SteeringVariant, finite
 
 
 class LatentCentroidSteering(SteeringVariant):
     """Single-pass class-level steering from the conditional latent."""
 
     name = "lcs"
-    defaults: dict[str, Any] = {"gamma": 0.1}
+    parameters = {"gamma": finite(0.1, "centroid shift strength")}
     needs_table = True
-
-    def validate(self) -> None:
-        self._require_finite("gamma")
 
     def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
                 table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:

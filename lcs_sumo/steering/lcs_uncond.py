@@ -10,18 +10,15 @@ from typing import Any
 
 import torch
 
-from lcs_sumo.steering.base import SteeringVariant, null_like
+from lcs_sumo.steering.base import SteeringVariant, finite, null_like
 
 
 class LatentCentroidSteeringUncond(SteeringVariant):
     """Centroid shift applied to z_0 = f(I, 0) instead of z_c."""
 
     name = "lcs_uncond"
-    defaults: dict[str, Any] = {"gamma": 0.1}
+    parameters = {"gamma": finite(0.1, "centroid shift strength")}
     needs_table = True
-
-    def validate(self) -> None:
-        self._require_finite("gamma")
 
     def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
                 table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:

@@ -13,7 +13,6 @@ class NoSteering(SteeringVariant):
     """Y = g(f(I, c)): no guidance (the baseline of paper Table I)."""
 
     name = "none"
-    defaults: dict[str, Any] = {}
 
     def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
                 table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:

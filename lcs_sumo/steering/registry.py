@@ -2,19 +2,22 @@
 
 Names come from the entry-point group ``lcs_sumo.steering`` of every installed distribution
 (read lazily, on first use) plus names registered on the object; a ``"module:attr"`` string
-imports that class directly, without registration. The table lives in a registry object that
-is passed around; there is no module-level registry.
+imports that class directly, without registration. The same registry style as executors,
+backends and scenario tags (lcs_sumo.core.registry); the table lives in a registry object
+that is passed around, there is no module-level registry.
 """
 
 from __future__ import annotations
 
-import importlib
+from collections.abc import Mapping
 from dataclasses import dataclass
 from importlib import metadata
 from typing import Any
 
-from lcs_sumo.core.errors import UnknownNameError
+from lcs_sumo.core.errors import LcsError, UnknownNameError
+from lcs_sumo.core.registry import Registry, import_target as _import_target
 from lcs_sumo.steering.base import SteeringError, SteeringVariant
+from lcs_sumo.steering.spec import format_value
 
 GROUP = "lcs_sumo.steering"
 
@@ -28,25 +31,15 @@ class _Spec:
 
 
 def import_target(target: str) -> Any:
-    """Import ``"pkg.mod:Attr"`` (dots after the colon walk attributes)."""
-    module_name, sep, attr = target.partition(":")
-    if not sep or not module_name or not attr:
-        raise SteeringError(f"expected 'module:attr', got {target!r}")
-    try:
-        obj: Any = importlib.import_module(module_name)
-    except ImportError as exc:
-        raise SteeringError(f"cannot import steering module '{module_name}' ({exc})") from None
-    for part in attr.split("."):
-        if not hasattr(obj, part):
-            raise SteeringError(f"module '{module_name}' has no attribute '{attr}'")
-        obj = getattr(obj, part)
-    return obj
+    """Import ``"pkg.mod:Attr"``; failures are one-line SteeringErrors."""
+    return _import_target(target, "steering", SteeringError)
 
 
-class SteeringRegistry:
+class SteeringRegistry(Registry):
     """Name -> SteeringVariant class, from entry points and explicit registrations."""
 
     def __init__(self, group: str = GROUP, entry_points: bool = True):
+        super().__init__("steering variant", {})
         self.group = group
         self._use_entry_points = entry_points
         self._specs: dict[str, _Spec] | None = None
@@ -67,6 +60,9 @@ class SteeringRegistry:
             self._specs = specs
         return {**self._specs, **self._extra}
 
+    def entries(self) -> Mapping[str, Any]:
+        return {n: s.target for n, s in self._load_specs().items()}
+
     def refresh(self) -> None:
         """Re-read entry points (after installing a plugin in this process)."""
         self._specs = None
@@ -78,21 +74,19 @@ class SteeringRegistry:
         self._extra[name] = _Spec(name, target, distribution, version)
         self._classes.pop(name, None)
 
-    def names(self) -> list[str]:
-        return sorted(self._load_specs())
+    def _load(self, target: str) -> Any:
+        return import_target(target)
 
     def get(self, name_or_target: str) -> type[SteeringVariant]:
         """A variant class by registered name or ``"module:attr"`` (imported only now)."""
         if name_or_target in self._classes:
             return self._classes[name_or_target]
-        specs = self._load_specs()
-        if name_or_target in specs:
-            target = specs[name_or_target].target
-            cls = import_target(target) if isinstance(target, str) else target
+        if name_or_target in self.entries():
+            cls = super().get(name_or_target)
         elif ":" in name_or_target:
             cls = import_target(name_or_target)
         else:
-            raise UnknownNameError("steering variant", name_or_target, specs)
+            raise UnknownNameError(self.kind, name_or_target, self.entries())
         if not (isinstance(cls, type) and issubclass(cls, SteeringVariant)):
             raise SteeringError(f"expected '{name_or_target}' to be a SteeringVariant subclass, "
                                 f"got {cls!r}")
@@ -108,10 +102,26 @@ class SteeringRegistry:
         return [(n, specs[n].distribution, specs[n].version) for n in sorted(specs)]
 
 
+def describe_parameters(cls: type[SteeringVariant]) -> str:
+    """``gamma: float = 0.1, ...`` for a variant class ("-" when it declares none)."""
+    return ", ".join(f"{k}: {p.type_name} = {format_value(p.default)}"
+                     for k, p in cls.parameters.items()) or "-"
+
+
 def format_steering_list(registry: SteeringRegistry) -> str:
-    """One line per installed variant: name, then distribution and version."""
+    """One line per installed variant: name, distribution and version, declared parameters
+    (a variant that fails to load says why instead)."""
     rows = registry.describe()
     if not rows:
         return f"(no steering variants found in entry-point group {registry.group})"
     width = max(len(n) for n, _, _ in rows)
-    return "\n".join(f"{n:<{width}}  {d} {v}".rstrip() for n, d, v in rows)
+    origin = [f"{d} {v}".rstrip() for _, d, v in rows]
+    pad = max(len(o) for o in origin)
+    lines = []
+    for (name, _, _), where in zip(rows, origin):
+        try:
+            params = describe_parameters(registry.get(name))
+        except LcsError as exc:
+            params = f"(cannot load: {exc})"
+        lines.append(f"{name:<{width}}  {where:<{pad}}  {params}")
+    return "\n".join(lines)

@@ -4,8 +4,10 @@ Every actor reads ``trigger_s`` [m] of route progress. lead_brake: a car kept ``
 of the ego that brakes at ``decel_mps2`` once the ego passes the trigger. cut_in: a car in the
 adjacent lane (``side`` it comes from) that changes into the ego's lane close ahead. pedestrian_
 crossing: a person that walks across the road at (``edge``, ``pos_m``). red_light: the ego's
-next signal (or ``tls_id``) forced red when the ego gets within ~40 m. Tags without actors
-return None; unknown tags warn and return None (a typo must not crash a suite).
+next signal (or ``tls_id``) forced red when the ego gets within ~40 m. ``SCENARIO_TAGS``
+maps every known tag to its actor class ("module:attr", imported on first use) or to None for
+the tags whose route is defined by its maneuver alone; an unknown tag is an UnknownNameError
+naming the nearest known tags.
 """
 
 from __future__ import annotations
@@ -18,16 +20,20 @@ from typing import Any
 import numpy as np
 
 from lcs_sumo.core.projection import RouteProjector
+from lcs_sumo.core.registry import Registry
 from lcs_sumo.world.static import StaticNet
 
 log = logging.getLogger(__name__)
 
-NO_ACTOR_TAGS = frozenset({
-    "", "none", "route", "free", "turn_left", "turn_right", "left_turn", "right_turn",
-    "straight", "go_straight", "roundabout", "highway_merge", "merge", "dense_traffic",
-    "lane_change", "lane_follow", "follow", "signalized", "unsignalized", "t_junction",
-    "junction", "intersection", "pedestrians", "traffic", "unprotected_left",
-    "lane_change_turn_lane",
+#: Maneuver-only tags (the route's own turn, merge or traffic is the scenario): no actor.
+MANEUVER_TAGS = ("none", "turn_left", "turn_right", "straight", "unprotected_left",
+                 "highway_merge", "lane_change_turn_lane", "roundabout", "dense_traffic")
+SCENARIO_TAGS = Registry("scenario tag", {
+    **dict.fromkeys(MANEUVER_TAGS),
+    "lead_brake": f"{__name__}:LeadBrake",
+    "cut_in": f"{__name__}:CutIn",
+    "pedestrian_crossing": f"{__name__}:PedestrianCrossing",
+    "red_light": f"{__name__}:RedLight",
 })
 
 
@@ -308,16 +314,9 @@ class RedLight(ScenarioActor):
             self.forced_at = -1
 
 
-SCENARIOS = {c.tag: c for c in (LeadBrake, CutIn, PedestrianCrossing, RedLight)}
-
-
 def make_scenario(route: Any, plan: Any, static: StaticNet) -> ScenarioActor | None:
-    """The actor for route.scenario, None for tags without actors (unknown tags warn)."""
-    tag = (route.scenario or "").strip().lower()
-    cls = SCENARIOS.get(tag)
-    if cls is None:
-        if tag not in NO_ACTOR_TAGS:
-            log.warning("unknown scenario tag %r on route %s: no actor (known: %s)", tag,
-                        route.route_id, ", ".join(sorted(SCENARIOS)))
-        return None
-    return cls(route, plan, static, scenario_params(route))
+    """The actor for route.scenario; None for a maneuver-only tag (an empty tag is "none");
+    UnknownNameError for a tag SCENARIO_TAGS does not know."""
+    tag = (route.scenario or "none").strip().lower()
+    cls = SCENARIO_TAGS.get(tag)
+    return None if cls is None else cls(route, plan, static, scenario_params(route))

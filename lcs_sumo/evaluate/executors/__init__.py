@@ -1,38 +1,47 @@
 """Executors behind one pool interface: sequential, process, ray (optional).
 
-``make_pool(name, max_workers)`` picks one by name; ``POOL_NAMES`` lists them.
+``EXECUTORS`` maps each name to its pool class ("module:attr", imported on first use, so
+ray's module loads only when chosen); ``make_pool(name, max_workers)`` builds one,
+``check_executor(name)`` fails fast on an unknown name or a missing optional dependency.
 """
 
 from __future__ import annotations
 
-from lcs_sumo.core.errors import UnknownNameError
+from lcs_sumo.core.registry import Registry
 from lcs_sumo.evaluate.executors.base import Task, TaskOutcome, WorkerPool, run_item
 from lcs_sumo.evaluate.executors.process import ProcessPool
 from lcs_sumo.evaluate.executors.sequential import SequentialPool
 
-POOL_NAMES: tuple[str, ...] = ("sequential", "process", "ray")
+EXECUTORS = Registry("executor", {
+    "sequential": "lcs_sumo.evaluate.executors.sequential:SequentialPool",
+    "process": "lcs_sumo.evaluate.executors.process:ProcessPool",
+    "ray": "lcs_sumo.evaluate.executors.ray_pool:RayPool",
+})
+POOL_NAMES: tuple[str, ...] = tuple(EXECUTORS.names())
+
+
+def check_executor(name: str) -> type[WorkerPool]:
+    """The pool class for ``name``, its optional dependencies importable (else a one-line
+    LcsError, e.g. for ray without ``pip install .[ray]``)."""
+    cls = EXECUTORS.get(name)
+    cls.check_available()
+    return cls
 
 
 def make_pool(name: str, max_workers: int | None = None) -> WorkerPool:
-    """A pool by name; 'ray' raises a one-line LcsError when ray is not installed."""
-    if name == "sequential":
-        return SequentialPool(max_workers)
-    if name == "process":
-        return ProcessPool(max_workers)
-    if name == "ray":
-        from lcs_sumo.evaluate.executors.ray_pool import RayPool
-
-        return RayPool(max_workers)
-    raise UnknownNameError("executor", name, POOL_NAMES)
+    """A pool by name (UnknownNameError with the nearest names for an unknown one)."""
+    return EXECUTORS.get(name)(max_workers)
 
 
 __all__ = [
+    "EXECUTORS",
     "POOL_NAMES",
     "ProcessPool",
     "SequentialPool",
     "Task",
     "TaskOutcome",
     "WorkerPool",
+    "check_executor",
     "make_pool",
     "run_item",
 ]

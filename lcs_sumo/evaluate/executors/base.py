@@ -100,6 +100,10 @@ class WorkerPool(abc.ABC):
             raise ValueError(f"expected max_workers >= 1, got {max_workers!r}")
         self._max_workers = max_workers
 
+    @classmethod
+    def check_available(cls) -> None:
+        """Raise a one-line LcsError when an optional dependency of this pool is missing."""
+
     @property
     def max_workers(self) -> int:
         return self._max_workers

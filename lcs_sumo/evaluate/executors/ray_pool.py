@@ -56,6 +56,10 @@ class RayPool(WorkerPool):
         self._address = address
         self._started_here = False
 
+    @classmethod
+    def check_available(cls) -> None:
+        import_ray()
+
     def _ensure_ray(self) -> None:
         ray = self._ray
         if not ray.is_initialized():
