@@ -54,6 +54,10 @@ def g(tmp_path_factory) -> Path:
         '<routes><vehicle id="r1" type="ego" depart="0"><route edges="a b"/></vehicle></routes>')
     (d / "badedges.rou.xml").write_text('<routes><vehicle id="r1" type="ego" depart="0">'
                                         f'<route edges="nope1 nope2"/>{VALID}</vehicle></routes>')
+    (d / "badtag.rou.xml").write_text('<routes><vehicle id="r1" type="ego" depart="0">'
+                                      '<route edges="a b"/>'
+                                      + VALID.replace('value="none"', 'value="lead_brak"')
+                                      + '</vehicle></routes>')
     (d / "random.pt").write_bytes(os.urandom(2000))
     (d / "empty.pt").write_bytes(b"")
     (d / "foreign.pt").write_bytes(pickle.dumps({"a": 1}))
@@ -185,13 +189,39 @@ CASES = [  # (module, argv with {g} for the fixture folder, substring of the mes
     ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --time-cap-s nan --out {g}/r",
      "--time-cap-s > 0"),
     ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --steering lcs --gamma nan "
-     "--out {g}/r", "finite gamma"),
+     "--out {g}/r", "lcs: expected gamma to be finite, got nan"),
+    ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --steering lcs:gama=0.2 "
+     "--out {g}/r", "valid parameters: gamma; did you mean 'gamma'?"),
+    ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --steering cfg_action:w=inf "
+     "--out {g}/r", "cfg_action: expected w to be finite, got inf"),
+    ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --steering cfg_latent:batched=2 "
+     "--out {g}/r", "expected batched to be true/false, got '2'"),
+    ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --steering lcs:gamma "
+     "--out {g}/r", "expected KEY=VALUE after 'lcs:', got 'gamma'"),
+    ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --steering gamma=1,lcs "
+     "--out {g}/r", "expected a variant name before 'gamma=1'"),
+    ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --executor rayy --out {g}/r",
+     "unknown executor 'rayy'; did you mean 'ray'?"),
+    ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --backend eagre --out {g}/r",
+     "unknown model backend 'eagre'; did you mean 'eager'?"),
+    ("lcs_sumo.run", "--routes {g}/badtag.rou.xml --ckpt {g}/a/model.pt --out {g}/r",
+     "unknown scenario 'lead_brak' (did you mean 'lead_brake'?)"),
+    ("lcs_sumo.routes", "summary --routes {g}/badtag.rou.xml",
+     "unknown scenario 'lead_brak' (did you mean 'lead_brake'?)"),
     ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --out {g}/straight.net.xml",
      "File exists"),
     ("lcs_sumo.sweep", "--param bogus --values 1", "unknown sweep parameter"),
     ("lcs_sumo.sweep", "--param gamma --values a,b", "comma-separated numbers"),
     ("lcs_sumo.sweep", "--param gamma --values 0.1 --steering cfg_action --ckpt {g}/a/model.pt",
      "take 'gamma'"),
+    ("lcs_sumo.sweep", "--param w --values 1,2 --steering cfg_action:w=3 --ckpt {g}/a/model.pt",
+     "expected w only in --values"),
+    ("lcs_sumo.sweep", "--param w --values 1,2 --steering cfg_action:batchd=true "
+     "--ckpt {g}/a/model.pt", "did you mean 'batched'?"),
+    ("lcs_sumo.sweep", "--param gama --values 1", "unknown sweep parameter 'gama'; did you "
+     "mean 'gamma'?"),
+    ("lcs_sumo.sweep", "--param gamma --values nan --ckpt {g}/a/model.pt",
+     "lcs: expected gamma to be finite, got nan"),
     ("lcs_sumo.report", "--run {g}/missing", "expected a run folder"),
     ("lcs_sumo.report", "--run {g}/run_empty", "results.csv"),
 ]

@@ -4,11 +4,20 @@ from __future__ import annotations
 
 import os
 import signal
+import subprocess
+import sys
 
 import pytest
 
 from lcs_sumo.core.errors import LcsError, UnknownNameError
-from lcs_sumo.evaluate.executors import ProcessPool, SequentialPool, Task, make_pool
+from lcs_sumo.evaluate.executors import (
+    EXECUTORS,
+    ProcessPool,
+    SequentialPool,
+    Task,
+    check_executor,
+    make_pool,
+)
 
 
 def square_or_fail(x: int) -> int:
@@ -117,3 +126,51 @@ def test_ray_missing_is_one_line_error():
         pass
     with pytest.raises(LcsError, match=r"pip install \.\[ray\]"):
         make_pool("ray", 2)
+
+
+def test_executor_registry_names_and_lazy_ray():
+    assert EXECUTORS.names() == ["process", "ray", "sequential"]
+    assert check_executor("process") is ProcessPool and check_executor("sequential") is SequentialPool
+    with make_pool("sequential", 4) as pool:
+        assert isinstance(pool, SequentialPool) and pool.max_workers == 1
+    with pytest.raises(UnknownNameError, match="unknown executor 'threads'; known: process, "
+                                               "ray, sequential"):
+        check_executor("threads")
+    code = ("import sys; from lcs_sumo.evaluate.executors import EXECUTORS, make_pool; "
+            "make_pool('sequential').close(); EXECUTORS.check('ray'); "
+            "print('lcs_sumo.evaluate.executors.ray_pool' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.stdout.strip() == "False", out.stderr
+
+
+def test_check_executor_ray_missing_is_one_line_error():
+    try:
+        import ray  # noqa: F401
+
+        pytest.skip("ray is installed")
+    except ImportError:
+        pass
+    with pytest.raises(LcsError, match=r"pip install \.\[ray\]"):
+        check_executor("ray")
+
+
+def test_registry_style():
+    """lcs_sumo.core.registry.Registry: immutable, lazy, None for names with nothing to load."""
+    from lcs_sumo.core.registry import Registry
+
+    reg = Registry("colour", {"red": "lcs_sumo.core.commands:Command", "none": None,
+                              "obj": square_or_fail})
+    assert reg.names() == ["none", "obj", "red"] and "red" in reg and "blue" not in reg
+    assert reg.get("none") is None and reg.get("obj") is square_or_fail
+    from lcs_sumo.core.commands import Command
+
+    assert reg.get("red") is Command
+    with pytest.raises(UnknownNameError, match="unknown colour 'rd'; did you mean 'red'"):
+        reg.get("rd")
+    with pytest.raises(TypeError):
+        reg.entries()["blue"] = None  # the table is read-only
+    broken = Registry("colour", {"x": "no_such_module_xyz:Thing", "y": "lcs_sumo.core:nope"})
+    with pytest.raises(LcsError, match="cannot import colour module 'no_such_module_xyz'"):
+        broken.get("x")
+    with pytest.raises(LcsError, match="has no attribute 'nope'"):
+        broken.get("y")
