@@ -64,7 +64,7 @@ def main(argv: list[str] | None = None) -> int:
     import numpy as np
     import torch
 
-    from lcs_sumo.paths import reports_dir
+    from lcs_sumo.paths import reports_dir, repo_relative_paths
     from lcs_sumo.policy.centroid_table import CentroidTable
     from lcs_sumo.policy.checkpoint import load_checkpoint
     from lcs_sumo.policy.data import load_expert_data, split_indices
@@ -116,9 +116,9 @@ def main(argv: list[str] | None = None) -> int:
     print(table_md)
     out = Path(args.out) if args.out else reports_dir() / "openloop"
     out.mkdir(parents=True, exist_ok=True)
-    (out / "openloop.json").write_text(json.dumps(
+    (out / "openloop.json").write_text(json.dumps(repo_relative_paths(
         {"data": str(args.data), "data_sha256": data.sha256, "checkpoints": per_ckpt,
-         "summary": summary, "definitions": "see lcs_sumo/policy/openloop_metrics.py"}, indent=1))
+         "summary": summary, "definitions": "see lcs_sumo/policy/openloop_metrics.py"}), indent=1))
     expert = np.mean([per_ckpt[c][names[0]]["expert_collision_rate"] for c in per_ckpt])
     (out / "openloop.md").write_text(
         f"# Open-loop results\n\nHeld-out (validation-route) samples of {args.data}; mean ± std "

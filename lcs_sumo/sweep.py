@@ -22,7 +22,7 @@ from lcs_sumo.cli import main_guard
 from lcs_sumo.core.errors import LcsError
 from lcs_sumo.evaluate.store import atomic_write
 
-#: Which variants a parameter steers (DESIGN §2).
+#: Which variants a parameter steers (docs/DESIGN.md, Steering).
 SWEEP_VARIANTS: dict[str, tuple[str, ...]] = {
     "gamma": ("lcs",),
     "w": ("cfg_action", "cfg_latent"),

@@ -106,7 +106,12 @@ def build_town(town: str, out_dir: Path | str) -> Path:
     out_dir = Path(out_dir).resolve()
     out_dir.mkdir(parents=True, exist_ok=True)
     out_path = out_dir / f"{town}.net.xml"
-    cmd = build_command(town, out_path)
+    # the tool records --output-file in the net's header: name it relative to networks/ (the
+    # tool's working directory) when it lies there, so a committed net names no machine path
+    try:
+        cmd = build_command(town, out_path.relative_to(networks_dir().resolve()))
+    except ValueError:
+        cmd = build_command(town, out_path)
     env = dict(os.environ, LC_ALL="C")
     proc = subprocess.run(cmd, cwd=networks_dir(), capture_output=True, text=True, env=env)
     if proc.returncode != 0 or not out_path.exists():

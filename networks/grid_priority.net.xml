@@ -12,7 +12,7 @@
     </grid_network>
 
     <output>
-        <output-file value="/work/main/networks/grid_priority.net.xml"/>
+        <output-file value="grid_priority.net.xml"/>
     </output>
 
     <building_defaults>

@@ -11,7 +11,7 @@
     </grid_network>
 
     <output>
-        <output-file value="/work/main/networks/grid_tls.net.xml"/>
+        <output-file value="grid_tls.net.xml"/>
     </output>
 
     <processing>

@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="/work/main/networks/highway_town.net.xml"/>
+        <output-file value="highway_town.net.xml"/>
     </output>
 
     <building_defaults>

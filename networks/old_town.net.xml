@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="/work/main/networks/old_town.net.xml"/>
+        <output-file value="old_town.net.xml"/>
     </output>
 
     <building_defaults>

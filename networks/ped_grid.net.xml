@@ -12,7 +12,7 @@
     </grid_network>
 
     <output>
-        <output-file value="/work/main/networks/ped_grid.net.xml"/>
+        <output-file value="ped_grid.net.xml"/>
     </output>
 
     <processing>

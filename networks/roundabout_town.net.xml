@@ -9,7 +9,7 @@
     </input>
 
     <output>
-        <output-file value="/work/main/networks/roundabout_town.net.xml"/>
+        <output-file value="roundabout_town.net.xml"/>
     </output>
 
     <building_defaults>

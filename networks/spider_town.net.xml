@@ -12,7 +12,7 @@
     </spider_network>
 
     <output>
-        <output-file value="/work/main/networks/spider_town.net.xml"/>
+        <output-file value="spider_town.net.xml"/>
     </output>
 
     <building_defaults>

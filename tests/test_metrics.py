@@ -1,4 +1,4 @@
-"""Metrics against hand-computed cases (DESIGN.md §6)."""
+"""Metrics against hand-computed cases (definitions in docs/METRICS.md)."""
 
 from __future__ import annotations
 

@@ -144,9 +144,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", default=None, help="folder for bench.json/bench.md "
                    "(default reports/bench)")
     a = p.parse_args(argv)
-    from lcs_sumo.paths import reports_dir
+    from lcs_sumo.paths import reports_dir, repo_relative_paths
 
-    res = run_bench(a.quick)
+    res = repo_relative_paths(run_bench(a.quick))  # no machine paths in committed outputs
     out = Path(a.out) if a.out else reports_dir() / "bench"
     out.mkdir(parents=True, exist_ok=True)
     (out / "bench.json").write_text(json.dumps(res, indent=1, sort_keys=True) + "\n")

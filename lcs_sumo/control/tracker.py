@@ -1,6 +1,6 @@
 """Waypoint tracker: ego-frame path and speed waypoints -> (front-wheel angle, acceleration).
 
-SimLingo's controller (DESIGN.md §3), without any simulator access so it is tested alone.
+SimLingo's controller (docs/DESIGN.md, Controller), free of the simulator, so it is tested alone.
 The PIDs work per call, as SimLingo's do: the integral is the mean of a window of past errors
 (initialised with zeros) and the derivative the difference of the last two, so the gains
 assume one call per 0.05 s simulation step (20 Hz), SimLingo's rate.
@@ -165,7 +165,7 @@ def aim_index(speed_mps: float, config: TrackerConfig) -> int:
 
 
 def target_speed_mps(speed_m: np.ndarray, config: TrackerConfig) -> float:
-    """Target speed [m/s] = |wp[0] - wp[2]| / (2 dt) on the speed waypoints (DESIGN §3)."""
+    """Target speed [m/s] = |wp[0] - wp[2]| / (2 dt) on the speed waypoints (SimLingo's rule)."""
     wp = np.asarray(speed_m, dtype=np.float64)
     d = wp[0] - wp[2]
     return math.sqrt(d.dot(d)) / (2.0 * config.speed_wp_dt_s)  # = np.linalg.norm(d), bitwise

@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-#: Infraction kinds. The first group are penalised (DESIGN.md §6); the second end a route.
+#: Infraction kinds. The first group are penalised (docs/METRICS.md); the second end a route.
 PENALTY_KINDS: tuple[str, ...] = (
     "collision_pedestrian",
     "collision_vehicle",

@@ -54,10 +54,13 @@ class RunConfig:
     extra: dict[str, Any] = field(default_factory=dict)
 
     def describe(self) -> dict[str, Any]:
-        return {
+        """JSON-able run description; paths inside the repository are written relative to it."""
+        from lcs_sumo.paths import repo_relative_paths
+
+        return repo_relative_paths({
             "suite": self.suite, "executor": self.executor, "workers": self.workers,
             "n_tasks": len(self.tasks), "task_ids": [t.task_id for t in self.tasks], **self.extra,
-        }
+        })
 
 
 @dataclass

@@ -16,7 +16,7 @@ from typing import Any
 
 from lcs_sumo.core.errors import LcsError
 
-#: The tunable steering parameters the runner passes on (DESIGN §2 defaults).
+#: The tunable steering parameters the runner passes on (defaults: docs/DESIGN.md, Steering).
 DEFAULT_PARAMS: dict[str, float] = {"gamma": 0.1, "w": 3.0}
 #: Fallback when a variant's constructor cannot be inspected.
 _PARAMS_BY_NAME: dict[str, tuple[str, ...]] = {

@@ -1,4 +1,4 @@
-"""Route scores and suite aggregation (pure functions; DESIGN.md §6)."""
+"""Route scores and suite aggregation (pure functions; definitions in docs/METRICS.md)."""
 
 from lcs_sumo.metrics.adherence import adherence_counts, confusion_matrix
 from lcs_sumo.metrics.aggregate import (

@@ -1,6 +1,6 @@
 """Suite aggregation over a results table (one row per task = route x variant x seed).
 
-Rules (DESIGN.md §6): a crashed or missing task counts 0 in DS and SR (missing tasks are
+Rules (docs/METRICS.md): a crashed or missing task counts 0 in DS and SR (missing tasks are
 filled in from the expected task list, status ``"Missing"``); efficiency averages the routes
 that have a value; comfort = mean share x 100; metrics are computed per variant and training
 seed, then mean ± std (ddof=1) over seeds; 95% bootstrap CIs resample routes after averaging

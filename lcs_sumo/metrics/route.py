@@ -1,4 +1,4 @@
-"""Per-route scores from one :class:`~lcs_sumo.core.records.EpisodeResult` (DESIGN.md §6).
+"""Per-route scores from one :class:`~lcs_sumo.core.records.EpisodeResult` (docs/METRICS.md).
 
 Bench2Drive's definitions: DS = RC x P with P the product of the penalty factors of the
 route's infractions times (1 - pct/100), pct = share of the driven distance outside route

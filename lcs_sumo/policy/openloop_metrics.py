@@ -1,4 +1,4 @@
-"""Open-loop metrics on held-out expert samples (DESIGN.md section 7, paper Table II).
+"""Open-loop metrics on held-out expert samples (docs/METRICS.md, paper Table II).
 
 Definitions (all in the ego frame [m]):
 - ``l2_1s``, ``l2_2s``, ``l2_2.5s``: L2 distance between predicted and expert speed

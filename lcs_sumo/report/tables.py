@@ -23,7 +23,7 @@ DISPLAY: dict[str, str] = {
     "none": "No steering (SimLingo-style)", "cfg_action": "Action-Space CFG",
     "cfg_latent": "Latent-Space CFG", "lcs": "LCS", "lcs_uncond": "LCS, unconditional base",
 }
-DEFAULT_GAMMA = 0.1  # lcs / lcs_uncond default (DESIGN.md §2)
+DEFAULT_GAMMA = 0.1  # lcs / lcs_uncond default (the paper's; docs/DESIGN.md, Steering)
 
 
 @dataclass(frozen=True)

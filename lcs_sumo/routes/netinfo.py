@@ -64,7 +64,7 @@ def successors(edge: Any, include_uturn: bool = False) -> dict[str, list[Any]]:
     """Passenger successor edges of ``edge``: ``{to_edge_id: [connections]}``.
 
     U-turns (direction ``t``) are left out unless ``include_uturn``; they never count as a
-    choice when deciding whether a junction is a decision point (DESIGN.md §4).
+    choice when deciding whether a junction is a decision point (docs/DESIGN.md, Commands).
     """
     out: dict[str, list[Any]] = {}
     for ln in edge.getLanes():

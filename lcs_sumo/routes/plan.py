@@ -1,6 +1,6 @@
 """Route plans: lane-level centreline, lane steps and navigation-command events of a route.
 
-Command rules (DESIGN.md §4, right-hand traffic):
+Command rules (docs/DESIGN.md, Commands; right-hand traffic):
 
 * Junction with more than one non-U-turn passenger successor of the incoming edge: the
   connection direction of the planned lane gives the command (``s`` STRAIGHT, ``l``/``L``

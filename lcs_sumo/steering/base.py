@@ -8,7 +8,7 @@ which the runner saves with every result. ``num_passes`` is the number of encode
 decision; it drops to 1 where the method would change nothing (CFG at w = 1 equals the
 conditional output), so the wasted pass is skipped. Stateful variants clear state only in
 ``reset()``. Paper: "Latent-Centroid Steering: Single-Pass Classifier-Free Guidance for
-Command-Aligned Autonomous Driving" (shared/paper/lcs_paper.tex), DESIGN.md section 2.
+Command-Aligned Autonomous Driving" (Hu, Wang, Wang and Tao); formulas in docs/DESIGN.md.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """Oriented-box overlap (separating axis test) of the ego against many boxes at once.
 
 SUMO misses side-swipes while the ego's centre is in its own lane and never sees hits on
-sidewalks (DESIGN.md §5); this check sees both.
+sidewalks (docs/DESIGN.md, SUMO facts); this check sees both.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Infractions, route progress and termination, judged from snapshots (DESIGN.md §6).
+"""Infractions, route progress and termination, judged from snapshots (docs/METRICS.md).
 
 Per step: collisions (SUMO's reports + own oriented-box check against vehicles and persons),
 layout collisions (off the drivable area / on a sidewalk / off every lane), red lights (judged

@@ -3,7 +3,7 @@
 The ego is a SUMO vehicle that SUMO never drives: each step the harness places its front
 bumper with ``moveToXY(keepRoute=2)`` (so it may leave its route and the road), then SUMO
 moves everyone else. libsumo holds one simulation per process, so a second live session in
-the same process is refused instead of silently replacing the first (DESIGN.md §5).
+the same process is refused instead of silently replacing the first (docs/DESIGN.md).
 """
 
 from __future__ import annotations

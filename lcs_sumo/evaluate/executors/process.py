@@ -6,7 +6,7 @@ failed ``WorkerDied`` outcome and a fresh worker takes the remaining items. (A
 ``concurrent.futures.ProcessPoolExecutor`` would instead fail every pending future with
 ``BrokenProcessPool`` and not say which item killed it.) Workers can be recycled after
 ``max_tasks_per_worker`` items to bound leaks in native code. The ``fork`` start method is the
-default (fast start, scaled linearly on 2 cores, DESIGN §5); the parent must not have started
+default (fast start, scaled linearly on 2 cores); the parent must not have started
 libsumo or torch worker threads before forking.
 """
 
