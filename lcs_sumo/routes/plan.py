@@ -1,7 +1,7 @@
 """Route plans: lane-level centreline, lane steps and navigation-command events of a route.
 
-Command rules (right-hand traffic; the direction table and the 45 deg heading rule are
-:func:`lcs_sumo.core.commands.movement_command`, shared with adherence):
+Command rules (docs/DESIGN.md, Commands; right-hand traffic; the direction table and the
+45 deg heading rule are :func:`lcs_sumo.core.commands.movement_command`, shared with adherence):
 
 * Junction with more than one non-U-turn passenger successor of the incoming edge: the
   connection direction of the planned lane gives the command (``s`` STRAIGHT, ``l``/``L``
