@@ -25,6 +25,7 @@ import pandas as pd
 from lcs_sumo.cli import main_guard
 from lcs_sumo.core.errors import LcsError, UnknownNameError
 from lcs_sumo.evaluate.store import atomic_write
+from lcs_sumo.steering.spec import SteeringSpec
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -52,21 +53,18 @@ def parse_values(text: str) -> list[float]:
 
 
 def sweep_specs(param: str, values: list[float], steering: str | None, registry: Any
-                ) -> list[Any]:
+                ) -> list[SteeringSpec]:
     """One checked SteeringSpec per (variant, value); every variant must declare ``param``."""
     from lcs_sumo.run import DEFAULT_STEERING
     from lcs_sumo.steering.spec import build_spec, parse_steering, variant_class
 
     items = parse_steering(steering or DEFAULT_STEERING)
-    classes = [variant_class(registry, name) for name, _ in items]
+    chosen = [(name, variant_class(registry, name), texts) for name, texts in items]
     if steering is None:
-        known = {k for cls in classes for k in cls.parameters}
+        known = {k for _, cls, _ in chosen for k in cls.parameters}
         if param not in known:
             raise UnknownNameError("sweep parameter", param, known)
-        chosen = [(name, cls, texts) for (name, texts), cls in zip(items, classes)
-                  if param in cls.parameters]
-    else:
-        chosen = [(name, cls, texts) for (name, texts), cls in zip(items, classes)]
+        chosen = [c for c in chosen if param in c[1].parameters]
     specs = []
     for name, cls, texts in chosen:
         if param not in cls.parameters:

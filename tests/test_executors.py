@@ -130,7 +130,8 @@ def test_ray_missing_is_one_line_error():
 
 def test_executor_registry_names_and_lazy_ray():
     assert EXECUTORS.names() == ["process", "ray", "sequential"]
-    assert check_executor("process") is ProcessPool and check_executor("sequential") is SequentialPool
+    assert check_executor("process") is ProcessPool
+    assert check_executor("sequential") is SequentialPool
     with make_pool("sequential", 4) as pool:
         assert isinstance(pool, SequentialPool) and pool.max_workers == 1
     with pytest.raises(UnknownNameError, match="unknown executor 'threads'; known: process, "

@@ -18,7 +18,7 @@ from lcs_sumo.core.driving import Observation, Waypoints
 from lcs_sumo.policy.centroid_table import CentroidTable, compute_centroids
 from lcs_sumo.policy.policy_driver import ObservationError, PolicyDriver, load_policy
 from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
-from lcs_sumo.steering.base import Param, SteeringVariant
+from lcs_sumo.steering.base import Param
 from lcs_sumo.steering.checker import VariantCheckError, check_variant
 from lcs_sumo.steering.registry import SteeringRegistry, format_steering_list
 from lcs_sumo.steering.spec import SteeringSpec, parse_steering, resolve_steering
