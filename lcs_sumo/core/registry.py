@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import importlib
 from collections.abc import Mapping
+from dataclasses import dataclass
+from importlib import metadata
 from types import MappingProxyType
 from typing import Any
 
@@ -70,3 +72,84 @@ class Registry:
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.kind!r}, {self.names()})"
+
+
+@dataclass(frozen=True)
+class PluginEntry:
+    """One name of an :class:`EntryPointRegistry`: its target and where it comes from."""
+
+    name: str
+    target: Any  # "module:attr" or the object itself
+    distribution: str
+    version: str
+
+
+class EntryPointRegistry(Registry):
+    """Names from an entry-point group of every installed distribution (read on first use)
+    plus names registered on this object; a ``"module:attr"`` string that is not a name
+    imports that object directly, without registration (as Gymnasium's specs)."""
+
+    def __init__(self, kind: str, group: str, entry_points: bool = True,
+                 error: type[LcsError] = LcsError):
+        super().__init__(kind, {})
+        self.group = group
+        self.error = error
+        self._use_entry_points = entry_points
+        self._found: dict[str, PluginEntry] | None = None
+        self._extra: dict[str, PluginEntry] = {}
+        self._objects: dict[str, Any] = {}
+
+    def plugins(self) -> dict[str, PluginEntry]:
+        if self._found is None:
+            found: dict[str, PluginEntry] = {}
+            if self._use_entry_points:
+                for ep in sorted(metadata.entry_points(group=self.group),
+                                 key=lambda e: (e.name, getattr(e.dist, "name", "") or "")):
+                    if ep.name in found:  # same name twice (e.g. stale install): keep first
+                        continue
+                    dist = ep.dist
+                    found[ep.name] = PluginEntry(ep.name, ep.value,
+                                                 getattr(dist, "name", "?") or "?",
+                                                 getattr(dist, "version", "?") or "?")
+            self._found = found
+        return {**self._found, **self._extra}
+
+    def entries(self) -> Mapping[str, Any]:
+        return {n: e.target for n, e in self.plugins().items()}
+
+    def refresh(self) -> None:
+        """Re-read entry points (after installing a plugin in this process)."""
+        self._found = None
+        self._objects.clear()
+
+    def register(self, name: str, target: Any, distribution: str = "(registered)",
+                 version: str = "") -> None:
+        """Add a name on this registry object only (e.g. a class defined in a script)."""
+        self._extra[name] = PluginEntry(name, target, distribution, version)
+        self._objects.pop(name, None)
+
+    def _load(self, target: str) -> Any:
+        return import_target(target, self.kind, self.error)
+
+    def get(self, name_or_target: str) -> Any:
+        """The object by registered name or ``"module:attr"`` (imported only now), checked
+        by :meth:`validate`."""
+        if name_or_target in self._objects:
+            return self._objects[name_or_target]
+        if name_or_target in self.entries():
+            obj = super().get(name_or_target)
+        elif ":" in name_or_target:
+            obj = self._load(name_or_target)
+        else:
+            raise UnknownNameError(self.kind, name_or_target, self.entries())
+        self.validate(name_or_target, obj)
+        self._objects[name_or_target] = obj
+        return obj
+
+    def validate(self, name: str, obj: Any) -> None:
+        """Raise ``self.error`` when ``obj`` is not what this registry holds."""
+
+    def describe(self) -> list[tuple[str, str, str]]:
+        """(name, distribution, version) of every known name, sorted by name."""
+        found = self.plugins()
+        return [(n, found[n].distribution, found[n].version) for n in sorted(found)]
