@@ -4,8 +4,13 @@
     python -m lcs_sumo.run --routes smoke --steering none,lcs --seeds 0 --workers 2
     python -m lcs_sumo.run --routes smoke --steering lcs:gamma=0.2,cfg_action:w=2,none
     python -m lcs_sumo.run --list-steering      # variants and their parameters
+    python -m lcs_sumo.run --routes smoke --policy expert          # the privileged expert
+    python -m lcs_sumo.run --routes smoke --policy my_pkg:CKPT     # a plugin policy
+    python -m lcs_sumo.run --list-policies      # installed policies and what they read
 
-Every task (route x variant x training seed) writes OUT/records/<task_id>.json as it ends;
+By default the shipped model (every training seed x every steering variant) and the
+privileged expert (one run per route, the ceiling row of every table) drive. Every task
+(route x policy x variant x training seed) writes OUT/records/<task_id>.json as it ends;
 OUT defaults to reports/runs/<suite>. Rerunning into a folder with records needs --resume
 (runs only what is missing) or a new --out. Everything the command line names is checked
 before the first simulation starts; errors are one line, exit 2. Ctrl-C keeps finished
@@ -29,6 +34,8 @@ from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
 from lcs_sumo.steering.spec import SteeringSpec
 
 DEFAULT_STEERING = "none,cfg_action,cfg_latent,lcs"
+#: Who drives when --policy is not given: the shipped model and the expert beside it.
+DEFAULT_POLICIES = "default,expert"
 #: Policy decisions every 2nd 0.05 s step (10 Hz); control and simulation run at 20 Hz.
 #: SimLingo decides every frame; at 20 Hz the default main job does not fit its 30-minute
 #: budget on 2 cores. ``--decision-every 1`` restores it.
@@ -54,7 +61,12 @@ def add_run_arguments(p: argparse.ArgumentParser) -> None:
                    "or path (default: town_all, the full evaluation suite)")
     p.add_argument("--seeds", default=None, help="training seeds of the shipped models "
                    "(default: all shipped, e.g. 0,1,2)")
-    p.add_argument("--ckpt", default=None, help="evaluate this checkpoint instead (seed label 0)")
+    p.add_argument("--policy", default=None, help="comma-separated policies, each NAME or "
+                   "NAME:CHECKPOINT (default, the shipped model; expert, the privileged driver; "
+                   "a plugin of the lcs_sumo.policies group; or module:Class[:CHECKPOINT]); "
+                   f"run's default: {DEFAULT_POLICIES}")
+    p.add_argument("--ckpt", default=None, help="the default policy's checkpoint instead of the "
+                   "shipped ones (seed label 0)")
     p.add_argument("--table", default=None, help="centroid table (default: centroids.pt next "
                    "to --ckpt)")
     p.add_argument("--workers", type=int, default=None, help="parallel episodes (default: CPUs)")
@@ -89,6 +101,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "declares it (CFG guidance scale)")
     p.add_argument("--list-steering", action="store_true", help="list installed variants and "
                    "their parameters, exit")
+    p.add_argument("--list-policies", action="store_true", help="list installed policies "
+                   "(name, distribution, version, observation), exit")
     return p
 
 
@@ -115,10 +129,36 @@ def load_routes(args: argparse.Namespace) -> list[Any]:
     return routes
 
 
-def resolve_policies(args: argparse.Namespace) -> list[PolicySpec]:
-    """The (seed, checkpoint, table) triples to evaluate; files must exist."""
-    if args.ckpt:
-        ckpt = Path(args.ckpt)
+def resolve_policies(args: argparse.Namespace, policy_registry: Any,
+                     default: str = "default") -> list[PolicySpec]:
+    """Who drives: ``--policy`` (or ``default``) resolved to PolicySpecs; files must exist.
+
+    The shipped model gives one spec per training seed (or ``--ckpt`` / ``default:PATH``, seed
+    label 0); any other policy one spec, seed label 0.
+    """
+    from lcs_sumo.policy.policy_driver import BACKENDS
+
+    backend = BACKENDS.check(args.backend)
+    specs: list[PolicySpec] = []
+    for text in _csv(args.policy or default):
+        name, ckpt = policy_registry.parse(text)
+        policy_registry.get(name)  # importable and a policy: checked now
+        if name == "default":
+            specs += _shipped_specs(args, ckpt or args.ckpt)
+        else:
+            if ckpt and not Path(ckpt).exists():
+                raise CheckpointError(f"expected a checkpoint for policy '{name}', got missing "
+                                      f"'{ckpt}'")
+            specs.append(PolicySpec(0, ckpt or "", "", name=name))
+    if (args.ckpt or args.table) and not any(s.name == "default" for s in specs):
+        raise LcsError("expected --ckpt/--table only with the default policy in --policy")
+    return [dataclasses.replace(s, backend=backend) for s in specs]
+
+
+def _shipped_specs(args: argparse.Namespace, ckpt_arg: str | None) -> list[PolicySpec]:
+    """The default policy's (seed, checkpoint, table) triples."""
+    if ckpt_arg:
+        ckpt = Path(ckpt_arg)
         table = Path(args.table) if args.table else ckpt.with_name("centroids.pt")
         if args.seeds not in (None, "0"):
             raise LcsError(f"expected no --seeds with --ckpt (its seed label is 0), got '{args.seeds}'")
@@ -138,10 +178,6 @@ def resolve_policies(args: argparse.Namespace) -> list[PolicySpec]:
         if unknown:
             raise CheckpointError(f"expected seeds among {sorted(shipped)}, got {unknown}")
         specs = [shipped[s] for s in wanted]
-    from lcs_sumo.policy.policy_driver import BACKENDS
-
-    backend = BACKENDS.check(getattr(args, "backend", "auto"))
-    specs = [dataclasses.replace(s, backend=backend) for s in specs]
     for spec in specs:
         for what, path in (("checkpoint", spec.ckpt), ("centroid table", spec.table)):
             if not Path(path).is_file():
@@ -184,27 +220,46 @@ def episode_kwargs(decision_every: int | None, media: bool, time_cap_s: float | 
 
 
 def validate_policies(policies: list[PolicySpec], variants: list[SteeringSpec],
-                      registry: Any) -> None:
-    """Load every (model, variant) once here, so a bad table or parameter fails before SUMO."""
+                      registry: Any, policy_registry: Any) -> None:
+    """Load every (policy, variant) once here, so a bad checkpoint, table or parameter, or a
+    variant the policy cannot run, fails before SUMO starts."""
+    import cv2
     import torch
 
-    from lcs_sumo.policy.policy_driver import load_policy
-
-    import cv2
+    from lcs_sumo.policy.base import Policy
+    from lcs_sumo.policy.registry import build_driver
 
     # the parent forks workers later: no intra-op thread pools here; forked workers inherit
     # these caps (1 thread each: 2 workers on 2 cores, no oversubscription)
     torch.set_num_threads(1)
     cv2.setNumThreads(1)
     for spec in policies:
+        if not issubclass(policy_registry.get(spec.name), Policy):
+            continue  # a privileged driver: nothing to load, steering does not apply
         for steering in variants:
-            load_policy(spec.ckpt, spec.table, steering.name, registry, backend=spec.backend,
-                        **steering.params_dict)
+            build_driver(spec.name, spec.ckpt or None, spec.table or None, spec.backend,
+                         steering, registry, policy_registry)
+
+
+def make_policy_tasks(routes: list[Any], variants: list[SteeringSpec],
+                      policies: list[PolicySpec], episode: dict[str, Any],
+                      policy_registry: Any) -> list[Any]:
+    """Learned policies x every variant; a privileged driver once per route (``none``)."""
+    from lcs_sumo.policy.base import Policy
+
+    learned = [s for s in policies if issubclass(policy_registry.get(s.name), Policy)]
+    privileged = [s for s in policies if s not in learned]
+    tasks = make_tasks(routes, variants, learned, episode) if learned else []
+    if privileged:
+        tasks += make_tasks(routes, [SteeringSpec("none")], privileged, episode)
+    return sorted(tasks, key=lambda t: t.task_id)
 
 
 def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
-         default_root: Path, extra: dict[str, Any]):
+         default_root: Path, extra: dict[str, Any], default_policies: str = "default"):
     """Validate everything the command names; the RunConfig to execute."""
+    from lcs_sumo.policy.registry import PolicyRegistry
+
     from lcs_sumo.evaluate.runner import RunConfig, check_out_dir
 
     check_executor(args.executor)
@@ -214,21 +269,23 @@ def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
     if args.retry_crashed and not args.resume:
         raise LcsError("expected --retry-crashed together with --resume")
     routes = load_routes(args)
-    policies = resolve_policies(args)
+    policy_registry = PolicyRegistry()
+    policies = resolve_policies(args, policy_registry, default_policies)
     episode = episode_kwargs(args.decision_every, not args.no_media, args.time_cap_s)
     from lcs_sumo.routes.suite import check_routes
 
     check_routes(routes, args.routes)  # bad edges/town: one line now, not Crashed records later
     out = Path(args.out) if args.out else default_root / suite_label(args.routes)
     check_out_dir(out, args.resume)
-    validate_policies(policies, variants, registry)
-    tasks = make_tasks(routes, variants, policies, episode)
+    validate_policies(policies, variants, registry, policy_registry)
+    tasks = make_policy_tasks(routes, variants, policies, episode, policy_registry)
     return RunConfig(
         suite=args.routes, tasks=tasks, out_dir=out, executor=args.executor, workers=workers,
         resume=args.resume, retry_crashed=args.retry_crashed, progress=not args.no_progress,
         report=not args.no_report, media=not args.no_media,
         extra={"variants": [[v.name, v.params_dict] for v in variants],
-               "steering": [str(v) for v in variants], "seeds": [s.seed for s in policies],
+               "steering": [str(v) for v in variants], "policies": [s.name for s in policies],
+               "seeds": sorted({s.seed for s in policies if s.name == "default"}),
                "checkpoints": [dataclasses.asdict(s) for s in policies], "episode": episode,
                "limit": args.limit, **extra},
     )
@@ -243,8 +300,14 @@ def main(argv: list[str] | None = None) -> int:
     if args.list_steering:
         print(format_steering_list(registry))
         return 0
+    if args.list_policies:
+        from lcs_sumo.policy.registry import PolicyRegistry, format_policy_list
+
+        print(format_policy_list(PolicyRegistry()))
+        return 0
     variants = resolve_variants(args, registry)
-    config = plan(args, variants, registry, reports_dir() / "runs", {"command": sys.argv[1:]})
+    config = plan(args, variants, registry, reports_dir() / "runs", {"command": sys.argv[1:]},
+                  DEFAULT_POLICIES)
     from lcs_sumo.evaluate.runner import run_tasks
 
     outcome = run_tasks(config)

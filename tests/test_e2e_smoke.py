@@ -68,13 +68,19 @@ def test_smoke_run_files_columns_statuses_and_repeatability(tmp_path, checkpoint
     assert proc.returncode == 0, proc.stderr
     df = pd.read_csv(a / "results.csv")
     assert [c for c in REQUIRED_COLUMNS if c not in df.columns] == []
-    assert len(df) == 4 and df["task_id"].is_unique and df["task_id"].tolist() == sorted(df["task_id"])
+    # the shipped model x {none, lcs} on 2 routes, and the privileged expert once per route
+    assert len(df) == 6 and df["task_id"].is_unique and df["task_id"].tolist() == sorted(df["task_id"])
     assert set(df["variant"]) == {"none", "lcs"} and (df["seed"] == 0).all()
+    expert = df[df["policy"] == "expert"]
+    assert len(expert) == 2 and set(expert["variant"]) == {"none"}
+    assert set(df["policy"]) == {"default", "expert"}
     assert df["status"].str.match(r"^(Completed|Failed: \w+)$").all(), df["status"].tolist()
-    assert (df["latency_ms_mean"] > 0).all() and df["sumo_version"].eq("1.28.0").all()
+    assert (df.loc[df["policy"] == "default", "latency_ms_mean"] > 0).all() and df["sumo_version"].eq("1.28.0").all()
     pd.testing.assert_frame_equal(pd.read_parquet(a / "results.parquet"), df, check_dtype=False)
     summary = json.loads((a / "summary.json").read_text())
-    assert summary["complete"] and summary["tasks"] == 4 and set(summary["variants"]) == {"none", "lcs"}
+    assert summary["complete"] and summary["tasks"] == 6
+    assert set(summary["variants"]) == {"none", "lcs", "Expert (privileged)"}
+    assert "Expert (privileged)" in (a / "tables" / "main.md").read_text()
     assert any((a / "tables").iterdir()) and (a / "plots").is_dir()
     for tid in df.loc[df["success"] == 0, "task_id"]:
         assert (a / "plots" / "trajectories" / f"{tid}.png").is_file()

@@ -108,7 +108,7 @@ def test_spec_carried_through_a_real_smoke_run(tmp_path):
         pytest.skip("no shipped checkpoints")
     out = tmp_path / "run"
     proc = _run("--routes", "smoke", "--steering", "lcs:gamma=0.2,cfg_action:w=2", "--seeds",
-                "0", "--limit", "1", "--no-media", "--workers", "2", "--no-progress",
+                "0", "--policy", "default", "--limit", "1", "--no-media", "--workers", "2", "--no-progress",
                 "--no-report", "--out", str(out))
     assert proc.returncode == 0, proc.stderr
     df = pd.read_csv(out / "results.csv").set_index("variant")

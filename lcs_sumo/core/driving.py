@@ -19,6 +19,35 @@ SPEED_DT_S = 0.25
 
 
 @dataclass(frozen=True)
+class ObservationSpec:
+    """What a policy reads each decision, declared by the policy and checked against what
+    the harness renders before a run starts.
+
+    bev_channels: the raster's channel names, in order; bev_hw_px: (height, width) [px];
+    m_per_px [m/px]; navigation: the navigation input ("command": the command id, 0 = the
+    null command of the dropout); speed: whether the ego speed [m/s] is an input.
+    """
+
+    bev_channels: tuple[str, ...]
+    bev_hw_px: tuple[int, int]
+    m_per_px: float
+    navigation: str = "command"
+    speed: bool = True
+
+    @property
+    def bev_shape(self) -> tuple[int, int, int]:
+        return (len(self.bev_channels), *self.bev_hw_px)
+
+    def describe(self) -> str:
+        """One line, e.g. ``bev 8x96x96 @ 0.5 m/px + speed + command``."""
+        c, h, w = self.bev_shape
+        parts = [f"bev {c}x{h}x{w} @ {self.m_per_px:g} m/px"]
+        parts += ["speed"] if self.speed else []
+        parts += [self.navigation] if self.navigation else []
+        return " + ".join(parts)
+
+
+@dataclass(frozen=True)
 class Observation:
     """What a driver gets each decision.
 

@@ -71,3 +71,12 @@ class SteeringError(LcsError, ValueError):
 
 class VariantCheckError(LcsError):
     """A steering variant breaks the SteeringVariant contract."""
+
+
+class PolicyError(LcsError, ValueError):
+    """A policy that cannot run as asked (a latent variant on a policy without a latent, an
+    observation the harness does not render, a bad checkpoint argument...)."""
+
+
+class PolicyCheckError(LcsError):
+    """A policy breaks the Policy contract (see lcs_sumo.policy.checker.check_policy)."""

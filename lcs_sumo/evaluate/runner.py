@@ -32,7 +32,7 @@ TIMING_COLUMNS: tuple[str, ...] = (
     "wall_time_s", "latency_ms_mean", "latency_ms_p50", "latency_ms_p95",
 )
 _FIRST_COLUMNS: tuple[str, ...] = (
-    "task_id", "route_id", "town", "scenario", "density", "variant", "seed", "status",
+    "task_id", "route_id", "town", "scenario", "density", "policy", "variant", "seed", "status",
 )
 
 
@@ -194,12 +194,14 @@ def variant_labels(tasks: list[EvalTask]) -> dict[str, str]:
     settings: dict[str, set] = {}
     for t in tasks:
         settings.setdefault(t.variant, set()).add(t.params)
+    from lcs_sumo.metrics.aggregate import policy_label
+
     labels = {}
     for t in tasks:
         label = t.variant
         if len(settings[t.variant]) > 1:
             label += "[" + ",".join(f"{k}={format_value(v)}" for k, v in t.params) + "]"
-        labels[t.task_id] = label
+        labels[t.task_id] = policy_label(t.policy.name, label)
     return labels
 
 
@@ -208,7 +210,7 @@ def summarize_tasks(df: pd.DataFrame, tasks: list[EvalTask]) -> dict[str, Any]:
     from lcs_sumo.metrics import summarize
 
     labels = variant_labels(tasks)
-    frame = df.copy()
+    frame = df.drop(columns=["policy"], errors="ignore")  # the labels already name it
     if len(frame):
         frame["variant"] = frame["task_id"].map(labels)
     expected = expected_tasks(tasks)

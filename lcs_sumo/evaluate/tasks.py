@@ -22,13 +22,16 @@ _UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
 
 @dataclass(frozen=True)
 class PolicySpec:
-    """Which trained model drives: its training seed label, checkpoint and centroid table,
-    and the runtime that executes it (a name in lcs_sumo.policy.policy_driver.BACKENDS)."""
+    """Who drives: the policy's registry name (lcs_sumo.policy.registry; ``default`` is the
+    shipped model, ``expert`` the privileged driver), its training seed label, checkpoint
+    and centroid table ('' when it has none), and the runtime that executes it (a name in
+    lcs_sumo.policy.policy_driver.BACKENDS)."""
 
     seed: int
     ckpt: str
     table: str
     backend: str = "auto"
+    name: str = "default"
 
 
 @dataclass(frozen=True)
@@ -59,7 +62,8 @@ class EvalTask:
 
     @property
     def task_id(self) -> str:
-        return task_id(self.route.route_id, self.variant, self.params_dict, self.policy.seed)
+        return task_id(self.route.route_id, self.variant, self.params_dict, self.policy.seed,
+                       self.policy.name)
 
     def describe(self) -> dict[str, Any]:
         """JSON-able description saved in the record (enough to rerun the task)."""
@@ -72,6 +76,7 @@ class EvalTask:
             "density": getattr(r, "density", ""),
             "route_seed": getattr(r, "seed", None),
             "split": getattr(r, "split", ""),
+            "policy": self.policy.name,
             "variant": self.variant,
             "params": self.params_dict,
             "steering": str(self.steering),
@@ -83,9 +88,11 @@ class EvalTask:
         }
 
 
-def task_id(route_id: str, variant: str, params: Mapping[str, Any], seed: int) -> str:
-    """Deterministic, file-name-safe id, e.g. ``r003__lcs__gamma0.1__s0``."""
-    parts = [route_id, variant]
+def task_id(route_id: str, variant: str, params: Mapping[str, Any], seed: int,
+            policy: str = "default") -> str:
+    """Deterministic, file-name-safe id, e.g. ``r003__lcs__gamma0.1__s0``; a policy other
+    than the shipped model is named after the route: ``r003__expert__none__s0``."""
+    parts = [route_id] + ([] if policy == "default" else [policy]) + [variant]
     if params:
         parts.append("_".join(f"{k}{format_value(v)}" for k, v in sorted(params.items())))
     parts.append(f"s{int(seed)}")
@@ -163,6 +170,7 @@ def build_record(task: EvalTask, result: Any, extra: dict[str, Any] | None = Non
     row = row_from_result(result, task.variant, task.seed, task.params_dict)
     row.update(
         task_id=task.task_id,
+        policy=task.policy.name,
         density=getattr(task.route, "density", ""),
         route_seed=getattr(task.route, "seed", None),
         wall_time_s=float(result.wall_time_s),
@@ -215,12 +223,12 @@ class EpisodeWorker:
             self._threads_set = True
 
     def driver(self, task: EvalTask) -> Any:
-        """The policy driver for (checkpoint, table, backend, steering spec), loaded once per
-        worker; the variant is rebuilt from the spec's parameters."""
-        from lcs_sumo.policy.policy_driver import load_policy
+        """The driver for (policy, steering spec), loaded once per worker; the variant is
+        rebuilt from the spec's parameters."""
+        from lcs_sumo.policy.registry import build_driver
         from lcs_sumo.steering.registry import SteeringRegistry
 
-        key = (task.policy.ckpt, task.policy.table, task.policy.backend, task.steering)
+        key = (task.policy, task.steering)
         if key in self._drivers:
             self._drivers[key] = self._drivers.pop(key)  # most recently used last
         else:
@@ -228,10 +236,9 @@ class EpisodeWorker:
                 self._registry = SteeringRegistry()
             if len(self._drivers) >= _MAX_CACHED_DRIVERS:
                 self._drivers.pop(next(iter(self._drivers)))
-            self._drivers[key] = load_policy(
-                task.policy.ckpt, task.policy.table, task.variant, self._registry,
-                backend=task.policy.backend, **task.params_dict,
-            )
+            p = task.policy
+            self._drivers[key] = build_driver(p.name, p.ckpt or None, p.table or None,
+                                              p.backend, task.steering, self._registry)
         return self._drivers[key]
 
     def run(self, task: EvalTask) -> Any:

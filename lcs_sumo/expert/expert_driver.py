@@ -64,6 +64,9 @@ class ExpertDriver:
     """
 
     name = "expert"
+    #: A privileged driver of the policy registry (``--policy expert``): no steering.
+    learned = False
+    observation_description = "privileged: world snapshot + route plan"
 
     def __init__(self, config: ExpertConfig | None = None):
         self.config = config or ExpertConfig()

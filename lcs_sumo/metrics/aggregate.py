@@ -105,7 +105,7 @@ def complete_frame(df: pd.DataFrame, expected=None) -> pd.DataFrame:
     suite should hold, optionally with town/scenario/held_out. None = every route of the table
     crossed with every (variant, seed) in it. Duplicate tasks keep the last row.
     """
-    df = df.copy()
+    df = fold_policy(df)
     missing_cols = [c for c in TASK_KEY if c not in df.columns]
     if missing_cols and not df.empty:
         raise MetricInputError(f"expected results columns {TASK_KEY}, got {df.columns.tolist()}")
@@ -160,6 +160,31 @@ def _as_bool(v) -> bool:
     if isinstance(v, str):
         return v.strip().lower() in ("1", "true", "yes")
     return bool(v) if v is not None and not (isinstance(v, float) and math.isnan(v)) else False
+
+
+#: How tables name the rows of a policy other than the shipped model (the expert is the
+#: ceiling row, as Bench2Drive reports its PDM-Lite expert beside the models).
+POLICY_LABELS: dict[str, str] = {"expert": "Expert (privileged)"}
+
+
+def policy_label(policy: Any, variant_label: str) -> str:
+    """The row label of ``variant_label`` driven by ``policy``: the plain variant label for
+    the shipped model, else the policy's label (plus ``/variant`` unless ``none``)."""
+    if not isinstance(policy, str) or policy in ("", "default"):
+        return variant_label
+    base = POLICY_LABELS.get(policy, policy)
+    return base if variant_label == "none" else f"{base}/{variant_label}"
+
+
+def fold_policy(df: pd.DataFrame) -> pd.DataFrame:
+    """Rows of another policy than the shipped model become their own variant (the
+    :func:`policy_label`), so the expert's ``none`` rows never merge with the model's; the
+    ``policy`` column goes. A table without one is returned as is."""
+    if "policy" not in df.columns:
+        return df
+    out = df.copy()
+    out["variant"] = [policy_label(p, str(v)) for p, v in zip(out["policy"], out["variant"])]
+    return out.drop(columns=["policy"])
 
 
 def variant_labels(df: pd.DataFrame) -> pd.Series:

@@ -15,6 +15,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from lcs_sumo.core.driving import ObservationSpec
 from lcs_sumo.core.errors import BevSpecError
 from lcs_sumo.observe.static_map import STATIC_CHANNELS, StaticMap, load_static_map
 from lcs_sumo.core.snapshot import EgoState, Snapshot
@@ -71,6 +72,11 @@ class BevSpec:
     @property
     def dtype(self) -> np.dtype:
         return np.dtype(np.uint8)
+
+    def observation(self) -> ObservationSpec:
+        """The observation spec a policy must declare to read this raster."""
+        return ObservationSpec(tuple(self.channels), (self.height_px, self.width_px),
+                               float(self.m_per_px))
 
     def index(self, channel: str) -> int:
         """Channel index by name."""

@@ -37,19 +37,20 @@ BACKENDS = Registry("model backend", {
 class PolicyDriver:
     """Implements lcs_sumo.core.driving.Driver for a DrivingPolicy and a SteeringVariant."""
 
-    def __init__(self, model: torch.nn.Module, variant: SteeringVariant, table: Any = None,
-                 info: dict | None = None):
+    def __init__(self, model: Any, variant: SteeringVariant, table: Any = None,
+                 info: dict | None = None, bev_shape: tuple[int, int, int] = BEV_SHAPE):
         if not isinstance(variant, SteeringVariant):
             raise TypeError(f"expected a SteeringVariant, got {type(variant).__name__}")
         if variant.needs_table and table is None:
             raise CheckpointError(f"steering variant '{variant.name}' needs a centroid table, "
                                   f"got none")
-        if table is not None and hasattr(table, "check_model"):
+        if table is not None:
             table.check_model(model)
         self.model = model.eval()
         self.variant = variant
         self.table = table
         self.info = dict(info or {})
+        self.bev_shape = tuple(bev_shape)
         self._counter = EncoderCounter(self.model)
         self.latency_ms: list[float] = []
 
@@ -66,8 +67,8 @@ class PolicyDriver:
     def act(self, obs: Observation) -> Waypoints:
         t0 = time.perf_counter()
         bev = obs.bev
-        if not isinstance(bev, np.ndarray) or bev.shape != BEV_SHAPE or bev.dtype != np.uint8:
-            raise ObservationError(f"expected bev uint8 {BEV_SHAPE}, got "
+        if not isinstance(bev, np.ndarray) or bev.shape != self.bev_shape or bev.dtype != np.uint8:
+            raise ObservationError(f"expected bev uint8 {self.bev_shape}, got "
                                    f"{getattr(bev, 'dtype', type(bev).__name__)} "
                                    f"{getattr(bev, 'shape', '')}")
         with torch.inference_mode():
@@ -84,7 +85,7 @@ class PolicyDriver:
         """A few throw-away decisions (first torch calls are slow), then reset the counters."""
         from lcs_sumo.core.commands import Command
 
-        obs = Observation(bev=np.zeros(BEV_SHAPE, np.uint8), speed_mps=0.0,
+        obs = Observation(bev=np.zeros(self.bev_shape, np.uint8), speed_mps=0.0,
                           command=Command.LANEFOLLOW)
         for _ in range(n):
             self.act(obs)
@@ -138,26 +139,18 @@ def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_na
     ``table_path`` may be None only for variants that do not need the table; ``backend``
     picks the runtime (a BACKENDS name).
     """
-    from lcs_sumo.policy.centroid_table import CentroidTable
-    from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint
+    from lcs_sumo.policy.shipped import ShippedPolicy
     from lcs_sumo.steering.registry import SteeringRegistry
 
     registry = registry or SteeringRegistry()
     variant = registry.create(variant_name, **params)
-    ck = load_checkpoint(ckpt_path)
-    table = None
-    if table_path is not None:
-        table = CentroidTable.load(table_path, expected_ckpt_hash=ck.sha256)
-    info = {"checkpoint": str(ckpt_path), "checkpoint_sha256": ck.sha256,
-            "centroids": None if table_path is None else str(table_path),
-            "centroids_sha256": None if table_path is None else checkpoint_hash(table_path),
-            "training_seed": ck.summary.get("train_config", {}).get("seed")}
-    model = wrap_model(ck.model, backend)
-    info["backend"] = backend_name(model)
-    driver = PolicyDriver(model, variant, table, info=info)
+    policy = ShippedPolicy.load(str(ckpt_path), backend=backend,
+                                table=None if table_path is None else str(table_path))
+    if table_path is None:  # an explicit None: no table, even when one lies beside it
+        policy = ShippedPolicy(policy.model, None, {**policy.describe(), "centroids": None,
+                                                    "centroids_sha256": None})
+    driver = PolicyDriver(policy.model, variant, policy.centroid_table(), info=policy.describe())
     driver.warmup()
-    if getattr(model, "fallback_reason", None):  # some batch size fell back to TorchScript
-        driver.info["backend_fallback"] = model.fallback_reason
     return driver
 
 

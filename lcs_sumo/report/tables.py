@@ -285,6 +285,7 @@ def paired_table(summary: dict) -> Table | None:
 
 def build_tables(df: pd.DataFrame, summary: dict) -> list[Table]:
     """Every table the data supports (missing tasks from ``summary['missing_tasks']`` count 0)."""
+    df = aggregate.fold_policy(df)
     frame = aggregate.complete_frame(df, _expected(df, summary))
     tables = [main_table(summary), latency_table(summary), adherence_table(frame), abilities_table(frame),
               town_split_table(frame), scenario_table(frame), ablation_table(frame), paired_table(summary)]

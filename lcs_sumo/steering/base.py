@@ -129,6 +129,9 @@ class SteeringVariant(ABC):
     defaults: ClassVar[Mapping[str, Any]] = MappingProxyType({})
     #: Whether ``predict`` reads the centroid table (lcs_sumo.policy.centroid_table).
     needs_table: ClassVar[bool] = False
+    #: Whether ``predict`` works on the policy's latent z (not only on decoded outputs); a
+    #: policy without a latent (lcs_sumo.policy.base.ActionPolicy) refuses such variants.
+    needs_latent: ClassVar[bool] = True
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)

@@ -1,0 +1,109 @@
+"""The policy interface: what any driving model must offer to be evaluated and steered.
+
+A policy is F(I, c) = g(f(I, c)), split where the steering variants need it:
+``encode(bev, speed, command) -> z`` and ``decode(z) -> (path, speed waypoints)``, on batched
+torch tensors. The null command (0) is the dropout token: ``encode`` with command 0 is
+F(I, null). A policy declares the observation it reads (:class:`ObservationSpec`) and whether
+it has a latent; one without (:class:`ActionPolicy`) still runs ``none`` and ``cfg_action``,
+which only combine outputs. Third-party policies register in the entry-point group
+``lcs_sumo.policies`` (see :mod:`lcs_sumo.policy.registry`); ``check_policy`` in
+:mod:`lcs_sumo.policy.checker` tests one against this contract.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from typing import Any, ClassVar
+
+import torch
+
+from lcs_sumo.core.driving import N_PATH, N_SPEED, ObservationSpec
+from lcs_sumo.core.errors import PolicyError
+
+
+def harness_observation() -> ObservationSpec:
+    """The observation the harness renders (the BEV of lcs_sumo.observe.bev, speed, command)."""
+    from lcs_sumo.observe.bev import BevSpec
+
+    return BevSpec().observation()
+
+
+class Policy(ABC):
+    """A command-conditioned driving policy the harness can drive with and steer.
+
+    Tensors: bev uint8 [B, C, H, W] as the observation spec says, speed float32 [B] [m/s],
+    command int64 [B] (0 = null); z [B, *latent_shape]; path [B, 20, 2] and speed
+    waypoints [B, 10, 2] [m] in the ego frame (x forward, y left).
+    """
+
+    #: Name shown in results (the registry name overrides it for registered policies).
+    name: ClassVar[str] = ""
+    #: What the policy reads; checked against the harness's observation before a run.
+    observation: ClassVar[ObservationSpec | None] = None  # None: the harness's own
+    #: False when encode/decode only carry the output (latent steering variants refuse it).
+    has_latent: ClassVar[bool] = True
+    #: False: a privileged driver (reads the world, not the observation); steering n/a.
+    learned: ClassVar[bool] = True
+
+    @classmethod
+    def load(cls, checkpoint: str | None = None, backend: str = "auto") -> "Policy":
+        """Build the policy from ``checkpoint`` (the text after ``NAME:`` on the command line).
+
+        The default takes no checkpoint; ``backend`` (a model runtime name) may be ignored.
+        """
+        if checkpoint:
+            raise PolicyError(f"policy '{cls.name or cls.__name__}' takes no checkpoint, "
+                              f"got '{checkpoint}'")
+        return cls()
+
+    @classmethod
+    def observation_spec(cls) -> ObservationSpec:
+        return cls.observation if cls.observation is not None else harness_observation()
+
+    @abstractmethod
+    def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
+        """z = f(I, c) [B, *latent_shape]."""
+
+    @abstractmethod
+    def decode(self, z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """(path [B, 20, 2], speed waypoints [B, 10, 2]) = g(z)."""
+
+    @property
+    @abstractmethod
+    def latent_shape(self) -> tuple[int, ...]:
+        """Shape of one row of z."""
+
+    def centroid_table(self) -> Any:
+        """The command-centroid table latent-centroid steering needs (None: no table)."""
+        return None
+
+    def describe(self) -> dict[str, Any]:
+        """JSON-able identity saved with every result (checkpoint hashes, runtime...)."""
+        return {}
+
+    def eval(self) -> "Policy":
+        return self
+
+
+class ActionPolicy(Policy):
+    """A policy without a latent: implement :meth:`act`. Its ``z`` is the output itself
+    (path and speed waypoints stacked, [B, 30, 2]), so ``none`` and ``cfg_action`` (which
+    combine decoded outputs) work unchanged; latent variants refuse it."""
+
+    has_latent = False
+
+    @abstractmethod
+    def act(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor
+            ) -> tuple[torch.Tensor, torch.Tensor]:
+        """(path [B, 20, 2], speed waypoints [B, 10, 2]) [m]."""
+
+    def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
+        path, spd = self.act(bev, speed, command)
+        return torch.cat([path, spd], dim=1)
+
+    def decode(self, z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        return z[:, :N_PATH], z[:, N_PATH:]
+
+    @property
+    def latent_shape(self) -> tuple[int, ...]:
+        return (N_PATH + N_SPEED, 2)

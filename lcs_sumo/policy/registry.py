@@ -1,0 +1,131 @@
+"""Policies by name: ``--policy NAME[:CHECKPOINT]``, loaded like steering variants.
+
+Names come from the entry-point group ``lcs_sumo.policies`` (the built-ins ``default``, the
+shipped model, and ``expert``, the privileged driver, are registered by this package) plus a
+``"module:Class"`` string for an unregistered class. A registered object is either a
+:class:`~lcs_sumo.policy.base.Policy` subclass (learned: driven through a steering variant)
+or a privileged driver class with ``learned = False`` (reads the world; steering does not
+apply). :func:`build_driver` turns a policy choice and a steering spec into the episode's
+driver, and checks first that the two fit together.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from lcs_sumo.core.errors import PolicyError, UnknownNameError
+from lcs_sumo.core.registry import EntryPointRegistry
+from lcs_sumo.policy.base import Policy, harness_observation
+
+GROUP = "lcs_sumo.policies"
+DEFAULT_POLICY = "default"
+
+
+class PolicyRegistry(EntryPointRegistry):
+    """Name -> Policy subclass (or privileged driver class)."""
+
+    def __init__(self, group: str = GROUP, entry_points: bool = True):
+        super().__init__("policy", group, entry_points, PolicyError)
+
+    def validate(self, name: str, obj: Any) -> None:
+        if isinstance(obj, type) and issubclass(obj, Policy):
+            return
+        if isinstance(obj, type) and getattr(obj, "learned", True) is False \
+                and callable(getattr(obj, "act", None)) and callable(getattr(obj, "reset", None)):
+            return
+        raise PolicyError(f"expected '{name}' to be a Policy subclass (or a privileged "
+                          f"driver class with learned = False), got {obj!r}")
+
+    def parse(self, text: str) -> tuple[str, str | None]:
+        """``NAME[:CHECKPOINT]`` or ``module:Class[:CHECKPOINT]`` -> (name, checkpoint)."""
+        text = text.strip()
+        if text in self.entries():
+            return text, None
+        head, sep, rest = text.partition(":")
+        if head in self.entries():
+            return head, rest or None
+        if sep and "." in head or (sep and rest and not rest.startswith(("/", "."))):
+            module, _, tail = text.partition(":")
+            attr, _, ckpt = tail.partition(":")
+            if module and attr:
+                return f"{module}:{attr}", ckpt or None
+        raise UnknownNameError(self.kind, head, self.entries())
+
+
+def observation_line(cls: Any) -> str:
+    """What a policy class reads, in one line."""
+    if isinstance(cls, type) and issubclass(cls, Policy):
+        return cls.observation_spec().describe()
+    return getattr(cls, "observation_description", "privileged world state")
+
+
+def check_compatible(name: str, cls: Any, variant_cls: Any) -> None:
+    """One-line PolicyError when ``variant_cls`` cannot steer policy ``cls``."""
+    if not (isinstance(cls, type) and issubclass(cls, Policy)):
+        if variant_cls.name != "none":
+            raise PolicyError(f"policy '{name}' is a privileged driver: steering does not apply "
+                              f"(use --steering none), got '{variant_cls.name}'")
+        return
+    if variant_cls.needs_latent and not cls.has_latent:
+        raise PolicyError(f"steering variant '{variant_cls.name}' needs the policy's latent "
+                          f"(encode/decode), and policy '{name}' has none: it runs only "
+                          "variants that combine outputs, e.g. none and cfg_action")
+    want, have = cls.observation_spec(), harness_observation()
+    if want != have:
+        raise PolicyError(f"policy '{name}' reads '{want.describe()}' {want.bev_channels}, the "
+                          f"harness renders '{have.describe()}' {have.bev_channels}")
+
+
+def build_driver(policy_name: str, checkpoint: str | None, table: str | None, backend: str,
+                 steering: Any, steering_registry: Any, registry: PolicyRegistry | None = None
+                 ) -> Any:
+    """The episode's driver: a PolicyDriver (learned policy + steering variant, warmed up)
+    or the privileged driver itself."""
+    from lcs_sumo.policy.policy_driver import PolicyDriver
+    from lcs_sumo.policy.shipped import ShippedPolicy
+
+    registry = registry or PolicyRegistry()
+    cls = registry.get(policy_name)
+    check_compatible(policy_name, cls, steering_registry.get(steering.name))
+    if not issubclass(cls, Policy):
+        return cls()
+    if issubclass(cls, ShippedPolicy):  # the runtime wrapper drives directly (no extra hop)
+        from lcs_sumo.policy.policy_driver import load_policy
+
+        if not checkpoint:
+            raise PolicyError("expected a checkpoint for the default policy "
+                              "(--policy default:PATH or --ckpt PATH), got none")
+        driver = load_policy(checkpoint, table or None, steering.name, steering_registry,
+                             backend=backend, **steering.params_dict)
+        driver.info = {"policy": policy_name, **driver.info}
+        return driver
+    if table:
+        raise PolicyError(f"policy '{policy_name}' brings its own centroid table, got "
+                          f"--table '{table}'")
+    policy = cls.load(checkpoint, backend=backend)
+    variant = steering_registry.create(steering.name, **steering.params_dict)
+    info = {"policy": policy_name, **policy.describe()}
+    driver = PolicyDriver(policy.eval(), variant, policy.centroid_table(), info=info,
+                          bev_shape=cls.observation_spec().bev_shape)
+    driver.warmup()
+    return driver
+
+
+def format_policy_list(registry: PolicyRegistry) -> str:
+    """One line per installed policy: name, distribution and version, observation."""
+    rows = registry.describe()
+    if not rows:
+        return f"(no policies found in entry-point group {registry.group})"
+    width = max(len(n) for n, _, _ in rows)
+    origin = [f"{d} {v}".rstrip() for _, d, v in rows]
+    pad = max(len(o) for o in origin)
+    lines = []
+    for (name, _, _), where in zip(rows, origin):
+        try:
+            cls = registry.get(name)
+            kind = "latent" if getattr(cls, "has_latent", False) else "no latent"
+            what = f"{observation_line(cls)}  ({kind if getattr(cls, 'learned', True) else 'privileged'})"
+        except Exception as exc:  # noqa: BLE001 - a broken plugin must not hide the others
+            what = f"(cannot load: {(str(exc).splitlines() or [''])[0]})"
+        lines.append(f"{name:<{width}}  {where:<{pad}}  {what}")
+    return "\n".join(lines)

@@ -1,0 +1,75 @@
+"""The harness's own trained model (``--policy default``): a checkpoint, its centroid table
+and the runtime that executes it, behind the :class:`~lcs_sumo.policy.base.Policy` interface."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from lcs_sumo.policy.base import Policy
+
+
+class ShippedPolicy(Policy):
+    """A ``weights_only`` DrivingPolicy checkpoint + the centroid table next to it.
+
+    ``load(checkpoint, backend, table)``: ``table`` defaults to ``centroids.pt`` beside the
+    checkpoint when that file exists (latent-centroid variants need it; the others do not).
+    """
+
+    name = "default"
+
+    def __init__(self, model: Any, table: Any = None, info: dict[str, Any] | None = None):
+        self._model = model  # a backend wrapper with encode/decode (policy_driver.BACKENDS)
+        self._table = table
+        self._info = dict(info or {})
+
+    @classmethod
+    def load(cls, checkpoint: str | None = None, backend: str = "auto",
+             table: str | None = None) -> "ShippedPolicy":
+        from lcs_sumo.core.errors import CheckpointError
+        from lcs_sumo.policy.centroid_table import CentroidTable
+        from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint
+        from lcs_sumo.policy.policy_driver import backend_name, wrap_model
+
+        if not checkpoint:
+            raise CheckpointError("expected a checkpoint path for the default policy "
+                                  "(--policy default:PATH or --ckpt PATH), got none")
+        ck = load_checkpoint(checkpoint)
+        if table is None and Path(checkpoint).with_name("centroids.pt").is_file():
+            table = str(Path(checkpoint).with_name("centroids.pt"))
+        tab = CentroidTable.load(table, expected_ckpt_hash=ck.sha256) if table else None
+        model = wrap_model(ck.model, backend)
+        info = {"checkpoint": str(checkpoint), "checkpoint_sha256": ck.sha256,
+                "centroids": table, "centroids_sha256": checkpoint_hash(table) if table else None,
+                "training_seed": ck.summary.get("train_config", {}).get("seed"),
+                "backend": backend_name(model)}
+        if getattr(model, "fallback_reason", None):  # some batch size fell back to TorchScript
+            info["backend_fallback"] = model.fallback_reason
+        return cls(model, tab, info)
+
+    def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
+        return self._model.encode(bev, speed, command)
+
+    def decode(self, z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        return self._model.decode(z)
+
+    @property
+    def latent_shape(self) -> tuple[int, ...]:
+        return tuple(self._model.latent_shape)
+
+    @property
+    def model(self) -> Any:
+        """The runtime wrapper (ONNX Runtime, TorchScript or the eager module)."""
+        return self._model
+
+    def centroid_table(self) -> Any:
+        return self._table
+
+    def describe(self) -> dict[str, Any]:
+        return dict(self._info)
+
+    def eval(self) -> "ShippedPolicy":
+        self._model.eval()
+        return self
