@@ -40,8 +40,8 @@ def test_reset_places_ego_front_bumper_and_reports_lane(net):
         d = world.config.rear_to_front_m
         assert fx == pytest.approx(ego.x_m + d * math.cos(ego.yaw_rad), abs=0.05)
         assert fy == pytest.approx(ego.y_m + d * math.sin(ego.yaw_rad), abs=0.05)
-        assert snap.extra["route_s_m"] == pytest.approx(20.0 + d - 2.3, abs=0.3)
-        assert snap.extra["route_dist_m"] < 0.2
+        assert snap.progress.s_m == pytest.approx(20.0 + d - 2.3, abs=0.3)
+        assert snap.progress.distance_m < 0.2
         # a signal ahead is visible with a state char
         assert snap.stop_lines and all(sl.state in "rRyYgGuoO" for sl in snap.stop_lines)
 
@@ -109,7 +109,7 @@ def test_lead_brake_actor_stops_after_trigger(net):
             s += 6.0 * 0.05
             snap = world.step(_ghost(world, s, 6.0))
             if "scn_lead" in libsumo.vehicle.getIDList():
-                speeds.append((snap.extra["route_s_m"], libsumo.vehicle.getSpeed("scn_lead")))
+                speeds.append((snap.progress.s_m, libsumo.vehicle.getSpeed("scn_lead")))
         before = [v for rs, v in speeds if 15.0 < rs < 29.0]
         after = [v for rs, v in speeds if rs > 36.0]
         assert before and max(before) > 3.0  # kept pace with the ego

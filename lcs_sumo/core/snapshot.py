@@ -7,7 +7,8 @@ angle (0 north, clockwise, degrees) is converted at the libsumo boundary only.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -66,8 +67,28 @@ class StopLine:
 
 
 @dataclass(frozen=True)
+class RouteProgress:
+    """Where the ego box centre projects onto the route polyline, computed once per step.
+
+    s_m: arc length along the route [m] (raw: not monotone); distance_m: distance of the box
+    centre to the polyline [m]; index: polyline segment of the match (the next search's hint).
+    """
+
+    s_m: float
+    distance_m: float
+    index: int
+
+
+@dataclass(frozen=True)
 class Snapshot:
-    """Everything a step exposes. ``ego_lane_id`` is '' off-road, ':...' inside a junction."""
+    """Everything a step exposes. ``ego_lane_id`` is '' off-road, ':...' inside a junction.
+
+    The world fills the fields after ``sumo_collisions``: ``progress`` (route projection),
+    ``ego_front_xy_m`` (front bumper centre [m], what SUMO places), ``ego_box_xy_m`` (box
+    centre [m], what collision and layout checks use), ``bg_mean_speed_mps`` (mean speed of
+    all background vehicles [m/s], nan when there are none) and ``n_vehicles`` (background
+    vehicles in the simulation). Snapshots built by hand may leave them at their defaults.
+    """
 
     time_s: float
     step: int
@@ -80,4 +101,8 @@ class Snapshot:
     persons: Actors
     stop_lines: tuple[StopLine, ...]
     sumo_collisions: tuple[tuple[str, str, str], ...] = ()  # (collider, victim, type)
-    extra: dict = field(default_factory=dict)
+    progress: RouteProgress | None = None
+    ego_front_xy_m: tuple[float, float] | None = None
+    ego_box_xy_m: tuple[float, float] | None = None
+    bg_mean_speed_mps: float = math.nan
+    n_vehicles: int = 0

@@ -1,6 +1,9 @@
-"""One closed-loop episode: observe, act, control, simulate, monitor, in that fixed order.
+"""One closed-loop episode: act, control, simulate and observe, score, check termination.
 
-The driver is asked every ``decision_every`` steps; its last waypoints are reused in between.
+This is the package's only step loop: evaluation drives it through :func:`run_episode`,
+data collection adds callbacks (lcs_sumo.evaluate.callbacks) that sample, label and
+perturb, and :class:`Episode` lets an outside agent step it. The driver is asked every
+``decision_every`` steps; its last waypoints are reused in between.
 Any SUMO failure surfaces as :class:`lcs_sumo.core.errors.SimulationError` (the runner records it
 as "Crashed: ..."); a route that fails is a normal result with status "Failed: <reason>".
 """
@@ -9,7 +12,8 @@ from __future__ import annotations
 
 import math
 import time
-from collections import deque
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
@@ -19,7 +23,8 @@ from lcs_sumo.core.commands import Command
 from lcs_sumo.core.errors import LcsError, SimulationError
 from lcs_sumo.core.driving import Observation, Waypoints
 from lcs_sumo.core.records import TRACE_COLUMNS, EpisodeResult
-from lcs_sumo.core.snapshot import Snapshot
+from lcs_sumo.core.snapshot import EgoState, Snapshot
+from lcs_sumo.evaluate.callbacks import EpisodeCallback, FrameCapture
 
 
 @dataclass(frozen=True)
@@ -27,7 +32,9 @@ class EpisodeConfig:
     """dt_s [s] simulation step; decision_every: steps per driver call; time_cap_s [s]
     overrides the route's cap; capture_frames keeps BEV frames every frame_every steps, only
     the last frame_window_s [s] of them when set (a 500 s route would hold ~180 MB otherwise);
-    density overrides the route's traffic density ('none' = no background traffic)."""
+    density overrides the route's traffic density ('none' = no background traffic);
+    driver_bev False hands the driver a blank BEV (a privileged driver that never reads it
+    then costs no rendering; callbacks still get the real one from Episode.bev())."""
 
     dt_s: float = 0.05
     decision_every: int = 1
@@ -38,6 +45,7 @@ class EpisodeConfig:
     density: str | None = None
     pedestrians: bool = True
     scenarios: bool = True
+    driver_bev: bool = True
 
     def __post_init__(self) -> None:
         if not (isinstance(self.decision_every, int) and self.decision_every >= 1):
@@ -94,100 +102,251 @@ def _world_config(controller: Any, config: EpisodeConfig) -> Any:
                        scenarios=config.scenarios)
 
 
-def run_episode(route: Any, driver: Any, config: EpisodeConfig | None = None,
-                bev_renderer: Any = None, controller: Any = None, plan: Any = None) -> EpisodeResult:
-    """Drive ``route`` with ``driver`` until completion, a terminal infraction or the cap."""
-    from lcs_sumo.towns import is_held_out
-    from lcs_sumo.world.monitors import EpisodeMonitor, MonitorConfig
-    from lcs_sumo.world.session import WorldSession
-
-    config = config or EpisodeConfig()
-    controller = controller or _default_controller()
-    if bev_renderer is None:
-        from lcs_sumo.observe.bev import BevRenderer
-
-        bev_renderer = BevRenderer(route.net_path)
-    wall0 = time.perf_counter()
-    world = WorldSession(route, _world_config(controller, config), plan=plan)
-    plan = world.plan
-    rows: list[tuple] = []  # one TRACE_COLUMNS row per step, split into columns at the end
-    edges_seen: list[str] = []
-    frames: Any = []
-    if config.capture_frames and config.frame_window_s is not None:
-        frames = deque(maxlen=int(math.ceil(config.frame_window_s / (config.dt_s * config.frame_every))) + 1)
-    status, steps = "Failed: route_timeout", 0
+@contextmanager
+def _sumo_errors() -> Iterator[None]:
+    """libsumo's exceptions become SimulationError; a driver/controller bug keeps its type."""
     try:
-        snap = world.reset()
-        monitor = EpisodeMonitor(plan, world.static, world.libsumo, config.dt_s,
-                                 MonitorConfig(time_cap_s=config.time_cap_s), t0_s=snap.time_s)
-        if hasattr(controller, "reset"):
-            controller.reset()
-        driver.reset(route)
-        ego = snap.ego
-        waypoints = None
-        cap_steps = int(math.ceil(monitor.time_cap_s / config.dt_s)) + 2
-        for step in range(cap_steps):
-            route_s = monitor.progress_m
-            command = plan.command_at(route_s)
-            decide = step % config.decision_every == 0 or waypoints is None
-            grab = config.capture_frames and step % config.frame_every == 0
-            if decide or grab:
-                bev = bev_renderer.render(snap)
-            if decide:  # 1. observe, 2. act
-                obs = Observation(bev, float(ego.speed_mps), Command(command),
-                                  Privileged(snap, plan, route, route_s, step))
-                decided = driver.act(obs)
-                waypoints, decided_at = decided, (ego.x_m, ego.y_m, ego.yaw_rad)
-            elif config.decision_every > 1:  # held waypoints, seen from where the ego is now
-                waypoints = _reframe(decided, decided_at, ego)
-            if grab:
-                frames.append({"step": step, "t": snap.time_s, "bev": bev, "command": int(command),
-                               "speed_mps": float(ego.speed_mps),
-                               "path_m": np.asarray(waypoints.path_m).copy()})
-            new_ego, accel = controller.step(ego, waypoints, config.dt_s)  # 3. control
-            snap = world.step(new_ego)  # 4. simulate
-            reason = monitor.update(snap)  # 5. monitor
-            yaw_rate = (((new_ego.yaw_rad - ego.yaw_rad + math.pi) % (2 * math.pi)) - math.pi) / config.dt_s
-            ex = snap.extra
-            row = (snap.time_s, new_ego.x_m, new_ego.y_m, new_ego.yaw_rad, new_ego.speed_mps,
-                   accel, new_ego.speed_mps * yaw_rate, yaw_rate, int(command), monitor.progress_m,
-                   ex["bg_mean_speed_mps"], 1 if monitor.on_route else 0)
-            rows.append(row)
-            edges_seen.append(snap.ego_lane_id)
-            ego = new_ego
-            steps = step + 1
-            status = end_status(reason, monitor.rc)
-            if status is not None:
-                break
-        else:
-            monitor._end("route_timeout", snap, f"cap {monitor.time_cap_s:.0f} s")
-            status = "Failed: route_timeout"
+        yield
     except LcsError:
         raise
-    except Exception as e:  # a driver/controller bug is not a SUMO crash: keep its type
+    except Exception as e:
         if type(e).__module__.startswith("libsumo"):
             raise SimulationError(str(e)) from e
         raise
+
+
+class Episode:
+    """One closed-loop episode, stepped by :func:`run_episode` or from outside.
+
+    ``start()`` resets the world; each ``step(waypoints=None)`` runs the fixed sequence
+    act (the driver, or the given waypoints; then ``on_decision``), control (then
+    ``on_control``), simulate + observe (``world.step``), score (monitor, trace row) and
+    check termination (``on_step_end``, a callback's ``stop``, the monitor, the time cap),
+    until ``done``; ``finish()`` closes the world and returns the EpisodeResult.
+    ``observe()`` returns the current step's Observation before acting on it (None between
+    decisions), so an outside agent can drive: ``obs = ep.observe(); ep.step(agent(obs))``.
+
+    Attributes callbacks may read: ``route``, ``plan``, ``world``, ``monitor``, ``config``,
+    ``driver``; ``step_index`` (steps done), ``snapshot`` (the world now), ``route_s_m``
+    [m] and ``command`` (chosen when the current step began, from the monitor's progress),
+    ``observation`` (the current step's, None between decisions), ``waypoints`` (steering
+    the current step), ``done`` and ``status``.
+    """
+
+    def __init__(self, route: Any, driver: Any = None, config: EpisodeConfig | None = None,
+                 callbacks: Sequence[EpisodeCallback] = (), bev_renderer: Any = None,
+                 controller: Any = None, plan: Any = None, world_config: Any = None):
+        from lcs_sumo.world.session import WorldSession
+
+        self.wall0 = time.perf_counter()
+        self.route, self.driver = route, driver
+        self.config = config = config or EpisodeConfig()
+        self.controller = controller or _default_controller()
+        if world_config is None:
+            world_config = _world_config(self.controller, config)
+        elif world_config.step_length_s != config.dt_s:
+            raise ValueError(f"expected world_config.step_length_s == dt_s ({config.dt_s} s), "
+                             f"got {world_config.step_length_s} s")
+        if bev_renderer is None:
+            from lcs_sumo.observe.bev import BevRenderer
+
+            bev_renderer = BevRenderer(route.net_path)
+        self.bev_renderer = bev_renderer
+        self.callbacks: list[EpisodeCallback] = []
+        if config.capture_frames:  # first: later callbacks see meta["frames"] at the end
+            window = None
+            if config.frame_window_s is not None:
+                per_frame_s = config.dt_s * config.frame_every
+                window = int(math.ceil(config.frame_window_s / per_frame_s)) + 1
+            self.callbacks.append(FrameCapture(config.frame_every, window))
+        self.callbacks += list(callbacks)
+        self.world = WorldSession(route, world_config, plan=plan)
+        self.plan = self.world.plan
+        self.monitor: Any = None
+        self.snapshot: Snapshot | None = None
+        self.step_index = 0
+        self.route_s_m = 0.0
+        self.command = Command.LANEFOLLOW
+        self.observation: Observation | None = None
+        self.waypoints: Waypoints | None = None
+        self.done = False
+        self.status: str | None = None
+        self._cap_steps = 0
+        self._begun = False  # on_step_start ran for the current step
+        self._bev: tuple[int, np.ndarray] | None = None  # (step_index, BEV of that step)
+        self._blank: np.ndarray | None = None
+        self._decided: Waypoints | None = None
+        self._decided_at = (0.0, 0.0, 0.0)
+        self._stop: str | None = None
+        self._rows: list[tuple] = []  # one TRACE_COLUMNS row per step
+        self._lanes: list[str] = []
+        self._result: EpisodeResult | None = None
+
+    # -- lifecycle -------------------------------------------------------------------------
+    def start(self) -> Observation | None:
+        """Reset the world, monitor, controller and driver; returns the first observation."""
+        from lcs_sumo.world.monitors import EpisodeMonitor, MonitorConfig
+
+        c = self.config
+        with _sumo_errors():
+            self.snapshot = snap = self.world.reset()
+            self.monitor = EpisodeMonitor(self.plan, self.world.static, self.world.libsumo, c.dt_s,
+                                          MonitorConfig(time_cap_s=c.time_cap_s), t0_s=snap.time_s)
+            if hasattr(self.controller, "reset"):
+                self.controller.reset()
+            if self.driver is not None:
+                self.driver.reset(self.route)
+            self._cap_steps = int(math.ceil(self.monitor.time_cap_s / c.dt_s)) + 2
+            for cb in self.callbacks:
+                cb.on_episode_start(self)
+            return self.observe()
+
+    def close(self) -> None:
+        """Close the world (idempotent)."""
+        self.world.close()
+
+    def finish(self) -> EpisodeResult:
+        """Close the world and return the result of the finished episode (built once)."""
+        if self._result is not None:
+            return self._result
+        if not self.done:
+            raise ValueError("expected a finished episode, got one running at step "
+                             f"{self.step_index}")
+        self.close()
+        self._result = self._build_result()
+        for cb in self.callbacks:
+            cb.on_episode_end(self, self._result)
+        return self._result
+
+    def stop(self, status: str) -> None:
+        """End the episode with ``status`` after the current step (from on_step_end); it
+        takes precedence over the monitor's verdict on the same step."""
+        self._stop = self._stop or status
+
+    # -- per step --------------------------------------------------------------------------
+    def bev(self) -> np.ndarray:
+        """The BEV of ``snapshot``, rendered at most once per step."""
+        if self._bev is None or self._bev[0] != self.step_index:
+            self._bev = (self.step_index, self.bev_renderer.render(self.snapshot))
+        return self._bev[1]
+
+    def observe(self) -> Observation | None:
+        """Begin the current step (``on_step_start`` runs once) and return its Observation,
+        or None when no decision is due (the last waypoints are held)."""
+        if self.done or self.snapshot is None:
+            return None
+        if self._begun:
+            return self.observation
+        c, snap = self.config, self.snapshot
+        self.route_s_m = self.monitor.progress_m
+        self.command = Command(self.plan.command_at(self.route_s_m))
+        for cb in self.callbacks:
+            cb.on_step_start(self)
+        self._begun = True
+        self.observation = None
+        if self.step_index % c.decision_every == 0 or self._decided is None:
+            if c.driver_bev:
+                bev = self.bev()
+            else:  # a privileged driver never reads it: callbacks render on demand
+                if self._blank is None:
+                    self._blank = np.zeros(self.bev_renderer.spec.shape, dtype=np.uint8)
+                bev = self._blank
+            self.observation = Observation(bev, float(snap.ego.speed_mps), self.command,
+                                           Privileged(snap, self.plan, self.route, self.route_s_m,
+                                                      self.step_index))
+        return self.observation
+
+    def step(self, waypoints: Waypoints | None = None) -> Snapshot:
+        """Run one step (see class doc) and return the new snapshot. ``waypoints`` act
+        instead of the driver on a decision step (required when there is no driver)."""
+        if self.done or self.snapshot is None:
+            raise ValueError("expected a started, unfinished episode (call start())")
+        c = self.config
+        with _sumo_errors():
+            obs = self.observe()
+            ego = self.snapshot.ego
+            if obs is not None:  # 1. act
+                if waypoints is None:
+                    if self.driver is None:
+                        raise ValueError(f"expected waypoints for step {self.step_index}, "
+                                         "got None and the episode has no driver")
+                    waypoints = self.driver.act(obs)
+                for cb in self.callbacks:
+                    other = cb.on_decision(self, obs, waypoints)
+                    waypoints = waypoints if other is None else other
+                self._decided, self._decided_at = waypoints, (ego.x_m, ego.y_m, ego.yaw_rad)
+            elif waypoints is not None:
+                raise ValueError(f"expected no waypoints between decisions (step "
+                                 f"{self.step_index}, decision_every={c.decision_every})")
+            else:  # held waypoints, seen from where the ego is now
+                waypoints = _reframe(self._decided, self._decided_at, ego)
+            self.waypoints = waypoints
+            new_ego, accel = self.controller.step(ego, waypoints, c.dt_s)  # 2. control
+            for cb in self.callbacks:
+                other = cb.on_control(self, new_ego)
+                new_ego = new_ego if other is None else other
+            snap = self.world.step(new_ego)  # 3. simulate and observe
+            reason = self.monitor.update(snap)  # 4. score
+            self._record(ego, new_ego, accel, snap)
+            self.snapshot, self.step_index, self._begun = snap, self.step_index + 1, False
+            for cb in self.callbacks:  # 5. check termination
+                cb.on_step_end(self, snap, reason)
+            status = self._stop or end_status(reason, self.monitor.rc)
+            if status is None and self.step_index >= self._cap_steps:
+                self.monitor.end("route_timeout", snap, f"cap {self.monitor.time_cap_s:.0f} s")
+                status = "Failed: route_timeout"
+            if status is not None:
+                self.done, self.status = True, status
+            return snap
+
+    def _record(self, ego: EgoState, new_ego: EgoState, accel: float, snap: Snapshot) -> None:
+        m, dt = self.monitor, self.config.dt_s
+        yaw_rate = (((new_ego.yaw_rad - ego.yaw_rad + math.pi) % (2 * math.pi)) - math.pi) / dt
+        self._rows.append((snap.time_s, new_ego.x_m, new_ego.y_m, new_ego.yaw_rad,
+                           new_ego.speed_mps, accel, new_ego.speed_mps * yaw_rate, yaw_rate,
+                           int(self.command), m.progress_m, snap.bg_mean_speed_mps,
+                           1 if m.on_route else 0))
+        self._lanes.append(snap.ego_lane_id)
+
+    def _build_result(self) -> EpisodeResult:
+        from lcs_sumo.towns import is_held_out
+
+        route, config, monitor, steps = self.route, self.config, self.monitor, self.step_index
+        cols = list(zip(*self._rows)) if self._rows else [()] * len(TRACE_COLUMNS)
+        ints = ("command", "on_route_lanes")
+        trace = {k: np.asarray(v, dtype=np.int64 if k in ints else np.float64)
+                 for k, v in zip(TRACE_COLUMNS, cols)}
+        meta = {"density": config.density or route.density, "seed": int(route.seed),
+                "split": route.split, "held_out": bool(_held_out(is_held_out, route.town)),
+                "time_cap_s": monitor.time_cap_s, "decision_every": config.decision_every,
+                "params": dict(getattr(route, "params", {}) or {}), "lanes": self._lanes}
+        return EpisodeResult(
+            route_id=route.route_id, town=route.town, scenario=route.scenario, status=self.status,
+            rc=float(monitor.rc), route_length_m=float(self.plan.length_m),
+            distance_driven_m=float(monitor.distance_m),
+            distance_outside_lanes_m=float(monitor.outside_m),
+            infractions=list(monitor.infractions),
+            events=monitor.outcomes(),
+            latency_ms=[float(x) for x in getattr(self.driver, "latency_ms", []) or []],
+            sim_time_s=float(steps * config.dt_s), wall_time_s=time.perf_counter() - self.wall0,
+            steps=steps, meta=meta, trace=trace)
+
+
+def run_episode(route: Any, driver: Any, config: EpisodeConfig | None = None,
+                bev_renderer: Any = None, controller: Any = None, plan: Any = None,
+                callbacks: Sequence[EpisodeCallback] = (), world_config: Any = None
+                ) -> EpisodeResult:
+    """Drive ``route`` with ``driver`` until completion, a terminal infraction, a callback's
+    stop or the cap. ``world_config`` replaces the WorldConfig built from ``config`` and the
+    controller (its step length must equal config.dt_s)."""
+    ep = Episode(route, driver, config, callbacks, bev_renderer, controller, plan, world_config)
+    try:
+        ep.start()
+        while not ep.done:
+            ep.step()
     finally:
-        world.close()
-    cols = list(zip(*rows)) if rows else [()] * len(TRACE_COLUMNS)
-    trace = {k: np.asarray(v, dtype=np.float64 if k not in ("command", "on_route_lanes") else np.int64)
-             for k, v in zip(TRACE_COLUMNS, cols)}
-    meta = {"density": config.density or route.density, "seed": int(route.seed),
-            "split": route.split, "held_out": bool(_held_out(is_held_out, route.town)),
-            "time_cap_s": monitor.time_cap_s, "decision_every": config.decision_every,
-            "params": dict(getattr(route, "params", {}) or {}), "lanes": edges_seen}
-    if config.capture_frames:
-        meta["frames"] = list(frames)
-    result = EpisodeResult(
-        route_id=route.route_id, town=route.town, scenario=route.scenario, status=status,
-        rc=float(monitor.rc), route_length_m=float(plan.length_m),
-        distance_driven_m=float(monitor.distance_m),
-        distance_outside_lanes_m=float(monitor.outside_m), infractions=list(monitor.infractions),
-        events=monitor.outcomes(), latency_ms=[float(x) for x in getattr(driver, "latency_ms", []) or []],
-        sim_time_s=float(steps * config.dt_s), wall_time_s=time.perf_counter() - wall0,
-        steps=steps, meta=meta, trace=trace)
-    return result
+        ep.close()
+    return ep.finish()
 
 
 def _held_out(fn: Any, town: str) -> bool:

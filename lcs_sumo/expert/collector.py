@@ -1,10 +1,12 @@
-"""One route of expert data: a thin closed loop in run_episode's order (observe, act,
-control, simulate, check) that also perturbs the ego and keeps a sample every K steps.
+"""One route of expert data: run_episode with three callbacks.
 
-It reuses the world (WorldSession), the controller (TwoStageController) and the BEV
-(BevRenderer); the BEV is only rendered on sampled steps, since the expert does not use it.
-Collisions are checked here (SUMO's list plus an oriented-box test) because a route that ends
-in a collision is dropped from the data set.
+:class:`SampleRecorder` keeps a sample every K steps (the BEV, speed, command and the
+labels: the driven waypoints, or a labelling driver's for the same observation),
+:class:`lcs_sumo.expert.perturb.PerturbCallback` perturbs the ego state before sampled
+steps, and :class:`CollisionStop` ends the route at the first contact (SUMO's list plus an
+oriented-box test), because a route that ends in a collision is dropped from the data set.
+The expert drives with a blank BEV (it never reads it); the BEV is only rendered for
+sampled steps.
 """
 
 from __future__ import annotations
@@ -12,14 +14,18 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import asdict, dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from lcs_sumo.core.commands import Command
-from lcs_sumo.core.driving import N_PATH, N_SPEED, Observation
+from lcs_sumo.core.driving import N_PATH, N_SPEED, Observation, Waypoints
+from lcs_sumo.evaluate.callbacks import EpisodeCallback
 from lcs_sumo.expert.expert_driver import ExpertDriver
-from lcs_sumo.expert.perturb import PerturbConfig, Perturber, route_rng
+from lcs_sumo.expert.perturb import PerturbCallback, PerturbConfig, Perturber, route_rng
+
+if TYPE_CHECKING:
+    from lcs_sumo.core.snapshot import Snapshot
+    from lcs_sumo.evaluate.episode import Episode
 
 
 @dataclass(frozen=True)
@@ -140,93 +146,110 @@ def _on_road(static: Any, ego: Any, wc: Any, margin_m: float = 0.2,
     return bool(np.all(static.drivable.lookup(np.concatenate(pts).astype(np.float64))))
 
 
+class SampleRecorder(EpisodeCallback):
+    """Training samples of one episode: every ``config.every`` steps, every
+    ``config.still_thin``-th of those once the ego has stood for ``config.still_after_s``.
+
+    A sample is the step's BEV, speed [m/s], command and labels: the waypoints that steer
+    (the driver is the expert), or ``labeller``'s for the same observation when given
+    (DAgger: a policy drives, the expert labels). The labeller is reset with the route and
+    asked at every decision, sampled or not, so its state follows the episode. Samples are
+    taken on decision steps only.
+    """
+
+    KEYS = ("bev", "speed", "command", "path", "speed_wps")
+
+    def __init__(self, config: CollectConfig, labeller: Any = None):
+        self.config, self.labeller = config, labeller
+        self.bufs: dict[str, list] = {k: [] for k in self.KEYS}
+        self.still_s = 0.0
+
+    def on_episode_start(self, ep: Episode) -> None:
+        self.bufs = {k: [] for k in self.KEYS}
+        self.still_s = 0.0
+        if self.labeller is not None:
+            self.labeller.reset(ep.route)
+
+    def on_step_start(self, ep: Episode) -> None:
+        still = ep.snapshot.ego.speed_mps < 0.1
+        self.still_s = self.still_s + ep.config.dt_s if still else 0.0
+
+    def on_decision(self, ep: Episode, obs: Observation, waypoints: Waypoints) -> None:
+        c = self.config
+        labels = waypoints if self.labeller is None else self.labeller.act(obs)
+        every = c.every * (c.still_thin if self.still_s > c.still_after_s else 1)
+        if ep.step_index % every == 0:
+            b = self.bufs
+            b["bev"].append(ep.bev())
+            b["speed"].append(ep.snapshot.ego.speed_mps)
+            b["command"].append(int(obs.command))
+            b["path"].append(labels.path_m)
+            b["speed_wps"].append(labels.speed_m)
+
+    def arrays(self, route: Any, bev_shape: tuple[int, ...]) -> dict[str, np.ndarray]:
+        """The samples as the shard arrays of docs/ARCHITECTURE.md (Dataset)."""
+        b, n = self.bufs, len(self.bufs["speed"])
+        return {
+            "bev": np.asarray(b["bev"], dtype=np.uint8).reshape((n,) + tuple(bev_shape)),
+            "speed": np.asarray(b["speed"], dtype=np.float32).reshape(n),
+            "command": np.asarray(b["command"], dtype=np.int64).reshape(n),
+            "path": np.asarray(b["path"], dtype=np.float32).reshape(n, N_PATH, 2),
+            "speed_wps": np.asarray(b["speed_wps"], dtype=np.float32).reshape(n, N_SPEED, 2),
+            "route_id": np.asarray([route.route_id] * n, dtype=str).reshape(n),
+            "town": np.asarray([route.town] * n, dtype=str).reshape(n),
+        }
+
+
+class CollisionStop(EpisodeCallback):
+    """Ends the episode ("Failed: collision") at the first contact of :func:`ego_collision`;
+    ``collision`` holds the other actor's id ('' while there is none)."""
+
+    def __init__(self) -> None:
+        self.collision = ""
+        self._rear_to_centre_m = 0.0
+
+    def on_episode_start(self, ep: Episode) -> None:
+        wc = ep.world.config
+        self._rear_to_centre_m = wc.wheelbase_m + wc.front_overhang_m - 0.5 * wc.ego_length_m
+        self.collision = ""
+
+    def on_step_end(self, ep: Episode, snapshot: Snapshot, reason: str | None) -> None:
+        self.collision = ego_collision(snapshot, self._rear_to_centre_m)
+        if self.collision:
+            ep.stop("Failed: collision")
+
+
 def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
                 renderer: Any = None) -> RouteData:
     """Run the expert on ``route`` once and return its samples (see module doc).
 
-    Mirrors :func:`lcs_sumo.evaluate.episode.run_episode`: command from the monitor's
-    progress, observe, act, control, (perturb), simulate, monitor. The route ends at the
-    first collision (its samples are then dropped by the caller) or when run_episode's
-    would: completion, a terminal infraction or the time cap. "Collision" here means
-    contact with a vehicle or person (:func:`ego_collision`); leaving the drivable area
-    (the monitor's collision_layout) is logged in the status record but keeps the samples,
-    whose labels lead back to the lane.
+    The route ends at the first collision (its samples are then dropped by the caller) or
+    when any episode would: completion, a terminal infraction or the time cap. "Collision"
+    here means contact with a vehicle or person (:func:`ego_collision`); leaving the
+    drivable area (the monitor's collision_layout) is logged in the status record but keeps
+    the samples, whose labels lead back to the lane.
     """
-    from lcs_sumo.control import TwoStageController
-    from lcs_sumo.evaluate.episode import Privileged, end_status
+    from lcs_sumo.evaluate.episode import EpisodeConfig, run_episode
     from lcs_sumo.observe.bev import BevRenderer
-    from lcs_sumo.world.monitors import EpisodeMonitor, MonitorConfig
-    from lcs_sumo.world.session import WorldConfig, WorldSession
+    from lcs_sumo.world.session import WorldConfig
 
     wc = world_config or WorldConfig()
     t0 = time.perf_counter()
     bev_r = renderer or BevRenderer(route.net_path)
-    blank = np.zeros(bev_r.spec.shape, dtype=np.uint8)
-    drv, ctl = ExpertDriver(), TwoStageController()
-    pert = Perturber(config.perturbation, route_rng(config.seed, route.seed, route.route_id))
-    seg_steps = max(1, int(round(config.perturbation.segment_s / wc.step_length_s)))
-    rear_to_centre = wc.wheelbase_m + wc.front_overhang_m - 0.5 * wc.ego_length_m
-    bufs: dict[str, list] = {k: [] for k in ("bev", "speed", "command", "path", "speed_wps")}
-    status, collision, n_pert, steps, sim_t = "Failed: route_timeout", "", 0, 0, 0.0
-    infractions: list = []
-    world = WorldSession(route, wc)
-    try:
-        snap = world.reset()
-        plan = world.plan
-        monitor = EpisodeMonitor(plan, world.static, world.libsumo, wc.step_length_s,
-                                 MonitorConfig(), t0_s=snap.time_s)
-        ctl.reset()
-        drv.reset(route)
-        cap_steps = int(math.ceil(monitor.time_cap_s / wc.step_length_s)) + 2
-        still_s = 0.0
-        for step in range(cap_steps):
-            route_s = monitor.progress_m
-            command = int(plan.command_at(route_s))
-            still_s = still_s + wc.step_length_s if snap.ego.speed_mps < 0.1 else 0.0
-            every = config.every * (config.still_thin if still_s > config.still_after_s else 1)
-            sample = step % every == 0
-            bev = bev_r.render(snap) if sample else blank  # the expert never reads the BEV
-            obs = Observation(bev, float(snap.ego.speed_mps), Command(command),
-                              Privileged(snap, plan, route, route_s, step))
-            wp = drv.act(obs)
-            if sample:
-                bufs["bev"].append(bev)
-                bufs["speed"].append(snap.ego.speed_mps)
-                bufs["command"].append(command)
-                bufs["path"].append(wp.path_m)
-                bufs["speed_wps"].append(wp.speed_m)
-            nxt, _ = ctl.step(snap.ego, wp, wc.step_length_s)
-            # perturb right before a sampled step, so the next sample sees the new state
-            if config.perturb and step % seg_steps == seg_steps - 1 and \
-                    (step + 1) % config.every == 0:
-                nxt, kind = pert.maybe(nxt, snap, route_s, plan.length_m,
-                                       lambda e: _on_road(world.static, e, wc))
-                n_pert += bool(kind)
-            snap = world.step(nxt)
-            reason = monitor.update(snap)
-            steps = step + 1
-            collision = ego_collision(snap, rear_to_centre)
-            if collision:
-                status = "Failed: collision"
-                break
-            ended = end_status(reason, monitor.rc)
-            if ended is not None:
-                status = ended
-                break
-        sim_t = steps * wc.step_length_s
-        infractions = list(monitor.infractions)
-    finally:
-        world.close()
-    n = len(bufs["speed"])
-    arrays = {
-        "bev": np.asarray(bufs["bev"], dtype=np.uint8).reshape((n,) + tuple(bev_r.spec.shape)),
-        "speed": np.asarray(bufs["speed"], dtype=np.float32).reshape(n),
-        "command": np.asarray(bufs["command"], dtype=np.int64).reshape(n),
-        "path": np.asarray(bufs["path"], dtype=np.float32).reshape(n, N_PATH, 2),
-        "speed_wps": np.asarray(bufs["speed_wps"], dtype=np.float32).reshape(n, N_SPEED, 2),
-        "route_id": np.asarray([route.route_id] * n, dtype=str).reshape(n),
-        "town": np.asarray([route.town] * n, dtype=str).reshape(n),
-    }
-    return RouteData(route.route_id, route.town, status, arrays, steps, sim_t,
-                     time.perf_counter() - t0, n_pert, collision or "",
-                     [(i.kind, round(float(i.time_s), 2), str(i.other)) for i in infractions])
+    samples, stop = SampleRecorder(config), CollisionStop()
+    callbacks: list[EpisodeCallback] = [samples]
+    pert = None
+    if config.perturb:
+        pert = PerturbCallback(
+            Perturber(config.perturbation, route_rng(config.seed, route.seed, route.route_id)),
+            segment_steps=max(1, int(round(config.perturbation.segment_s / wc.step_length_s))),
+            every=config.every, valid=lambda ep, e: _on_road(ep.world.static, e, wc))
+        callbacks.append(pert)
+    callbacks.append(stop)
+    res = run_episode(route, ExpertDriver(), EpisodeConfig(dt_s=wc.step_length_s, driver_bev=False),
+                      bev_renderer=bev_r, callbacks=callbacks, world_config=wc)
+    n_pert = pert.count if pert is not None else 0
+    return RouteData(route.route_id, route.town, res.status,
+                     samples.arrays(route, bev_r.spec.shape), res.steps, res.sim_time_s,
+                     time.perf_counter() - t0, n_pert, stop.collision,
+                     [(i.kind, round(float(i.time_s), 2), str(i.other)) for i in res.infractions])

@@ -3,17 +3,24 @@ teach recovery (lateral offset, heading error, speed error).
 
 Deterministic: one numpy Generator per route, seeded from the collection seed, the route's
 seed and a CRC of its id; the draw sequence does not depend on whether a draw was applied.
+:class:`PerturbCallback` applies a Perturber inside the episode loop.
 """
 
 from __future__ import annotations
 
 import math
 import zlib
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from lcs_sumo.core.snapshot import EgoState
+from lcs_sumo.evaluate.callbacks import EpisodeCallback
+
+if TYPE_CHECKING:
+    from lcs_sumo.evaluate.episode import Episode
 
 KINDS = ("lateral", "heading", "speed")
 
@@ -48,7 +55,7 @@ def route_rng(seed: int, route_seed: int, route_id: str) -> np.random.Generator:
 
 class Perturber:
     """``maybe(ego, snapshot, route_s_m, route_len_m) -> (EgoState, kind or '')`` once per
-    segment; call it at every segment boundary (the collector does so)."""
+    segment; call it at every segment boundary (:class:`PerturbCallback` does so)."""
 
     def __init__(self, config: PerturbConfig, rng: np.random.Generator):
         self.config = config
@@ -90,3 +97,28 @@ class Perturber:
                 if float(d.min()) < self.config.clear_m:
                     return False
         return True
+
+
+class PerturbCallback(EpisodeCallback):
+    """Perturbs the controller's next state at the end of every segment of
+    ``segment_steps`` steps that is followed by a step of the ``every``-step sampling grid,
+    so the next sample sees the new state. ``valid(episode, EgoState) -> bool`` vetoes
+    states; ``count`` is the number applied this episode."""
+
+    def __init__(self, perturber: Perturber, segment_steps: int, every: int,
+                 valid: Callable[[Episode, EgoState], bool] | None = None):
+        self.perturber, self.segment_steps, self.every = perturber, segment_steps, every
+        self.valid = valid
+        self.count = 0
+
+    def on_episode_start(self, ep: Episode) -> None:
+        self.count = 0
+
+    def on_control(self, ep: Episode, state: EgoState) -> EgoState | None:
+        k, seg = ep.step_index, self.segment_steps
+        if k % seg != seg - 1 or (k + 1) % self.every != 0:
+            return None
+        valid = None if self.valid is None else (lambda e: self.valid(ep, e))
+        new, kind = self.perturber.maybe(state, ep.snapshot, ep.route_s_m, ep.plan.length_m, valid)
+        self.count += bool(kind)
+        return new

@@ -115,19 +115,20 @@ class EpisodeMonitor:
         self.infractions.append(Infraction(kind, float(snap.time_s), float(snap.ego.x_m),
                                            float(snap.ego.y_m), other))
 
-    def _end(self, kind: str, snap: Snapshot, other: str = "") -> str:
+    def end(self, kind: str, snap: Snapshot, other: str = "") -> str:
+        """End the episode with the terminal infraction ``kind`` (recorded); returns kind."""
         self._add(kind, snap, other)
         self.terminal = kind
         return kind
 
     # -- per step ---------------------------------------------------------------------------
     def update(self, snap: Snapshot) -> str | None:
-        ego, ex = snap.ego, snap.extra
+        ego, prog = snap.ego, snap.progress
         speed = max(ego.speed_mps, 0.0)
         ds = speed * self.dt
         self.distance_m += ds
         lane = snap.ego_lane_id
-        self._progress(ex["route_s_m"], ex["route_dist_m"])
+        self._progress(prog.s_m, prog.distance_m)
         self._collisions(snap, speed)
         self._layout(snap, speed)
         t = self._lanes(snap)
@@ -139,22 +140,22 @@ class EpisodeMonitor:
         self.on_route = on
         if not on:
             self.outside_m += ds
-        self.commands.on_step(ex["route_s_m"], lane, on, snap.time_s, ego.x_m, ego.y_m)
+        self.commands.on_step(prog.s_m, lane, on, snap.time_s, ego.x_m, ego.y_m)
         if t:
             return t
         # termination
-        dist = ex["route_dist_m"]
+        dist = prog.distance_m
         if dist >= self.c.deviation_m:
-            return self._end("route_deviation", snap, f"{dist:.0f} m from route")
+            return self.end("route_deviation", snap, f"{dist:.0f} m from route")
         if dist > self.c.far_m:
             self.far_m += ds
             if self.far_m > self.c.far_share * self.length_m:
-                return self._end("route_deviation", snap, "driven far from route")
+                return self.end("route_deviation", snap, "driven far from route")
         self.blocked_s = self.blocked_s + self.dt if speed < self.c.blocked_speed_mps else 0.0
         if self.blocked_s >= self.c.blocked_s:
-            return self._end("agent_blocked", snap)
+            return self.end("agent_blocked", snap)
         if snap.time_s - self.t0_s >= self.time_cap_s - 1e-9:
-            return self._end("route_timeout", snap, f"cap {self.time_cap_s:.0f} s")
+            return self.end("route_timeout", snap, f"cap {self.time_cap_s:.0f} s")
         return None
 
     def _progress(self, s: float, dist: float) -> None:
@@ -166,8 +167,8 @@ class EpisodeMonitor:
         self.rc = max(self.rc, rc)
 
     def _collisions(self, snap: Snapshot, speed: float) -> None:
-        ego, ex = snap.ego, snap.extra
-        cx, cy = ex["box_xy_m"]
+        ego = snap.ego
+        cx, cy = snap.ego_box_xy_m
         contacts: dict[str, str] = {}
         for actors, kind in ((snap.vehicles, "collision_vehicle"), (snap.persons, "collision_pedestrian")):
             if len(actors):
@@ -213,7 +214,7 @@ class EpisodeMonitor:
 
     def _layout(self, snap: Snapshot, speed: float) -> None:
         ego, lane = snap.ego, snap.ego_lane_id
-        cx, cy = snap.extra["box_xy_m"]
+        cx, cy = snap.ego_box_xy_m
         dr = self.static.drivable
         corners = corner_points(cx, cy, ego.yaw_rad, snap.ego_length_m, snap.ego_width_m)
         out_c = sum(not dr.contains(x, y, dilated=True) for x, y in corners)
@@ -301,7 +302,7 @@ class EpisodeMonitor:
         self._wrong = (edge, n + 1)
         if n + 1 >= self.c.wrong_exit_frames:
             nxt = edges[i + 1] if i + 1 < len(edges) else "(route end)"
-            return self._end("route_deviation", snap, f"wrong exit {edge}, expected {nxt}")
+            return self.end("route_deviation", snap, f"wrong exit {edge}, expected {nxt}")
         return None
 
     def outcomes(self) -> list:

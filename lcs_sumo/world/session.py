@@ -18,7 +18,7 @@ import numpy as np
 
 from lcs_sumo.core.errors import LcsError, SimulationError
 from lcs_sumo.core.projection import RouteProjector
-from lcs_sumo.core.snapshot import Actors, EgoState, Snapshot, StopLine
+from lcs_sumo.core.snapshot import Actors, EgoState, RouteProgress, Snapshot, StopLine
 from lcs_sumo.world.static import StaticNet, build_static
 
 EGO_ID = "ego"
@@ -258,9 +258,8 @@ class WorldSession:
             ego_length_m=c.ego_length_m, ego_width_m=c.ego_width_m, ego_lane_id=lane_id,
             ego_lane_pos_m=lane_pos, vehicles=vehicles, persons=persons,
             stop_lines=self._stop_lines(fx, fy), sumo_collisions=self._collisions(),
-            extra={"route_s_m": s, "route_dist_m": dist, "route_seg": self._seg,
-                   "front_xy_m": (fx, fy), "box_xy_m": (cx, cy),
-                   "bg_mean_speed_mps": bg_mean, "n_vehicles": len(ids) - 1},
+            progress=RouteProgress(s, dist, self._seg), ego_front_xy_m=(fx, fy),
+            ego_box_xy_m=(cx, cy), bg_mean_speed_mps=bg_mean, n_vehicles=len(ids) - 1,
         )
 
     def _size(self, domain: Any, aid: str) -> tuple[float, float]:
