@@ -115,3 +115,44 @@ def test_bad_suite_is_a_one_line_error(tmp_path, capsys):
     rc = main_guard(main, ["--routes", "no_such_suite", "--out", str(tmp_path / "x")])
     err = capsys.readouterr().err
     assert rc == 2 and err.count("\n") == 1 and "no_such_suite" in err
+
+
+def test_dagger_labels_come_from_the_expert_while_the_policy_steers(tmp_path):
+    """DAgger with the episode hooks: a scripted driver steers a real-SUMO route, the
+    expert labels every decision's observation and does not change the drive."""
+    from lcs_sumo.core.records import TRACE_COLUMNS
+    from lcs_sumo.evaluate.callbacks import EpisodeCallback
+    from lcs_sumo.evaluate.episode import EpisodeConfig, run_episode
+    from lcs_sumo.expert import ExpertDriver
+    from lcs_sumo.expert.collector import CollectConfig, SampleRecorder
+    from lcs_sumo.testing.fixtures import RouteFollowDriver, build_grid_net, fixture_route
+
+    class Driven(EpisodeCallback):
+        def __init__(self):
+            self.path, self.speed = [], []
+
+        def on_decision(self, ep, obs, waypoints):
+            self.path.append(waypoints.path_m)
+            self.speed.append(waypoints.speed_m)
+
+    route = fixture_route(build_grid_net(tmp_path), ("A0A1", "A1B1"), density="light", seed=2)
+    cfg = EpisodeConfig(decision_every=2, time_cap_s=12.0)
+    plain = run_episode(route, RouteFollowDriver(8.0), cfg)
+    policy, driven = RouteFollowDriver(8.0), Driven()
+    labels = SampleRecorder(CollectConfig(every=2, still_thin=1), labeller=ExpertDriver())
+    res = run_episode(route, policy, cfg, callbacks=[labels, driven])
+    for k in TRACE_COLUMNS:  # the expert only labels: the drive is the policy's alone
+        np.testing.assert_array_equal(res.trace[k], plain.trace[k])
+    a = labels.arrays(route, (8, 96, 96))
+    n = policy.calls
+    assert n == (res.steps + 1) // 2 == len(driven.path) == len(a["path"]) == len(a["speed_wps"])
+    assert a["bev"].shape == (n, 8, 96, 96) and a["bev"][:, 7].any(axis=(1, 2)).all()
+    assert np.isfinite(a["path"]).all() and np.isfinite(a["speed_wps"]).all()
+    # each sample is the state the decision saw: the speed after the step before it
+    before = res.trace["speed"][1:2 * n - 2:2].astype(np.float32)
+    np.testing.assert_array_equal(a["speed"][1:], before)
+    gap_path = np.abs(a["path"] - np.asarray(driven.path, dtype=np.float32)).max(axis=(1, 2))
+    gap_speed = np.abs(a["speed_wps"] - np.asarray(driven.speed, dtype=np.float32)).max(axis=(1, 2))
+    # the expert starts from rest (IDM) where the scripted driver asks for 8 m/s at once,
+    # and its path starts at the rear axle, the scripted one at the box centre's progress
+    assert gap_speed.max() > 2.0 and ((gap_path > 0.1) | (gap_speed > 0.1)).all()
