@@ -219,8 +219,8 @@ class Episode:
         return self._result
 
     def stop(self, status: str) -> None:
-        """End the episode with ``status`` after the current step (from on_step_end); it
-        takes precedence over the monitor's verdict on the same step."""
+        """End the episode with ``status`` once the current step is done (call it from any
+        hook of the step); it takes precedence over the monitor's verdict on that step."""
         self._stop = self._stop or status
 
     # -- per step --------------------------------------------------------------------------
