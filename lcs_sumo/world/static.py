@@ -7,6 +7,7 @@ per process by (path, mtime) because a network never changes under a running eva
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 import os
@@ -84,10 +85,67 @@ class StaticNet:
     tls_lanes: frozenset[str]  # incoming lanes controlled by a signal
     drivable: DrivableRaster
     total_lane_length_m: float
+    #: normal edge -> the edges of the same road in the opposite direction (see reverse_twins)
+    edge_twins: dict[str, frozenset[str]] = dataclasses.field(default_factory=dict)
 
 
 def is_internal(lane_or_edge_id: str) -> bool:
     return lane_or_edge_id.startswith(":")
+
+
+def junction_of_lane(lane_id: str) -> str:
+    """The junction of an internal lane (':J_3_0' -> 'J'; SUMO names internal lanes
+    ':<junction>_<edge index>_<lane index>'), '' for a lane of a normal edge."""
+    if not is_internal(lane_id):
+        return ""
+    parts = lane_id[1:].rsplit("_", 2)
+    return parts[0] if len(parts) == 3 else ""
+
+
+def reverse_twins(edge_from: dict[str, str], edge_to: dict[str, str]) -> dict[str, frozenset[str]]:
+    """Normal edge -> the edges of the same road in the opposite direction.
+
+    A road is a chain of edges through pass-through nodes (nodes that touch at most two other
+    nodes: mid-block split nodes where a lane count changes, bends), so an edge split at a
+    node of its own still finds the opposite edges of its road, whichever their split. The
+    twins of an edge are the edges of the chains that run between the same two end nodes the
+    other way round."""
+    nbrs: dict[str, set[str]] = {}
+    out_of: dict[str, list[str]] = {}
+    into: dict[str, list[str]] = {}
+    for e, a in edge_from.items():
+        b = edge_to.get(e, "")
+        if not a or not b or a == b:
+            continue
+        nbrs.setdefault(a, set()).add(b)
+        nbrs.setdefault(b, set()).add(a)
+        out_of.setdefault(a, []).append(e)
+        into.setdefault(b, []).append(e)
+
+    def passing(node: str) -> bool:
+        return len(nbrs.get(node, ())) == 2
+
+    def walk(e: str, forward: bool) -> str:
+        """The end node of e's chain in one direction."""
+        seen = {e}
+        node = edge_to[e] if forward else edge_from[e]
+        came = edge_from[e] if forward else edge_to[e]
+        while passing(node):
+            nxt = [x for x in (out_of if forward else into).get(node, ())
+                   if x not in seen and (edge_to[x] if forward else edge_from[x]) != came]
+            if len(nxt) != 1:
+                break
+            seen.add(nxt[0])
+            came, node = node, (edge_to[nxt[0]] if forward else edge_from[nxt[0]])
+        return node
+
+    road = {e: (walk(e, False), walk(e, True)) for e in edge_from if e in edge_to
+            and edge_from[e] and edge_to[e] and edge_from[e] != edge_to[e]}
+    by_ends: dict[tuple[str, str], set[str]] = {}
+    for e, ends in road.items():
+        by_ends.setdefault(ends, set()).add(e)
+    return {e: frozenset(by_ends.get((b, a), ())) for e, (a, b) in road.items()
+            if by_ends.get((b, a))}
 
 
 def _edge_of_lane(lane_id: str) -> str:
@@ -201,4 +259,6 @@ def _build_cached(net_path: str, mtime: float, dilate_m: float) -> StaticNet:
         edge_to=edge_to, edge_lanes={e: tuple(l for _, l in sorted(v)) for e, v in edge_lanes.items()},
         edge_speed_mps=speed, stop_lines=tuple(stop_lines), stop_line_xy_m=mids,
         tls_lanes=frozenset(tls_lanes), drivable=raster, total_lane_length_m=total_len,
+        edge_twins=reverse_twins({e: edge_from[e] for e in passenger},
+                                 {e: edge_to[e] for e in passenger}),
     )
