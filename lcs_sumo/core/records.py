@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-#: Infraction kinds. The first group are penalised (DESIGN.md §6); the second end a route.
+#: Infraction kinds. Penalised (a Bench2Drive penalty factor each):
 PENALTY_KINDS: tuple[str, ...] = (
     "collision_pedestrian",
     "collision_vehicle",
@@ -20,8 +20,15 @@ PENALTY_KINDS: tuple[str, ...] = (
     "scenario_timeout",
     "yield_emergency",
 )
+#: End a route (status Failed).
 TERMINAL_KINDS: tuple[str, ...] = ("route_deviation", "agent_blocked", "route_timeout")
-INFRACTION_KINDS: tuple[str, ...] = PENALTY_KINDS + TERMINAL_KINDS
+#: Lane infractions: fail Success, no factor of their own (wrong-way driving costs DS through
+#: the outside-route-lanes share, like Bench2Drive's outside_route_lanes entry).
+LANE_KINDS: tuple[str, ...] = ("wrong_way",)
+#: Information only: counted, no effect on DS or Success (a movement through a lane pair
+#: without a connection; CARLA has no such test).
+INFO_KINDS: tuple[str, ...] = ("unconnected_movement",)
+INFRACTION_KINDS: tuple[str, ...] = PENALTY_KINDS + TERMINAL_KINDS + LANE_KINDS + INFO_KINDS
 
 #: Trace columns, one value per simulation step.
 TRACE_COLUMNS: tuple[str, ...] = (
@@ -35,7 +42,7 @@ TRACE_COLUMNS: tuple[str, ...] = (
     "yaw_rate",  # [rad/s]
     "command",  # Command id fed to the driver this step
     "route_s",  # progress along the route polyline [m]
-    "bg_mean_speed",  # mean speed of all background vehicles this step [m/s], nan if none
+    "bg_mean_speed",  # mean speed of the background vehicles (no scenario actors) [m/s], nan if none
     "on_route_lanes",  # 1 if the ego is on a lane of its route (or its junction), else 0
 )
 

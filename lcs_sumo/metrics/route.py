@@ -2,7 +2,8 @@
 
 Bench2Drive's definitions: DS = RC x P with P the product of the penalty factors of the
 route's infractions times (1 - pct/100), pct = share of the driven distance outside route
-lanes [%]. Success = RC 100, a non-failed status and no infraction of any kind.
+lanes [%]. Success = RC 100, a non-failed status and no infraction of any kind except the
+information-only kinds (:data:`~lcs_sumo.core.records.INFO_KINDS`).
 
 Choice (documented): driving outside the route lanes counts as an infraction for the
 success rule only when pct > 0 (Bench2Drive records ``outside_route_lanes`` as an event
@@ -15,7 +16,7 @@ import math
 from collections.abc import Iterable
 
 from lcs_sumo.core.errors import MetricInputError
-from lcs_sumo.core.records import INFRACTION_KINDS, EpisodeResult, Infraction
+from lcs_sumo.core.records import INFO_KINDS, INFRACTION_KINDS, EpisodeResult, Infraction
 
 #: Bench2Drive penalty factor per penalised infraction kind.
 PENALTY_FACTORS: dict[str, float] = {
@@ -83,12 +84,13 @@ def driving_score(result: EpisodeResult) -> float:
 
 
 def is_success(result: EpisodeResult) -> bool:
-    """RC 100, not Failed/Crashed, no infraction of any kind, nothing driven off route lanes."""
+    """RC 100, not Failed/Crashed, no infraction (information-only kinds aside), nothing
+    driven off route lanes."""
     if is_crashed(result.status) or str(result.status).startswith("Failed"):
         return False
     for inf in result.infractions:
         _check_kind(inf.kind)
-    if result.infractions:
+    if any(inf.kind not in INFO_KINDS for inf in result.infractions):
         return False
     if outside_lanes_pct(result.distance_outside_lanes_m, result.distance_driven_m) > 0.0:
         return False

@@ -1,10 +1,13 @@
-"""Infractions, route progress and termination, judged from snapshots (DESIGN.md §6).
+"""Infractions, route progress and termination, judged from snapshots.
 
-Per step: collisions (SUMO's reports + own oriented-box check against vehicles and persons),
-layout collisions (off the drivable area / on a sidewalk / off every lane), red lights (judged
-at the link used through a signalised junction), route deviation (distance from the route,
-share driven far from it, wrong exit at the first normal edge after a junction), agent
-blocked, time cap, distance outside route lanes, route completion and command outcomes.
+Per step: collisions (own oriented-box check against vehicles and persons; a SUMO collision
+report counts only where the two boxes touch), layout collisions (off the drivable area / on
+a sidewalk / off every lane), red lights (the signal of the movement made, judged at the
+junction that ends the entry lane), wrong-way driving (heading against the matched lane),
+route deviation (distance from the route, share driven far from it, a wrong exit road after
+a junction), agent blocked, time cap, distance outside route lanes (junction areas of the
+route count as on it), route completion and command outcomes. docs/ARCHITECTURE.md
+("Judging rules") lists each rule with the Bench2Drive/CARLA rule it follows.
 """
 
 from __future__ import annotations
@@ -19,13 +22,20 @@ from lcs_sumo.core.records import Infraction
 from lcs_sumo.world.collision import corner_points, overlaps
 from lcs_sumo.world.outcomes import CommandTracker
 from lcs_sumo.core.snapshot import Snapshot
-from lcs_sumo.world.static import StaticNet, is_internal
+from lcs_sumo.world.signals import RED, Links, entry_links, movement_exit, movement_state
+from lcs_sumo.world.static import StaticNet, is_internal, junction_of_lane
 
-RED = frozenset("rRu")
+EGO_ID = "ego"
 
-
-#: Growth of both boxes [m] before a SUMO "junction" collision report is believed.
-JUNCTION_MARGIN_M = 0.3
+#: Growth of both boxes [m] before a SUMO collision report is believed (every report type:
+#: SUMO's ego box is mirrored when it matches the ego to a lane facing the other way).
+REPORT_MARGIN_M = 0.3
+#: Angle between the ego's heading and its lane's direction above which it drives the wrong
+#: way [deg] (CARLA's OutsideRouteLanesTest.MAX_VEHICLE_ANGLE).
+WRONG_WAY_DEG = 120.0
+#: Without an internal lane seen, the ego crossed a junction only if its front is this close
+#: to the junction on the new lane [m].
+JUNCTION_REACH_M = 10.0
 
 
 @dataclass(frozen=True)
@@ -44,6 +54,7 @@ class MonitorConfig:
     offroad_frames: int = 3
     no_lane_frames: int = 20
     wrong_exit_frames: int = 5
+    wrong_way_frames: int = 5
     progress_max_dist_m: float = 10.0
     progress_max_jump_m: float = 20.0
 
@@ -55,21 +66,12 @@ def default_time_cap_s(plan: Any, static: StaticNet) -> float:
     return 300.0 + float(plan.length_m) / (0.1 * v)
 
 
-def route_internal_lanes(plan: Any, static: StaticNet, libsumo: Any) -> frozenset[str]:
-    """Internal lanes of every connection between consecutive route edges (all lanes)."""
-    out = {f"{j.edge_id}_{j.lane_index}" for j in getattr(plan, "junctions", [])}
-    edges = list(plan.edges)
-    for a, b in zip(edges, edges[1:] + [None]):  # past the last edge: any connection
-        for lane in static.edge_lanes.get(a, ()):
-            for link in libsumo.lane.getLinks(lane):
-                if b is not None and static.lane_edge.get(link[0]) != b:
-                    continue
-                cur, seen = link[4], 0
-                while cur and is_internal(cur) and seen < 8:
-                    out.add(cur)
-                    nxt = libsumo.lane.getLinks(cur)
-                    cur = nxt[0][4] or nxt[0][0] if nxt else ""
-                    seen += 1
+def route_junctions(plan: Any, static: StaticNet) -> frozenset[str]:
+    """Junctions the route passes (the end node of every route edge, the junctions of the
+    plan's internal lanes). Inside them every internal lane counts as on the route."""
+    out = {static.edge_to.get(e, "") for e in plan.edges}
+    out |= {junction_of_lane(f"{j.edge_id}_{j.lane_index}") for j in getattr(plan, "junctions", [])}
+    out.discard("")
     return frozenset(out)
 
 
@@ -83,7 +85,7 @@ class EpisodeMonitor:
         self.c = config or MonitorConfig()
         self.edges = list(plan.edges)
         self.edge_set = frozenset(self.edges)
-        self.internal = route_internal_lanes(plan, static, libsumo)
+        self.junctions = route_junctions(plan, static)
         self.length_m = float(plan.length_m)
         self.time_cap_s = self.c.time_cap_s or default_time_cap_s(plan, static)
         self.commands = CommandTracker(plan, static, libsumo)
@@ -96,8 +98,15 @@ class EpisodeMonitor:
         self.blocked_s = 0.0
         self.on_route = True
         self.terminal: str | None = None
-        self._contact_t: dict[str, float] = {}
-        self._hits: list[tuple[float, float]] = []
+        self._last_hit_id: str | None = None  # CARLA: only the last counted collision
+        self._last_hit_t = 0.0
+        self._last_hit_xy: tuple[float, float] | None = None
+        self._ww_frames = 0  # consecutive wrong-way frames / right-way frames
+        self._rw_frames = 0
+        self._ww_active = False
+        self._lane_diff_deg = 0.0  # ego heading vs its normal lane's direction [deg]
+        self._hold_via = False  # keep _via_junction while on the twin of the road just driven
+        self._seen_junctions: set[str] = set()  # junctions of the internal lanes since a normal lane
         self._off_frames = 0
         self._no_lane = 0
         self._on_frames = 0
@@ -107,7 +116,7 @@ class EpisodeMonitor:
         self._last_normal_yaw = 0.0
         self._last_normal_lane = ""
         self._via_junction = False
-        self._entry: tuple[str, dict[str, str]] | None = None
+        self._entry: tuple[str, Links | None] | None = None  # (entry lane, its edge's links)
         self._wrong: tuple[str, int] | None = None
 
     # -- helpers ----------------------------------------------------------------------------
@@ -130,12 +139,14 @@ class EpisodeMonitor:
         self._progress(ex["route_s_m"], ex["route_dist_m"])
         self._collisions(snap, speed)
         self._layout(snap, speed)
+        against = self._wrong_way(snap)
         t = self._lanes(snap)
-        if lane:
-            on = ((not is_internal(lane) and self.static.lane_edge.get(lane) in self.edge_set)
-                  or (is_internal(lane) and lane in self.internal))
-        else:  # hold the last verdict through short lane losses (see _layout)
+        if not lane:  # hold the last verdict through short lane losses (see _layout)
             on = self.on_route and self._no_lane < self.c.no_lane_frames
+        elif is_internal(lane):  # CARLA skips junctions: any lane of a route junction is on it
+            on = junction_of_lane(lane) in self.junctions
+        else:
+            on = self.static.lane_edge.get(lane) in self.edge_set and not against
         self.on_route = on
         if not on:
             self.outside_m += ds
@@ -175,41 +186,53 @@ class EpisodeMonitor:
                                actors.xy_m, actors.yaw_rad, actors.length_m, actors.width_m)
                 for k in np.nonzero(hit)[0]:
                     contacts[actors.ids[k]] = kind
-        persons = set(snap.persons.ids)
-        near: set[str] | None = None
-        for collider, victim, typ in snap.sumo_collisions:
-            other = victim if collider == "ego" else collider
-            if typ == "junction" and other not in contacts:
-                # SUMO's junction check fires for a moved ego ~1 m clear of the other car:
-                # believe it only if the boxes, grown by JUNCTION_MARGIN_M, touch.
-                if near is None:
-                    near = self._near_boxes(snap, cx, cy)
-                if other not in near:
-                    continue
-            is_ped = other in persons or other.startswith(("ped", "scn_ped")) or "ped" in typ.lower()
-            contacts.setdefault(other, "collision_pedestrian" if is_ped else "collision_vehicle")
+        reported = [victim if collider == EGO_ID else collider
+                    for collider, victim, _ in snap.sumo_collisions]
+        unseen = [o for o in reported if o not in contacts]
+        if unseen:
+            # SUMO's report alone is not believed (mirrored ego box, junction checks of a
+            # moved ego): it counts only where the harness's boxes, grown by
+            # REPORT_MARGIN_M, touch.
+            near = self.near_boxes(snap, cx, cy)
+            for other in unseen:
+                if other in near:
+                    contacts[other] = near[other]
+        self._count_collisions(contacts, snap, speed, cx, cy)
+
+    def _count_collisions(self, contacts: dict[str, str], snap: Snapshot, speed: float,
+                          cx: float, cy: float) -> None:
+        """CARLA's CollisionTest de-duplication: a contact with the actor of the last counted
+        collision within dedupe_s of it, or within dedupe_m of its spot, is the same one; the
+        spot is forgotten once the ego is farther than dedupe_m from it."""
         t = snap.time_s
+        if self._last_hit_xy is not None and math.hypot(
+                cx - self._last_hit_xy[0], cy - self._last_hit_xy[1]) > self.c.dedupe_m:
+            self._last_hit_xy = None
+        if self._last_hit_id is not None and t - self._last_hit_t > self.c.dedupe_s:
+            self._last_hit_id = None
         for other, kind in contacts.items():
-            last = self._contact_t.get(other)
-            self._contact_t[other] = t
+            if other == self._last_hit_id:
+                continue
+            if self._last_hit_xy is not None and math.hypot(
+                    cx - self._last_hit_xy[0], cy - self._last_hit_xy[1]) <= self.c.dedupe_m:
+                continue
             if speed < self.c.min_speed_mps:
                 continue
-            if last is not None and t - last <= self.c.dedupe_s:
-                continue
-            if any(math.hypot(ego.x_m - x, ego.y_m - y) <= self.c.dedupe_m for x, y in self._hits):
-                continue
-            self._hits.append((ego.x_m, ego.y_m))
+            self._last_hit_id, self._last_hit_t, self._last_hit_xy = other, t, (cx, cy)
             self._add(kind, snap, other)
 
     @staticmethod
-    def _near_boxes(snap: Snapshot, cx: float, cy: float) -> set[str]:
-        """Ids of vehicles whose boxes touch the ego's when both grow by JUNCTION_MARGIN_M."""
-        v, m = snap.vehicles, 2.0 * JUNCTION_MARGIN_M
-        if not len(v):
-            return set()
-        hit = overlaps(cx, cy, snap.ego.yaw_rad, snap.ego_length_m + m, snap.ego_width_m + m,
-                       v.xy_m, v.yaw_rad, v.length_m + m, v.width_m + m)
-        return {v.ids[k] for k in np.nonzero(hit)[0]}
+    def near_boxes(snap: Snapshot, cx: float, cy: float) -> dict[str, str]:
+        """Vehicles and persons whose boxes touch the ego's when both grow by REPORT_MARGIN_M
+        -> their collision kind."""
+        m, out = 2.0 * REPORT_MARGIN_M, {}
+        for actors, kind in ((snap.vehicles, "collision_vehicle"), (snap.persons, "collision_pedestrian")):
+            if not len(actors):
+                continue
+            hit = overlaps(cx, cy, snap.ego.yaw_rad, snap.ego_length_m + m, snap.ego_width_m + m,
+                           actors.xy_m, actors.yaw_rad, actors.length_m + m, actors.width_m + m)
+            out.update({actors.ids[k]: kind for k in np.nonzero(hit)[0]})
+        return out
 
     def _layout(self, snap: Snapshot, speed: float) -> None:
         ego, lane = snap.ego, snap.ego_lane_id
@@ -238,58 +261,123 @@ class EpisodeMonitor:
                                                           else "off the drivable area")
                 self._add("collision_layout", snap, why)
 
+    def _wrong_way(self, snap: Snapshot) -> bool:
+        """True while the ego heads more than WRONG_WAY_DEG away from its (normal) lane's
+        direction; one ``wrong_way`` per stretch of wrong_way_frames such frames (a stretch
+        ends after as many frames on a lane the right way; junctions and lane losses hold)."""
+        lane = snap.ego_lane_id
+        if not lane or is_internal(lane):
+            return False
+        length = self.static.lane_length_m.get(lane, 0.0)
+        pos = min(max(float(snap.ego_lane_pos_m), 0.0), length)
+        lane_nav = self.ls.lane.getAngle(lane, pos)  # navigational degrees
+        ego_nav = 90.0 - math.degrees(snap.ego.yaw_rad)
+        diff = abs((ego_nav - lane_nav + 180.0) % 360.0 - 180.0)
+        self._lane_diff_deg = diff
+        against = diff > WRONG_WAY_DEG
+        if against:
+            self._ww_frames, self._rw_frames = self._ww_frames + 1, 0
+        else:
+            self._ww_frames, self._rw_frames = 0, self._rw_frames + 1
+        if self._ww_frames >= self.c.wrong_way_frames and not self._ww_active:
+            self._ww_active = True
+            self._add("wrong_way", snap, f"{lane}: heading {diff:.0f} deg from the lane")
+        if self._rw_frames >= self.c.wrong_way_frames:
+            self._ww_active = False
+        return against
+
     def _lanes(self, snap: Snapshot) -> str | None:
         """Junction passages: red lights, wrong exits, command outcomes."""
         lane, st, ego = snap.ego_lane_id, self.static, snap.ego
         if not lane or is_internal(lane):
             if self._entry is None and self._last_normal_lane:
-                prev = self._last_normal_lane
-                states = {link[0]: link[5] for link in self.ls.lane.getLinks(prev)}
-                self._entry = (prev, states)
+                self._entry = self._entry_links(self._last_normal_lane)
+            if lane:
+                self._seen_junctions.add(junction_of_lane(lane))
             self._via_junction = True
             return None
         edge = st.lane_edge.get(lane, "")
         prev_edge = self._last_normal
         if edge != prev_edge:
-            if self._entry is None:  # jumped lane to lane without an internal lane
-                prev = self._last_normal_lane
-                states = {link[0]: link[5] for link in self.ls.lane.getLinks(prev)} if prev else {}
-                self._entry = (prev, states)
+            if self._entry is None and self._last_normal_lane:  # lane to lane, no internal lane
+                self._entry = self._entry_links(self._last_normal_lane)
             self._junction_exit(snap, lane, edge)
             self.commands.on_edge_change(prev_edge, edge, self._last_normal_yaw, ego.yaw_rad,
                                          snap.time_s, ego.x_m, ego.y_m)
         self._entry = None
-        result = self._route_edge(snap, edge, prev_edge)
+        self._seen_junctions.clear()
+        result = self._route_edge(snap, edge)
         self._last_normal, self._last_normal_lane = edge, lane
         self._last_normal_yaw = ego.yaw_rad
-        self._via_junction = False
+        self._via_junction = self._via_junction and self._hold_via
         return result
 
-    def _junction_exit(self, snap: Snapshot, lane: str, edge: str) -> None:
-        prev, states = self._entry
-        if not prev or prev not in self.static.tls_lanes:
-            return
-        state = states.get(lane)
-        if state is None:
-            cands = [s for to, s in states.items() if self.static.lane_edge.get(to) == edge]
-            state = min(cands, key=lambda s: s not in RED) if cands else None
-        if state is None:
-            self._add("red_light", snap, f"no connection {prev} -> {lane}")
-        elif state in RED:
-            self._add("red_light", snap, f"{prev} -> {lane} was '{state}'")
+    def _entry_links(self, entry_lane: str) -> tuple[str, Links | None]:
+        return entry_lane, entry_links(self.static, self.ls, entry_lane)
 
-    def _route_edge(self, snap: Snapshot, edge: str, prev_edge: str) -> str | None:
-        edges, i = self.edges, self._ei
+    def _junction_exit(self, snap: Snapshot, lane: str, edge: str) -> None:
+        """Red light: judged only at the junction that ends the entry lane, with the signal of
+        the movement from the entry lane to the exit edge taken (a mid-block split node or an
+        unsignalised junction has none). A movement the entry lane has no link for is an
+        ``unconnected_movement`` (information); red only if the entry edge's link is red."""
+        if self._entry is None:
+            return
+        prev, links = self._entry
+        st = self.static
+        junction = st.edge_to.get(st.lane_edge.get(prev, ""), "")
+        if links is None or not junction or not self._passed(junction, snap, edge):
+            return
+        exit_edge = movement_exit(st, junction, edge)
+        if exit_edge is None:
+            if st.edge_to.get(edge) == junction:  # into a road that has no edge leaving here
+                self._add("unconnected_movement", snap, f"{prev} -> {lane}: no such road")
+            return
+        state, connected = movement_state(prev, lane, frozenset(st.edge_lanes.get(exit_edge, ())),
+                                          links)
+        if not connected:
+            self._add("unconnected_movement", snap, f"{prev} -> {exit_edge} has no link")
+        if state is not None and state in RED:
+            self._add("red_light", snap, f"{prev} -> {exit_edge} was '{state}'")
+
+    def _passed(self, junction: str, snap: Snapshot, edge: str) -> bool:
+        """The ego crossed ``junction`` to reach ``edge``: it was on one of the junction's
+        internal lanes, or (lane lost or jumped lane to lane) it is now within
+        JUNCTION_REACH_M of the junction's end of the new lane."""
+        if self._seen_junctions:
+            return junction in self._seen_junctions
+        st, lane, pos = self.static, snap.ego_lane_id, float(snap.ego_lane_pos_m)
+        if st.edge_from.get(edge) == junction:
+            return pos <= JUNCTION_REACH_M
+        if st.edge_to.get(edge) == junction:
+            return st.lane_length_m.get(lane, 0.0) - pos <= JUNCTION_REACH_M
+        return False
+
+    def _route_edge(self, snap: Snapshot, edge: str) -> str | None:
+        """Follows the route edge by edge; ends the route at a wrong exit road: a normal edge
+        after the junction that is neither a coming route edge nor the opposite direction
+        of one (oncoming lanes of the right road are wrong-way driving, not a deviation)."""
+        edges, i, st = self.edges, self._ei, self.static
+        self._hold_via = False
         if edge == edges[i]:
             self._wrong = None
             return None
-        for j in range(i + 1, min(i + 4, len(edges))):
+        window = range(i + 1, min(i + 4, len(edges)))
+        for j in window:
             if edges[j] == edge:
                 self._ei, self._wrong = j, None
                 return None
-        st = self.static
-        j = st.edge_to.get(edges[i])  # the junction just passed (either end of the new edge)
-        at_junction = j in (st.edge_from.get(edge), st.edge_to.get(edge))
+        j_end = st.edge_to.get(edges[i])  # the junction at the end of the last route edge
+        # the opposite direction of a route road in reach: the right road in its oncoming
+        # lanes. Only its edge leaving j_end right after the junction may also be a U-turn
+        # onto the road just driven: the heading against that lane tells them apart.
+        twin_of = [k for k in range(i, window.stop) if edge in st.edge_twins.get(edges[k], ())]
+        if twin_of:
+            behind = twin_of[-1] == i and st.edge_from.get(edge) == j_end
+            if not behind or self._lane_diff_deg > 90.0:
+                self._ei, self._wrong = twin_of[-1], None
+                self._hold_via = behind
+                return None
+        at_junction = j_end in (st.edge_from.get(edge), st.edge_to.get(edge))
         if self._wrong is None:
             if not (at_junction and self._via_junction):
                 return None
