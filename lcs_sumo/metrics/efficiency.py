@@ -2,8 +2,11 @@
 
 Twenty checkpoints at route length x k/20 (k = 1..20) along the trace's ``route_s``. When
 the ego passes one, the window since the last checkpoint gives mean ego speed / mean
-background speed (nan-skipping) x 100, or 100 when no background vehicle was seen; values
-over 1000 are dropped. Route value = mean of the checkpoint values (nan when none reached).
+background speed x 100, both averaged over the window's frames that have a background sample
+(Bench2Drive's MinimumSpeedRouteTest records the ego's speed only on such frames), or 100
+when no frame has one or the background stood still; values over 1000 are dropped. Route
+value = mean of the checkpoint values (nan when none reached). The trace's ``bg_mean_speed``
+counts background traffic only (scenario actors are not background).
 """
 
 from __future__ import annotations
@@ -37,13 +40,12 @@ def checkpoint_values(trace: dict[str, np.ndarray], route_length_m: float,
             continue
         window = slice(start, i + 1)
         ego_w, bg_w = ego[window], bg[window]
-        bg_ok = bg_w[np.isfinite(bg_w)]
-        if bg_ok.size == 0:
-            value = 100.0
+        sampled = np.isfinite(bg_w) & np.isfinite(ego_w)
+        bg_mean = float(bg_w[sampled].mean()) if sampled.any() else 0.0
+        if bg_mean > 0:
+            value = float(ego_w[sampled].mean()) / bg_mean * 100.0
         else:
-            bg_mean = float(bg_ok.mean())
-            ego_mean = float(np.nanmean(ego_w)) if np.isfinite(ego_w).any() else float("nan")
-            value = ego_mean / bg_mean * 100.0 if bg_mean > 0 else float("inf")
+            value = 100.0
         if np.isfinite(value) and value <= MAX_VALUE:
             values.append(value)
         start = i + 1

@@ -22,6 +22,8 @@ from lcs_sumo.core.snapshot import Actors, EgoState, Snapshot, StopLine
 from lcs_sumo.world.static import StaticNet, build_static
 
 EGO_ID = "ego"
+#: Id prefix of scenario actors (lcs_sumo.world.scenario_actors): not background traffic.
+SCENARIO_ID_PREFIX = "scn_"
 
 
 @dataclass(frozen=True)
@@ -281,8 +283,9 @@ class WorldSession:
             if aid == EGO_ID:
                 continue
             speed = get_speed(aid)
-            tot += speed
-            n += 1
+            if not aid.startswith(SCENARIO_ID_PREFIX):  # background mean: no scenario actors
+                tot += speed
+                n += 1
             x, y = get_position(aid)
             if abs(x - fx) > r or abs(y - fy) > r:
                 continue
