@@ -24,6 +24,9 @@ DISPLAY: dict[str, str] = {
     "cfg_latent": "Latent-Space CFG", "lcs": "LCS", "lcs_uncond": "LCS, unconditional base",
 }
 DEFAULT_GAMMA = 0.1  # lcs / lcs_uncond default (DESIGN.md §2)
+#: Where the comfort signals come from (the trace's accel_lon / accel_lat / yaw_rate).
+COMFORT_SIGNAL = ("comfort signals: motion-model acceleration and yaw rate (lateral = speed × "
+                  "yaw rate), not differentiated positions")
 
 
 @dataclass(frozen=True)
@@ -151,8 +154,8 @@ def main_table(summary: dict) -> Table | None:
         rows.append([display_name(lab)] + [_ms(v, m) for m in ("ds", "sr", "efficiency", "comfort")])
         raw.append({"variant": lab, **{k: v.get(k) for k in ("ds", "ds_std", "sr", "sr_std", "efficiency",
                     "efficiency_std", "comfort", "comfort_std", "n_seeds", "n_routes")}, "comfort_mode": mode})
-    return Table("main", f"Closed-loop results (mean ± std over training seeds; comfort mode: {mode})",
-                 cols, rows, pd.DataFrame(raw))
+    return Table("main", f"Closed-loop results (mean ± std over training seeds; comfort mode: {mode}; "
+                 f"{COMFORT_SIGNAL})", cols, rows, pd.DataFrame(raw))
 
 
 def latency_table(summary: dict) -> Table | None:

@@ -55,11 +55,45 @@ def _takes_internal(net: Any) -> bool:
 PX_PER_M = 3.0
 MAX_SIDE_PX = 1400
 _KIND_COLOURS = {"collision": (0, 0, 220), "red_light": (0, 0, 160), "route_deviation": (160, 0, 160),
-                 "agent_blocked": (0, 120, 220), "route_timeout": (90, 90, 90)}
+                 "agent_blocked": (0, 120, 220), "route_timeout": (90, 90, 90),
+                 "wrong_way": (0, 90, 200), "unconnected_movement": (120, 120, 120)}
+_TITLE_FONT_SCALE = 0.5
+_TITLE_LINE_PX = 18
 
 
 def _colour(kind: str) -> tuple[int, int, int]:
     return next((c for k, c in _KIND_COLOURS.items() if kind.startswith(k)), (0, 0, 0))
+
+
+def wrap_title(title: str, width_px: int, font_scale: float = _TITLE_FONT_SCALE) -> list[str]:
+    """``title`` broken at spaces into lines no wider than width_px [px] in OpenCV's simplex
+    font (a word wider than the line is cut into pieces that fit)."""
+    import cv2
+
+    def fits(text: str) -> bool:
+        return cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, font_scale, 1)[0][0] <= width_px
+
+    lines: list[str] = []
+    cur = ""
+    for word in title.split():
+        while not fits(word):  # cut an over-long word
+            n = len(word)
+            while n > 1 and not fits(word[:n]):
+                n -= 1
+            if cur:
+                lines.append(cur)
+                cur = ""
+            lines.append(word[:n])
+            word = word[n:]
+        cand = f"{cur} {word}" if cur else word
+        if fits(cand):
+            cur = cand
+        else:
+            lines.append(cur)
+            cur = word
+    if cur:
+        lines.append(cur)
+    return lines
 
 
 def plot_trajectory(net: Any, route_xy: np.ndarray, trace: dict[str, np.ndarray],
@@ -80,8 +114,9 @@ def plot_trajectory(net: Any, route_xy: np.ndarray, trace: dict[str, np.ndarray]
     pts = pts[np.isfinite(pts).all(axis=1)]
     lo, hi = pts.min(axis=0) - MARGIN_M, pts.max(axis=0) + MARGIN_M
     scale = min(PX_PER_M, MAX_SIDE_PX / max(float((hi - lo).max()), 1.0))
-    top = 40  # title band [px]
     w, h = int((hi[0] - lo[0]) * scale) + 1, int((hi[1] - lo[1]) * scale) + 1
+    title_lines = wrap_title(title, max(w - 16, 40), _TITLE_FONT_SCALE)
+    top = 14 + _TITLE_LINE_PX * max(len(title_lines), 1) + 8  # title band [px]
     img = np.full((h + top, w, 3), 255, np.uint8)
 
     def px(xy: np.ndarray) -> np.ndarray:  # network [m] -> pixel (y up)
@@ -115,7 +150,9 @@ def plot_trajectory(net: Any, route_xy: np.ndarray, trace: dict[str, np.ndarray]
     bar = int(50 * scale)
     cv2.line(img, (10, h + top - 15), (10 + bar, h + top - 15), (0, 0, 0), 3)
     cv2.putText(img, "50 m", (14, h + top - 22), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1)
-    cv2.putText(img, title[:140], (8, 26), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (0, 0, 0), 1, cv2.LINE_AA)
+    for k, line in enumerate(title_lines):
+        cv2.putText(img, line, (8, 26 + k * _TITLE_LINE_PX), cv2.FONT_HERSHEY_SIMPLEX,
+                    _TITLE_FONT_SCALE, (0, 0, 0), 1, cv2.LINE_AA)
     out = Path(out_path)
     out.parent.mkdir(parents=True, exist_ok=True)
     if not cv2.imwrite(str(out), img):
