@@ -82,10 +82,11 @@ def test_green_movement_through_unconnected_lane_pair_is_no_red_light(net):
 
 def test_unconnected_movement_on_red_is_one_red_light(net):
     # same movement while the scenario holds the route's link A0A1_0 -> A1B1_0 red
-    res = run_episode(fixture_route(net, ("A0A1", "A1B1"), scenario="red_light",
-                                    params={"trigger_s": 0.0}), RouteFollowDriver(8.0, offset_m=1.8))
+    route = fixture_route(net, ("A0A1", "A1B1"), scenario="red_light", params={"trigger_s": 0.0})
+    res = run_episode(route, RouteFollowDriver(8.0, offset_m=1.8))
     assert sorted(_kinds(res)) == ["red_light", "unconnected_movement"]
-    assert "A0A1_1 -> A1B1 was 'r'" in next(i.other for i in res.infractions if i.kind == "red_light")
+    red = next(i.other for i in res.infractions if i.kind == "red_light")
+    assert "A0A1_1 -> A1B1 was 'r'" in red
 
 
 def test_genuine_red_light_is_exactly_one(net):
@@ -98,7 +99,8 @@ def test_genuine_red_light_is_exactly_one(net):
 # -- B: wrong way vs wrong exit road -----------------------------------------------------------
 def test_oncoming_lanes_of_the_correct_exit_road_are_wrong_way_not_deviation(net):
     # right turn at A1 into B1A1_1, the oncoming lane of the planned exit A1B1 (y 101.6)
-    arc = [(16.8 - 12.0 * math.cos(a), 89.6 + 12.0 * math.sin(a)) for a in np.linspace(0, math.pi / 2, 20)]
+    arc = [(16.8 - 12.0 * math.cos(a), 89.6 + 12.0 * math.sin(a))
+           for a in np.linspace(0, math.pi / 2, 20)]
     pts = [(4.8, 40.0), (4.8, 89.6)] + arc[1:] + [(190.0, 101.6)]
     res = run_episode(fixture_route(net, ("A0A1", "A1B1")), WorldPathDriver(pts, 6.0, from_s=30.0))
     assert "B1A1_1" in _lanes(res)
@@ -164,7 +166,8 @@ def test_sumo_report_with_mirrored_ego_box_needs_touching_boxes(net, front_stop_
         front, reports = 25.0, 0
         for _ in range(200):
             front = min(front + 0.1, front_stop_y)
-            snap = world.step(EgoState(-4.8, front - world.config.rear_to_front_m, math.pi / 2, 2.0))
+            rear_y = front - world.config.rear_to_front_m
+            snap = world.step(EgoState(-4.8, rear_y, math.pi / 2, 2.0))
             mon.update(snap)
             reports += any("parked" in c for c in snap.sumo_collisions)
         assert reports > 50  # SUMO saw a collision for many frames in both cases

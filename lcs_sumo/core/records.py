@@ -42,7 +42,7 @@ TRACE_COLUMNS: tuple[str, ...] = (
     "yaw_rate",  # [rad/s]
     "command",  # Command id fed to the driver this step
     "route_s",  # progress along the route polyline [m]
-    "bg_mean_speed",  # mean speed of the background vehicles (no scenario actors) [m/s], nan if none
+    "bg_mean_speed",  # mean speed of background vehicles (not scenario actors) [m/s], nan: none
     "on_route_lanes",  # 1 if the ego is on a lane of its route (or its junction), else 0
 )
 

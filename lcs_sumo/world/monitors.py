@@ -106,7 +106,7 @@ class EpisodeMonitor:
         self._ww_active = False
         self._lane_diff_deg = 0.0  # ego heading vs its normal lane's direction [deg]
         self._hold_via = False  # keep _via_junction while on the twin of the road just driven
-        self._seen_junctions: set[str] = set()  # junctions of the internal lanes since a normal lane
+        self._seen_junctions: set[str] = set()  # of the internal lanes since the last normal one
         self._off_frames = 0
         self._no_lane = 0
         self._on_frames = 0
@@ -226,7 +226,8 @@ class EpisodeMonitor:
         """Vehicles and persons whose boxes touch the ego's when both grow by REPORT_MARGIN_M
         -> their collision kind."""
         m, out = 2.0 * REPORT_MARGIN_M, {}
-        for actors, kind in ((snap.vehicles, "collision_vehicle"), (snap.persons, "collision_pedestrian")):
+        for actors, kind in ((snap.vehicles, "collision_vehicle"),
+                             (snap.persons, "collision_pedestrian")):
             if not len(actors):
                 continue
             hit = overlaps(cx, cy, snap.ego.yaw_rad, snap.ego_length_m + m, snap.ego_width_m + m,

@@ -34,7 +34,8 @@ def movement_exit(static: StaticNet, junction: str, edge: str) -> str | None:
     if static.edge_from.get(edge) == junction:
         return edge
     if static.edge_to.get(edge) == junction:
-        twins = sorted(t for t in static.edge_twins.get(edge, ()) if static.edge_from.get(t) == junction)
+        twins = sorted(t for t in static.edge_twins.get(edge, ())
+                       if static.edge_from.get(t) == junction)
         return twins[0] if twins else None
     return None
 
