@@ -12,6 +12,7 @@ import math
 import numpy as np
 import pytest
 
+from lcs_sumo.core.commands import Command
 from lcs_sumo.core.snapshot import Actors, EgoState
 from lcs_sumo.evaluate.episode import run_episode
 from lcs_sumo.metrics.route import is_success
@@ -108,6 +109,9 @@ def test_oncoming_lanes_of_the_correct_exit_road_are_wrong_way_not_deviation(net
     assert _kinds(res) == ["wrong_way"]  # no route_deviation, no red light (A0A1_0 -> A1B1 green)
     assert res.distance_outside_lanes_m > 60.0  # wrong-way driving is outside route lanes
     assert not is_success(res)
+    # the command (RIGHT) was followed: right road, wrong lanes; executed == commanded
+    (ev,) = [e for e in res.events if e.command == int(Command.RIGHT)]
+    assert ev.success is True and ev.executed == int(Command.RIGHT)
 
 
 def test_oncoming_lanes_of_own_road_through_a_junction_is_one_wrong_way(net):
@@ -131,6 +135,8 @@ def test_wrong_exit_road_ends_the_route(net):
     assert res.status == "Failed: route_deviation"
     assert "wrong exit A1A2, expected A1B1" in res.infractions[-1].other
     assert "red_light" not in _kinds(res) and "wrong_way" not in _kinds(res)
+    (ev,) = [e for e in res.events if e.command == int(Command.RIGHT)]
+    assert ev.success is False and ev.executed == int(Command.STRAIGHT)
 
 
 # -- E: junction areas -------------------------------------------------------------------------
@@ -196,7 +202,7 @@ def test_report_counts_only_within_the_box_tolerance(net, gap_m, report, counted
         mon = EpisodeMonitor(world.plan, world.static, world.libsumo, 0.05)
         p = world.plan.polyline_m
         snap = world.step(EgoState(float(p[0][0]), 20.0, math.pi / 2, 5.0))
-        cx, cy = snap.extra["box_xy_m"]
+        cx, cy = snap.ego_box_xy_m
         ahead = cy + 2.3 + 2.5 + gap_m  # ego half length + other half length + gap
         mon.update(_with(snap, [("car", cx, ahead)], ("car",) if report else ()))
         assert [i.kind for i in mon.infractions] == (["collision_vehicle"] if counted else [])
@@ -215,7 +221,7 @@ def test_collision_dedupe_compares_with_the_last_collision_only(net):
         for k in range(60):
             y, other = plan.get(k, (y, None))
             snap = world.step(EgoState(x, y, math.pi / 2, 5.0))
-            cx, cy = snap.extra["box_xy_m"]
+            cx, cy = snap.ego_box_xy_m
             mon.update(_with(snap, [(other, cx + 1.5, cy)] if other else []))
         assert [(i.kind, i.other) for i in mon.infractions] == [
             ("collision_vehicle", "A"),  # t0 at y 10
@@ -248,7 +254,7 @@ def test_scenario_actors_are_not_background_traffic(net):
         for _ in range(20):
             snap = world.step(snap.ego)
         assert "scn_lead" in snap.vehicles.ids  # the scenario's lead car drives there
-        assert math.isnan(snap.extra["bg_mean_speed_mps"])  # but no background vehicle
+        assert math.isnan(snap.bg_mean_speed_mps)  # but no background vehicle
 
 
 def test_trajectory_title_wraps_inside_the_image(net, tmp_path):

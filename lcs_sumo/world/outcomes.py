@@ -6,8 +6,10 @@ exactly then. Otherwise ``executed`` names the movement made (SUMO's connection 
 the heading change where no connection exists), or 0 ("other") when that movement bears the
 commanded name but is not the planned one.
 
-Turns: success = the exit edge taken is the planned one. Roundabouts: judged at the ring
-exit, movement = overall heading change. Lane changes: success = the target lane index was
+Turns: success = the exit ROAD taken is the planned one: its edge, or the same road's
+opposite-direction edge (the ego turned the commanded way and landed in the oncoming lanes;
+that is judged separately, as wrong-way driving). Roundabouts: judged at the ring exit by
+the same road rule, movement = overall heading change. Lane changes: success = the target lane index was
 reached on the event's edge before the window ended. Follow-the-road: success if the ego
 stayed on the route through it.
 """
@@ -60,6 +62,10 @@ class CommandTracker:
             self.out[ev.index] = CommandOutcome(ev.index, int(ev.command), executed, success,
                                                 float(ev.decision_s_m), t, x, y)
 
+    def planned_road(self, ev: Any, edge: str) -> bool:
+        """Whether ``edge`` is on the event's exit road (its edge or an opposite twin)."""
+        return edge == ev.to_edge or edge in self.static.edge_twins.get(ev.to_edge, ())
+
     def movement(self, from_edge: str, to_edge: str, yaw_in: float, yaw_out: float) -> Command:
         """The command of the movement from ``from_edge`` to ``to_edge`` (link, else heading)."""
         dy = (yaw_out - yaw_in + math.pi) % (2 * math.pi) - math.pi
@@ -80,12 +86,13 @@ class CommandTracker:
                     if new_edge in ring:
                         continue
                     dy = (yaw_out - self.ring_yaw[ev.index] + math.pi) % (2 * math.pi) - math.pi
-                    self._resolve(ev, heading_command(dy), new_edge == ev.to_edge, t, x, y)
+                    self._resolve(ev, heading_command(dy), self.planned_road(ev, new_edge),
+                                  t, x, y)
                     continue
             if ev.from_edge != prev_edge:
                 continue
             taken = self.movement(prev_edge, new_edge, yaw_in, yaw_out)
-            self._resolve(ev, taken, new_edge == ev.to_edge, t, x, y)
+            self._resolve(ev, taken, self.planned_road(ev, new_edge), t, x, y)
 
     def on_step(self, route_s: float, lane_id: str, on_route: bool, t: float, x: float,
                 y: float) -> None:
