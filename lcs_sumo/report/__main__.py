@@ -1,4 +1,5 @@
-"""``python -m lcs_sumo.report --run DIR``: rebuild tables/ and plots/ of a run folder."""
+"""``python -m lcs_sumo.report --run DIR``: rebuild tables/, plots/, REPORT.md and the
+self-contained report.html of a run folder."""
 
 from __future__ import annotations
 
@@ -15,7 +16,8 @@ def main(argv: list[str] | None = None) -> int:
     from lcs_sumo.report.build import build_report
 
     out = build_report(args.run)
-    print(f"wrote {len(out['tables'])} table files, {len(out['plots'])} plots, {out['report'][0]}")
+    print(f"wrote {len(out['tables'])} table files, {len(out['plots'])} plots, {out['report'][0]}, "
+          f"{out['html'][0]}")
     return 0
 
 

@@ -1,4 +1,5 @@
-"""Rebuild a run's report (tables/, plots/, REPORT.md) from results.csv and summary.json."""
+"""Rebuild a run's report (tables/, plots/, REPORT.md, report.html) from results.csv and
+summary.json."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import pandas as pd
 
 from lcs_sumo.core.errors import InputFileError
 from lcs_sumo.metrics import aggregate
-from lcs_sumo.report import plots, tables
+from lcs_sumo.report import html, plots, tables
 
 
 def read_results(run_dir) -> pd.DataFrame:
@@ -39,7 +40,8 @@ def read_summary(run_dir, df: pd.DataFrame) -> dict[str, Any]:
 
 
 def build_report(run_dir) -> dict[str, list[str]]:
-    """Write ``tables/``, ``plots/`` and ``REPORT.md`` into ``run_dir``; returns written paths."""
+    """Write ``tables/``, ``plots/``, ``REPORT.md`` and ``report.html`` into ``run_dir``;
+    returns the written paths."""
     run = Path(run_dir)
     if not run.is_dir():
         raise InputFileError(f"expected a run folder, got missing path '{run}'")
@@ -57,5 +59,6 @@ def build_report(run_dir) -> dict[str, list[str]]:
             parts.append(text.replace(f"**{head}**\n\n", "") if head else text)
     parts += [f"![{p.stem}](plots/{p.name})" for p in written_plots]
     (run / "REPORT.md").write_text("\n".join(parts) + "\n", encoding="utf-8")
+    page = html.write_html_report(run, df, summary, written_plots)
     return {"tables": [str(p) for p in written_tables], "plots": [str(p) for p in written_plots],
-            "report": [str(run / "REPORT.md")]}
+            "report": [str(run / "REPORT.md")], "html": [str(page)]}

@@ -19,5 +19,5 @@ def plot_trajectory(result: EpisodeResult, route: Any, out_path) -> Path:
 
 
 def write_video(frames: Sequence[dict], out_path, fps: float = 20.0) -> Path:
-    """BEV video (mp4, GIF fallback); returns the path written."""
+    """BEV video (WebM; mp4, then GIF fallback); returns the path written."""
     return video.write_video(frames, out_path, fps=fps)

@@ -3,12 +3,16 @@
 Frames are dicts ``{"bev": (8, 96, 96) uint8, "command": int, "speed": float [m/s],
 "path": (20, 2) ego-frame waypoints [m] or None, "t": float [s]}``. Ego frame -> pixel:
 row = 84 - x / 0.5, col = 48 - y / 0.5 (rows up = forward), then scaled with the image.
-Written as mp4 (cv2 ``mp4v``); when that writer fails, as a GIF (Pillow).
+Written as WebM (VP8, cv2 ``VP80``), which browsers play in the HTML report's ``<video>``
+(Chromium rejects MPEG-4 Part 2 ``mp4v``); when no VP8 encoder is available, as mp4 (``mp4v``,
+plays in desktop players), and when that fails too, as a GIF (Pillow).
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import contextlib
+import os
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -90,11 +94,34 @@ def compose_frame(frame: dict, scale: int = 3) -> np.ndarray:
     return np.concatenate([img, banner], axis=0)
 
 
-def _write_mp4(images: list[np.ndarray], out: Path, fps: float) -> bool:
+#: (fourcc, suffix) tried in order: browser-playable VP8 WebM first, then mp4v mp4.
+CONTAINERS: tuple[tuple[str, str], ...] = (("VP80", ".webm"), ("mp4v", ".mp4"))
+
+
+@contextlib.contextmanager
+def _stderr_silenced() -> Iterator[None]:
+    """FFmpeg's writer prints a harmless 'tag VP80 is not supported ... fallback' line to fd 2
+    on every WebM open; hide it so failure videos do not flood the run's console."""
+    try:
+        saved = os.dup(2)
+    except OSError:
+        yield
+        return
+    try:
+        with open(os.devnull, "wb") as null:
+            os.dup2(null.fileno(), 2)
+            yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
+def _write_cv2(images: list[np.ndarray], out: Path, fourcc: str, fps: float) -> bool:
     import cv2
 
     h, w = images[0].shape[:2]
-    writer = cv2.VideoWriter(str(out), cv2.VideoWriter_fourcc(*"mp4v"), float(fps), (w, h))
+    with _stderr_silenced():
+        writer = cv2.VideoWriter(str(out), cv2.VideoWriter_fourcc(*fourcc), float(fps), (w, h))
     if not writer.isOpened():
         return False
     try:
@@ -102,7 +129,10 @@ def _write_mp4(images: list[np.ndarray], out: Path, fps: float) -> bool:
             writer.write(cv2.cvtColor(im, cv2.COLOR_RGB2BGR))
     finally:
         writer.release()
-    return out.is_file() and out.stat().st_size > 0  # (decoding it back doubled the cost)
+    if out.is_file() and out.stat().st_size > 0:  # (decoding it back doubled the cost)
+        return True
+    out.unlink(missing_ok=True)  # the next container must not sit beside an empty file
+    return False
 
 
 def _write_gif(images: list[np.ndarray], out: Path, fps: float) -> None:
@@ -113,7 +143,8 @@ def _write_gif(images: list[np.ndarray], out: Path, fps: float) -> None:
 
 
 def write_video(frames: Sequence[dict], out_path, fps: float = 20.0, scale: int = 3) -> Path:
-    """Write the frames as mp4 (GIF fallback, same stem); returns the path actually written."""
+    """Write the frames as WebM (mp4, then GIF fallback; same stem, the suffix given is
+    replaced unless it is ``.gif``); returns the path actually written."""
     if len(frames) == 0:
         raise MetricInputError("expected at least one frame, got 0")
     if not fps > 0:
@@ -121,8 +152,10 @@ def write_video(frames: Sequence[dict], out_path, fps: float = 20.0, scale: int 
     images = [compose_frame(f, scale) for f in frames]
     out = Path(out_path)
     out.parent.mkdir(parents=True, exist_ok=True)
-    if out.suffix.lower() != ".gif" and _write_mp4(images, out.with_suffix(".mp4"), fps):
-        return out.with_suffix(".mp4")
+    if out.suffix.lower() != ".gif":
+        for fourcc, suffix in CONTAINERS:
+            if _write_cv2(images, out.with_suffix(suffix), fourcc, fps):
+                return out.with_suffix(suffix)
     gif = out.with_suffix(".gif")
     _write_gif(images, gif, fps)
     return gif
