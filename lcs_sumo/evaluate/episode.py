@@ -256,15 +256,26 @@ class Episode:
                                                       self.step_index))
         return self.observation
 
-    def step(self, waypoints: Waypoints | None = None) -> Snapshot:
+    def step(self, waypoints: Waypoints | None = None,
+             control: tuple[float, float] | None = None) -> Snapshot:
         """Run one step (see class doc) and return the new snapshot. ``waypoints`` act
-        instead of the driver on a decision step (required when there is no driver)."""
+        instead of the driver on a decision step (required when there is no driver);
+        ``control`` = (front-wheel angle target [rad], acceleration [m/s^2]) replaces act
+        and the tracker on any step: the controller's motion model applies it directly
+        (``waypoints`` is then None and ``on_decision`` does not run)."""
         if self.done or self.snapshot is None:
             raise ValueError("expected a started, unfinished episode (call start())")
+        if control is not None and waypoints is not None:
+            raise ValueError("expected waypoints or control, got both")
         c = self.config
         with _sumo_errors():
             obs = self.observe()
             ego = self.snapshot.ego
+            if control is not None:
+                self.waypoints = None
+                new_ego = self.controller.motion.step(ego, float(control[0]),
+                                                      float(control[1]), c.dt_s)
+                return self._finish_step(ego, new_ego, (new_ego.speed_mps - ego.speed_mps) / c.dt_s)
             if obs is not None:  # 1. act
                 if waypoints is None:
                     if self.driver is None:
@@ -282,9 +293,14 @@ class Episode:
                 waypoints = _reframe(self._decided, self._decided_at, ego)
             self.waypoints = waypoints
             new_ego, accel = self.controller.step(ego, waypoints, c.dt_s)  # 2. control
-            for cb in self.callbacks:
-                other = cb.on_control(self, new_ego)
-                new_ego = new_ego if other is None else other
+            return self._finish_step(ego, new_ego, accel)
+
+    def _finish_step(self, ego: EgoState, new_ego: EgoState, accel: float) -> Snapshot:
+        """Steps 2 (``on_control``) to 5 of :meth:`step` for the controlled state ``new_ego``."""
+        for cb in self.callbacks:
+            other = cb.on_control(self, new_ego)
+            new_ego = new_ego if other is None else other
+        with _sumo_errors():
             snap = self.world.step(new_ego)  # 3. simulate and observe
             reason = self.monitor.update(snap)  # 4. score
             self._record(ego, new_ego, accel, snap)
