@@ -162,7 +162,8 @@ def test_video_frame_composition_and_file(tmp_path):
     assert tuple(img[0, 0]) == (0, 0, 0) and tuple(img[0, 100]) == video.CHANNEL_RGB[0]
     out = video.write_video(bev_frames(), tmp_path / "ep.mp4")
     assert out.stat().st_size > 0
-    if out.suffix == ".mp4":
+    assert out.suffix in (".webm", ".mp4", ".gif")  # VP8 WebM first: Chromium plays it
+    if out.suffix != ".gif":
         assert video.video_frame_count(out) == 12
     with pytest.raises(Exception, match="expected a BEV"):
         video.compose_frame({"bev": np.zeros((7, 96, 96), np.uint8)})

@@ -5,7 +5,7 @@ Layout of a run folder ``OUT``::
     records/<task_id>.json   one record per finished task (written last, atomically)
     traces/<task_id>.npz     the per-step trace (written before its record)
     logs/<task_id>.log       traceback of a crashed task
-    videos/<task_id>.mp4, plots/trajectories/<task_id>.png   for failed routes
+    videos/<task_id>.webm (.mp4/.gif where VP8 is missing), plots/trajectories/<task_id>.png  failed routes
 
 Every file is written to a temporary name in the same folder and moved into place with
 ``os.replace``, so a crash or kill leaves either the old file, the new file or a stray
