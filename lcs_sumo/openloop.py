@@ -68,7 +68,7 @@ def main(argv: list[str] | None = None) -> int:
     from lcs_sumo.policy.centroid_table import CentroidTable
     from lcs_sumo.policy.checkpoint import load_checkpoint
     from lcs_sumo.policy.data import load_expert_data, split_indices
-    from lcs_sumo.policy.policy_driver import default_checkpoints
+    from lcs_sumo.policy.shipped import default_checkpoints
     from lcs_sumo.policy.openloop_metrics import openloop_metrics, predict_all
     from lcs_sumo.steering.registry import SteeringRegistry
 

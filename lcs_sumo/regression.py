@@ -62,7 +62,7 @@ def run_suite(pinned: list[str], out_dir: Path, workers: int = 2) -> dict[str, d
 
     from lcs_sumo.evaluate.runner import RunConfig, run_tasks
     from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
-    from lcs_sumo.policy.policy_driver import default_checkpoints
+    from lcs_sumo.policy.shipped import default_checkpoints
     from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.steering.spec import resolve_steering
 

@@ -136,7 +136,7 @@ def resolve_policies(args: argparse.Namespace, policy_registry: Any,
     The shipped model gives one spec per training seed (or ``--ckpt`` / ``default:PATH``, seed
     label 0); any other policy one spec, seed label 0.
     """
-    from lcs_sumo.policy.policy_driver import BACKENDS
+    from lcs_sumo.policy.backends import BACKENDS
 
     backend = BACKENDS.check(args.backend)
     specs: list[PolicySpec] = []
@@ -167,7 +167,7 @@ def _shipped_specs(args: argparse.Namespace, ckpt_arg: str | None) -> list[Polic
         if args.table:
             raise LcsError("expected --table only together with --ckpt")
         wanted = None if args.seeds is None else _int_list(args.seeds, "--seeds")
-        from lcs_sumo.policy.policy_driver import default_checkpoints
+        from lcs_sumo.policy.shipped import default_checkpoints
 
         shipped = {int(s): PolicySpec(int(s), str(c), str(t)) for s, c, t in default_checkpoints()}
         if not shipped:
@@ -227,7 +227,7 @@ def validate_policies(policies: list[PolicySpec], variants: list[SteeringSpec],
     import torch
 
     from lcs_sumo.policy.base import Policy
-    from lcs_sumo.policy.registry import build_driver
+    from lcs_sumo.steering.steered_driver import build_driver
 
     # the parent forks workers later: no intra-op thread pools here; forked workers inherit
     # these caps (1 thread each: 2 workers on 2 cores, no oversubscription)

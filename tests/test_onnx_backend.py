@@ -8,7 +8,8 @@ import torch
 
 from lcs_sumo.core.errors import UnknownNameError
 from lcs_sumo.policy import onnx_backend
-from lcs_sumo.policy.policy_driver import backend_name, load_policy, wrap_model
+from lcs_sumo.policy.backends import backend_name, wrap_model
+from lcs_sumo.steering.steered_driver import load_policy
 from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
 from lcs_sumo.policy.traced import TracedPolicy
 
@@ -84,7 +85,7 @@ def test_wrap_model_backends_and_unknown_name():
 def test_shipped_policy_loads_on_onnxruntime_and_counts_passes():
     from lcs_sumo.core.commands import Command
     from lcs_sumo.core.driving import Observation
-    from lcs_sumo.policy.policy_driver import default_checkpoints
+    from lcs_sumo.policy.shipped import default_checkpoints
 
     found = default_checkpoints(existing_only=True)
     if not found:

@@ -13,7 +13,7 @@ import torch
 from lcs_sumo.core.commands import Command
 from lcs_sumo.core.driving import Observation
 from lcs_sumo.policy.centroid_table import CentroidTable
-from lcs_sumo.policy.policy_driver import PolicyDriver
+from lcs_sumo.steering.steered_driver import PolicyDriver
 from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
 from lcs_sumo.steering.checker import check_variant
 from lcs_sumo.steering.registry import SteeringRegistry, format_steering_list
@@ -132,7 +132,7 @@ def test_plugin_spec_carried_through_a_real_run(tmp_path, monkeypatch):
     plugin variant from the task's spec; the record and results carry beta."""
     import pandas as pd
 
-    from lcs_sumo.policy.policy_driver import default_checkpoints
+    from lcs_sumo.policy.shipped import default_checkpoints
     from lcs_sumo.run import main
 
     if not default_checkpoints(existing_only=True):
@@ -140,7 +140,7 @@ def test_plugin_spec_carried_through_a_real_run(tmp_path, monkeypatch):
     (tmp_path / "plugin").mkdir()
     _install_plugin(tmp_path / "plugin", monkeypatch)
     out = tmp_path / "run"
-    assert main(["--routes", "smoke", "--steering", "demo_blend:beta=0.25", "--seeds", "0",
+    assert main(["--routes", "smoke", "--steering", "demo_blend:beta=0.25", "--seeds", "0", "--policy", "default",
                  "--limit", "1", "--no-media", "--executor", "sequential", "--no-progress",
                  "--no-report", "--out", str(out)]) == 0
     df = pd.read_csv(out / "results.csv")

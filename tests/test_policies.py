@@ -17,7 +17,7 @@ import torch
 from lcs_sumo.core.errors import PolicyCheckError, PolicyError, UnknownNameError
 from lcs_sumo.policy.base import ActionPolicy, Policy
 from lcs_sumo.policy.checker import check_policy
-from lcs_sumo.policy.policy_driver import default_checkpoints
+from lcs_sumo.policy.shipped import default_checkpoints
 from lcs_sumo.policy.registry import PolicyRegistry, check_compatible
 from lcs_sumo.steering.registry import SteeringRegistry
 

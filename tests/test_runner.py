@@ -267,12 +267,15 @@ def test_ctrl_c_keeps_records_and_writes_partial_results_flagged_incomplete(tmp_
 def test_worker_loads_each_policy_once_across_route_cycles(monkeypatch, tmp_path):
     """Tasks come route by route through every (variant, seed): the default job's 12 pairs
     must each load once per worker, not once per task (a small FIFO cache thrashed)."""
-    import lcs_sumo.policy.policy_driver as policy_driver
+    from types import SimpleNamespace
+
+    import lcs_sumo.steering.steered_driver as steered_driver
     from lcs_sumo.evaluate.tasks import EpisodeWorker
 
     loads = []
-    monkeypatch.setattr(policy_driver, "load_policy",
-                        lambda ck, tb, name, reg, backend="auto", **kw: loads.append((ck, name)) or object())
+    monkeypatch.setattr(steered_driver, "load_policy",
+                        lambda ck, tb, name, reg, backend="auto", **kw:
+                        loads.append((ck, name)) or SimpleNamespace(info={}))
     variants = [("none", {}), ("cfg_action", {"w": 3.0}), ("cfg_latent", {"w": 3.0}),
                 ("lcs", {"gamma": 0.1})]
     policies = [PolicySpec(s, f"m{s}.pt", f"c{s}.pt") for s in range(3)]

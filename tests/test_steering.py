@@ -16,7 +16,8 @@ from lcs_sumo.core.commands import Command
 from lcs_sumo.core.errors import CheckpointError, SteeringError, UnknownNameError
 from lcs_sumo.core.driving import Observation, Waypoints
 from lcs_sumo.policy.centroid_table import CentroidTable, compute_centroids
-from lcs_sumo.policy.policy_driver import ObservationError, PolicyDriver, load_policy
+from lcs_sumo.core.errors import ObservationError
+from lcs_sumo.steering.steered_driver import PolicyDriver, load_policy
 from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
 from lcs_sumo.steering.base import Param
 from lcs_sumo.steering.checker import VariantCheckError, check_variant
@@ -347,7 +348,7 @@ def test_openloop_and_latents_cli(tmp_path):
 
 def test_measure_latency_interleaved_and_restores_threads(reg):
     from lcs_sumo.core.driving import Driver
-    from lcs_sumo.policy.latency import latency_ratios, measure_latency
+    from lcs_sumo.steering.latency import latency_ratios, measure_latency
 
     m = DrivingPolicy(PolicyConfig(hidden=16, n_heads=2)).eval()
     assert isinstance(PolicyDriver(m, reg.create("none")), Driver)

@@ -24,7 +24,7 @@ def _default_policy() -> tuple[list, Any, Any]:
     from lcs_sumo.evaluate.tasks import PolicySpec
     from lcs_sumo.policy.centroid_table import CentroidTable
     from lcs_sumo.policy.checkpoint import load_checkpoint
-    from lcs_sumo.policy.policy_driver import default_checkpoints
+    from lcs_sumo.policy.shipped import default_checkpoints
 
     found = default_checkpoints(existing_only=True)
     if not found:
@@ -39,8 +39,8 @@ def _default_policy() -> tuple[list, Any, Any]:
 
 def _latency(model: Any, table: Any, n: int, backend: str) -> dict[str, Any]:
     """Per-variant decision latency on ``backend`` (wrapped as load_policy wraps it)."""
-    from lcs_sumo.policy.policy_driver import wrap_model
-    from lcs_sumo.policy.latency import latency_ratios, measure_latency
+    from lcs_sumo.policy.backends import wrap_model
+    from lcs_sumo.steering.latency import latency_ratios, measure_latency
     from lcs_sumo.steering.registry import SteeringRegistry
 
     reg = SteeringRegistry()

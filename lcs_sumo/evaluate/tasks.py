@@ -25,7 +25,7 @@ class PolicySpec:
     """Who drives: the policy's registry name (lcs_sumo.policy.registry; ``default`` is the
     shipped model, ``expert`` the privileged driver), its training seed label, checkpoint
     and centroid table ('' when it has none), and the runtime that executes it (a name in
-    lcs_sumo.policy.policy_driver.BACKENDS)."""
+    lcs_sumo.policy.backends.BACKENDS)."""
 
     seed: int
     ckpt: str
@@ -225,7 +225,7 @@ class EpisodeWorker:
     def driver(self, task: EvalTask) -> Any:
         """The driver for (policy, steering spec), loaded once per worker; the variant is
         rebuilt from the spec's parameters."""
-        from lcs_sumo.policy.registry import build_driver
+        from lcs_sumo.steering.steered_driver import build_driver
         from lcs_sumo.steering.registry import SteeringRegistry
 
         key = (task.policy, task.steering)

@@ -5,8 +5,8 @@ shipped model, and ``expert``, the privileged driver, are registered by this pac
 ``"module:Class"`` string for an unregistered class. A registered object is either a
 :class:`~lcs_sumo.policy.base.Policy` subclass (learned: driven through a steering variant)
 or a privileged driver class with ``learned = False`` (reads the world; steering does not
-apply). :func:`build_driver` turns a policy choice and a steering spec into the episode's
-driver, and checks first that the two fit together.
+apply). :func:`lcs_sumo.steering.steered_driver.build_driver` turns a policy choice and a steering
+spec into the episode's driver; :func:`check_compatible` checks first that the two fit.
 """
 
 from __future__ import annotations
@@ -74,41 +74,6 @@ def check_compatible(name: str, cls: Any, variant_cls: Any) -> None:
     if want != have:
         raise PolicyError(f"policy '{name}' reads '{want.describe()}' {want.bev_channels}, the "
                           f"harness renders '{have.describe()}' {have.bev_channels}")
-
-
-def build_driver(policy_name: str, checkpoint: str | None, table: str | None, backend: str,
-                 steering: Any, steering_registry: Any, registry: PolicyRegistry | None = None
-                 ) -> Any:
-    """The episode's driver: a PolicyDriver (learned policy + steering variant, warmed up)
-    or the privileged driver itself."""
-    from lcs_sumo.policy.policy_driver import PolicyDriver
-    from lcs_sumo.policy.shipped import ShippedPolicy
-
-    registry = registry or PolicyRegistry()
-    cls = registry.get(policy_name)
-    check_compatible(policy_name, cls, steering_registry.get(steering.name))
-    if not issubclass(cls, Policy):
-        return cls()
-    if issubclass(cls, ShippedPolicy):  # the runtime wrapper drives directly (no extra hop)
-        from lcs_sumo.policy.policy_driver import load_policy
-
-        if not checkpoint:
-            raise PolicyError("expected a checkpoint for the default policy "
-                              "(--policy default:PATH or --ckpt PATH), got none")
-        driver = load_policy(checkpoint, table or None, steering.name, steering_registry,
-                             backend=backend, **steering.params_dict)
-        driver.info = {"policy": policy_name, **driver.info}
-        return driver
-    if table:
-        raise PolicyError(f"policy '{policy_name}' brings its own centroid table, got "
-                          f"--table '{table}'")
-    policy = cls.load(checkpoint, backend=backend)
-    variant = steering_registry.create(steering.name, **steering.params_dict)
-    info = {"policy": policy_name, **policy.describe()}
-    driver = PolicyDriver(policy.eval(), variant, policy.centroid_table(), info=info,
-                          bev_shape=cls.observation_spec().bev_shape)
-    driver.warmup()
-    return driver
 
 
 def format_policy_list(registry: PolicyRegistry) -> str:

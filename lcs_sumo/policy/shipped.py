@@ -10,6 +10,8 @@ import torch
 
 from lcs_sumo.policy.base import Policy
 
+DEFAULT_SEEDS = (0, 1, 2)
+
 
 class ShippedPolicy(Policy):
     """A ``weights_only`` DrivingPolicy checkpoint + the centroid table next to it.
@@ -21,7 +23,7 @@ class ShippedPolicy(Policy):
     name = "default"
 
     def __init__(self, model: Any, table: Any = None, info: dict[str, Any] | None = None):
-        self._model = model  # a backend wrapper with encode/decode (policy_driver.BACKENDS)
+        self._model = model  # a backend wrapper with encode/decode (policy.backends.BACKENDS)
         self._table = table
         self._info = dict(info or {})
 
@@ -31,7 +33,7 @@ class ShippedPolicy(Policy):
         from lcs_sumo.core.errors import CheckpointError
         from lcs_sumo.policy.centroid_table import CentroidTable
         from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint
-        from lcs_sumo.policy.policy_driver import backend_name, wrap_model
+        from lcs_sumo.policy.backends import backend_name, wrap_model
 
         if not checkpoint:
             raise CheckpointError("expected a checkpoint path for the default policy "
@@ -73,3 +75,16 @@ class ShippedPolicy(Policy):
     def eval(self) -> "ShippedPolicy":
         self._model.eval()
         return self
+
+
+def default_checkpoints(existing_only: bool = False) -> list[tuple[int, Path, Path]]:
+    """(seed, model.pt, centroids.pt) under models/default/seed{0,1,2}/."""
+    from lcs_sumo.paths import models_dir
+
+    rows = []
+    for seed in DEFAULT_SEEDS:
+        d = models_dir() / "default" / f"seed{seed}"
+        ck, tb = d / "model.pt", d / "centroids.pt"
+        if not existing_only or (ck.is_file() and tb.is_file()):
+            rows.append((seed, ck, tb))
+    return rows

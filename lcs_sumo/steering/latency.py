@@ -15,7 +15,7 @@ import torch
 
 from lcs_sumo.core.commands import COMMANDS
 from lcs_sumo.core.driving import Observation
-from lcs_sumo.policy.policy_driver import PolicyDriver
+from lcs_sumo.steering.steered_driver import PolicyDriver
 from lcs_sumo.steering.base import SteeringVariant
 
 RATIOS = (("lcs", "none"), ("cfg_action", "none"), ("cfg_latent", "none"),

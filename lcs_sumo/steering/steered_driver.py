@@ -1,4 +1,6 @@
-"""PolicyDriver: a trained policy + a steering variant behind the episode loop's Driver.
+"""PolicyDriver: a policy + a steering variant behind the episode loop's Driver.
+
+It sits above both the policy and the steering layer: it composes them.
 
 Each ``act`` converts the observation to tensors, runs ``variant.predict`` under
 ``torch.inference_mode`` and returns ego-frame Waypoints (float32) [m]. It appends the
@@ -16,22 +18,12 @@ from typing import Any
 import numpy as np
 import torch
 
-from lcs_sumo.core.errors import CheckpointError, LcsError, ObservationError
 from lcs_sumo.core.driving import Observation, Waypoints
-from lcs_sumo.core.registry import Registry
+from lcs_sumo.core.errors import CheckpointError, ObservationError, PolicyError
 from lcs_sumo.steering.base import SteeringVariant
 from lcs_sumo.steering.checker import EncoderCounter
 
 BEV_SHAPE = (8, 96, 96)
-DEFAULT_SEEDS = (0, 1, 2)
-#: How the network runs: name -> wrapper factory ``f(model) -> encode/decode module``;
-#: "auto" is ONNX Runtime when installed, else TorchScript.
-BACKENDS = Registry("model backend", {
-    "auto": f"{__name__}:auto_backend",
-    "onnxruntime": f"{__name__}:onnxruntime_backend",
-    "torchscript": "lcs_sumo.policy.traced:TracedPolicy",
-    "eager": f"{__name__}:eager_backend",
-})
 
 
 class PolicyDriver:
@@ -96,42 +88,6 @@ class PolicyDriver:
         return {"steering": self.variant.config, **self.info}
 
 
-def onnxruntime_backend(model: torch.nn.Module) -> Any:
-    """ONNX Runtime (lcs_sumo.policy.onnx_backend); a one-line LcsError when not installed."""
-    from lcs_sumo.policy import onnx_backend
-
-    if not onnx_backend.available():
-        raise LcsError("expected onnxruntime and onnx for --backend onnxruntime, got them "
-                       "missing (pip install -e .)")
-    return onnx_backend.OrtPolicy(model)
-
-
-def auto_backend(model: torch.nn.Module) -> Any:
-    """ONNX Runtime when installed, else TorchScript."""
-    from lcs_sumo.policy import onnx_backend
-
-    name = "onnxruntime" if onnx_backend.available() else "torchscript"
-    return BACKENDS.get(name)(model)
-
-
-def eager_backend(model: torch.nn.Module) -> torch.nn.Module:
-    """The module itself, in eval mode."""
-    return model.eval()
-
-
-def wrap_model(model: torch.nn.Module, backend: str = "auto") -> Any:
-    """The module behind ``backend`` (a BACKENDS name); all keep DrivingPolicy's
-    encode/decode."""
-    return BACKENDS.get(backend)(model)
-
-
-def backend_name(model: Any) -> str:
-    """Which runtime a wrapped model uses ("onnxruntime", "torchscript" or "eager")."""
-    from lcs_sumo.policy.traced import TracedPolicy
-
-    return getattr(model, "backend", "torchscript" if isinstance(model, TracedPolicy) else "eager")
-
-
 def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_name: str,
                 registry: Any = None, backend: str = "auto", **params: Any) -> PolicyDriver:
     """Checkpoint + centroid table (verified to belong to it) + variant -> PolicyDriver.
@@ -154,14 +110,35 @@ def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_na
     return driver
 
 
-def default_checkpoints(existing_only: bool = False) -> list[tuple[int, Path, Path]]:
-    """(seed, model.pt, centroids.pt) under models/default/seed{0,1,2}/."""
-    from lcs_sumo.paths import models_dir
+def build_driver(policy_name: str, checkpoint: str | None, table: str | None, backend: str,
+                 steering: Any, steering_registry: Any, registry: Any = None
+                 ) -> Any:
+    """The episode's driver: a PolicyDriver (learned policy + steering variant, warmed up)
+    or the privileged driver itself."""
+    from lcs_sumo.policy.base import Policy
+    from lcs_sumo.policy.registry import PolicyRegistry, check_compatible
+    from lcs_sumo.policy.shipped import ShippedPolicy
 
-    rows = []
-    for seed in DEFAULT_SEEDS:
-        d = models_dir() / "default" / f"seed{seed}"
-        ck, tb = d / "model.pt", d / "centroids.pt"
-        if not existing_only or (ck.is_file() and tb.is_file()):
-            rows.append((seed, ck, tb))
-    return rows
+    registry = registry or PolicyRegistry()
+    cls = registry.get(policy_name)
+    check_compatible(policy_name, cls, steering_registry.get(steering.name))
+    if not issubclass(cls, Policy):
+        return cls()
+    if issubclass(cls, ShippedPolicy):  # the runtime wrapper drives directly (no extra hop)
+        if not checkpoint:
+            raise PolicyError("expected a checkpoint for the default policy "
+                              "(--policy default:PATH or --ckpt PATH), got none")
+        driver = load_policy(checkpoint, table or None, steering.name, steering_registry,
+                             backend=backend, **steering.params_dict)
+        driver.info = {"policy": policy_name, **driver.info}
+        return driver
+    if table:
+        raise PolicyError(f"policy '{policy_name}' brings its own centroid table, got "
+                          f"--table '{table}'")
+    policy = cls.load(checkpoint, backend=backend)
+    variant = steering_registry.create(steering.name, **steering.params_dict)
+    info = {"policy": policy_name, **policy.describe()}
+    driver = PolicyDriver(policy.eval(), variant, policy.centroid_table(), info=info,
+                          bev_shape=cls.observation_spec().bev_shape)
+    driver.warmup()
+    return driver
