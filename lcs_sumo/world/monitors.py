@@ -6,8 +6,8 @@ a sidewalk / off every lane), red lights (the signal of the movement made, judge
 junction that ends the entry lane), wrong-way driving (heading against the matched lane),
 route deviation (distance from the route, share driven far from it, a wrong exit road after
 a junction), agent blocked, time cap, distance outside route lanes (junction areas of the
-route count as on it), route completion and command outcomes. docs/ARCHITECTURE.md
-("Judging rules") lists each rule with the Bench2Drive/CARLA rule it follows.
+route count as on it), route completion and command outcomes. docs/METRICS.md lists each
+rule with the Bench2Drive/CARLA rule it follows.
 """
 
 from __future__ import annotations
