@@ -11,6 +11,7 @@ from abc import ABC, abstractmethod
 import numpy as np
 
 from lcs_sumo.core.snapshot import EgoState
+from lcs_sumo.core.vehicle import VehicleSpec
 
 
 class AbstractTracker(ABC):
@@ -33,3 +34,8 @@ class AbstractMotionModel(ABC):
     def step(self, state: EgoState, steer_rad: float, accel_mps2: float,
              dt_s: float) -> EgoState:
         """Advance the state by dt_s."""
+
+    @property
+    @abstractmethod
+    def vehicle(self) -> VehicleSpec:
+        """The car it moves (the world gives SUMO the same box)."""

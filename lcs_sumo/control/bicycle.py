@@ -59,6 +59,10 @@ class KinematicBicycle(AbstractMotionModel):
     def __init__(self, config: BicycleConfig | None = None):
         self.config = config or BicycleConfig()
 
+    @property
+    def vehicle(self) -> VehicleSpec:
+        return self.config.vehicle
+
     def step(self, state: EgoState, steer_rad: float, accel_mps2: float, dt_s: float) -> EgoState:
         """Advance ``state`` by ``dt_s`` [s] under a steer [rad] and acceleration [m/s^2]."""
         c = self.config

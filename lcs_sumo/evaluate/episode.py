@@ -96,8 +96,7 @@ def _default_controller() -> Any:
 def _world_config(controller: Any, config: EpisodeConfig) -> Any:
     from lcs_sumo.world.session import WorldConfig
 
-    wheelbase = getattr(getattr(getattr(controller, "motion", None), "config", None), "wheelbase_m", 2.7)
-    return WorldConfig(step_length_s=config.dt_s, wheelbase_m=float(wheelbase),
+    return WorldConfig(step_length_s=config.dt_s, vehicle=controller.motion.vehicle,
                        density=config.density, pedestrians=config.pedestrians,
                        scenarios=config.scenarios)
 
@@ -192,8 +191,7 @@ class Episode:
             self.snapshot = snap = self.world.reset()
             self.monitor = EpisodeMonitor(self.plan, self.world.static, self.world.libsumo, c.dt_s,
                                           MonitorConfig(time_cap_s=c.time_cap_s), t0_s=snap.time_s)
-            if hasattr(self.controller, "reset"):
-                self.controller.reset()
+            self.controller.reset()
             if self.driver is not None:
                 self.driver.reset(self.route)
             self._cap_steps = int(math.ceil(self.monitor.time_cap_s / c.dt_s)) + 2

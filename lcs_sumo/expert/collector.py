@@ -136,13 +136,13 @@ def _on_road(static: Any, ego: Any, wc: Any, margin_m: float = 0.2,
     after ahead_s [s] of straight motion (a heading error must not aim it off the road)."""
     from lcs_sumo.world.collision import box_corners
 
-    d = wc.wheelbase_m + wc.front_overhang_m - 0.5 * wc.ego_length_m
+    d = wc.vehicle.rear_to_centre_m
     c, s = math.cos(ego.yaw_rad), math.sin(ego.yaw_rad)
     pts = []
     for t_s in ahead_s:
         fwd = d + ego.speed_mps * t_s
         pts.append(box_corners(ego.x_m + fwd * c, ego.y_m + fwd * s, ego.yaw_rad,
-                               wc.ego_length_m + 2 * margin_m, wc.ego_width_m + 2 * margin_m))
+                               wc.vehicle.length_m + 2 * margin_m, wc.vehicle.width_m + 2 * margin_m))
     return bool(np.all(static.drivable.lookup(np.concatenate(pts).astype(np.float64))))
 
 
@@ -210,7 +210,7 @@ class CollisionStop(EpisodeCallback):
 
     def on_episode_start(self, ep: Episode) -> None:
         wc = ep.world.config
-        self._rear_to_centre_m = wc.wheelbase_m + wc.front_overhang_m - 0.5 * wc.ego_length_m
+        self._rear_to_centre_m = wc.vehicle.rear_to_centre_m
         self.collision = ""
 
     def on_step_end(self, ep: Episode, snapshot: Snapshot, reason: str | None) -> None:

@@ -19,6 +19,7 @@ import numpy as np
 from lcs_sumo.core.errors import LcsError, SimulationError
 from lcs_sumo.core.projection import RouteProjector
 from lcs_sumo.core.snapshot import Actors, EgoState, RouteProgress, Snapshot, StopLine
+from lcs_sumo.core.vehicle import EGO_VEHICLE, VehicleSpec
 from lcs_sumo.world.static import StaticNet, build_static
 
 EGO_ID = "ego"
@@ -30,18 +31,15 @@ SCENARIO_ID_PREFIX = "scn_"
 class WorldConfig:
     """Simulation and ego parameters.
 
-    Ego geometry [m] must match the motion model's wheelbase; the reference point is the rear
-    axle and SUMO gets the front bumper (rear + wheelbase + front_overhang along the heading).
+    vehicle: the ego's dimensions (the motion model's VehicleSpec); the reference point is the
+    rear axle and SUMO gets the front bumper (``vehicle.rear_to_front_m`` along the heading).
     start_offset_m: route progress [m] of the ego's rear axle at reset. actor_radius_m: actors
     within this box half-size [m] of the ego front appear in snapshots. density: override of
     route.density ('none' disables background traffic).
     """
 
     step_length_s: float = 0.05
-    ego_length_m: float = 4.6
-    ego_width_m: float = 1.9
-    wheelbase_m: float = 2.7
-    front_overhang_m: float = 0.95
+    vehicle: VehicleSpec = EGO_VEHICLE
     start_offset_m: float = 3.0
     initial_speed_mps: float = 0.0
     actor_radius_m: float = 60.0
@@ -54,15 +52,16 @@ class WorldConfig:
     sumo_binary: str | None = None
 
     def __post_init__(self) -> None:
-        for name in ("step_length_s", "ego_length_m", "ego_width_m", "wheelbase_m",
-                     "actor_radius_m", "match_threshold_m"):
+        if not isinstance(self.vehicle, VehicleSpec):
+            raise ValueError(f"expected a VehicleSpec, got {type(self.vehicle).__name__}")
+        for name in ("step_length_s", "actor_radius_m", "match_threshold_m"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
                 raise ValueError(f"expected {name} > 0, got {v!r}")
 
     @property
     def rear_to_front_m(self) -> float:
-        return self.wheelbase_m + self.front_overhang_m
+        return self.vehicle.rear_to_front_m
 
 
 def sumo_binary() -> str:
@@ -200,8 +199,8 @@ class WorldSession:
         vt.copy("DEFAULT_VEHTYPE", "ego")
         vt.setSpeedFactor("ego", 3.0)
         vt.setSpeedDeviation("ego", 0.0)
-        vt.setLength("ego", c.ego_length_m)
-        vt.setWidth("ego", c.ego_width_m)
+        vt.setLength("ego", c.vehicle.length_m)
+        vt.setWidth("ego", c.vehicle.width_m)
         vt.setMinGap("ego", 0.5)
         vt.setColor("ego", (255, 0, 0, 255))
 
@@ -240,7 +239,7 @@ class WorldSession:
         self._step += 1
         self._ego = ego
         # progress first: scenario triggers use it
-        l2 = c.rear_to_front_m - c.ego_length_m / 2.0
+        l2 = c.vehicle.rear_to_centre_m
         cx, cy = ego.x_m + l2 * math.cos(ego.yaw_rad), ego.y_m + l2 * math.sin(ego.yaw_rad)
         s, dist, self._seg = self.projector.project((cx, cy), self._seg)
         ids = ls.vehicle.getIDList()
@@ -257,7 +256,7 @@ class WorldSession:
         persons = self._persons(fx, fy)
         return Snapshot(
             time_s=ls.simulation.getTime(), step=self._step, ego=ego,
-            ego_length_m=c.ego_length_m, ego_width_m=c.ego_width_m, ego_lane_id=lane_id,
+            ego_length_m=c.vehicle.length_m, ego_width_m=c.vehicle.width_m, ego_lane_id=lane_id,
             ego_lane_pos_m=lane_pos, vehicles=vehicles, persons=persons,
             stop_lines=self._stop_lines(fx, fy), sumo_collisions=self._collisions(),
             progress=RouteProgress(s, dist, self._seg), ego_front_xy_m=(fx, fy),
