@@ -80,3 +80,7 @@ class PolicyError(LcsError, ValueError):
 
 class PolicyCheckError(LcsError):
     """A policy breaks the Policy contract (see lcs_sumo.policy.checker.check_policy)."""
+
+
+class UsageError(LcsError):
+    """Bad command-line arguments (a CLI's argparse error, as one line)."""

@@ -8,16 +8,12 @@ import sys
 from pathlib import Path
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.core.errors import LcsError
-
-
-class _ArgError(LcsError):
-    """Bad command-line arguments."""
+from lcs_sumo.core.errors import UsageError
 
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str):  # one line, exit 2, through main_guard
-        raise _ArgError(f"{self.prog}: {message}")
+        raise UsageError(f"{self.prog}: {message}")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -45,10 +41,10 @@ def main(argv: list[str] | None = None) -> int:
         from lcs_sumo.routes.suite import write_suite
 
         if args.n < 1:
-            raise _ArgError(f"expected --n >= 1, got {args.n}")
+            raise UsageError(f"expected --n >= 1, got {args.n}")
         net = Path(args.net)
         if not net.is_file():
-            raise _ArgError(f"expected an existing --net file, got '{args.net}'")
+            raise UsageError(f"expected an existing --net file, got '{args.net}'")
         try:
             from lcs_sumo.towns import list_towns, town_net_path
 
