@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.core.errors import UsageError
+from lcs_sumo.core.errors import LcsError, UsageError
 
 
 class _Parser(argparse.ArgumentParser):
