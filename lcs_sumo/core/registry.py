@@ -11,7 +11,7 @@ on ``get`` only, so listing or checking names imports nothing. A ``Registry`` is
 from __future__ import annotations
 
 import importlib
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from importlib import metadata
 from types import MappingProxyType
@@ -153,3 +153,21 @@ class EntryPointRegistry(Registry):
         """(name, distribution, version) of every known name, sorted by name."""
         found = self.plugins()
         return [(n, found[n].distribution, found[n].version) for n in sorted(found)]
+
+    def format_table(self, detail: Callable[[Any], str]) -> str:
+        """One line per name: name, distribution and version, then ``detail(object)``; an
+        entry that fails to load says why instead (a broken plugin hides no other)."""
+        rows = self.describe()
+        if not rows:
+            return f"(no {self.kind} found in entry-point group {self.group})"
+        width = max(len(n) for n, _, _ in rows)
+        origin = [f"{d} {v}".rstrip() for _, d, v in rows]
+        pad = max(len(o) for o in origin)
+        lines = []
+        for (name, _, _), where in zip(rows, origin):
+            try:
+                what = detail(self.get(name))
+            except Exception as exc:  # noqa: BLE001 - a plugin's own failure, in one line
+                what = f"(cannot load: {(str(exc).splitlines() or [''])[0]})"
+            lines.append(f"{name:<{width}}  {where:<{pad}}  {what}")
+        return "\n".join(lines)

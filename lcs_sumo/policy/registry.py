@@ -78,19 +78,10 @@ def check_compatible(name: str, cls: Any, variant_cls: Any) -> None:
 
 def format_policy_list(registry: PolicyRegistry) -> str:
     """One line per installed policy: name, distribution and version, observation."""
-    rows = registry.describe()
-    if not rows:
-        return f"(no policies found in entry-point group {registry.group})"
-    width = max(len(n) for n, _, _ in rows)
-    origin = [f"{d} {v}".rstrip() for _, d, v in rows]
-    pad = max(len(o) for o in origin)
-    lines = []
-    for (name, _, _), where in zip(rows, origin):
-        try:
-            cls = registry.get(name)
-            kind = "latent" if getattr(cls, "has_latent", False) else "no latent"
-            what = f"{observation_line(cls)}  ({kind if getattr(cls, 'learned', True) else 'privileged'})"
-        except Exception as exc:  # noqa: BLE001 - a broken plugin must not hide the others
-            what = f"(cannot load: {(str(exc).splitlines() or [''])[0]})"
-        lines.append(f"{name:<{width}}  {where:<{pad}}  {what}")
-    return "\n".join(lines)
+
+    def detail(cls: Any) -> str:
+        if not getattr(cls, "learned", True):
+            return f"{observation_line(cls)}  (privileged)"
+        return f"{observation_line(cls)}  ({'latent' if cls.has_latent else 'no latent'})"
+
+    return registry.format_table(detail)

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 from typing import Any
 
-from lcs_sumo.core.errors import LcsError
 from lcs_sumo.core.registry import EntryPointRegistry, import_target as _import_target
 from lcs_sumo.steering.base import SteeringError, SteeringVariant
 from lcs_sumo.steering.spec import format_value
@@ -54,17 +53,4 @@ def describe_parameters(cls: type[SteeringVariant]) -> str:
 def format_steering_list(registry: SteeringRegistry) -> str:
     """One line per installed variant: name, distribution and version, declared parameters
     (a variant that fails to load says why instead)."""
-    rows = registry.describe()
-    if not rows:
-        return f"(no steering variants found in entry-point group {registry.group})"
-    width = max(len(n) for n, _, _ in rows)
-    origin = [f"{d} {v}".rstrip() for _, d, v in rows]
-    pad = max(len(o) for o in origin)
-    lines = []
-    for (name, _, _), where in zip(rows, origin):
-        try:
-            params = describe_parameters(registry.get(name))
-        except LcsError as exc:
-            params = f"(cannot load: {exc})"
-        lines.append(f"{name:<{width}}  {where:<{pad}}  {params}")
-    return "\n".join(lines)
+    return registry.format_table(describe_parameters)
