@@ -152,7 +152,7 @@ def test_incomplete_run_and_escaped_text_through_the_cli(run_dir, tmp_path, caps
     from lcs_sumo.report.__main__ import main
 
     df = pd.read_csv(run_dir / "results.csv")
-    expected = df[list(aggregate.TASK_KEY)].copy()
+    expected = df[list(aggregate.TASK_KEY) + ["policy"]].copy()  # the expert's rows too
     part = df.iloc[1:].copy()
     part.loc[part.index[0], "scenario"] = '<b>cut&in</b> "x"'
     part.to_csv(tmp_path / "results.csv", index=False)

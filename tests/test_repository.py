@@ -147,7 +147,7 @@ def test_run_json_of_a_real_run_stores_repository_relative_paths(tmp_path):
     out = tmp_path / "run"
     suite = routes_dir() / "smoke.rou.xml"
     cmd = [sys.executable, "-m", "lcs_sumo.run", "--routes", str(suite), "--limit", "1",
-           "--seeds", "0", "--steering", "none", "--no-media", "--no-report", "--no-progress",
+           "--seeds", "0", "--policy", "default", "--steering", "none", "--no-media", "--no-report", "--no-progress",
            "--executor", "sequential", "--workers", "1", "--time-cap-s", "5", "--out", "run"]
     package_root = str(Path(lcs_sumo.__file__).resolve().parents[1])
     env = dict(os.environ, LCS_SUMO_ROOT=str(repo_root()), PYTHONPATH=os.pathsep.join(

@@ -73,9 +73,9 @@ class EvalTask:
             "route_id": r.route_id,
             "town": r.town,
             "scenario": r.scenario,
-            "density": getattr(r, "density", ""),
-            "route_seed": getattr(r, "seed", None),
-            "split": getattr(r, "split", ""),
+            "density": r.density,
+            "route_seed": r.seed,
+            "split": r.split,
             "policy": self.policy.name,
             "variant": self.variant,
             "params": self.params_dict,
@@ -159,7 +159,7 @@ def crashed_result(task: EvalTask, status: str) -> Any:
     return EpisodeResult(
         route_id=r.route_id, town=r.town, scenario=r.scenario, status=status, rc=0.0,
         route_length_m=0.0, distance_driven_m=0.0, distance_outside_lanes_m=0.0,
-        meta={"density": getattr(r, "density", ""), "seed": getattr(r, "seed", None)},
+        meta={"density": r.density, "seed": r.seed},
     )
 
 
@@ -171,8 +171,8 @@ def build_record(task: EvalTask, result: Any, extra: dict[str, Any] | None = Non
     row.update(
         task_id=task.task_id,
         policy=task.policy.name,
-        density=getattr(task.route, "density", ""),
-        route_seed=getattr(task.route, "seed", None),
+        density=task.route.density,
+        route_seed=task.route.seed,
         wall_time_s=float(result.wall_time_s),
         sim_time_s=float(result.sim_time_s),
         steps=int(result.steps),

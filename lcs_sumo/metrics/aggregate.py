@@ -85,6 +85,7 @@ def row_from_result(result: EpisodeResult, variant: str, seed: int, params: dict
 
 def _expected_frame(expected) -> pd.DataFrame:
     exp = pd.DataFrame(list(expected) if not isinstance(expected, pd.DataFrame) else expected)
+    exp = fold_policy(exp)  # a "policy" column names the rows as the results' are named
     if exp.empty:
         return pd.DataFrame(columns=list(TASK_KEY))
     if exp.columns.tolist() == [0, 1, 2]:
