@@ -89,3 +89,20 @@ def test_bad_checkpoints_raise_checkpoint_error(tmp_path):
     with pytest.raises(CheckpointError) as info:
         load_checkpoint(truncated)
     assert "\n" not in str(info.value)
+
+
+def test_any_garbage_file_is_a_one_line_checkpoint_error(tmp_path):
+    """Random bytes make torch's unpickler raise many kinds of error (IndexError, KeyError,
+    UnicodeDecodeError...); every one must become a CheckpointError naming the file."""
+    import random
+
+    from lcs_sumo.core.errors import CheckpointError
+    from lcs_sumo.policy.checkpoint import safe_torch_load
+
+    rng = random.Random(0)
+    for i in range(60):
+        path = tmp_path / f"garbage{i}.pt"
+        head = b"PK\x03\x04" if i % 2 else b"\x80\x02"  # zip or pickle magic, then noise
+        path.write_bytes(head + bytes(rng.randrange(256) for _ in range(rng.randrange(10, 3000))))
+        with pytest.raises(CheckpointError, match="not a readable checkpoint"):
+            safe_torch_load(path)

@@ -12,9 +12,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import pickle
 import warnings
-import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -58,8 +56,8 @@ def safe_torch_load(path: str | Path, what: str = "checkpoint") -> dict:
         with warnings.catch_warnings():  # torch warns on foreign pickles before refusing them
             warnings.simplefilter("ignore")
             obj = torch.load(path, map_location="cpu", weights_only=True)
-    except (RuntimeError, pickle.UnpicklingError, EOFError, zipfile.BadZipFile, OSError,
-            ValueError, AttributeError, TypeError) as exc:
+    except Exception as exc:  # noqa: BLE001 - garbage bytes raise any builtin error
+        # (weights_only never runs code from the file, so catching everything is safe)
         msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         if "Weights only load failed" in msg:
             msg = "holds objects that torch.load(weights_only=True) refuses"
