@@ -80,9 +80,10 @@ def test_registry_parses_names_checkpoints_and_module_targets():
     assert reg.parse("my_pkg.mod:Cls:ck.pt") == ("my_pkg.mod:Cls", "ck.pt")
     with pytest.raises(UnknownNameError, match="did you mean 'expert'"):
         reg.parse("exprt")
-    assert issubclass(reg.get("tests.test_policies:_WrongShape"), ActionPolicy)
+    # an unregistered class by module:attr (here the example plugin's, by its module path)
+    assert issubclass(reg.get("lcs_example_policy:LaneKeeper"), ActionPolicy)
     with pytest.raises(PolicyError, match="Policy subclass"):
-        reg.get("tests.test_policies:EXAMPLE")
+        reg.get("lcs_sumo.policy.registry:GROUP")  # a string, not a policy class
 
 
 def test_latent_variants_refuse_a_policy_without_latent():
