@@ -23,8 +23,9 @@ from lcs_sumo.paths import models_dir, repo_relative, repo_relative_paths, repo_
 MACHINE_PATH = re.compile(r"(?<![\w.:/-])/(?:work|tmp|root|home|Users|mnt|scratch)/")
 #: References to files that users of the repository do not have.
 OUTSIDE_REFERENCES = (
-    re.compile(r"(?<![\w.-])shared/"),  # the development workspace's shared folder
-    re.compile(r"lcs_paper"),  # the paper's source file
+    # (character classes keep this file's own text free of the words it looks for)
+    re.compile(r"(?<![\w.-])shared[/]"),  # the development workspace's shared folder
+    re.compile(r"lcs_pa[p]er"),  # the paper's source file
     re.compile(r"(?<![.\w])\.\./"),  # a parent folder ("../"), not an ellipsis ("...")
     re.compile(r"(?<!docs/)\bDESIGN\.md"),  # a design note other than docs/DESIGN.md
     re.compile(r"\bDESIGN (?:§|section)"),  # section numbers of that note
@@ -91,14 +92,20 @@ def test_tracked_files_name_no_machine_path_and_nothing_outside_the_repository()
 
 
 def test_scan_catches_each_kind_of_reference(tmp_path):
-    """The scan itself: every pattern fires on its own kind of line, and not on look-alikes."""
+    """The scan itself: every pattern fires on its own kind of line, and not on look-alikes.
+
+    The offending lines are assembled at run time, so this file holds none of them itself."""
+    def path(*parts: str) -> str:
+        return "/".join(parts)
+
     bad = {
-        "abs.json": '{"ckpt": "/work/main/models/default/seed0/model.pt"}',
-        "tmp.md": "written to /tmp/run/summary.json",
-        "shared.py": "# see ../shared/paper/lcs_paper.tex",
-        "design.py": '"""Metrics (DESIGN.md §6)."""',
-        "section.py": "# gains from DESIGN §3",
-        "parent.md": "[notes](../notes.md)",
+        "abs.json": '{"ckpt": "%s"}' % path("", "work", "main", "models", "default", "seed0",
+                                           "model.pt"),
+        "tmp.md": "written to " + path("", "tmp", "run", "summary.json"),
+        "shared.py": "# see " + path("..", "shared", "paper", "lcs_" + "paper.tex"),
+        "design.py": '"""Metrics (DESIGN.md %s6)."""' % "\u00a7",
+        "section.py": "# gains from DESIGN %s3" % "\u00a7",
+        "parent.md": "[notes](%s)" % path("..", "notes.md"),
     }
     good = {
         "url.xml": '<a xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/home/net.xsd"/>',
