@@ -44,11 +44,12 @@ class PolicyRegistry(EntryPointRegistry):
         head, sep, rest = text.partition(":")
         if head in self.entries():
             return head, rest or None
-        if sep and "." in head or (sep and rest and not rest.startswith(("/", "."))):
-            module, _, tail = text.partition(":")
-            attr, _, ckpt = tail.partition(":")
-            if module and attr:
-                return f"{module}:{attr}", ckpt or None
+        # module:Class[:CHECKPOINT]: a dotted module, or a name followed by a class name (an
+        # unknown name followed by a path is a misspelt registered name, not a module)
+        if sep and ("." in head or (rest and not rest.startswith(("/", ".")))):
+            attr, _, ckpt = rest.partition(":")
+            if head and attr:
+                return f"{head}:{attr}", ckpt or None
         raise UnknownNameError(self.kind, head, self.entries())
 
 
