@@ -2,7 +2,9 @@
 
 Runs the privileged expert over every route of a suite, keeps a sample every K steps
 (default 5 = 4 Hz) and writes one shard per route (docs/ARCHITECTURE.md, Dataset):
-``DIR/shard_<route index>.npz`` + ``DIR/manifest.json``. Shards and the manifest are written
+``DIR/shard_<route index>.npz`` + ``DIR/manifest.json``. With ``--dagger CKPT`` that policy
+drives instead, mixed with the expert (``--beta``), and the expert labels every sample
+(DAgger; lcs_sumo.expert.collector). Shards and the manifest are written
 atomically (tmp file + os.replace), the manifest after every shard, so an interrupted
 collection resumes: routes in ``done_routes`` are skipped. A route ends at its first
 collision (box contact with a vehicle or person, or a non-junction SUMO report) and is then
@@ -15,6 +17,7 @@ Deterministic by seed.
 from __future__ import annotations
 
 import argparse
+import functools
 import hashlib
 import io
 import json
@@ -72,14 +75,24 @@ def load_manifest(out: Path) -> dict[str, Any] | None:
     return m
 
 
+@functools.lru_cache(maxsize=2)
+def _dagger_policy(checkpoint: str) -> Any:
+    """The DAgger policy of this process (loaded once, reused for every route)."""
+    from lcs_sumo.steering.steered_driver import load_policy
+
+    return load_policy(checkpoint, None, "none")
+
+
 def _collect_one(job: tuple) -> dict[str, Any]:
     """Worker: one route -> plain dict (picklable), never raises."""
-    idx, route, config = job
+    idx, route, config, dagger = job
     from lcs_sumo.expert.collector import drive_route
 
     try:
-        data = drive_route(route, config)
+        policy = _dagger_policy(dagger) if dagger else None
+        data = drive_route(route, config, policy=policy)
         return {"idx": idx, "route_id": route.route_id, "status": data.status,
+                "dagger": bool(dagger),
                 "arrays": data.arrays, "steps": data.steps, "sim_time_s": data.sim_time_s,
                 "wall_time_s": data.wall_time_s, "perturbations": data.perturbations,
                 "collision": data.collision, "infractions": data.infractions, "error": ""}
@@ -91,10 +104,12 @@ def _collect_one(job: tuple) -> dict[str, Any]:
 
 
 def collect(suite: str, out: str | Path, config: Any = None, limit: int | None = None,
-            workers: int = 1, progress: bool = True, log=None) -> dict[str, Any]:
-    """Collect (or resume) a data set; returns the final manifest."""
+            workers: int = 1, progress: bool = True, log=None, dagger: str | None = None
+            ) -> dict[str, Any]:
+    """Collect (or resume) a data set; returns the final manifest. ``dagger``: a checkpoint
+    whose policy drives (mixed with the expert) while the expert labels (DAgger)."""
     from lcs_sumo.expert.collector import CollectConfig
-    from lcs_sumo.observe.bev import BEV_CHANNELS, BevSpec
+    from lcs_sumo.observe.bev import BevSpec
     from lcs_sumo.routes.suite import check_routes, load_suite
 
     config = config or CollectConfig()
@@ -109,9 +124,20 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
         raise InputFileError(f"expected --out to be a directory, got the existing file '{out}'")
     out.mkdir(parents=True, exist_ok=True)
     cfg = config.to_dict()
+    if dagger:
+        from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint
+        from lcs_sumo.policy.shipped import model_observation
+
+        cfg["dagger_checkpoint_sha256"] = checkpoint_hash(dagger)
+        # checked without building a runtime here: worker processes load their own
+        observation = model_observation(load_checkpoint(dagger).model)
+        if tuple(observation.bev_channels) != tuple(BevSpec().channels):
+            raise InputFileError(f"expected a --dagger policy that reads {list(BevSpec().channels)},"
+                                 f" got {list(observation.bev_channels)}")
     manifest = load_manifest(out)
     if manifest is None:
-        manifest = {"version": VERSION, "suite": str(suite), "bev_channels": list(BEV_CHANNELS),
+        manifest = {"version": VERSION, "suite": str(suite),
+                    "bev_channels": list(BevSpec().channels),
                     "bev_shape": list(BevSpec().shape), "config": cfg, "shards": [],
                     "done_routes": [], "route_status": {}}
     elif manifest.get("suite") != str(suite):
@@ -121,7 +147,8 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
         raise InputFileError(f"{out / MANIFEST}: expected the same collection config to resume, "
                              f"got {manifest.get('config')} vs {cfg}")
     done = set(manifest["done_routes"])
-    todo = [(i, r, config) for i, r in enumerate(routes) if r.route_id not in done]
+    todo = [(i, r, config, str(dagger) if dagger else None) for i, r in enumerate(routes)
+            if r.route_id not in done]
     log = log or (lambda msg: print(msg, file=sys.stderr))
     log(f"collect: {len(routes)} routes, {len(routes) - len(todo)} done, {len(todo)} to go")
 
@@ -159,7 +186,8 @@ def _store(out: Path, manifest: dict[str, Any], res: dict[str, Any], log) -> Non
     manifest["shards"] = [s for s in manifest["shards"] if s["file"] != name
                           and rid not in s["routes"]]
     arrays = res["arrays"]
-    keep = arrays is not None and status != "Failed: collision" and len(arrays["speed"]) > 0
+    keep = (arrays is not None and len(arrays["speed"]) > 0
+            and (status != "Failed: collision" or res.get("dagger", False)))
     if keep:
         sha = write_shard(out / name, arrays)
         manifest["shards"].append({"file": name, "n": int(len(arrays["speed"])), "sha256": sha,
@@ -194,6 +222,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=0, help="perturbation seed")
     ap.add_argument("--perturb-prob", type=float, default=PerturbConfig().prob,
                     help="perturbation chance per segment (0 disables)")
+    ap.add_argument("--dagger", default=None, metavar="CKPT",
+                    help="DAgger: this checkpoint's policy drives (mixed with the expert, "
+                         "--beta) and the expert labels every sample")
+    ap.add_argument("--beta", type=float, default=0.5,
+                    help="DAgger: chance per decision that the expert steers")
     ap.add_argument("--no-progress", action="store_true")
     a = ap.parse_args(argv)
     if a.every < 1:
@@ -204,9 +237,13 @@ def main(argv: list[str] | None = None) -> int:
         pc = PerturbConfig(prob=a.perturb_prob)
     except ValueError as exc:
         raise InputFileError(str(exc)) from None
-    cfg = CollectConfig(every=a.every, seed=a.seed, perturb=a.perturb_prob > 0, perturbation=pc)
+    try:
+        cfg = CollectConfig(every=a.every, seed=a.seed, perturb=a.perturb_prob > 0,
+                            perturbation=pc, dagger_beta=a.beta)
+    except ValueError as exc:
+        raise InputFileError(str(exc)) from None
     m = collect(a.routes, a.out, cfg, limit=a.limit, workers=a.workers,
-                progress=not a.no_progress)
+                progress=not a.no_progress, dagger=a.dagger)
     n = sum(s["n"] for s in m["shards"])
     wall = sum(r["wall_time_s"] for r in m["route_status"].values())
     print(f"{a.out}: {len(m['done_routes'])} routes done, {len(m['shards'])} shards, {n} samples"

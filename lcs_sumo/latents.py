@@ -66,6 +66,7 @@ def main(argv: list[str] | None = None) -> int:
     from lcs_sumo.core.commands import Command
     from lcs_sumo.policy.checkpoint import load_checkpoint
     from lcs_sumo.policy.data import load_expert_data, split_indices
+    from lcs_sumo.policy.navigation import NavigationBound
 
     torch.set_num_threads(max(1, args.threads))
     ck = load_checkpoint(args.ckpt)
@@ -80,7 +81,8 @@ def main(argv: list[str] | None = None) -> int:
     with torch.inference_mode():
         for s in range(0, len(idx), 256):
             b = data.batch(idx[s:s + 256])
-            zs.append(ck.model.encode(b["bev"], b["speed"], b["command"]).flatten(1).numpy())
+            zs.append(NavigationBound(ck.model).bind(b["distance"]).encode(
+                b["bev"], b["speed"], b["command"]).flatten(1).numpy())
     z = np.concatenate(zs).astype(np.float64)
     labels = data.command[idx]
     xy, evr = pca_2d(z)

@@ -1,7 +1,9 @@
-"""Stage I CLI: ``python -m lcs_sumo.train --data DIR --out CKPT --p-drop 0.3 --seed S``.
+"""Stage I CLI: ``python -m lcs_sumo.train --data DIR [DIR ...] --out CKPT --seed S``.
 
-Loads all shards into memory, splits train/val by route (seeded), trains with command
-dropout and writes a checkpoint (lcs_sumo.policy.checkpoint) plus CKPT.summary.json.
+Loads all shards of every data set (the expert's and DAgger rounds') into memory, splits
+train/val by route (seeded), trains with command dropout and writes the best-validation
+checkpoint (lcs_sumo.policy.checkpoint) plus CKPT.summary.json after every epoch, and the
+state to resume from in CKPT.state.pt: ``--resume`` continues an interrupted run there.
 """
 
 from __future__ import annotations
@@ -9,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 from lcs_sumo.cli import main_guard
@@ -17,7 +20,8 @@ from lcs_sumo.core.errors import InputFileError
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m lcs_sumo.train", description=__doc__.split("\n")[0])
-    p.add_argument("--data", required=True, help="dataset directory (manifest.json + shards)")
+    p.add_argument("--data", required=True, nargs="+",
+                   help="dataset directories (manifest.json + shards), trained on together")
     p.add_argument("--out", required=True, help="checkpoint path to write (e.g. .../model.pt)")
     p.add_argument("--p-drop", type=float, default=0.3, help="command dropout probability")
     p.add_argument("--seed", type=int, default=0)
@@ -30,7 +34,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--val-frac", type=float, default=0.1, help="share of routes held out")
     p.add_argument("--threads", type=int, default=2, help="torch CPU threads")
     p.add_argument("--max-steps", type=int, default=0, help="cap on optimiser steps (0 = none)")
-    p.add_argument("--hidden", type=int, default=None, help="latent width H (default 48)")
+    p.add_argument("--hidden", type=int, default=None,
+                   help="latent width H (default 64 nav, 48 film)")
+    p.add_argument("--arch", choices=("nav", "film"), default="nav",
+                   help="nav: the navigation transformer (default); film: the FiLM CNN")
+    p.add_argument("--patience", type=int, default=0,
+                   help="stop after this many epochs without a better val loss (0 = never)")
+    p.add_argument("--oversample", type=int, default=2,
+                   help="times per epoch a braking or starting sample is seen (1 = once)")
+    p.add_argument("--resume", action="store_true",
+                   help="continue from CKPT.state.pt (same data and settings)")
     p.add_argument("--no-verify", action="store_true", help="skip shard sha256 checks")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     return p
@@ -53,14 +66,16 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     import torch
 
-    from lcs_sumo.policy.checkpoint import save_checkpoint
-    from lcs_sumo.policy.data import load_expert_data
+    from lcs_sumo.policy.checkpoint import atomic_torch_save, safe_torch_load, save_checkpoint
+    from lcs_sumo.policy.data import concat_data, load_expert_data
     from lcs_sumo.policy.model import PolicyConfig
+    from lcs_sumo.policy.nav_model import NavPolicyConfig
     from lcs_sumo.policy.train_loop import TrainConfig, train_policy
 
     if args.threads < 1:
         raise InputFileError(f"expected --threads >= 1, got {args.threads}")
-    heads = PolicyConfig().n_heads
+    base = NavPolicyConfig() if args.arch == "nav" else PolicyConfig()
+    heads = base.n_heads
     if args.hidden is not None and (args.hidden < 1 or args.hidden % heads):
         raise InputFileError(f"expected --hidden >= 1 and divisible by {heads}, got {args.hidden}")
     check_out_path(args.out, "--out")
@@ -69,29 +84,40 @@ def main(argv: list[str] | None = None) -> int:
         cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, lr=args.lr,
                           weight_decay=args.weight_decay, p_drop=args.p_drop,
                           w_path=args.w_path, w_speed=args.w_speed, val_frac=args.val_frac,
-                          seed=args.seed, max_steps=args.max_steps)
-        model_cfg = PolicyConfig(hidden=args.hidden) if args.hidden else PolicyConfig()
+                          seed=args.seed, max_steps=args.max_steps, oversample=args.oversample,
+                          patience=args.patience)
+        model_cfg = replace(base, hidden=args.hidden) if args.hidden else base
     except ValueError as exc:
         raise InputFileError(str(exc)) from None
-    data = load_expert_data(args.data, verify=not args.no_verify)
-    print(f"loaded {len(data)} samples from {args.data} "
+    data = concat_data([load_expert_data(d, verify=not args.no_verify) for d in args.data])
+    print(f"loaded {len(data)} samples from {' + '.join(args.data)} "
           f"({data.bev_store.nbytes / 2**20:.0f} MiB bev{' bit-packed' if data.packed else ''})",
           file=sys.stderr)
-    def save_partial(model, partial: dict) -> None:  # keep the last finished epoch
-        save_checkpoint(args.out, model, data.sha256, {**partial, "data_dir": str(args.data)})
+    state_path = Path(str(args.out) + ".state.pt")
+    resume = None
+    if args.resume and state_path.is_file():
+        resume = safe_torch_load(state_path, "training state")
+        print(f"resuming after epoch {len(resume.get('history', []))} from {state_path}",
+              file=sys.stderr)
+    data_dirs = [str(d) for d in args.data]
+
+    def save_epoch(model, partial: dict, state: dict) -> None:  # keep the last finished epoch
+        save_checkpoint(args.out, model, data.sha256, {**partial, "data_dir": data_dirs})
+        atomic_torch_save(state, state_path)
 
     try:
         model, summary = train_policy(data, cfg, model_cfg, progress=not args.quiet,
-                                      on_epoch=save_partial)
+                                      on_epoch=save_epoch, resume=resume)
     except ValueError as exc:
         raise InputFileError(str(exc)) from None
-    summary["data_dir"] = str(args.data)
+    summary["data_dir"] = data_dirs
     digest = save_checkpoint(args.out, model, data.sha256, summary)
     Path(str(args.out) + ".summary.json").write_text(json.dumps(
         {**summary, "checkpoint_sha256": digest, "data_sha256": data.sha256}, indent=1))
     last = summary["history"][-1] if summary["history"] else {}
     print(f"wrote {args.out} (sha256 {digest[:12]}); {summary['steps']} steps, "
-          f"{summary['samples_per_s']:.0f} samples/s, train loss {last.get('train_loss', float('nan')):.4f}, "
+          f"{summary['samples_per_s']:.0f} samples/s, best epoch {summary['best_epoch']}, "
+          f"last train loss {last.get('train_loss', float('nan')):.4f}, "
           f"val loss {last.get('val_loss')}")
     return 0
 

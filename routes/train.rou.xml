@@ -12,6 +12,24 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
+  <vehicle id="grid_priority_train_101_001" type="ego" depart="0">
+    <route edges="B3B2 B2C2 C2C3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="277422" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_002" type="ego" depart="0">
+    <route edges="D1D2 D2D3 D3C3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="26580" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
   <vehicle id="grid_priority_train_101_003" type="ego" depart="0">
     <route edges="C3C2 C2D2" />
     <param key="town" value="grid_priority" />
@@ -30,6 +48,51 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
+  <vehicle id="grid_priority_train_101_006" type="ego" depart="0">
+    <route edges="A0A1 A1A2 A2B2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="869351" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_007" type="ego" depart="0">
+    <route edges="E1E2 E2D2 D2D3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="467907" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_011" type="ego" depart="0">
+    <route edges="D2D1 D1E1 E1E2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="925366" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_014" type="ego" depart="0">
+    <route edges="E0E1 E1E2 E2E3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="950139" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_018" type="ego" depart="0">
+    <route edges="E3D3 D3D2 D2D1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="909779" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
   <vehicle id="grid_priority_train_101_019" type="ego" depart="0">
     <route edges="E3E2 E2E1" />
     <param key="town" value="grid_priority" />
@@ -38,6 +101,15 @@
     <param key="seed" value="838185" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_020" type="ego" depart="0">
+    <route edges="C0D0 D0D1 D1D2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="979" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
   <vehicle id="grid_priority_train_101_022" type="ego" depart="0">
     <route edges="A2B2 B2B3" />
@@ -66,6 +138,33 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
+  <vehicle id="grid_priority_train_101_027" type="ego" depart="0">
+    <route edges="E2E3 E3D3 D3D2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="931801" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 186.5}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_029" type="ego" depart="0">
+    <route edges="E0E1 E1E2 E2D2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="516467" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_031" type="ego" depart="0">
+    <route edges="A2A1 A1A0 A0B0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="279642" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
   <vehicle id="grid_priority_train_101_032" type="ego" depart="0">
     <route edges="B2A2 A2A1" />
     <param key="town" value="grid_priority" />
@@ -74,6 +173,15 @@
     <param key="seed" value="182201" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_033" type="ego" depart="0">
+    <route edges="C1D1 D1D2 D2D3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="488826" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 75.0}" />
   </vehicle>
   <vehicle id="grid_priority_train_101_035" type="ego" depart="0">
     <route edges="C0B0 B0B1" />
@@ -84,12 +192,48 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
+  <vehicle id="grid_priority_train_101_038" type="ego" depart="0">
+    <route edges="B1B2 B2A2 A2A1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="586038" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_039" type="ego" depart="0">
+    <route edges="D2D1 D1C1 C1C2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="840090" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_040" type="ego" depart="0">
+    <route edges="D3D2 D2D1 D1D0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="962726" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
   <vehicle id="grid_priority_train_101_042" type="ego" depart="0">
     <route edges="A1A0 A0B0 B0B1" />
     <param key="town" value="grid_priority" />
     <param key="scenario" value="dense_traffic" />
     <param key="density" value="dense" />
     <param key="seed" value="522995" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_043" type="ego" depart="0">
+    <route edges="D2D1 D1D0 D0E0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="363746" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
@@ -101,6 +245,24 @@
     <param key="seed" value="556320" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_046" type="ego" depart="0">
+    <route edges="D0D1 D1D2 D2E2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="880169" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_047" type="ego" depart="0">
+    <route edges="E0E1 E1D1 D1D0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="281483" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
   <vehicle id="grid_priority_train_101_049" type="ego" depart="0">
     <route edges="B2B3 B3A3 A3A2" />
@@ -138,6 +300,24 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
   </vehicle>
+  <vehicle id="grid_priority_train_101_056" type="ego" depart="0">
+    <route edges="B2A2 A2A1 A1A0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="812179" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_058" type="ego" depart="0">
+    <route edges="C3B3 B3B2 B2B1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="43359" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
   <vehicle id="grid_priority_train_101_060" type="ego" depart="0">
     <route edges="B1C1 C1D1" />
     <param key="town" value="grid_priority" />
@@ -156,12 +336,48 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
+  <vehicle id="grid_priority_train_101_066" type="ego" depart="0">
+    <route edges="D3D2 D2E2 E2E3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="248164" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_068" type="ego" depart="0">
+    <route edges="A0A1 A1A2 A2A3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="328121" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
   <vehicle id="grid_priority_train_101_069" type="ego" depart="0">
     <route edges="C1D1 D1D2" />
     <param key="town" value="grid_priority" />
     <param key="scenario" value="dense_traffic" />
     <param key="density" value="dense" />
     <param key="seed" value="427487" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_070" type="ego" depart="0">
+    <route edges="B0B1 B1A1 A1A2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="520241" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_071" type="ego" depart="0">
+    <route edges="E3E2 E2E1 E1E0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="614241" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
@@ -183,6 +399,15 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
+  <vehicle id="grid_priority_train_101_075" type="ego" depart="0">
+    <route edges="D1E1 E1E2 E2E3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="535180" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
   <vehicle id="grid_priority_train_101_076" type="ego" depart="0">
     <route edges="D3C3 C3B3" />
     <param key="town" value="grid_priority" />
@@ -192,12 +417,75 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
+  <vehicle id="grid_priority_train_101_077" type="ego" depart="0">
+    <route edges="D0D1 D1D2 D2D3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="705774" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_080" type="ego" depart="0">
+    <route edges="D0E0 E0E1 E1E2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="705228" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
   <vehicle id="grid_priority_train_101_081" type="ego" depart="0">
     <route edges="D1D0 D0E0" />
     <param key="town" value="grid_priority" />
     <param key="scenario" value="lead_brake" />
     <param key="density" value="light" />
     <param key="seed" value="865346" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_082" type="ego" depart="0">
+    <route edges="D2E2 E2E1 E1E0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="564783" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_083" type="ego" depart="0">
+    <route edges="C2C3 C3B3 B3B2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="465173" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 184.9}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_084" type="ego" depart="0">
+    <route edges="D3D2 D2E2 E2E1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="111257" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_086" type="ego" depart="0">
+    <route edges="C3C2 C2C1 C1B1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="667396" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_087" type="ego" depart="0">
+    <route edges="B3A3 A3A2 A2A1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="858270" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
@@ -209,6 +497,15 @@
     <param key="seed" value="592672" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_090" type="ego" depart="0">
+    <route edges="D1D2 D2E2 E2E1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="260440" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
   <vehicle id="grid_priority_train_101_093" type="ego" depart="0">
     <route edges="E0D0 D0C0" />
@@ -246,6 +543,717 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
+  <vehicle id="grid_priority_train_101_099" type="ego" depart="0">
+    <route edges="C2C1 C1C0 C0D0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="91530" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_105" type="ego" depart="0">
+    <route edges="A2A1 A1B1 B1B0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="658401" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_106" type="ego" depart="0">
+    <route edges="D2D1 D1E1 E1E0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="463730" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_108" type="ego" depart="0">
+    <route edges="D3C3 C3C2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="156567" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_113" type="ego" depart="0">
+    <route edges="E0E1 E1E2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="124869" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_114" type="ego" depart="0">
+    <route edges="D0D1 D1C1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="906168" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_116" type="ego" depart="0">
+    <route edges="D3C3 C3C2 C2C1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="142128" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_117" type="ego" depart="0">
+    <route edges="D3E3 E3E2 E2E1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="770948" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_118" type="ego" depart="0">
+    <route edges="D1D2 D2D3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="968156" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_120" type="ego" depart="0">
+    <route edges="C0C1 C1C2 C2C3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="389360" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_124" type="ego" depart="0">
+    <route edges="E1D1 D1D2 D2D3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="5939" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_125" type="ego" depart="0">
+    <route edges="B0B1 B1B2 B2B3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="450762" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_126" type="ego" depart="0">
+    <route edges="B3B2 B2A2 A2A3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="186074" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_128" type="ego" depart="0">
+    <route edges="A0B0 B0B1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="871044" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 79.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_132" type="ego" depart="0">
+    <route edges="B3B2 B2B1 B1A1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="23852" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_135" type="ego" depart="0">
+    <route edges="E2D2 D2D1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="515798" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_140" type="ego" depart="0">
+    <route edges="E3E2 E2D2 D2D1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="7670" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 183.3}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_142" type="ego" depart="0">
+    <route edges="E0D0 D0D1 D1D2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="971205" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_145" type="ego" depart="0">
+    <route edges="B0B1 B1A1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="262030" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_146" type="ego" depart="0">
+    <route edges="E0E1 E1D1 D1D2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="679215" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 59.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_147" type="ego" depart="0">
+    <route edges="B3B2 B2B1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="906545" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_149" type="ego" depart="0">
+    <route edges="A3A2 A2A1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="594806" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_151" type="ego" depart="0">
+    <route edges="B0B1 B1B2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="462407" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_152" type="ego" depart="0">
+    <route edges="B0B1 B1A1 A1A0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="311587" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_153" type="ego" depart="0">
+    <route edges="C0B0 B0A0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="128828" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_155" type="ego" depart="0">
+    <route edges="D2D3 D3C3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="444253" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_157" type="ego" depart="0">
+    <route edges="B3B2 B2B1 B1B0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="516691" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_158" type="ego" depart="0">
+    <route edges="D2D3 D3C3 C3C2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="738394" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 184.9}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_159" type="ego" depart="0">
+    <route edges="D1D0 D0C0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="153261" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_160" type="ego" depart="0">
+    <route edges="D0C0 C0C1 C1C2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="492278" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_163" type="ego" depart="0">
+    <route edges="D3D2 D2D1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="250586" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_164" type="ego" depart="0">
+    <route edges="C1B1 B1A1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="351168" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_165" type="ego" depart="0">
+    <route edges="B2B1 B1B0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="462143" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_166" type="ego" depart="0">
+    <route edges="A1A2 A2B2 B2B1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="645060" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_167" type="ego" depart="0">
+    <route edges="B0C0 C0D0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="279407" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_169" type="ego" depart="0">
+    <route edges="E3E2 E2E1 E1D1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="638586" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_170" type="ego" depart="0">
+    <route edges="C0D0 D0E0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="508057" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_172" type="ego" depart="0">
+    <route edges="C3D3 D3E3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="800557" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_174" type="ego" depart="0">
+    <route edges="A3A2 A2A1 A1A0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="471098" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_177" type="ego" depart="0">
+    <route edges="D0C0 C0C1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="911597" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_178" type="ego" depart="0">
+    <route edges="A1B1 B1B2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="338202" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 75.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_179" type="ego" depart="0">
+    <route edges="B2B1 B1A1 A1A2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="865554" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_180" type="ego" depart="0">
+    <route edges="D2C2 C2B2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="769247" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_181" type="ego" depart="0">
+    <route edges="E2E1 E1E0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="398936" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_182" type="ego" depart="0">
+    <route edges="B1B2 B2A2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="641952" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_183" type="ego" depart="0">
+    <route edges="A0A1 A1A2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="901127" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_184" type="ego" depart="0">
+    <route edges="E1E2 E2E3 E3D3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="197555" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_186" type="ego" depart="0">
+    <route edges="B3C3 C3D3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="323041" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_188" type="ego" depart="0">
+    <route edges="D1D2 D2E2 E2E3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="749140" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_189" type="ego" depart="0">
+    <route edges="B1B2 B2C2 C2C3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="50277" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_191" type="ego" depart="0">
+    <route edges="C1C0 C0B0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="638036" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_192" type="ego" depart="0">
+    <route edges="B3B2 B2A2 A2A1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="501381" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_193" type="ego" depart="0">
+    <route edges="D3D2 D2C2 C2C1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="748698" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 179.3}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_194" type="ego" depart="0">
+    <route edges="B0A0 A0A1 A1A2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="384353" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_195" type="ego" depart="0">
+    <route edges="E2E1 E1D1 D1D0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="999922" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_198" type="ego" depart="0">
+    <route edges="C1C2 C2C3 C3D3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="297991" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_199" type="ego" depart="0">
+    <route edges="D1C1 C1B1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="524631" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_201" type="ego" depart="0">
+    <route edges="A0A1 A1B1 B1B2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="261615" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 183.3}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_204" type="ego" depart="0">
+    <route edges="E3E2 E2D2 D2D3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="460528" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_205" type="ego" depart="0">
+    <route edges="C1C2 C2C3 C3B3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="404073" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_207" type="ego" depart="0">
+    <route edges="B2B1 B1C1 C1C0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="435291" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_208" type="ego" depart="0">
+    <route edges="A1A2 A2B2 B2B3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="847164" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_212" type="ego" depart="0">
+    <route edges="D1D2 D2C2 C2C3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="972898" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_213" type="ego" depart="0">
+    <route edges="A1A2 A2A3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="686301" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_216" type="ego" depart="0">
+    <route edges="D1C1 C1C2 C2C3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="623822" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_217" type="ego" depart="0">
+    <route edges="C2D2 D2E2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="261419" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_218" type="ego" depart="0">
+    <route edges="C3C2 C2D2 D2D3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="97281" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_221" type="ego" depart="0">
+    <route edges="D2E2 E2E3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="76814" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_224" type="ego" depart="0">
+    <route edges="D0D1 D1E1 E1E2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="893535" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_226" type="ego" depart="0">
+    <route edges="A1B1 B1B2 B2B3" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="206472" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 75.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_227" type="ego" depart="0">
+    <route edges="E1E2 E2D2 D2D1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="650505" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_228" type="ego" depart="0">
+    <route edges="B2B1 B1B0 B0C0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="164488" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_229" type="ego" depart="0">
+    <route edges="D1D2 D2C2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="219493" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_232" type="ego" depart="0">
+    <route edges="C2C1 C1D1 D1D2" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="331948" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 55.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_234" type="ego" depart="0">
+    <route edges="D0C0 C0B0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="451542" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_236" type="ego" depart="0">
+    <route edges="C3D3 D3D2 D2D1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="230265" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_237" type="ego" depart="0">
+    <route edges="C3C2 C2C1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="147018" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_238" type="ego" depart="0">
+    <route edges="A3B3 B3B2 B2B1" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="17600" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_priority_train_101_239" type="ego" depart="0">
+    <route edges="C1B1 B1B0" />
+    <param key="town" value="grid_priority" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="770987" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 75.0}" />
+  </vehicle>
   <vehicle id="grid_tls_train_101_001" type="ego" depart="0">
     <route edges="B2A2.110.00 A2A3 A3B3 A3B3.110.00 B3C3" />
     <param key="town" value="grid_tls" />
@@ -255,15 +1263,6 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;A2&quot;, &quot;trigger_s&quot;: 0.0}" />
   </vehicle>
-  <vehicle id="grid_tls_train_101_002" type="ego" depart="0">
-    <route edges="B0C0 B0C0.110.00 C0C1 C0C1.110.00 C1D1" />
-    <param key="town" value="grid_tls" />
-    <param key="scenario" value="turn_right" />
-    <param key="density" value="light" />
-    <param key="seed" value="680779" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 234.3}" />
-  </vehicle>
   <vehicle id="grid_tls_train_101_004" type="ego" depart="0">
     <route edges="B2B3 B2B3.110.00 B3A3" />
     <param key="town" value="grid_tls" />
@@ -272,6 +1271,15 @@
     <param key="seed" value="151069" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 85.8}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_007" type="ego" depart="0" departLane="1">
+    <route edges="A3B3.110.00 B3C3 B3C3.110.00 C3D3" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="369610" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B3&quot;, &quot;trigger_s&quot;: 0.0}" />
   </vehicle>
   <vehicle id="grid_tls_train_101_008" type="ego" depart="0">
     <route edges="C0B0 C0B0.110.00 B0A0" />
@@ -300,14 +1308,14 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;D2&quot;, &quot;trigger_s&quot;: 75.6}" />
   </vehicle>
-  <vehicle id="grid_tls_train_101_015" type="ego" depart="0">
-    <route edges="B3B2 B3B2.110.00 B2C2 B2C2.110.00 C2C1" />
+  <vehicle id="grid_tls_train_101_013" type="ego" depart="0" departLane="1">
+    <route edges="B0C0.110.00 C0D0 D0D1 D0D1.110.00" />
     <param key="town" value="grid_tls" />
-    <param key="scenario" value="turn_right" />
-    <param key="density" value="light" />
-    <param key="seed" value="55533" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="medium" />
+    <param key="seed" value="959338" />
     <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 234.0}" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C0D0&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 53.4}" />
   </vehicle>
   <vehicle id="grid_tls_train_101_016" type="ego" depart="0" departLane="1">
     <route edges="C1C2 C1C2.110.00 C2D2" />
@@ -317,15 +1325,6 @@
     <param key="seed" value="357268" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 85.0}" />
-  </vehicle>
-  <vehicle id="grid_tls_train_101_017" type="ego" depart="0" departLane="1">
-    <route edges="B3C3 B3C3.110.00 C3C2 C3C2.110.00 C2D2" />
-    <param key="town" value="grid_tls" />
-    <param key="scenario" value="lane_change_turn_lane" />
-    <param key="density" value="medium" />
-    <param key="seed" value="670679" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.3}" />
   </vehicle>
   <vehicle id="grid_tls_train_101_018" type="ego" depart="0">
     <route edges="A0B0 A0B0.110.00 B0B1" />
@@ -372,6 +1371,15 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
+  <vehicle id="grid_tls_train_101_023" type="ego" depart="0">
+    <route edges="B1A1.110.00 A1A2 A1A2.110.00 A2A3" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="medium" />
+    <param key="seed" value="386418" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;A1A2&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 37.8}" />
+  </vehicle>
   <vehicle id="grid_tls_train_101_024" type="ego" depart="0">
     <route edges="B2A2 B2A2.110.00 A2A1" />
     <param key="town" value="grid_tls" />
@@ -380,6 +1388,15 @@
     <param key="seed" value="595448" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;A2&quot;, &quot;trigger_s&quot;: 75.8}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_026" type="ego" depart="0" departLane="1">
+    <route edges="D3D2.110.00 D2D1 D2D1.110.00 D1D0" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="194379" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;D2&quot;, &quot;trigger_s&quot;: 0.0}" />
   </vehicle>
   <vehicle id="grid_tls_train_101_027" type="ego" depart="0" departLane="1">
     <route edges="C3C2.110.00 C2C1 C2C1.110.00 C1B1 C1B1.110.00 B1B0" />
@@ -480,15 +1497,6 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;edge&quot;: &quot;C0B0&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 37.8}" />
   </vehicle>
-  <vehicle id="grid_tls_train_101_044" type="ego" depart="0" departLane="1">
-    <route edges="B2B1 B2B1.110.00 B1A1 B1A1.110.00 A1A0" />
-    <param key="town" value="grid_tls" />
-    <param key="scenario" value="red_light" />
-    <param key="density" value="light" />
-    <param key="seed" value="57173" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B1&quot;, &quot;trigger_s&quot;: 75.0}" />
-  </vehicle>
   <vehicle id="grid_tls_train_101_045" type="ego" depart="0" departLane="1">
     <route edges="A2A1.110.00 A1A0 A0B0" />
     <param key="town" value="grid_tls" />
@@ -515,15 +1523,6 @@
     <param key="seed" value="618811" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 74.8}" />
-  </vehicle>
-  <vehicle id="grid_tls_train_101_048" type="ego" depart="0">
-    <route edges="A2A3 A3B3 A3B3.110.00 B3C3" />
-    <param key="town" value="grid_tls" />
-    <param key="scenario" value="lead_brake" />
-    <param key="density" value="dense" />
-    <param key="seed" value="684853" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
   <vehicle id="grid_tls_train_101_051" type="ego" depart="0">
     <route edges="B2B1.110.00 B1B0 B1B0.110.00 B0C0" />
@@ -561,6 +1560,15 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;D1&quot;, &quot;trigger_s&quot;: 79.6}" />
   </vehicle>
+  <vehicle id="grid_tls_train_101_055" type="ego" depart="0" departLane="1">
+    <route edges="B2B3.110.00 B3C3 B3C3.110.00 C3D3" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="736543" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B3&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
   <vehicle id="grid_tls_train_101_058" type="ego" depart="0" departLane="2">
     <route edges="B3C3.110.00 C3D3 D3D2" />
     <param key="town" value="grid_tls" />
@@ -585,15 +1593,6 @@
     <param key="scenario" value="red_light" />
     <param key="density" value="light" />
     <param key="seed" value="255031" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B2&quot;, &quot;trigger_s&quot;: 75.0}" />
-  </vehicle>
-  <vehicle id="grid_tls_train_101_063" type="ego" depart="0" departLane="1">
-    <route edges="C2B2 C2B2.110.00 B2B3 B2B3.110.00 B3A3" />
-    <param key="town" value="grid_tls" />
-    <param key="scenario" value="red_light" />
-    <param key="density" value="light" />
-    <param key="seed" value="936166" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B2&quot;, &quot;trigger_s&quot;: 75.0}" />
   </vehicle>
@@ -696,6 +1695,15 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 32.3}" />
   </vehicle>
+  <vehicle id="grid_tls_train_101_083" type="ego" depart="0" departLane="1">
+    <route edges="D0D1.110.00 D1D2 D1D2.110.00 D2C2 D2C2.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="medium" />
+    <param key="seed" value="151969" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;D1D2&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 53.5}" />
+  </vehicle>
   <vehicle id="grid_tls_train_101_084" type="ego" depart="0" departLane="1">
     <route edges="C3C2.110.00 C2C1 C2C1.110.00 C1B1" />
     <param key="town" value="grid_tls" />
@@ -714,15 +1722,6 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;edge&quot;: &quot;A1A0&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 53.4}" />
   </vehicle>
-  <vehicle id="grid_tls_train_101_087" type="ego" depart="0">
-    <route edges="B1A1.110.00 A1A2 A1A2.110.00 A2A3 A3B3" />
-    <param key="town" value="grid_tls" />
-    <param key="scenario" value="red_light" />
-    <param key="density" value="medium" />
-    <param key="seed" value="472519" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;A1&quot;, &quot;trigger_s&quot;: 0.0}" />
-  </vehicle>
   <vehicle id="grid_tls_train_101_088" type="ego" depart="0" departLane="2">
     <route edges="C3B3.110.00 B3B2 B3B2.110.00 B2A2" />
     <param key="town" value="grid_tls" />
@@ -731,15 +1730,6 @@
     <param key="seed" value="316724" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B3&quot;, &quot;trigger_s&quot;: 0.0}" />
-  </vehicle>
-  <vehicle id="grid_tls_train_101_089" type="ego" depart="0">
-    <route edges="C2D2 C2D2.110.00 D2D3 D3C3" />
-    <param key="town" value="grid_tls" />
-    <param key="scenario" value="lane_change_turn_lane" />
-    <param key="density" value="medium" />
-    <param key="seed" value="629289" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.3}" />
   </vehicle>
   <vehicle id="grid_tls_train_101_090" type="ego" depart="0" departLane="1">
     <route edges="B2A2.110.00 A2A3 A3B3 A3B3.110.00 B3B2" />
@@ -785,6 +1775,681 @@
     <param key="seed" value="348575" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_102" type="ego" depart="0">
+    <route edges="D2D1.110.00 D1C1 D1C1.110.00 C1B1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="220908" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_103" type="ego" depart="0" departLane="1">
+    <route edges="A1A2.110.00 A2A3 A3B3" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="dense" />
+    <param key="seed" value="732558" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_104" type="ego" depart="0" departLane="1">
+    <route edges="D1C1 D1C1.110.00 C1C2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="435985" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_105" type="ego" depart="0">
+    <route edges="C2B2.110.00 B2A2 B2A2.110.00 A2A1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="513150" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 134.5}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_107" type="ego" depart="0">
+    <route edges="C1C0.110.00 C0B0 C0B0.110.00 B0A0" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_right" />
+    <param key="density" value="light" />
+    <param key="seed" value="382272" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_108" type="ego" depart="0" departLane="1">
+    <route edges="B3B2 B3B2.110.00 B2A2 B2A2.110.00 A2A1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="319514" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B2&quot;, &quot;trigger_s&quot;: 75.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_109" type="ego" depart="0" departLane="2">
+    <route edges="D2D1.110.00 D1D0 D0C0" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="529303" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;D1D0&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 54.1}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_110" type="ego" depart="0" departLane="2">
+    <route edges="A3B3.110.00 B3C3 B3C3.110.00 C3C2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_right" />
+    <param key="density" value="medium" />
+    <param key="seed" value="74963" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 134.3}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_111" type="ego" depart="0">
+    <route edges="A0A1.110.00 A1B1 A1B1.110.00 B1B2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="light" />
+    <param key="seed" value="429664" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 61.1}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_114" type="ego" depart="0">
+    <route edges="B2A2.110.00 A2A3 A3B3" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_right" />
+    <param key="density" value="medium" />
+    <param key="seed" value="625094" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_117" type="ego" depart="0">
+    <route edges="C0B0 C0B0.110.00 B0A0 A0A1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="278641" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C0B0&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_120" type="ego" depart="0" departLane="2">
+    <route edges="C2D2.110.00 D2D3 D3C3" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="dense" />
+    <param key="seed" value="243073" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;D2D3&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 51.5}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_121" type="ego" depart="0">
+    <route edges="C1C0 C1C0.110.00 C0D0 D0D1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="751460" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C1C0&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_122" type="ego" depart="0" departLane="2">
+    <route edges="C3C2.110.00 C2D2 C2D2.110.00 D2D1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="4574" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_124" type="ego" depart="0" departLane="1">
+    <route edges="B2B1 B2B1.110.00 B1A1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="dense" />
+    <param key="seed" value="415305" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B1&quot;, &quot;trigger_s&quot;: 75.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_126" type="ego" depart="0" departLane="2">
+    <route edges="B2B3.110.00 B3A3 A3A2 A3A2.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="521475" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_127" type="ego" depart="0">
+    <route edges="B2C2 B2C2.110.00 C2C3" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="dense" />
+    <param key="seed" value="929802" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B2C2&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_128" type="ego" depart="0" departLane="1">
+    <route edges="B2C2 B2C2.110.00 C2C1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="dense" />
+    <param key="seed" value="696498" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.3}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_129" type="ego" depart="0" departLane="1">
+    <route edges="B1B2 B1B2.110.00 B2C2 B2C2.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="medium" />
+    <param key="seed" value="811071" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B2&quot;, &quot;trigger_s&quot;: 75.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_131" type="ego" depart="0" departLane="1">
+    <route edges="D0C0.110.00 C0B0 C0B0.110.00 B0A0" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="light" />
+    <param key="seed" value="717316" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_134" type="ego" depart="0">
+    <route edges="D3C3.110.00 C3B3 C3B3.110.00 B3B2 B3B2.110.00 B2A2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_right" />
+    <param key="density" value="medium" />
+    <param key="seed" value="808894" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 282.7}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_141" type="ego" depart="0" departLane="1">
+    <route edges="A1B1 A1B1.110.00 B1B2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="medium" />
+    <param key="seed" value="258476" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B1&quot;, &quot;trigger_s&quot;: 75.3}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_142" type="ego" depart="0">
+    <route edges="C2C3 C2C3.110.00 C3B3" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="557679" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 85.8}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_145" type="ego" depart="0">
+    <route edges="B0C0.110.00 C0D0 D0D1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="medium" />
+    <param key="seed" value="395516" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C0D0&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 53.4}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_146" type="ego" depart="0" departLane="1">
+    <route edges="D3D2 D3D2.110.00 D2C2 D2C2.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="medium" />
+    <param key="seed" value="882294" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;D2&quot;, &quot;trigger_s&quot;: 79.3}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_149" type="ego" depart="0" departLane="1">
+    <route edges="C2B2 C2B2.110.00 B2B3" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="medium" />
+    <param key="seed" value="334156" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.3}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_150" type="ego" depart="0">
+    <route edges="D0C0.110.00 C0C1 C0C1.110.00 C1C2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="dense" />
+    <param key="seed" value="636980" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 117.3}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_151" type="ego" depart="0">
+    <route edges="A0A1.110.00 A1B1 A1B1.110.00 B1B2 B1B2.110.00 B2C2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="269793" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;A1B1&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 37.8}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_154" type="ego" depart="0" departLane="1">
+    <route edges="C1D1.110.00 D1D0 D0C0 D0C0.110.00 C0C1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_right" />
+    <param key="density" value="dense" />
+    <param key="seed" value="58988" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_155" type="ego" depart="0" departLane="1">
+    <route edges="A1A2 A1A2.110.00 A2B2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="medium" />
+    <param key="seed" value="379604" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.3}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_156" type="ego" depart="0" departLane="1">
+    <route edges="B1A1.110.00 A1A2 A1A2.110.00 A2B2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="light" />
+    <param key="seed" value="51204" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 66.7}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_157" type="ego" depart="0">
+    <route edges="C2B2 C2B2.110.00 B2B1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="212797" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_161" type="ego" depart="0" departLane="1">
+    <route edges="B1C1.110.00 C1D1 C1D1.110.00 D1D0" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="455434" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C1&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_162" type="ego" depart="0">
+    <route edges="D0D1 D0D1.110.00 D1C1 D1C1.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="987579" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;D0D1&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_163" type="ego" depart="0" departLane="1">
+    <route edges="D2C2 D2C2.110.00 C2B2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="371532" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_164" type="ego" depart="0">
+    <route edges="D3D2.110.00 D2C2 D2C2.110.00 C2B2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="566997" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;D2&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_165" type="ego" depart="0" departLane="1">
+    <route edges="B2B1 B2B1.110.00 B1A1 B1A1.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="884307" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B2B1&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_167" type="ego" depart="0" departLane="1">
+    <route edges="C0B0.110.00 B0A0 A0A1 A0A1.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="900843" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B0&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_171" type="ego" depart="0" departLane="1">
+    <route edges="C0C1 C0C1.110.00 C1D1 C1D1.110.00 D1D2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="741842" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C1&quot;, &quot;trigger_s&quot;: 75.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_172" type="ego" depart="0">
+    <route edges="D2D1 D2D1.110.00 D1D0" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="light" />
+    <param key="seed" value="674642" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 85.3}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_173" type="ego" depart="0">
+    <route edges="D0C0 D0C0.110.00 C0B0" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="685381" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 89.3}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_176" type="ego" depart="0">
+    <route edges="B3B2 B3B2.110.00 B2C2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="758131" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_179" type="ego" depart="0" departLane="1">
+    <route edges="D1C1.110.00 C1B1 C1B1.110.00 B1B2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="medium" />
+    <param key="seed" value="536780" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 77.1}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_183" type="ego" depart="0">
+    <route edges="B1B2.110.00 B2B3" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="851826" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B2&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_185" type="ego" depart="0">
+    <route edges="C3C2 C3C2.110.00 C2D2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="407579" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_187" type="ego" depart="0" departLane="1">
+    <route edges="B2B3.110.00 B3C3 B3C3.110.00 C3C2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="223708" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B3C3&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 43.4}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_188" type="ego" depart="0">
+    <route edges="D3C3 D3C3.110.00 C3C2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="750095" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C3&quot;, &quot;trigger_s&quot;: 80.1}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_189" type="ego" depart="0" departLane="2">
+    <route edges="C1D1.110.00 D1D2 D1D2.110.00 D2D3" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="medium" />
+    <param key="seed" value="649690" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;D1D2&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 51.2}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_192" type="ego" depart="0" departLane="1">
+    <route edges="C3C2 C3C2.110.00 C2B2 C2B2.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="185449" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_193" type="ego" depart="0">
+    <route edges="B0C0 B0C0.110.00 C0C1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="573751" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B0C0&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_194" type="ego" depart="0">
+    <route edges="B2C2 B2C2.110.00 C2C3 C2C3.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="251237" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 85.8}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_198" type="ego" depart="0">
+    <route edges="B2C2.110.00 C2C1 C2C1.110.00 C1C0" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="442063" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_201" type="ego" depart="0">
+    <route edges="A0A1.110.00 A1B1 A1B1.110.00 B1C1 B1C1.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="dense" />
+    <param key="seed" value="561152" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;A1&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_203" type="ego" depart="0">
+    <route edges="A3A2 A3A2.110.00 A2B2 A2B2.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="medium" />
+    <param key="seed" value="992067" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;A3A2&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_204" type="ego" depart="0" departLane="2">
+    <route edges="D1C1.110.00 C1C0 C1C0.110.00 C0D0" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="704947" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_205" type="ego" depart="0">
+    <route edges="A2A1.110.00 A1A0 A0B0 A0B0.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="medium" />
+    <param key="seed" value="30560" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;A1&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_206" type="ego" depart="0" departLane="2">
+    <route edges="C2B2.110.00 B2B1 B2B1.110.00 B1C1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="738465" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B2&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_209" type="ego" depart="0">
+    <route edges="D3D2.110.00 D2C2 D2C2.110.00 C2C1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="748739" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;D2C2&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 37.8}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_211" type="ego" depart="0">
+    <route edges="D1C1.110.00 C1B1 C1B1.110.00 B1B0" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="500591" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 134.5}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_212" type="ego" depart="0" departLane="1">
+    <route edges="B2C2.110.00 C2D2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="294766" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_213" type="ego" depart="0" departLane="1">
+    <route edges="C3C2.110.00 C2C1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="553057" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C2C1&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 53.8}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_215" type="ego" depart="0">
+    <route edges="D3C3.110.00 C3B3 C3B3.110.00 B3B2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="781249" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 134.5}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_217" type="ego" depart="0">
+    <route edges="A3B3 A3B3.110.00 B3C3" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="medium" />
+    <param key="seed" value="765467" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;A3B3&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_219" type="ego" depart="0" departLane="2">
+    <route edges="B2C2.110.00 C2C3 C2C3.110.00 C3B3" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="304204" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_220" type="ego" depart="0" departLane="1">
+    <route edges="A1B1.110.00 B1C1 B1C1.110.00 C1C2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="955813" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 134.1}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_221" type="ego" depart="0" departLane="2">
+    <route edges="C2C1.110.00 C1D1 C1D1.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="dense" />
+    <param key="seed" value="2803" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C1D1&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 51.4}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_223" type="ego" depart="0" departLane="2">
+    <route edges="B1C1.110.00 C1C2 C1C2.110.00 C2D2 C2D2.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="219269" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_224" type="ego" depart="0" departLane="2">
+    <route edges="D2C2.110.00 C2C1 C2C1.110.00 C1B1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="light" />
+    <param key="seed" value="432791" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 74.8}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_225" type="ego" depart="0" departLane="2">
+    <route edges="B2A2.110.00 A2A1 A2A1.110.00 A1B1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="medium" />
+    <param key="seed" value="904446" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;A2&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_228" type="ego" depart="0" departLane="2">
+    <route edges="C1D1.110.00 D1D2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="997075" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_229" type="ego" depart="0" departLane="2">
+    <route edges="D0C0.110.00 C0B0 C0B0.110.00 B0B1 B0B1.110.00 B1A1" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="955968" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 269.4}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_233" type="ego" depart="0">
+    <route edges="B1B0 B1B0.110.00 B0C0" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="125119" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 85.8}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_234" type="ego" depart="0">
+    <route edges="B1B2 B1B2.110.00 B2B3" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="348539" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_236" type="ego" depart="0" departLane="1">
+    <route edges="C2C1 C2C1.110.00 C1B1 C1B1.110.00" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="medium" />
+    <param key="seed" value="944780" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C1&quot;, &quot;trigger_s&quot;: 75.0}" />
+  </vehicle>
+  <vehicle id="grid_tls_train_101_238" type="ego" depart="0">
+    <route edges="A3A2 A3A2.110.00 A2B2" />
+    <param key="town" value="grid_tls" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="956766" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 90.1}" />
   </vehicle>
   <vehicle id="highway_town_train_101_004" type="ego" depart="0" departLane="1">
     <route edges="W3_WN WN_NWc NWc_N2" />
@@ -876,6 +2541,33 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;edge&quot;: &quot;E1_Ed&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 5.0}" />
   </vehicle>
+  <vehicle id="highway_town_train_101_026" type="ego" depart="0">
+    <route edges="NWc_N2 N2_Non" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="915802" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_029" type="ego" depart="0">
+    <route edges="Son_S2 S2_SEc" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="252198" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_031" type="ego" depart="0">
+    <route edges="SEc_S2 S2_Son" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="270823" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
   <vehicle id="highway_town_train_101_032" type="ego" depart="0">
     <route edges="N2_Non Non_W2 W2_W3" />
     <param key="town" value="highway_town" />
@@ -894,14 +2586,14 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
-  <vehicle id="highway_town_train_101_040" type="ego" depart="0" departLane="2">
-    <route edges="E0_E1 E1_Ed Ed_Soff" />
+  <vehicle id="highway_town_train_101_039" type="ego" depart="0">
+    <route edges="N2x_N2 N2_NWc NWc_WN" />
     <param key="town" value="highway_town" />
-    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="scenario" value="lead_brake" />
     <param key="density" value="light" />
-    <param key="seed" value="544857" />
+    <param key="seed" value="58753" />
     <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 131.2}" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
   <vehicle id="highway_town_train_101_042" type="ego" depart="0">
     <route edges="W1_Wd Wd_W2" />
@@ -912,6 +2604,15 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;edge&quot;: &quot;Wd_W2&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 68.1}" />
   </vehicle>
+  <vehicle id="highway_town_train_101_043" type="ego" depart="0">
+    <route edges="Ed_Soff Soff_S1" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="678099" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
   <vehicle id="highway_town_train_101_044" type="ego" depart="0">
     <route edges="WN_WS WS_E0" />
     <param key="town" value="highway_town" />
@@ -920,6 +2621,15 @@
     <param key="seed" value="852506" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.6}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_045" type="ego" depart="0">
+    <route edges="Non_N2 N2_NWc" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="554740" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
   <vehicle id="highway_town_train_101_046" type="ego" depart="0" departLane="3">
     <route edges="W1_Wd Wd_W2 W2_W3" />
@@ -948,6 +2658,15 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 87.5}" />
   </vehicle>
+  <vehicle id="highway_town_train_101_050" type="ego" depart="0" departLane="3">
+    <route edges="E2_E3 E3_ES ES_EN" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="medium" />
+    <param key="seed" value="468505" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;E2_E3&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
   <vehicle id="highway_town_train_101_051" type="ego" depart="0">
     <route edges="N2_Non Non_Noff" />
     <param key="town" value="highway_town" />
@@ -966,15 +2685,6 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
-  <vehicle id="highway_town_train_101_059" type="ego" depart="0">
-    <route edges="WS_WN WN_NWc NWc_N2 N2_Non" />
-    <param key="town" value="highway_town" />
-    <param key="scenario" value="lead_brake" />
-    <param key="density" value="dense" />
-    <param key="seed" value="385230" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
-  </vehicle>
   <vehicle id="highway_town_train_101_060" type="ego" depart="0">
     <route edges="NWc_N2 N2_N2x" />
     <param key="town" value="highway_town" />
@@ -984,15 +2694,6 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 129.0}" />
   </vehicle>
-  <vehicle id="highway_town_train_101_064" type="ego" depart="0" departLane="1">
-    <route edges="E3_ES ES_SEc SEc_S2 S2_S2x" />
-    <param key="town" value="highway_town" />
-    <param key="scenario" value="unprotected_left" />
-    <param key="density" value="medium" />
-    <param key="seed" value="690020" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 307.9}" />
-  </vehicle>
   <vehicle id="highway_town_train_101_067" type="ego" depart="0">
     <route edges="Soff_S1 S1_S1x" />
     <param key="town" value="highway_town" />
@@ -1001,24 +2702,6 @@
     <param key="seed" value="652000" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
-  </vehicle>
-  <vehicle id="highway_town_train_101_068" type="ego" depart="0">
-    <route edges="W3_WN WN_WS WS_E0 E0_E1" />
-    <param key="town" value="highway_town" />
-    <param key="scenario" value="cut_in" />
-    <param key="density" value="light" />
-    <param key="seed" value="761095" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;edge&quot;: &quot;W3_WN&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 5.0}" />
-  </vehicle>
-  <vehicle id="highway_town_train_101_069" type="ego" depart="0" departLane="2">
-    <route edges="WS_E0 E0_E1 E1_Ed Ed_Soff" />
-    <param key="town" value="highway_town" />
-    <param key="scenario" value="lane_change_turn_lane" />
-    <param key="density" value="dense" />
-    <param key="seed" value="204988" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 233.8}" />
   </vehicle>
   <vehicle id="highway_town_train_101_070" type="ego" depart="0" departLane="3">
     <route edges="W2_W3 W3_WN WN_NWc NWc_N2" />
@@ -1073,6 +2756,15 @@
     <param key="seed" value="913145" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;edge&quot;: &quot;WS_E0&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 81.9}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_083" type="ego" depart="0">
+    <route edges="S2x_S2 S2_Son Son_Soff" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="787822" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
   <vehicle id="highway_town_train_101_085" type="ego" depart="0">
     <route edges="E1_Ed Ed_E2 E2_E3" />
@@ -1146,6 +2838,15 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
+  <vehicle id="highway_town_train_101_096" type="ego" depart="0">
+    <route edges="NEc_EN EN_W0 W0_W1" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="619142" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
   <vehicle id="highway_town_train_101_098" type="ego" depart="0">
     <route edges="Noff_N1 N1_N1x" />
     <param key="town" value="highway_town" />
@@ -1163,6 +2864,150 @@
     <param key="seed" value="107125" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_100" type="ego" depart="0" departLane="3">
+    <route edges="E2_E3 E3_ES ES_SEc" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="420882" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;E2_E3&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_102" type="ego" depart="0">
+    <route edges="Non_N2 N2_N2x" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="392089" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_104" type="ego" depart="0">
+    <route edges="N2x_N2 N2_Non Non_Noff" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="393194" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_105" type="ego" depart="0">
+    <route edges="NEc_EN EN_ES" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="325624" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_106" type="ego" depart="0" departLane="2">
+    <route edges="E1_Ed Ed_Soff Soff_Son Son_S2" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="dense" />
+    <param key="seed" value="709455" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 34.8}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_107" type="ego" depart="0" departLane="3">
+    <route edges="E2_E3 E3_ES ES_SEc SEc_S2" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="375724" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_108" type="ego" depart="0">
+    <route edges="SWc_WS WS_E0 E0_E1" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="medium" />
+    <param key="seed" value="621262" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;WS_E0&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 81.9}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_109" type="ego" depart="0">
+    <route edges="S2x_S2 S2_SEc" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="237914" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_110" type="ego" depart="0" departLane="2">
+    <route edges="W1_Wd Wd_Noff Noff_Non Non_W2" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="684315" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 234.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_116" type="ego" depart="0" departLane="2">
+    <route edges="W1_Wd Wd_Noff Noff_Non" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="medium" />
+    <param key="seed" value="421310" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 34.8}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_118" type="ego" depart="0">
+    <route edges="S1_SWc SWc_WS WS_WN WN_NWc" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="853868" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_119" type="ego" depart="0">
+    <route edges="Wd_Noff Noff_N1" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="624847" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_121" type="ego" depart="0">
+    <route edges="Son_S2 S2_S2x" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="642237" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_123" type="ego" depart="0">
+    <route edges="N1_NEc NEc_EN EN_ES ES_SEc" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="131037" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_124" type="ego" depart="0">
+    <route edges="WS_WN WN_NWc NWc_N2 N2_N2x" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="493965" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 283.7}" />
+  </vehicle>
+  <vehicle id="highway_town_train_101_126" type="ego" depart="0">
+    <route edges="E1_Ed Ed_Soff Soff_Son" />
+    <param key="town" value="highway_town" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="medium" />
+    <param key="seed" value="790266" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;E1_Ed&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 5.0}" />
   </vehicle>
   <vehicle id="ped_grid_train_101_001" type="ego" depart="0">
     <route edges="A1B1 A1B1.125.00 B1B2" />
@@ -1190,15 +3035,6 @@
     <param key="seed" value="184015" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
-  </vehicle>
-  <vehicle id="ped_grid_train_101_005" type="ego" depart="0" departLane="2">
-    <route edges="B3C3 C3C2 C3C2.105.00 C2B2" />
-    <param key="town" value="ped_grid" />
-    <param key="scenario" value="lane_change_turn_lane" />
-    <param key="density" value="medium" />
-    <param key="seed" value="490787" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 173.6}" />
   </vehicle>
   <vehicle id="ped_grid_train_101_006" type="ego" depart="0">
     <route edges="C1B1 C1B1.125.00 B1A1" />
@@ -1416,15 +3252,6 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 98.8}" />
   </vehicle>
-  <vehicle id="ped_grid_train_101_050" type="ego" depart="0">
-    <route edges="C3B3 C3B3.125.00 B3B2 B3B2.105.00 B2A2" />
-    <param key="town" value="ped_grid" />
-    <param key="scenario" value="cut_in" />
-    <param key="density" value="light" />
-    <param key="seed" value="740841" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C3B3&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 5.0}" />
-  </vehicle>
   <vehicle id="ped_grid_train_101_057" type="ego" depart="0">
     <route edges="B1B2.105.00 B2C2 B2C2.125.00 C2C3 C3B3" />
     <param key="town" value="ped_grid" />
@@ -1542,15 +3369,6 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
-  <vehicle id="ped_grid_train_101_074" type="ego" depart="0">
-    <route edges="B1A1.125.00 A1A2 A1A2.105.00 A2A3 A3B3" />
-    <param key="town" value="ped_grid" />
-    <param key="scenario" value="turn_right" />
-    <param key="density" value="dense" />
-    <param key="seed" value="515522" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
-  </vehicle>
   <vehicle id="ped_grid_train_101_076" type="ego" depart="0" departLane="2">
     <route edges="A1A2 A1A2.105.00 A2B2" />
     <param key="town" value="ped_grid" />
@@ -1559,15 +3377,6 @@
     <param key="seed" value="771892" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;edge&quot;: &quot;A1A2&quot;, &quot;pos_m&quot;: 53.2, &quot;trigger_s&quot;: 28.2}" />
-  </vehicle>
-  <vehicle id="ped_grid_train_101_078" type="ego" depart="0">
-    <route edges="A3B3 A3B3.125.00 B3C3 C3C2" />
-    <param key="town" value="ped_grid" />
-    <param key="scenario" value="cut_in" />
-    <param key="density" value="light" />
-    <param key="seed" value="475279" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;edge&quot;: &quot;A3B3&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 5.0}" />
   </vehicle>
   <vehicle id="ped_grid_train_101_080" type="ego" depart="0" departLane="2">
     <route edges="C2C1.105.00 C1C0 C0B0" />
@@ -1614,15 +3423,6 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 75.3}" />
   </vehicle>
-  <vehicle id="ped_grid_train_101_087" type="ego" depart="0">
-    <route edges="C1C0 C0B0 C0B0.125.00 B0A0" />
-    <param key="town" value="ped_grid" />
-    <param key="scenario" value="straight" />
-    <param key="density" value="light" />
-    <param key="seed" value="290537" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 223.4}" />
-  </vehicle>
   <vehicle id="ped_grid_train_101_088" type="ego" depart="0" departLane="2">
     <route edges="A2B2 A2B2.125.00 B2B1" />
     <param key="town" value="ped_grid" />
@@ -1632,15 +3432,6 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 98.8}" />
   </vehicle>
-  <vehicle id="ped_grid_train_101_090" type="ego" depart="0" departLane="2">
-    <route edges="C2B2 C2B2.125.00 B2B3 B2B3.105.00 B3A3" />
-    <param key="town" value="ped_grid" />
-    <param key="scenario" value="lane_change_turn_lane" />
-    <param key="density" value="light" />
-    <param key="seed" value="613974" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 43.3}" />
-  </vehicle>
   <vehicle id="ped_grid_train_101_091" type="ego" depart="0">
     <route edges="A3B3.125.00 B3B2 B3B2.105.00 B2C2" />
     <param key="town" value="ped_grid" />
@@ -1649,6 +3440,15 @@
     <param key="seed" value="38630" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;edge&quot;: &quot;B3B2&quot;, &quot;pos_m&quot;: 53.2, &quot;trigger_s&quot;: 56.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_094" type="ego" depart="0">
+    <route edges="B1B2.105.00 B2B3 B2B3.105.00 B3A3" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="medium" />
+    <param key="seed" value="175997" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 67.1}" />
   </vehicle>
   <vehicle id="ped_grid_train_101_095" type="ego" depart="0" departLane="2">
     <route edges="C3B3 C3B3.125.00 B3A3" />
@@ -1677,6 +3477,618 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C2&quot;, &quot;trigger_s&quot;: 0.0}" />
   </vehicle>
+  <vehicle id="ped_grid_train_101_100" type="ego" depart="0">
+    <route edges="B3A3 A3A2 A3A2.105.00 A2B2" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="382798" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 245.8}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_102" type="ego" depart="0" departLane="3">
+    <route edges="A1A2.105.00 A2A3" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="551641" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_103" type="ego" depart="0">
+    <route edges="C2B2 C2B2.125.00 B2B1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="695830" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C2B2&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_104" type="ego" depart="0">
+    <route edges="A3B3.125.00 B3B2 B3B2.105.00 B2C2 B2C2.125.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="508029" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 106.6}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_105" type="ego" depart="0" departLane="2">
+    <route edges="A2A1.105.00 A1A0 A0B0 A0B0.125.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="medium" />
+    <param key="seed" value="3655" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;A1A0&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 48.4}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_106" type="ego" depart="0">
+    <route edges="B0A0 A0A1 A0A1.105.00 A1A2" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="medium" />
+    <param key="seed" value="770596" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;A1&quot;, &quot;trigger_s&quot;: 209.9}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_107" type="ego" depart="0" departLane="2">
+    <route edges="B1A1.125.00 A1A2 A1A2.105.00 A2A3" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="light" />
+    <param key="seed" value="689699" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 108.2}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_112" type="ego" depart="0">
+    <route edges="A2A1 A2A1.105.00 A1A0" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="dense" />
+    <param key="seed" value="752203" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 74.8}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_113" type="ego" depart="0">
+    <route edges="A1A2.105.00 A2B2 A2B2.125.00 B2B3" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="853699" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;A2B2&quot;, &quot;pos_m&quot;: 65.2, &quot;trigger_s&quot;: 68.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_114" type="ego" depart="0" departLane="2">
+    <route edges="C2C1 C2C1.105.00 C1B1 C1B1.125.00 B1B0" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="turn_right" />
+    <param key="density" value="medium" />
+    <param key="seed" value="617218" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 78.8}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_116" type="ego" depart="0" departLane="2">
+    <route edges="B1B2 B1B2.105.00 B2C2 B2C2.125.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="medium" />
+    <param key="seed" value="872319" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 23.3}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_117" type="ego" depart="0">
+    <route edges="A2B2.125.00 B2C2 B2C2.125.00 C2C1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="dense" />
+    <param key="seed" value="393536" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B2C2&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 48.8}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_120" type="ego" depart="0" departLane="3">
+    <route edges="B2C2.125.00 C2C3 C3B3 C3B3.125.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="492487" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_122" type="ego" depart="0" departLane="2">
+    <route edges="C1C0 C0B0 C0B0.125.00 B0B1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="light" />
+    <param key="seed" value="985708" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 173.6}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_123" type="ego" depart="0" departLane="2">
+    <route edges="C0B0 C0B0.125.00 B0B1 B0B1.105.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="dense" />
+    <param key="seed" value="845728" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C0B0&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_125" type="ego" depart="0" departLane="3">
+    <route edges="A2A1.105.00 A1B1 A1B1.125.00 B1C1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="medium" />
+    <param key="seed" value="192399" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;A1&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_126" type="ego" depart="0">
+    <route edges="B3B2.105.00 B2B1 B2B1.105.00 B1A1 B1A1.125.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="473179" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_127" type="ego" depart="0" departLane="3">
+    <route edges="A2A1.105.00 A1B1 A1B1.125.00 B1B0 B1B0.105.00 B0C0" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="253181" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;A1&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_128" type="ego" depart="0" departLane="2">
+    <route edges="C3C2.105.00 C2C1 C2C1.105.00 C1C0" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="682755" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_132" type="ego" depart="0" departLane="3">
+    <route edges="A0B0.125.00 B0B1 B0B1.105.00 B1C1 B1C1.125.00 C1C2" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="turn_right" />
+    <param key="density" value="dense" />
+    <param key="seed" value="4409" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 120.2}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_134" type="ego" depart="0" departLane="2">
+    <route edges="A2B2.125.00 B2C2 B2C2.125.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="369307" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_135" type="ego" depart="0" departLane="3">
+    <route edges="B2B3.105.00 B3A3 A3A2 A3A2.105.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="dense" />
+    <param key="seed" value="970170" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B3&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_137" type="ego" depart="0">
+    <route edges="B0B1.105.00 B1B2 B1B2.105.00 B2A2" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="dense" />
+    <param key="seed" value="230735" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B1B2&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 48.8}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_140" type="ego" depart="0" departLane="3">
+    <route edges="C3C2.105.00 C2C1 C2C1.105.00 C1B1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="dense" />
+    <param key="seed" value="211110" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C2&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_141" type="ego" depart="0">
+    <route edges="A0B0.125.00 B0C0 C0C1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="dense" />
+    <param key="seed" value="123776" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B0&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_145" type="ego" depart="0">
+    <route edges="A1A2 A1A2.105.00 A2A3" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="medium" />
+    <param key="seed" value="127022" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;A2&quot;, &quot;trigger_s&quot;: 65.3}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_146" type="ego" depart="0">
+    <route edges="C1B1 C1B1.125.00 B1B0" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="911426" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_147" type="ego" depart="0" departLane="2">
+    <route edges="A0B0 A0B0.125.00 B0C0" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="621513" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 96.3}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_148" type="ego" depart="0">
+    <route edges="A3B3 A3B3.125.00 B3C3" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="dense" />
+    <param key="seed" value="935625" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 100.3}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_153" type="ego" depart="0">
+    <route edges="B0B1.105.00 B1B2 B1B2.105.00 B2B3" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="515731" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B1B2&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 48.8}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_155" type="ego" depart="0" departLane="2">
+    <route edges="B3B2 B3B2.105.00 B2A2 B2A2.125.00 A2A1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="209824" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_156" type="ego" depart="0">
+    <route edges="C3B3.125.00 B3A3 A3A2 A3A2.105.00 A2B2" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="882149" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_158" type="ego" depart="0" departLane="2">
+    <route edges="B2B1 B2B1.105.00 B1A1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="medium" />
+    <param key="seed" value="535557" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B2B1&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_161" type="ego" depart="0" departLane="2">
+    <route edges="C2B2 C2B2.125.00 B2B3 B2B3.105.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="medium" />
+    <param key="seed" value="901999" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 43.3}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_168" type="ego" depart="0" departLane="2">
+    <route edges="A0B0 A0B0.125.00 B0B1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="201974" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;A0B0&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_171" type="ego" depart="0">
+    <route edges="A1B1.125.00 B1B0 B1B0.105.00 B0C0" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="dense" />
+    <param key="seed" value="576264" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 51.1}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_174" type="ego" depart="0" departLane="2">
+    <route edges="C3C2 C3C2.105.00 C2B2 C2B2.125.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="turn_right" />
+    <param key="density" value="dense" />
+    <param key="seed" value="83700" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 80.3}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_177" type="ego" depart="0">
+    <route edges="B1B0 B1B0.105.00 B0C0" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="dense" />
+    <param key="seed" value="521141" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 23.3}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_181" type="ego" depart="0">
+    <route edges="C0C1.105.00 C1C2 C1C2.105.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="952485" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_183" type="ego" depart="0" departLane="3">
+    <route edges="A3B3.125.00 B3C3 C3C2 C3C2.105.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="medium" />
+    <param key="seed" value="422614" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B3&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_184" type="ego" depart="0">
+    <route edges="A2B2 A2B2.125.00 B2B3" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="713460" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_186" type="ego" depart="0" departLane="2">
+    <route edges="A2A1.105.00 A1A0" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="medium" />
+    <param key="seed" value="217077" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;A1A0&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 48.4}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_187" type="ego" depart="0" departLane="2">
+    <route edges="B2C2.125.00 C2C1 C2C1.105.00 C1B1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="308390" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C2&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_188" type="ego" depart="0" departLane="3">
+    <route edges="C0B0.125.00 B0A0" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="801009" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_189" type="ego" depart="0" departLane="2">
+    <route edges="A0A1.105.00 A1A2 A1A2.105.00 A2A3" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="197144" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_190" type="ego" depart="0" departLane="3">
+    <route edges="A3A2.105.00 A2B2 A2B2.125.00 B2C2" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="202548" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_193" type="ego" depart="0" departLane="3">
+    <route edges="A2A1.105.00 A1B1 A1B1.125.00 B1B0" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="turn_right" />
+    <param key="density" value="light" />
+    <param key="seed" value="186183" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 140.2}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_196" type="ego" depart="0">
+    <route edges="A1B1 A1B1.125.00 B1B2 B1B2.105.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="653394" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_199" type="ego" depart="0" departLane="2">
+    <route edges="A1A2 A1A2.105.00 A2B2 A2B2.125.00 B2B3 B2B3.105.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="638576" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 223.3}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_202" type="ego" depart="0" departLane="3">
+    <route edges="A1B1.125.00 B1B2" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="light" />
+    <param key="seed" value="192995" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B1B2&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 46.4}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_207" type="ego" depart="0">
+    <route edges="B1B0.105.00 B0A0 A0A1 A0A1.105.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="dense" />
+    <param key="seed" value="259413" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;B0&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_208" type="ego" depart="0" departLane="3">
+    <route edges="B1A1.125.00 A1A0 A0B0 A0B0.125.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="medium" />
+    <param key="seed" value="790654" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;A1A0&quot;, &quot;pos_m&quot;: 69.8, &quot;trigger_s&quot;: 86.3}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_211" type="ego" depart="0">
+    <route edges="B3B2.105.00 B2B1 B2B1.105.00 B1C1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="398579" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B2B1&quot;, &quot;pos_m&quot;: 53.2, &quot;trigger_s&quot;: 72.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_214" type="ego" depart="0">
+    <route edges="A3A2.105.00 A2A1 A2A1.105.00 A1A0" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="light" />
+    <param key="seed" value="878641" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_215" type="ego" depart="0">
+    <route edges="B2B1.105.00 B1B0 B1B0.105.00 B0C0" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="medium" />
+    <param key="seed" value="256209" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 67.1}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_217" type="ego" depart="0">
+    <route edges="B1C1.125.00 C1C0 C0B0 C0B0.125.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="908685" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C1&quot;, &quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_220" type="ego" depart="0">
+    <route edges="B0B1 B0B1.105.00 B1A1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="medium" />
+    <param key="seed" value="470019" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B0B1&quot;, &quot;side&quot;: &quot;left&quot;, &quot;trigger_s&quot;: 5.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_223" type="ego" depart="0">
+    <route edges="A3A2.105.00 A2A1 A2A1.105.00 A1B1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="medium" />
+    <param key="seed" value="242093" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;A2A1&quot;, &quot;pos_m&quot;: 53.4, &quot;trigger_s&quot;: 71.9}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_225" type="ego" depart="0" departLane="3">
+    <route edges="C1C2.105.00 C2B2 C2B2.125.00 B2A2" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="90185" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_229" type="ego" depart="0" departLane="2">
+    <route edges="C1B1.125.00 B1A1 B1A1.125.00 A1A2" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="cut_in" />
+    <param key="density" value="dense" />
+    <param key="seed" value="725988" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B1A1&quot;, &quot;side&quot;: &quot;right&quot;, &quot;trigger_s&quot;: 48.8}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_230" type="ego" depart="0" departLane="2">
+    <route edges="C2B2 C2B2.125.00 B2A2" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="311639" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_231" type="ego" depart="0">
+    <route edges="B2B3.105.00 B3C3 C3C2 C3C2.105.00 C2C1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="923426" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 250.9}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_232" type="ego" depart="0">
+    <route edges="C3C2.105.00 C2B2 C2B2.125.00 B2B1" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lane_change_turn_lane" />
+    <param key="density" value="light" />
+    <param key="seed" value="740252" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 71.1}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_233" type="ego" depart="0">
+    <route edges="C1C2 C1C2.105.00 C2B2 C2B2.125.00" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="601147" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_238" type="ego" depart="0" departLane="3">
+    <route edges="B3B2.105.00 B2C2 B2C2.125.00 C2C3" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="800430" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="ped_grid_train_101_239" type="ego" depart="0" departLane="3">
+    <route edges="C1B1.125.00 B1B0 B1B0.105.00 B0C0" />
+    <param key="town" value="ped_grid" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="492304" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_000" type="ego" depart="0">
+    <route edges="rW_aW aW_Q Q_aS aS_S" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="292421" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_003" type="ego" depart="0">
+    <route edges="rS_aS aS_Q Q_Wm Wm_W" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="141976" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
   <vehicle id="roundabout_town_train_101_008" type="ego" depart="0">
     <route edges="Wm_Q Q_aS aS_S" />
     <param key="town" value="roundabout_town" />
@@ -1685,6 +4097,15 @@
     <param key="seed" value="639907" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_009" type="ego" depart="0">
+    <route edges="rW_aW aW_W W_NW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="37240" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
   <vehicle id="roundabout_town_train_101_010" type="ego" depart="0">
     <route edges="aS_Q Q_Wm Wm_W" />
@@ -1703,15 +4124,6 @@
     <param key="seed" value="546695" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 13.7}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_018" type="ego" depart="0">
-    <route edges="Q_aW aW_rW rW_rS rS_aS aS_S" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="roundabout" />
-    <param key="density" value="light" />
-    <param key="seed" value="812363" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 108.0}" />
   </vehicle>
   <vehicle id="roundabout_town_train_101_020" type="ego" depart="0">
     <route edges="rNE_rN rN_rW rW_rS rS_aS aS_Q" />
@@ -1794,6 +4206,15 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
+  <vehicle id="roundabout_town_train_101_039" type="ego" depart="0">
+    <route edges="rN_rW rW_rS rS_aS aS_Q Q_Sm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="468355" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 208.2}" />
+  </vehicle>
   <vehicle id="roundabout_town_train_101_040" type="ego" depart="0">
     <route edges="Sm_Q Q_aS aS_S" />
     <param key="town" value="roundabout_town" />
@@ -1848,6 +4269,15 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
+  <vehicle id="roundabout_town_train_101_048" type="ego" depart="0">
+    <route edges="rW_rS rS_rE rE_rNE rNE_NE" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="489885" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
   <vehicle id="roundabout_town_train_101_049" type="ego" depart="0">
     <route edges="NWx_NW NW_N" />
     <param key="town" value="roundabout_town" />
@@ -1865,15 +4295,6 @@
     <param key="seed" value="501248" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 87.4}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_051" type="ego" depart="0">
-    <route edges="aW_rW rW_rS rS_rE rE_rNE rNE_NE" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="roundabout" />
-    <param key="density" value="light" />
-    <param key="seed" value="300641" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 13.7}" />
   </vehicle>
   <vehicle id="roundabout_town_train_101_053" type="ego" depart="0">
     <route edges="W_aW aW_rW rW_rS rS_aS" />
@@ -1910,15 +4331,6 @@
     <param key="seed" value="95330" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
-  </vehicle>
-  <vehicle id="roundabout_town_train_101_060" type="ego" depart="0">
-    <route edges="rNE_rN rN_rW rW_rS rS_aS aS_Q Q_Sm" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="unprotected_left" />
-    <param key="density" value="medium" />
-    <param key="seed" value="899447" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 234.7}" />
   </vehicle>
   <vehicle id="roundabout_town_train_101_061" type="ego" depart="0">
     <route edges="aW_rW rW_rS rS_aS aS_Q Q_Sm" />
@@ -1965,15 +4377,6 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
-  <vehicle id="roundabout_town_train_101_073" type="ego" depart="0">
-    <route edges="Q_aS aS_rS rS_rE rE_E" />
-    <param key="town" value="roundabout_town" />
-    <param key="scenario" value="roundabout" />
-    <param key="density" value="medium" />
-    <param key="seed" value="782090" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;trigger_s&quot;: 113.6}" />
-  </vehicle>
   <vehicle id="roundabout_town_train_101_074" type="ego" depart="0">
     <route edges="SW_Wm Wm_W" />
     <param key="town" value="roundabout_town" />
@@ -1991,6 +4394,15 @@
     <param key="seed" value="495155" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 113.9}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_076" type="ego" depart="0">
+    <route edges="rE_E E_NE" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="59865" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
   </vehicle>
   <vehicle id="roundabout_town_train_101_078" type="ego" depart="0">
     <route edges="rS_rE rE_rNE rNE_rN rN_rW rW_rS rS_aS aS_Q Q_Sm" />
@@ -2099,6 +4511,708 @@
     <param key="seed" value="167224" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_101" type="ego" depart="0">
+    <route edges="rW_rS rS_aS aS_Q" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="975156" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_103" type="ego" depart="0">
+    <route edges="S_aS aS_Q Q_aW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="699249" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 35.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_104" type="ego" depart="0">
+    <route edges="aS_rS rS_rE rE_E" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="roundabout" />
+    <param key="density" value="light" />
+    <param key="seed" value="852514" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 13.7}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_105" type="ego" depart="0">
+    <route edges="aW_rW rW_rS rS_aS aS_S" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="roundabout" />
+    <param key="density" value="medium" />
+    <param key="seed" value="570334" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 13.7}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_108" type="ego" depart="0">
+    <route edges="rE_rNE rNE_rN rN_rW rW_rS rS_rE" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="46957" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_109" type="ego" depart="0">
+    <route edges="SW_Wm Wm_Q Q_aS" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="814515" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_112" type="ego" depart="0">
+    <route edges="rN_rW rW_rS rS_aS" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="318429" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_114" type="ego" depart="0">
+    <route edges="W_Wm Wm_Q Q_aS" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="100494" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_115" type="ego" depart="0">
+    <route edges="E_SE SE_SEx" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="331294" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_116" type="ego" depart="0">
+    <route edges="rNE_rN rN_rW rW_rS rS_rE" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="198734" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_118" type="ego" depart="0">
+    <route edges="S_aS aS_Q Q_Wm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="126730" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_119" type="ego" depart="0">
+    <route edges="rNE_rN rN_rW rW_aW aW_Q Q_aS" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="40773" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 87.4}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_120" type="ego" depart="0">
+    <route edges="rE_rNE rNE_rN rN_rW rW_rS rS_aS aS_Q" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="825994" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_121" type="ego" depart="0">
+    <route edges="SW_Wm Wm_Q Q_aW aW_rW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="901799" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_124" type="ego" depart="0">
+    <route edges="rN_N N_NE" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="596258" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_125" type="ego" depart="0">
+    <route edges="E_rE rE_rNE rNE_rN rN_rW rW_aW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="roundabout" />
+    <param key="density" value="medium" />
+    <param key="seed" value="930443" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 112.7}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_126" type="ego" depart="0">
+    <route edges="rW_rS rS_aS aS_Q Q_Sm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="478590" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 155.3}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_129" type="ego" depart="0">
+    <route edges="aS_Q Q_Wm Wm_SW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="657211" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_130" type="ego" depart="0">
+    <route edges="Q_Wm Wm_W" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="211592" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_133" type="ego" depart="0">
+    <route edges="rW_aW aW_W W_Wm Wm_SW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="78815" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_136" type="ego" depart="0">
+    <route edges="SW_Wm Wm_Q Q_Sm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="832652" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_138" type="ego" depart="0">
+    <route edges="aW_W W_Wm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="950397" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_141" type="ego" depart="0">
+    <route edges="rW_rS rS_rE rE_rNE rNE_rN rN_N" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="67797" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_142" type="ego" depart="0">
+    <route edges="rN_rW rW_aW aW_Q" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="523180" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 60.9}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_143" type="ego" depart="0">
+    <route edges="S_aS aS_Q Q_Sm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="969954" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 35.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_145" type="ego" depart="0">
+    <route edges="Sm_Q Q_aW aW_rW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="106141" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_147" type="ego" depart="0">
+    <route edges="aS_Q Q_Wm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="742864" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_148" type="ego" depart="0">
+    <route edges="rW_aW aW_Q Q_Wm Wm_W" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="249382" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_149" type="ego" depart="0">
+    <route edges="Wm_Q Q_aW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="399304" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_150" type="ego" depart="0">
+    <route edges="Sm_Q Q_aW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="180217" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_153" type="ego" depart="0">
+    <route edges="rE_rNE rNE_rN rN_rW rW_aW aW_W" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="766057" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_155" type="ego" depart="0">
+    <route edges="rS_aS aS_Q Q_Wm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="238763" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_156" type="ego" depart="0">
+    <route edges="rW_rS rS_aS aS_S" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="782746" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_157" type="ego" depart="0">
+    <route edges="Wm_W W_aW aW_rW rW_rS rS_aS" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="roundabout" />
+    <param key="density" value="light" />
+    <param key="seed" value="336493" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 198.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_160" type="ego" depart="0">
+    <route edges="Q_Wm Wm_W W_aW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="772329" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_161" type="ego" depart="0">
+    <route edges="NE_N N_rN" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="689048" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 113.7}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_162" type="ego" depart="0">
+    <route edges="rE_rNE rNE_rN rN_rW rW_aW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="500788" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_164" type="ego" depart="0">
+    <route edges="rS_aS aS_Q Q_Wm Wm_SW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="861685" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_166" type="ego" depart="0">
+    <route edges="rNE_rN rN_rW rW_rS rS_rE rE_E" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="483291" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_167" type="ego" depart="0">
+    <route edges="rN_rW rW_rS rS_rE rE_E" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="870818" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_168" type="ego" depart="0">
+    <route edges="Sm_Q Q_aS aS_rS" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="283334" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_169" type="ego" depart="0">
+    <route edges="Sm_Q Q_Wm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="989468" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 35.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_170" type="ego" depart="0">
+    <route edges="aW_W W_Wm Wm_Q" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="774299" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 134.9}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_171" type="ego" depart="0">
+    <route edges="rS_aS aS_Q" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="14913" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_172" type="ego" depart="0">
+    <route edges="rS_rE rE_E" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="382181" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_175" type="ego" depart="0">
+    <route edges="N_NW NW_NWx" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="207072" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_177" type="ego" depart="0">
+    <route edges="Q_aW aW_rW rW_rS rS_aS" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="roundabout" />
+    <param key="density" value="light" />
+    <param key="seed" value="683030" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 108.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_179" type="ego" depart="0">
+    <route edges="Wm_W W_aW aW_Q" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="690901" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_181" type="ego" depart="0">
+    <route edges="rE_rNE rNE_rN rN_rW rW_rS rS_aS" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="50660" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_182" type="ego" depart="0">
+    <route edges="Q_Wm Wm_W W_aW aW_rW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="258511" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_183" type="ego" depart="0">
+    <route edges="rE_rNE rNE_rN rN_rW rW_rS rS_aS aS_Q Q_aW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="209490" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_185" type="ego" depart="0">
+    <route edges="aW_W W_NW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="66896" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_186" type="ego" depart="0">
+    <route edges="Wm_W W_aW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="658189" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_187" type="ego" depart="0">
+    <route edges="rN_rW rW_aW aW_Q Q_aS" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="825333" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 60.9}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_188" type="ego" depart="0">
+    <route edges="rS_aS aS_S" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="666141" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_192" type="ego" depart="0">
+    <route edges="S_Sm Sm_Q Q_aS aS_rS" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="385236" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_193" type="ego" depart="0">
+    <route edges="rS_aS aS_Q Q_aW aW_W" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="668443" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_195" type="ego" depart="0">
+    <route edges="rW_rS rS_aS aS_Q Q_Wm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="181100" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_197" type="ego" depart="0">
+    <route edges="rS_aS aS_Q Q_aW aW_rW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="694246" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_199" type="ego" depart="0">
+    <route edges="aS_rS rS_rE rE_rNE rNE_rN rN_N" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="roundabout" />
+    <param key="density" value="light" />
+    <param key="seed" value="987344" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 13.7}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_200" type="ego" depart="0">
+    <route edges="Q_aW aW_rW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="449724" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_206" type="ego" depart="0">
+    <route edges="W_Wm Wm_Q Q_Sm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="675576" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_210" type="ego" depart="0">
+    <route edges="W_aW aW_Q Q_aS aS_rS" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="838809" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 129.3}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_211" type="ego" depart="0">
+    <route edges="rN_rW rW_aW aW_Q Q_Wm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="226751" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_212" type="ego" depart="0">
+    <route edges="rW_rS rS_rE rE_rNE rNE_rN rN_rW rW_aW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="568005" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_214" type="ego" depart="0">
+    <route edges="rN_rW rW_aW aW_Q Q_Sm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="938980" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 60.9}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_216" type="ego" depart="0">
+    <route edges="NW_W W_Wm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="63415" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_217" type="ego" depart="0">
+    <route edges="NW_W W_aW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="medium" />
+    <param key="seed" value="621892" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 145.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_219" type="ego" depart="0">
+    <route edges="rE_rNE rNE_rN rN_rW rW_aW aW_Q Q_Wm Wm_W" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="165767" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 113.9}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_220" type="ego" depart="0">
+    <route edges="aS_Q Q_aW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="36541" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_222" type="ego" depart="0">
+    <route edges="rNE_rN rN_N" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="65985" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_223" type="ego" depart="0">
+    <route edges="Q_aS aS_S" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="779724" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_229" type="ego" depart="0">
+    <route edges="rNE_rN rN_rW rW_aW aW_W W_Wm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="369029" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_230" type="ego" depart="0">
+    <route edges="rE_rNE rNE_rN rN_rW rW_aW aW_Q" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="unprotected_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="236314" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 113.9}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_231" type="ego" depart="0">
+    <route edges="Wm_Q Q_Sm" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="205156" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_235" type="ego" depart="0">
+    <route edges="rNE_rN rN_N N_NE" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="34542" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_237" type="ego" depart="0">
+    <route edges="aW_Q Q_Wm Wm_SW" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="845149" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="roundabout_town_train_101_239" type="ego" depart="0">
+    <route edges="rS_rE rE_rNE rNE_rN rN_rW rW_rS" />
+    <param key="town" value="roundabout_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="648682" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
   </vehicle>
   <vehicle id="spider_town_train_101_000" type="ego" depart="0">
     <route edges="B7C7 C7C1" />
@@ -2460,15 +5574,6 @@
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 85.4}" />
   </vehicle>
-  <vehicle id="spider_town_train_101_055" type="ego" depart="0">
-    <route edges="C5B5 B5B6 B6B7 B7B1 B1B2" />
-    <param key="town" value="spider_town" />
-    <param key="scenario" value="pedestrian_crossing" />
-    <param key="density" value="medium" />
-    <param key="seed" value="364185" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C5B5&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
-  </vehicle>
   <vehicle id="spider_town_train_101_058" type="ego" depart="0">
     <route edges="B4B5 B5C5 C5C6" />
     <param key="town" value="spider_town" />
@@ -2576,15 +5681,6 @@
     <param key="seed" value="973041" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
-  </vehicle>
-  <vehicle id="spider_town_train_101_072" type="ego" depart="0">
-    <route edges="B7B1 B1B2 B2B3 B3B4 B4C4" />
-    <param key="town" value="spider_town" />
-    <param key="scenario" value="pedestrian_crossing" />
-    <param key="density" value="light" />
-    <param key="seed" value="339874" />
-    <param key="split" value="train" />
-    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B7B1&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
   </vehicle>
   <vehicle id="spider_town_train_101_073" type="ego" depart="0">
     <route edges="B7B1 B1C1 C1C2" />
@@ -2702,5 +5798,689 @@
     <param key="seed" value="751463" />
     <param key="split" value="train" />
     <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_101" type="ego" depart="0">
+    <route edges="B5C5 C5D5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="869155" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.7}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_103" type="ego" depart="0">
+    <route edges="B7B6 B6B5 B5C5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="166557" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B7B6&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_104" type="ego" depart="0">
+    <route edges="C2B2 B2B3 B3B4" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="40028" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_105" type="ego" depart="0">
+    <route edges="D3C3 C3C2 C2D2" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="600519" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.7}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_106" type="ego" depart="0">
+    <route edges="B5B6 B6B7 B7B1" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="41086" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_108" type="ego" depart="0">
+    <route edges="B1B2 B2B3 B3B4 B4B5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="324287" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B1B2&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_109" type="ego" depart="0">
+    <route edges="C4B4 B4B5 B5C5 C5D5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="138105" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C4B4&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_112" type="ego" depart="0">
+    <route edges="B6B7 B7B1 B1B2 B2B3" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="91013" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B6B7&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_113" type="ego" depart="0">
+    <route edges="B5B6 B6B7 B7B1 B1B2" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="medium" />
+    <param key="seed" value="191246" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B5B6&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_116" type="ego" depart="0">
+    <route edges="B4B3 B3B2 B2B1 B1B7" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="9854" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_117" type="ego" depart="0">
+    <route edges="B6B5 B5C5 C5C4" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="dense" />
+    <param key="seed" value="577599" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B6B5&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_119" type="ego" depart="0">
+    <route edges="C4B4 B4B3 B3B2 B2C2" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="629847" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_120" type="ego" depart="0">
+    <route edges="C7B7 B7B6" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="67025" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C7B7&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_122" type="ego" depart="0">
+    <route edges="D2C2 C2B2 B2B1 B1C1" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="light" />
+    <param key="seed" value="538769" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.7}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_123" type="ego" depart="0">
+    <route edges="C3B3 B3B2 B2B1" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="140792" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_124" type="ego" depart="0">
+    <route edges="B7B1 B1B2 B2B3 B3B4 B4B5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="medium" />
+    <param key="seed" value="749779" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B7B1&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_125" type="ego" depart="0">
+    <route edges="B2B1 B1B7 B7C7" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="medium" />
+    <param key="seed" value="177049" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B2B1&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_126" type="ego" depart="0">
+    <route edges="B6B7 B7C7 C7C1" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="775815" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 99.4}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_128" type="ego" depart="0">
+    <route edges="C6B6 B6B5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="567523" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_130" type="ego" depart="0">
+    <route edges="D5C5 C5B5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="dense" />
+    <param key="seed" value="38251" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.7}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_134" type="ego" depart="0">
+    <route edges="B7B6 B6B5 B5C5 C5D5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="490438" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B7B6&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_135" type="ego" depart="0">
+    <route edges="B2B1 B1C1 C1C7" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="790846" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C1&quot;, &quot;trigger_s&quot;: 93.3}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_136" type="ego" depart="0">
+    <route edges="B7B6 B6B5 B5B4" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="dense" />
+    <param key="seed" value="20998" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B7B6&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_137" type="ego" depart="0">
+    <route edges="C6B6 B6B5 B5B4 B4C4" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="958304" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_140" type="ego" depart="0">
+    <route edges="B7C7 C7C1 C1D1" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="128724" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B7C7&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_143" type="ego" depart="0">
+    <route edges="C2D2 D2D3" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="dense" />
+    <param key="seed" value="542923" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C2D2&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_145" type="ego" depart="0">
+    <route edges="C1B1 B1B2 B2C2 C2D2" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="713067" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 175.5}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_146" type="ego" depart="0">
+    <route edges="D1C1 C1B1 B1B2 B2B3" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="150010" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C1&quot;, &quot;trigger_s&quot;: 18.7}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_147" type="ego" depart="0">
+    <route edges="B5B6 B6C6 C6D6" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="dense" />
+    <param key="seed" value="441353" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C6&quot;, &quot;trigger_s&quot;: 89.4}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_148" type="ego" depart="0">
+    <route edges="B5B6 B6C6 C6C7" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="347636" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_150" type="ego" depart="0">
+    <route edges="C2B2 B2B3 B3B4 B4B5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="medium" />
+    <param key="seed" value="946946" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C2B2&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_154" type="ego" depart="0">
+    <route edges="C3D3 D3D4" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="324260" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C3D3&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_155" type="ego" depart="0">
+    <route edges="B7B6 B6C6 C6C5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="500964" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_156" type="ego" depart="0">
+    <route edges="C6B6 B6B7 B7B1" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="dense_traffic" />
+    <param key="density" value="dense" />
+    <param key="seed" value="401403" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 0.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_158" type="ego" depart="0">
+    <route edges="D6C6 C6B6" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="177259" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;D6C6&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_160" type="ego" depart="0">
+    <route edges="D1C1 C1B1 B1B7 B7B6" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="dense" />
+    <param key="seed" value="699499" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.7}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_161" type="ego" depart="0">
+    <route edges="D3C3 C3B3 B3B2 B2C2" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="751561" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.7}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_162" type="ego" depart="0">
+    <route edges="D7C7 C7C6 C6D6" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="light" />
+    <param key="seed" value="619234" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.7}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_163" type="ego" depart="0">
+    <route edges="C3C2 C2D2" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="752546" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_164" type="ego" depart="0">
+    <route edges="C4B4 B4B3 B3B2" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="687319" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C4B4&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_165" type="ego" depart="0">
+    <route edges="C5B5 B5B6 B6B7 B7C7" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="814650" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_169" type="ego" depart="0">
+    <route edges="C3B3 B3B4 B4B5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="dense" />
+    <param key="seed" value="889275" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C3B3&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_171" type="ego" depart="0">
+    <route edges="D2C2 C2B2 B2B3" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="255358" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;D2C2&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_175" type="ego" depart="0">
+    <route edges="B2B1 B1C1 C1D1" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="800517" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 103.3}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_176" type="ego" depart="0">
+    <route edges="C6B6 B6B5 B5C5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="medium" />
+    <param key="seed" value="964384" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C6B6&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_177" type="ego" depart="0">
+    <route edges="B6B5 B5C5 C5C6" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="medium" />
+    <param key="seed" value="82806" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C5&quot;, &quot;trigger_s&quot;: 93.3}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_178" type="ego" depart="0">
+    <route edges="C7B7 B7B1 B1B2" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="391896" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_180" type="ego" depart="0">
+    <route edges="C1D1 D1D2" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="medium" />
+    <param key="seed" value="227692" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C1D1&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_182" type="ego" depart="0">
+    <route edges="C1B1 B1B7 B7B6 B6B5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="287580" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C1B1&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_184" type="ego" depart="0">
+    <route edges="D2C2 C2C1 C1D1" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="turn_left" />
+    <param key="density" value="dense" />
+    <param key="seed" value="193930" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.7}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_186" type="ego" depart="0">
+    <route edges="C1B1 B1B2 B2C2" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="981507" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_187" type="ego" depart="0">
+    <route edges="D1C1 C1C7 C7D7" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="445181" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;D1C1&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_189" type="ego" depart="0">
+    <route edges="C7B7 B7B6 B6B5 B5B4" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="551501" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_193" type="ego" depart="0">
+    <route edges="B1B7 B7C7 C7C1" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="693806" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_194" type="ego" depart="0">
+    <route edges="B6B7 B7B1 B1B2" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="469126" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B6B7&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_198" type="ego" depart="0">
+    <route edges="B6C6 C6C5 C5D5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="476336" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C6&quot;, &quot;trigger_s&quot;: 18.7}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_201" type="ego" depart="0">
+    <route edges="C1B1 B1B7 B7B6" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="557469" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_208" type="ego" depart="0">
+    <route edges="B7B6 B6B5 B5B4 B4C4" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="medium" />
+    <param key="seed" value="85905" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B7B6&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_209" type="ego" depart="0">
+    <route edges="D3C3 C3B3 B3B4" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="975531" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.7}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_210" type="ego" depart="0">
+    <route edges="B3B2 B2C2" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="734088" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_211" type="ego" depart="0">
+    <route edges="C6B6 B6B5 B5B4 B4B3" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="medium" />
+    <param key="seed" value="266085" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_213" type="ego" depart="0">
+    <route edges="B4B5 B5C5 C5D5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="medium" />
+    <param key="seed" value="530211" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C5&quot;, &quot;trigger_s&quot;: 89.4}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_214" type="ego" depart="0">
+    <route edges="C3B3 B3B4 B4B5 B5B6" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="medium" />
+    <param key="seed" value="816872" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C3B3&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_216" type="ego" depart="0">
+    <route edges="C2C1 C1D1" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="medium" />
+    <param key="seed" value="826604" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C1&quot;, &quot;trigger_s&quot;: 75.4}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_223" type="ego" depart="0">
+    <route edges="C2B2 B2B1 B1C1" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="791132" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C2B2&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_224" type="ego" depart="0">
+    <route edges="C5D5 D5D4" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="medium" />
+    <param key="seed" value="732736" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;C5D5&quot;, &quot;pos_m&quot;: 41.2, &quot;trigger_s&quot;: 16.2}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_225" type="ego" depart="0">
+    <route edges="C2B2 B2B3 B3C3 C3D3" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="straight" />
+    <param key="density" value="medium" />
+    <param key="seed" value="264401" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 175.5}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_226" type="ego" depart="0">
+    <route edges="B7B6 B6C6 C6C7" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="medium" />
+    <param key="seed" value="966743" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B7B6&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_227" type="ego" depart="0">
+    <route edges="C1D1 D1D7" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="926640" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_230" type="ego" depart="0">
+    <route edges="B3B4 B4B5 B5C5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="medium" />
+    <param key="seed" value="858913" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B3B4&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_231" type="ego" depart="0">
+    <route edges="D5C5 C5B5 B5B4 B4B3" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="light" />
+    <param key="seed" value="637656" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_232" type="ego" depart="0">
+    <route edges="B1B2 B2C2" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="pedestrian_crossing" />
+    <param key="density" value="light" />
+    <param key="seed" value="638012" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;edge&quot;: &quot;B1B2&quot;, &quot;pos_m&quot;: 37.9, &quot;trigger_s&quot;: 12.9}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_233" type="ego" depart="0">
+    <route edges="D2C2 C2B2 B2B3 B3B4" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="lead_brake" />
+    <param key="density" value="dense" />
+    <param key="seed" value="593733" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;decel_mps2&quot;: 8.0, &quot;gap_m&quot;: 20.0, &quot;trigger_s&quot;: 15.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_234" type="ego" depart="0">
+    <route edges="B2B3 B3B4 B4C4 C4D4" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="light" />
+    <param key="seed" value="923673" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C4&quot;, &quot;trigger_s&quot;: 164.0}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_236" type="ego" depart="0">
+    <route edges="B7C7 C7C6 C6D6" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="turn_right" />
+    <param key="density" value="light" />
+    <param key="seed" value="727829" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;trigger_s&quot;: 28.7}" />
+  </vehicle>
+  <vehicle id="spider_town_train_101_238" type="ego" depart="0">
+    <route edges="D4C4 C4B4 B4B5 B5C5" />
+    <param key="town" value="spider_town" />
+    <param key="scenario" value="red_light" />
+    <param key="density" value="medium" />
+    <param key="seed" value="412635" />
+    <param key="split" value="train" />
+    <param key="scenario_params" value="{&quot;tls_id&quot;: &quot;C4&quot;, &quot;trigger_s&quot;: 18.7}" />
   </vehicle>
 </routes>

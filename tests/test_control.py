@@ -85,6 +85,25 @@ def test_brakes_when_target_collapses_or_too_fast():
     assert a > 0
 
 
+def test_creeps_out_of_the_standstill_trap_only_when_the_far_path_says_go():
+    """Near speed points under the brake threshold (0.36 m/s), 3 m planned in 2.5 s: creep at
+    1 m/s instead of braking forever; a plan that stays put, or a moving ego, still brakes."""
+    slow = np.stack([np.array([0.09, 0.18, 0.27, 0.5, 0.8, 1.2, 1.6, 2.1, 2.5, 3.0]),
+                     np.zeros(10)], axis=1)
+    assert target_speed_mps(slow, TrackerConfig()) < TrackerConfig().brake_speed_mps
+    tr = PIDTracker()
+    _, a = tr.track(arc_path(50, True), slow, 0.0, DT)
+    assert a > 0 and tr.last["creep"] == 1.0 and tr.last["target_speed_mps"] == 1.0
+    stay = slow * (1.5 / 3.0)  # 1.5 m in 2.5 s: under creep_far_m
+    _, a = PIDTracker().track(arc_path(50, True), stay, 0.0, DT)
+    assert a == -TrackerConfig().brake_decel_mps2
+    _, a = PIDTracker().track(arc_path(50, True), slow, 2.0, DT)  # moving: brake as before
+    assert a == -TrackerConfig().brake_decel_mps2
+    off = PIDTracker(TrackerConfig(creep_far_m=0.0))
+    _, a = off.track(arc_path(50, True), slow, 0.0, DT)
+    assert a == -TrackerConfig().brake_decel_mps2
+
+
 def test_bad_inputs_raise():
     tr = PIDTracker()
     with pytest.raises(ControlInputError, match="expected path_m"):

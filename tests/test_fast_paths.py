@@ -24,7 +24,7 @@ def test_traced_policy_matches_eager_at_batch_1_and_2():
             assert torch.allclose(z_ref, z, atol=1e-5)
             for a, c in zip(model.decode(z_ref), fast.decode(z)):
                 assert torch.allclose(a, c, atol=1e-5)
-    assert set(fast._enc) == {1, 2}  # one trace per batch size, reused
+    assert set(fast._enc) == {(1, 3), (2, 3)}  # one trace per batch size and input set
     assert fast.latent_shape == model.latent_shape
 
 

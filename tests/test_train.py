@@ -59,6 +59,53 @@ def test_training_deterministic_by_seed(tiny):
     assert sa["history"] == sb["history"] and sa["val_routes"] == sb["val_routes"]
 
 
+def test_navigation_model_resumes_to_the_same_weights_and_stops_on_patience(tiny):
+    """An interrupted run resumed from its saved state ends with the weights, history and
+    best epoch of the uninterrupted one; patience stops a run whose val loss stalls."""
+    from lcs_sumo.policy.nav_model import NavPolicy, NavPolicyConfig
+
+    data = load_expert_data(tiny)
+    small = NavPolicyConfig(conv_channels=(8, 8, 8), hidden=16, n_heads=2, layers=1)
+    cfg = TrainConfig(epochs=3, batch_size=8, p_drop=0.3, val_frac=0.5, seed=2)
+    full, s_full = train_policy(data, cfg, small, progress=False)
+    assert isinstance(full, NavPolicy) and full.config.bev_channels == data.bev_channels
+    states = []
+
+    class Interrupt(Exception):
+        pass
+
+    def stop_after_first(model, summary, state):
+        states.append(state)
+        raise Interrupt
+
+    with pytest.raises(Interrupt):
+        train_policy(data, cfg, small, progress=False, on_epoch=stop_after_first)
+    resumed, s_res = train_policy(data, cfg, small, progress=False, resume=states[0])
+    for k, v in full.state_dict().items():
+        assert torch.equal(v, resumed.state_dict()[k]), k
+    assert s_full["history"] == s_res["history"]
+    assert s_full["best_epoch"] == s_res["best_epoch"]
+    with pytest.raises(ValueError, match="same training config"):
+        train_policy(data, TrainConfig(**{**cfg.__dict__, "seed": 3}), small, progress=False,
+                     resume=states[0])
+    stalled = TrainConfig(epochs=40, batch_size=8, lr=1e-9, val_frac=0.5, seed=2, patience=2)
+    _, s = train_policy(data, stalled, small, progress=False)
+    assert s["epochs_run"] < 40
+
+
+def test_rare_samples_are_braking_and_starting(tiny):
+    from lcs_sumo.policy.train_loop import rare_samples
+
+    data = load_expert_data(tiny)
+    idx = np.arange(len(data))
+    rare = set(rare_samples(data, idx).tolist())
+    travel = np.hypot(*data.speed_wps[:, -1].T)
+    for i in idx:
+        brake = data.speed[i] > 2.0 and travel[i] < 0.75 * data.speed[i] * 2.5
+        start = data.speed[i] < 0.5 and travel[i] > 2.0
+        assert (i in rare) == bool(brake or start)
+
+
 def test_split_is_by_route_and_seeded(tmp_path):
     data = load_expert_data(write_synthetic_dataset(tmp_path, n_routes=10, samples_per_route=3))
     val = split_routes(data.route_id, 0.2, seed=0)

@@ -86,6 +86,8 @@ class TrackerConfig:
     brake_decel_mps2: float = 6.0  # full brake
     brake_speed_mps: float = 0.4
     brake_ratio: float = 1.1
+    creep_far_m: float = 2.0
+    creep_mps: float = 1.0
 
     def __post_init__(self) -> None:
         for name in ("resample_m", "max_steer_rad", "speed_wp_dt_s", "accel_per_throttle_mps2"):
@@ -189,7 +191,9 @@ class PIDTracker(AbstractTracker):
       3. heading error = atan2(aim_y, aim_x) [rad] (left positive), times 2 / pi;
       4. steer = clip(lateral PID(scaled error), -1, 1) * max_steer_rad [rad];
       5. target speed = |speed_wp[0] - speed_wp[2]| / 0.5 s [m/s];
-      6. brake if target < 0.4 m/s or v / target > 1.1 -> accel = -brake_decel;
+      6. creep: target = 1 m/s when it is under 0.4 m/s, v < 1 m/s and the last speed
+         waypoint is over 2 m ahead (see TrackerConfig);
+         brake if target < 0.4 m/s or v / target > 1.1 -> accel = -brake_decel;
       7. else throttle = clip(longitudinal PID(clip(target - v, 0, 0.25)), 0, 0.75)
          -> accel = throttle * accel_per_throttle - coast_decel [m/s^2].
     """
@@ -221,7 +225,12 @@ class PIDTracker(AbstractTracker):
     def accel(self, speed_m: np.ndarray, speed_mps: float) -> float:
         """Longitudinal acceleration [m/s^2] from speed waypoints (N>=3, 2) [m]."""
         c = self.config
-        target = target_speed_mps(_check_waypoints("speed_m", speed_m, 3), c)
+        wps = _check_waypoints("speed_m", speed_m, 3)
+        target = target_speed_mps(wps, c)
+        creep = (c.creep_far_m > 0 and target < c.brake_speed_mps and speed_mps < c.creep_mps
+                 and math.hypot(*wps[-1]) > c.creep_far_m)
+        if creep:
+            target = c.creep_mps
         brake = target < c.brake_speed_mps or speed_mps / max(target, 1e-6) > c.brake_ratio
         delta = float(_clip(target - speed_mps, 0.0, c.clip_delta_mps))
         throttle = float(_clip(self._lon.step(delta), 0.0, c.clip_throttle))
@@ -230,7 +239,8 @@ class PIDTracker(AbstractTracker):
             accel = -c.brake_decel_mps2
         else:
             accel = throttle * c.accel_per_throttle_mps2 - c.coast_decel_mps2
-        self.last.update(target_speed_mps=target, throttle=throttle, brake=float(brake))
+        self.last.update(target_speed_mps=target, throttle=throttle, brake=float(brake),
+                         creep=float(creep))
         return accel
 
     def track(self, path_m: np.ndarray, speed_m: np.ndarray, speed_mps: float,

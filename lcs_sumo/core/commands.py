@@ -38,6 +38,8 @@ PHRASES: dict[Command, str] = {
 
 #: Number of embedding slots a model needs (six commands + null).
 NUM_COMMAND_TOKENS = len(Command)
+#: The navigation distance [m] while no event is in force: beyond any announcement (40 m).
+NAV_FAR_M = 60.0
 
 
 def parse_command(value: str | int) -> Command:

@@ -10,7 +10,7 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from lcs_sumo.core.commands import Command
+from lcs_sumo.core.commands import NAV_FAR_M, Command
 
 N_PATH = 20  # path waypoints, 1 m apart
 N_SPEED = 10  # speed waypoints, 0.25 s apart (0.25 .. 2.5 s)
@@ -25,7 +25,9 @@ class ObservationSpec:
 
     bev_channels: the raster's channel names, in order; bev_hw_px: (height, width) [px];
     m_per_px [m/px]; navigation: the navigation input ("command": the command id, 0 = the
-    null command of the dropout); speed: whether the ego speed [m/s] is an input.
+    null command of the dropout; "command+distance": also the distance to the command's
+    decision point [m], dropped with the command); speed: whether the ego speed [m/s] is an
+    input.
     """
 
     bev_channels: tuple[str, ...]
@@ -52,7 +54,8 @@ class Observation:
     """What a driver gets each decision.
 
     bev: (C, H, W) uint8 raster (see lcs_sumo.observe.bev); speed_mps: ego speed [m/s];
-    command: the navigation command in force. ``privileged`` carries the world snapshot and
+    command: the navigation command in force; distance_m: distance to its decision point [m]
+    (NAV_FAR_M when no event is in force). ``privileged`` carries the world snapshot and
     the route plan for the expert; a learned policy must not read it.
     """
 
@@ -60,6 +63,7 @@ class Observation:
     speed_mps: float
     command: Command
     privileged: Any = None
+    distance_m: float = NAV_FAR_M
 
 
 @dataclass(frozen=True)

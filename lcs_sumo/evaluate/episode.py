@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.core.commands import Command
+from lcs_sumo.core.commands import NAV_FAR_M, Command
 from lcs_sumo.core.errors import LcsError, SimulationError
 from lcs_sumo.core.driving import Observation, Waypoints
 from lcs_sumo.core.records import TRACE_COLUMNS, EpisodeResult
@@ -146,10 +146,12 @@ class Episode:
         elif world_config.step_length_s != config.dt_s:
             raise ValueError(f"expected world_config.step_length_s == dt_s ({config.dt_s} s), "
                              f"got {world_config.step_length_s} s")
-        if bev_renderer is None:
-            from lcs_sumo.observe.bev import BevRenderer
+        if bev_renderer is None:  # the raster the driver declares, else the default one
+            from lcs_sumo.observe.bev import BevRenderer, BevSpec
 
-            bev_renderer = BevRenderer(route.net_path)
+            declared = getattr(driver, "observation", None)
+            bev_renderer = BevRenderer(route.net_path, None if declared is None
+                                       else BevSpec.from_observation(declared))
         self.bev_renderer = bev_renderer
         self.callbacks: list[EpisodeCallback] = []
         if config.capture_frames:  # first: later callbacks see meta["frames"] at the end
@@ -161,11 +163,14 @@ class Episode:
         self.callbacks += list(callbacks)
         self.world = WorldSession(route, world_config, plan=plan)
         self.plan = self.world.plan
+        if "route" in bev_renderer.spec.channels:  # the ablation observation draws the plan
+            bev_renderer.set_route(self.plan.polyline_m)
         self.monitor: Any = None
         self.snapshot: Snapshot | None = None
         self.step_index = 0
         self.route_s_m = 0.0
         self.command = Command.LANEFOLLOW
+        self.nav_distance_m = NAV_FAR_M
         self.observation: Observation | None = None
         self.waypoints: Waypoints | None = None
         self.done = False
@@ -237,7 +242,8 @@ class Episode:
             return self.observation
         c, snap = self.config, self.snapshot
         self.route_s_m = self.monitor.progress_m
-        self.command = Command(self.plan.command_at(self.route_s_m))
+        command, self.nav_distance_m = self.plan.navigation_at(self.route_s_m, snap.ego_lane_id)
+        self.command = Command(command)
         for cb in self.callbacks:
             cb.on_step_start(self)
         self._begun = True
@@ -251,7 +257,7 @@ class Episode:
                 bev = self._blank
             self.observation = Observation(bev, float(snap.ego.speed_mps), self.command,
                                            Privileged(snap, self.plan, self.route, self.route_s_m,
-                                                      self.step_index))
+                                                      self.step_index), self.nav_distance_m)
         return self.observation
 
     def step(self, waypoints: Waypoints | None = None,

@@ -1,12 +1,13 @@
-"""One route of expert data: run_episode with three callbacks.
+"""One route of training data: run_episode with three callbacks.
 
-:class:`SampleRecorder` keeps a sample every K steps (the BEV, speed, command and the
-labels: the driven waypoints, or a labelling driver's for the same observation),
+:class:`SampleRecorder` keeps a sample every K steps (the BEV, speed, navigation input and
+the labels: the driven waypoints, or a labelling driver's for the same observation),
 :class:`lcs_sumo.expert.perturb.PerturbCallback` perturbs the ego state before sampled
 steps, and :class:`CollisionStop` ends the route at the first contact (SUMO's list plus an
-oriented-box test), because a route that ends in a collision is dropped from the data set.
-The expert drives with a blank BEV (it never reads it); the BEV is only rendered for
-sampled steps.
+oriented-box test), because an expert route that ends in a collision is dropped from the
+data set. The expert drives with a blank BEV (it never reads it); the BEV is only rendered
+for sampled steps. DAgger (:func:`drive_route` with a ``policy``): the policy drives, mixed
+with the expert (:class:`MixedDriver`), and the expert labels every visited state.
 """
 
 from __future__ import annotations
@@ -32,22 +33,27 @@ if TYPE_CHECKING:
 class CollectConfig:
     """every: sample every K simulation steps (5 -> 4 Hz at 0.05 s); seed: collection seed
     (perturbations); perturb: on/off; once the ego has stood still for still_after_s [s],
-    only every still_thin-th sample is kept (long red lights and blocked routes would
-    otherwise flood the set with identical frames). Episodes end as run_episode's do (EpisodeMonitor:
-    completion, terminal infractions, time cap) or at the first collision."""
+    only every still_thin-th sample is kept (1, the default, keeps standstill frames at the
+    full rate: a policy must learn when to start again). Episodes end as run_episode's do
+    (EpisodeMonitor: completion, terminal infractions, time cap) or at the first collision.
+    dagger_beta: in a DAgger run, the chance per decision that the expert's waypoints steer
+    instead of the policy's."""
 
     every: int = 5
     seed: int = 0
     perturb: bool = True
     perturbation: PerturbConfig = field(default_factory=PerturbConfig)
     still_after_s: float = 5.0
-    still_thin: int = 4
+    still_thin: int = 1
+    dagger_beta: float = 0.5
 
     def __post_init__(self) -> None:
         if not (isinstance(self.every, int) and self.every >= 1):
             raise ValueError(f"expected every >= 1 (steps), got {self.every!r}")
         if not (isinstance(self.still_thin, int) and self.still_thin >= 1):
             raise ValueError(f"expected still_thin >= 1, got {self.still_thin!r}")
+        if not 0.0 <= self.dagger_beta <= 1.0:
+            raise ValueError(f"expected dagger_beta in [0, 1], got {self.dagger_beta!r}")
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -157,7 +163,7 @@ class SampleRecorder(EpisodeCallback):
     taken on decision steps only.
     """
 
-    KEYS = ("bev", "speed", "command", "path", "speed_wps")
+    KEYS = ("bev", "speed", "command", "distance", "path", "speed_wps")
 
     def __init__(self, config: CollectConfig, labeller: Any = None):
         self.config, self.labeller = config, labeller
@@ -183,20 +189,24 @@ class SampleRecorder(EpisodeCallback):
             b["bev"].append(ep.bev())
             b["speed"].append(ep.snapshot.ego.speed_mps)
             b["command"].append(int(obs.command))
+            b["distance"].append(float(obs.distance_m))
             b["path"].append(labels.path_m)
             b["speed_wps"].append(labels.speed_m)
 
-    def arrays(self, route: Any, bev_shape: tuple[int, ...]) -> dict[str, np.ndarray]:
+    def arrays(self, route: Any, bev_shape: tuple[int, ...], source: str = "expert"
+               ) -> dict[str, np.ndarray]:
         """The samples as the shard arrays of docs/ARCHITECTURE.md (Dataset)."""
         b, n = self.bufs, len(self.bufs["speed"])
         return {
             "bev": np.asarray(b["bev"], dtype=np.uint8).reshape((n,) + tuple(bev_shape)),
             "speed": np.asarray(b["speed"], dtype=np.float32).reshape(n),
             "command": np.asarray(b["command"], dtype=np.int64).reshape(n),
+            "distance": np.asarray(b["distance"], dtype=np.float32).reshape(n),
             "path": np.asarray(b["path"], dtype=np.float32).reshape(n, N_PATH, 2),
             "speed_wps": np.asarray(b["speed_wps"], dtype=np.float32).reshape(n, N_SPEED, 2),
             "route_id": np.asarray([route.route_id] * n, dtype=str).reshape(n),
             "town": np.asarray([route.town] * n, dtype=str).reshape(n),
+            "source": np.asarray([source] * n, dtype=str).reshape(n),
         }
 
 
@@ -219,9 +229,35 @@ class CollisionStop(EpisodeCallback):
             ep.stop("Failed: collision")
 
 
+class MixedDriver:
+    """DAgger's driver: at each decision the expert's waypoints steer with probability
+    ``beta`` (a seeded draw), else the policy's; both are asked every time, so either one's
+    state follows the episode. ``observation`` is the policy's (what the episode renders)."""
+
+    def __init__(self, policy: Any, expert: Any, beta: float, rng: np.random.Generator):
+        self.policy, self.expert, self.beta, self.rng = policy, expert, float(beta), rng
+        self.observation = getattr(policy, "observation", None)
+        self.expert_decisions = 0
+
+    def reset(self, route: Any) -> None:
+        self.policy.reset(route)
+        self.expert.reset(route)
+        self.expert_decisions = 0
+
+    def act(self, obs: Observation) -> Waypoints:
+        own, expert = self.policy.act(obs), self.expert.act(obs)
+        if self.rng.random() < self.beta:
+            self.expert_decisions += 1
+            return expert
+        return own
+
+
 def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
-                renderer: Any = None) -> RouteData:
-    """Run the expert on ``route`` once and return its samples (see module doc).
+                renderer: Any = None, policy: Any = None) -> RouteData:
+    """Run the expert on ``route`` once and return its samples (see module doc). With a
+    ``policy`` (a Driver, e.g. a PolicyDriver): DAgger, the policy drives mixed with the
+    expert (``config.dagger_beta``), the expert labels every sample, nothing is perturbed,
+    and a collision keeps the samples before it (their labels show the way out).
 
     The route ends at the first collision (its samples are then dropped by the caller) or
     when any episode would: completion, a terminal infraction or the time cap. "Collision"
@@ -236,20 +272,34 @@ def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
     wc = world_config or WorldConfig()
     t0 = time.perf_counter()
     bev_r = renderer or BevRenderer(route.net_path)
-    samples, stop = SampleRecorder(config), CollisionStop()
+    rng = route_rng(config.seed, route.seed, route.route_id)
+    driver: Any = ExpertDriver()
+    labeller = None
+    if policy is not None:
+        driver = MixedDriver(policy, ExpertDriver(), config.dagger_beta, rng)
+        labeller = ExpertDriver()
+        declared = driver.observation
+        if declared is not None and tuple(declared.bev_channels) != tuple(bev_r.spec.channels):
+            from lcs_sumo.core.errors import ObservationError
+
+            raise ObservationError(f"expected the policy to read the collected raster "
+                                   f"{list(bev_r.spec.channels)}, got {list(declared.bev_channels)}")
+    samples, stop = SampleRecorder(config, labeller), CollisionStop()
     callbacks: list[EpisodeCallback] = [samples]
     pert = None
-    if config.perturb:
+    if config.perturb and policy is None:
         pert = PerturbCallback(
-            Perturber(config.perturbation, route_rng(config.seed, route.seed, route.route_id)),
+            Perturber(config.perturbation, rng),
             segment_steps=max(1, int(round(config.perturbation.segment_s / wc.step_length_s))),
             every=config.every, valid=lambda ep, e: _on_road(ep.world.static, e, wc))
         callbacks.append(pert)
     callbacks.append(stop)
-    res = run_episode(route, ExpertDriver(), EpisodeConfig(dt_s=wc.step_length_s, driver_bev=False),
+    res = run_episode(route, driver, EpisodeConfig(dt_s=wc.step_length_s,
+                                                   driver_bev=policy is not None),
                       bev_renderer=bev_r, callbacks=callbacks, world_config=wc)
     n_pert = pert.count if pert is not None else 0
+    source = "expert" if policy is None else "dagger"
     return RouteData(route.route_id, route.town, res.status,
-                     samples.arrays(route, bev_r.spec.shape), res.steps, res.sim_time_s,
+                     samples.arrays(route, bev_r.spec.shape, source), res.steps, res.sim_time_s,
                      time.perf_counter() - t0, n_pert, stop.collision,
                      [(i.kind, round(float(i.time_s), 2), str(i.other)) for i in res.infractions])

@@ -30,16 +30,18 @@ class PerturbConfig:
     """prob: chance per segment of segment_s [s]; lateral_m [m], heading_deg [deg] and
     speed_mps [m/s] are (min, max) magnitudes with a random sign; clear_m [m]: no other
     actor may be this close to the perturbed ego; min_speed_mps [m/s]: only perturb a moving
-    ego; end_margin_m [m]: none this close to the route end."""
+    ego; end_margin_m [m]: none this close to the route end; in_junctions: also inside
+    junctions (where turns go wrong). Lateral offsets reach a full lane (3.5 m)."""
 
     prob: float = 0.5
     segment_s: float = 5.0
-    lateral_m: tuple[float, float] = (0.5, 2.0)
+    lateral_m: tuple[float, float] = (0.5, 3.5)
     heading_deg: tuple[float, float] = (5.0, 15.0)
     speed_mps: tuple[float, float] = (1.5, 4.0)
     clear_m: float = 9.0
     min_speed_mps: float = 1.0
     end_margin_m: float = 25.0
+    in_junctions: bool = True
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.prob <= 1.0:
@@ -68,7 +70,8 @@ class Perturber:
         u, k, mag, sign = r.random(), int(r.integers(3)), r.random(), 1.0 if r.random() < 0.5 else -1.0
         if u >= c.prob or ego.speed_mps < c.min_speed_mps:
             return ego, ""
-        if route_s_m > route_len_m - c.end_margin_m or str(snap.ego_lane_id).startswith(":"):
+        in_junction = str(snap.ego_lane_id).startswith(":")
+        if route_s_m > route_len_m - c.end_margin_m or (in_junction and not c.in_junctions):
             return ego, ""
         kind = KINDS[k]
         for sgn in (sign, -sign):  # the other side when the first one is vetoed

@@ -19,6 +19,7 @@ import torch
 from lcs_sumo.core.commands import Command, NUM_COMMAND_TOKENS
 from lcs_sumo.core.errors import CheckpointError
 from lcs_sumo.policy.checkpoint import atomic_torch_save, safe_torch_load
+from lcs_sumo.policy.navigation import NavigationBound
 
 FORMAT = "lcs_sumo.centroids"
 
@@ -98,7 +99,7 @@ def compute_centroids(model: torch.nn.Module, data, idx: np.ndarray, ckpt_sha256
         if int(cmd.min()) < 0 or int(cmd.max()) >= NUM_COMMAND_TOKENS:
             raise CheckpointError(f"expected command ids 0..{NUM_COMMAND_TOKENS - 1}, got "
                                   f"{int(cmd.min())}..{int(cmd.max())}")
-        z = model.encode(b["bev"], b["speed"], cmd).double()
+        z = NavigationBound(model).bind(b["distance"]).encode(b["bev"], b["speed"], cmd).double()
         if sums is None:
             sums = torch.zeros((NUM_COMMAND_TOKENS, *z.shape[1:]), dtype=torch.float64)
         sums.index_add_(0, cmd, z)

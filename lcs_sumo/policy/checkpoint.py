@@ -3,7 +3,9 @@
 Layout of the saved dict::
 
     {"format": "lcs_sumo.policy", "format_version": 1,
-     "config": PolicyConfig.to_dict(), "state_dict": {name: tensor},
+     "config": the model config's to_dict() (``arch`` names the architecture; the
+     navigation model's config also holds the observation's BEV channel names),
+     "state_dict": {name: tensor},
      "data_sha256": sha256 of the dataset manifest, "summary": training summary (JSON-able)}
 """
 
@@ -21,6 +23,7 @@ import torch
 
 from lcs_sumo.core.errors import CheckpointError
 from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+from lcs_sumo.policy.nav_model import ARCH as NAV_ARCH, NavPolicy, NavPolicyConfig
 
 FORMAT = "lcs_sumo.policy"
 FORMAT_VERSION = 1
@@ -67,10 +70,18 @@ def safe_torch_load(path: str | Path, what: str = "checkpoint") -> dict:
     return obj
 
 
+def build_model(config: dict) -> Any:
+    """The architecture a checkpoint's config names: ``arch`` "nav_transformer"
+    (:class:`NavPolicy`), or the FiLM model (:class:`DrivingPolicy`) of configs without one."""
+    if config.get("arch") == NAV_ARCH:
+        return NavPolicy(NavPolicyConfig.from_dict(config))
+    return DrivingPolicy(PolicyConfig.from_dict(config))
+
+
 @dataclass
 class LoadedCheckpoint:
-    model: DrivingPolicy
-    config: PolicyConfig
+    model: Any  # DrivingPolicy or NavPolicy
+    config: Any
     data_sha256: str
     summary: dict = field(default_factory=dict)
     sha256: str = ""
@@ -86,13 +97,14 @@ def to_plain(obj: Any) -> Any:
     return json.loads(json.dumps(obj, default=default))
 
 
-def save_checkpoint(path: str | Path, model: DrivingPolicy, data_sha256: str,
-                    summary: dict) -> str:
+def save_checkpoint(path: str | Path, model: Any, data_sha256: str,
+                    summary: dict, extra: dict | None = None) -> str:
     """Write the checkpoint atomically; returns its sha256."""
     state = {k: v.detach().cpu().clone() for k, v in model.state_dict().items()}
     atomic_torch_save({
         "format": FORMAT, "format_version": FORMAT_VERSION, "config": model.config.to_dict(),
         "state_dict": state, "data_sha256": str(data_sha256), "summary": to_plain(summary),
+        **(extra or {}),
     }, path)
     return checkpoint_hash(path)
 
@@ -107,8 +119,8 @@ def load_checkpoint(path: str | Path) -> LoadedCheckpoint:
         raise CheckpointError(f"{path}: expected format_version {FORMAT_VERSION}, got "
                               f"{obj.get('format_version')!r}")
     try:
-        config = PolicyConfig.from_dict(dict(obj["config"]))
-        model = DrivingPolicy(config)
+        model = build_model(dict(obj["config"]))
+        config = model.config
         model.load_state_dict(obj["state_dict"])
     except (KeyError, TypeError, ValueError, RuntimeError) as exc:
         # load_state_dict puts the missing/unexpected keys on later lines: keep them, one line

@@ -18,8 +18,11 @@ import torch
 
 from lcs_sumo.core.errors import InputFileError
 
-BEV_SHAPE = (8, 96, 96)
+BEV_SHAPE = (8, 96, 96)  # the "v1" raster of data sets without bev_channels
 _KEYS = ("bev", "speed", "command", "path", "speed_wps", "route_id", "town")
+#: optional per-sample arrays: distance to the command's decision point [m] (navigation
+#: input; NAV_FAR_M where a data set has none) and the sample's origin (expert or dagger)
+_OPTIONAL = ("distance", "source")
 
 
 def sha256_file(path: str | Path, chunk: int = 1 << 20) -> str:
@@ -42,8 +45,13 @@ def read_manifest(data_dir: str | Path) -> dict:
     if not isinstance(manifest, dict) or not isinstance(manifest.get("shards"), list):
         raise InputFileError(f"{path}: expected an object with a 'shards' list")
     shape = manifest.get("bev_shape", list(BEV_SHAPE))
-    if list(shape) != list(BEV_SHAPE):
-        raise InputFileError(f"{path}: expected bev_shape {list(BEV_SHAPE)}, got {shape}")
+    channels = manifest.get("bev_channels")
+    if not (isinstance(shape, list) and len(shape) == 3 and all(isinstance(v, int) and v > 0
+                                                                for v in shape)):
+        raise InputFileError(f"{path}: expected bev_shape [C, H, W], got {shape!r}")
+    if channels is not None and len(channels) != shape[0]:
+        raise InputFileError(f"{path}: expected {shape[0]} bev_channels for bev_shape {shape}, "
+                             f"got {len(channels)}")
     if not manifest["shards"]:
         raise InputFileError(f"{path}: expected at least one shard, got none")
     return manifest
@@ -68,17 +76,21 @@ class ExpertData:
     route_id: np.ndarray  # (N,) str
     town: np.ndarray  # (N,) str
     sha256: str
+    distance: np.ndarray | None = None  # (N,) float32 [m]
+    bev_shape: tuple[int, int, int] = BEV_SHAPE
+    bev_channels: tuple[str, ...] = ()  # names in order ('' tuple: the v1 raster)
+    source: np.ndarray | None = None  # (N,) str: "expert" or "dagger"
 
     def __len__(self) -> int:
         return int(self.speed.shape[0])
 
     def bev(self, idx: np.ndarray) -> np.ndarray:
-        """uint8 [len(idx), 8, 96, 96] (0/255) for sample indices ``idx``."""
+        """uint8 [len(idx), C, H, W] (0/255) for sample indices ``idx``."""
         idx = np.asarray(idx)
         if not self.packed:
             return self.bev_store[idx]
         bits = np.unpackbits(self.bev_store[idx], axis=1)
-        return (bits * np.uint8(255)).reshape(len(idx), *BEV_SHAPE)
+        return (bits * np.uint8(255)).reshape(len(idx), *self.bev_shape)
 
     def batch(self, idx: np.ndarray) -> dict[str, torch.Tensor]:
         """Tensors for one batch (command is the recorded one; dropout is the trainer's)."""
@@ -89,23 +101,35 @@ class ExpertData:
             "command": torch.from_numpy(self.command[idx]),
             "path": torch.from_numpy(self.path[idx]),
             "speed_wps": torch.from_numpy(self.speed_wps[idx]),
+            "distance": torch.from_numpy(self.distances[idx]),
         }
 
+    @property
+    def distances(self) -> np.ndarray:
+        """(N,) float32 [m]; NAV_FAR_M for a data set recorded without distances."""
+        if self.distance is None:
+            from lcs_sumo.core.commands import NAV_FAR_M
 
-def _load_shard(path: Path, expected_n: int | None) -> dict[str, np.ndarray]:
+            self.distance = np.full(len(self), NAV_FAR_M, dtype=np.float32)
+        return self.distance
+
+
+def _load_shard(path: Path, expected_n: int | None,
+                bev_shape: tuple[int, ...] = BEV_SHAPE) -> dict[str, np.ndarray]:
     try:
         with np.load(path, allow_pickle=False) as npz:
             missing = [k for k in _KEYS if k not in npz.files]
             if missing:
                 raise InputFileError(f"{path}: expected arrays {list(_KEYS)}, missing {missing}")
-            arrays = {k: npz[k] for k in _KEYS}
+            arrays = {k: npz[k] for k in _KEYS + _OPTIONAL if k in npz.files}
     except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
         raise InputFileError(f"{path}: cannot read shard ({exc})") from None
     n = arrays["bev"].shape[0]
-    want = {"bev": (n, *BEV_SHAPE), "speed": (n,), "command": (n,), "path": (n, 20, 2),
-            "speed_wps": (n, 10, 2), "route_id": (n,), "town": (n,)}
+    want = {"bev": (n, *bev_shape), "speed": (n,), "command": (n,), "path": (n, 20, 2),
+            "speed_wps": (n, 10, 2), "route_id": (n,), "town": (n,), "distance": (n,),
+            "source": (n,)}
     for key, shape in want.items():
-        if arrays[key].shape != shape:
+        if key in arrays and arrays[key].shape != shape:
             raise InputFileError(f"{path}: expected {key} shape {shape}, got {arrays[key].shape}")
     if arrays["bev"].dtype != np.uint8:
         raise InputFileError(f"{path}: expected bev dtype uint8, got {arrays['bev'].dtype}")
@@ -118,7 +142,8 @@ def load_expert_data(data_dir: str | Path, verify: bool = True, pack: bool = Tru
     """Load every shard listed in the manifest into memory (verify = check shard sha256)."""
     data_dir = Path(data_dir)
     manifest = read_manifest(data_dir)
-    parts: dict[str, list[np.ndarray]] = {k: [] for k in _KEYS}
+    bev_shape = tuple(int(v) for v in manifest.get("bev_shape", BEV_SHAPE))
+    parts: dict[str, list[np.ndarray]] = {k: [] for k in _KEYS + _OPTIONAL}
     all_binary = pack
     for entry in manifest["shards"]:
         shard = data_dir / str(entry.get("file", ""))
@@ -126,7 +151,7 @@ def load_expert_data(data_dir: str | Path, verify: bool = True, pack: bool = Tru
             raise InputFileError(f"expected shard {shard} listed in the manifest, not found")
         if verify and entry.get("sha256") and sha256_file(shard) != entry["sha256"]:
             raise InputFileError(f"{shard}: sha256 does not match the manifest (corrupt shard)")
-        arrays = _load_shard(shard, entry.get("n"))
+        arrays = _load_shard(shard, entry.get("n"), bev_shape)
         bev = arrays["bev"]
         if all_binary and not np.all((bev == 0) | (bev == 255)):
             all_binary = False
@@ -134,9 +159,14 @@ def load_expert_data(data_dir: str | Path, verify: bool = True, pack: bool = Tru
                             if all_binary else bev)
         for k in _KEYS[1:]:
             parts[k].append(arrays[k])
+        n = len(arrays["speed"])
+        from lcs_sumo.core.commands import NAV_FAR_M
+
+        parts["distance"].append(arrays.get("distance", np.full(n, NAV_FAR_M, np.float32)))
+        parts["source"].append(arrays.get("source", np.full(n, "expert")).astype(str))
     if not all_binary and pack:  # some shard was not 0/255: unpack the ones packed so far
         parts["bev"] = [b if b.ndim == 4 else
-                        (np.unpackbits(b, axis=1) * np.uint8(255)).reshape(len(b), *BEV_SHAPE)
+                        (np.unpackbits(b, axis=1) * np.uint8(255)).reshape(len(b), *bev_shape)
                         for b in parts["bev"]]
     return ExpertData(
         bev_store=np.concatenate(parts["bev"]),
@@ -148,6 +178,10 @@ def load_expert_data(data_dir: str | Path, verify: bool = True, pack: bool = Tru
         route_id=np.concatenate(parts["route_id"]).astype(str),
         town=np.concatenate(parts["town"]).astype(str),
         sha256=sha256_file(data_dir / "manifest.json"),
+        distance=np.concatenate(parts["distance"]).astype(np.float32),
+        bev_shape=bev_shape,  # type: ignore[arg-type]
+        bev_channels=tuple(manifest.get("bev_channels") or ()),
+        source=np.concatenate(parts["source"]).astype(str),
     )
 
 
@@ -170,3 +204,38 @@ def split_indices(data: ExpertData, val_routes: list[str]) -> tuple[np.ndarray, 
     """(train indices, val indices) for a list of validation route ids."""
     is_val = np.isin(data.route_id, np.asarray(val_routes, dtype=str))
     return np.flatnonzero(~is_val), np.flatnonzero(is_val)
+
+
+def concat_data(parts: list[ExpertData]) -> ExpertData:
+    """One data set from several (the expert's and DAgger rounds'): same raster required;
+    its sha256 hashes the parts' manifest hashes in order."""
+    if not parts:
+        raise InputFileError("expected at least one data set, got none")
+    if len(parts) == 1:
+        return parts[0]
+    first = parts[0]
+    for p in parts[1:]:
+        if p.bev_shape != first.bev_shape or p.bev_channels != first.bev_channels:
+            raise InputFileError(f"expected data sets of one raster, got {list(first.bev_channels)}"
+                                 f" {first.bev_shape} and {list(p.bev_channels)} {p.bev_shape}")
+    packed = all(p.packed for p in parts)
+
+    def store(p: ExpertData) -> np.ndarray:
+        if packed or not p.packed:
+            return p.bev_store
+        return p.bev(np.arange(len(p)))
+
+    return ExpertData(
+        bev_store=np.concatenate([store(p) for p in parts]), packed=packed,
+        speed=np.concatenate([p.speed for p in parts]),
+        command=np.concatenate([p.command for p in parts]),
+        path=np.concatenate([p.path for p in parts]),
+        speed_wps=np.concatenate([p.speed_wps for p in parts]),
+        route_id=np.concatenate([p.route_id for p in parts]),
+        town=np.concatenate([p.town for p in parts]),
+        sha256=hashlib.sha256("".join(p.sha256 for p in parts).encode()).hexdigest(),
+        distance=np.concatenate([p.distances for p in parts]),
+        bev_shape=first.bev_shape, bev_channels=first.bev_channels,
+        source=np.concatenate([p.source if p.source is not None
+                               else np.full(len(p), "expert") for p in parts]).astype(str),
+    )

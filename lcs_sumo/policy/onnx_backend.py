@@ -75,8 +75,8 @@ class OrtPolicy(TracedPolicy):
     def __init__(self, model: torch.nn.Module, threads: int | None = None):
         super().__init__(model)
         self.threads = int(threads or torch.get_num_threads())
-        self._ort_enc: dict[int, Any] = {}
-        self._ort_dec: dict[int, Any] = {}
+        self._ort_enc: dict[Any, Any] = {}
+        self._ort_dec: dict[Any, Any] = {}
         self.fallback_reason: str | None = None
 
     def _build(self, module: torch.nn.Module, feeds: dict[str, torch.Tensor]) -> Any:
@@ -97,11 +97,14 @@ class OrtPolicy(TracedPolicy):
             self.fallback_reason = "onnxruntime output differs from the eager module"
         return runner if same else False
 
-    def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
+    def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
+               distance: torch.Tensor | None = None) -> torch.Tensor:
         feeds = {"bev": _c(bev, torch.uint8), "speed": _c(speed, torch.float32),
                  "command": _c(command, torch.int64)}  # the graph's input types
+        if distance is not None:
+            feeds["distance"] = _c(distance, torch.float32)
         run = self._runner(self._ort_enc, self._enc_module, feeds)
-        return super().encode(bev, speed, command) if run is False else run(feeds)[0]
+        return super().encode(bev, speed, command, distance) if run is False else run(feeds)[0]
 
     def decode(self, z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         feeds = {"z": _c(z, torch.float32)}
@@ -111,10 +114,11 @@ class OrtPolicy(TracedPolicy):
         path, speed = run(feeds)
         return path, speed
 
-    def _runner(self, cache: dict[int, Any], module: torch.nn.Module,
+    def _runner(self, cache: dict[Any, Any], module: torch.nn.Module,
                 feeds: dict[str, torch.Tensor]) -> Any:
-        """The runner for this batch size (built and checked on first use), or False."""
-        key = int(next(iter(feeds.values())).shape[0])
+        """The runner for this batch size and input set (built and checked on first use),
+        or False."""
+        key = (int(next(iter(feeds.values())).shape[0]), len(feeds))
         run = cache.get(key)
         if run is None:
             run = cache[key] = self._build(module, feeds)
@@ -123,8 +127,9 @@ class OrtPolicy(TracedPolicy):
     @property
     def backends(self) -> dict[str, str]:
         """Which runtime serves each (kind, batch size) built so far."""
-        out = {f"encode@{k}": ("onnxruntime" if v else "torchscript") for k, v in self._ort_enc.items()}
-        out.update({f"decode@{k}": ("onnxruntime" if v else "torchscript")
+        out = {f"encode@{k[0]}": ("onnxruntime" if v else "torchscript")
+               for k, v in self._ort_enc.items()}
+        out.update({f"decode@{k[0]}": ("onnxruntime" if v else "torchscript")
                     for k, v in self._ort_dec.items()})
         return out
 

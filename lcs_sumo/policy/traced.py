@@ -23,8 +23,9 @@ class _Encode(torch.nn.Module):
         super().__init__()
         self.model = model
 
-    def forward(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
-        return self.model.encode(bev, speed, command)
+    def forward(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
+                *navigation: torch.Tensor) -> torch.Tensor:
+        return self.model.encode(bev, speed, command, *navigation)
 
 
 class _Decode(torch.nn.Module):
@@ -50,8 +51,8 @@ class TracedPolicy:
     def eval(self) -> "TracedPolicy":
         return self
 
-    def _traced(self, cache: dict[int, Any], module: torch.nn.Module, args: tuple) -> Any:
-        key = int(args[0].shape[0])
+    def _traced(self, cache: dict[Any, Any], module: torch.nn.Module, args: tuple) -> Any:
+        key = (int(args[0].shape[0]), len(args))
         fn = cache.get(key)
         if fn is None:  # first call at this batch size: trace and verify
             with torch.no_grad(), warnings.catch_warnings():
@@ -65,13 +66,16 @@ class TracedPolicy:
             fn = cache[key] = traced if same else module
         return fn
 
-    def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
-        fn = self._enc.get(int(bev.shape[0])) or self._traced(self._enc, self._enc_module,
-                                                               (bev, speed, command))
-        return fn(bev, speed, command)
+    def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
+               distance: torch.Tensor | None = None) -> torch.Tensor:
+        """``distance`` [m]: the navigation model's second navigation input (None: absent)."""
+        args = (bev, speed, command) if distance is None else (bev, speed, command, distance)
+        fn = self._enc.get((int(bev.shape[0]), len(args))) or self._traced(
+            self._enc, self._enc_module, args)
+        return fn(*args)
 
     def decode(self, z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        fn = self._dec.get(int(z.shape[0])) or self._traced(self._dec, self._dec_module, (z,))
+        fn = self._dec.get((int(z.shape[0]), 1)) or self._traced(self._dec, self._dec_module, (z,))
         return fn(z)
 
     def __getattr__(self, item: str) -> Any:  # latent_shape, config, parameters, ...

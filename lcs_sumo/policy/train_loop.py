@@ -1,9 +1,15 @@
 """Stage I: train F = g . f with command dropout (paper Algorithm 1, lines 1-4).
 
 Loss = w_path * smoothL1(path) + w_speed * smoothL1(speed waypoints); with probability p_drop
-a sample's command is replaced by the null token 0 so one network learns f(I, c) and f(I, 0).
-Deterministic by seed: weight init (torch.manual_seed), data order (numpy Generator) and the
-dropout mask (torch Generator) all derive from it; deterministic algorithms are requested.
+a sample's command is replaced by the null token 0 so one network learns f(I, c) and f(I, 0)
+(the navigation model masks the distance with it: the whole navigation input is dropped).
+Each epoch visits every training sample once plus ``oversample - 1`` extra times each sample
+where the expert brakes or starts from standstill (the rare, costly moments). Training stops
+after ``epochs`` or when the validation loss has not improved for ``patience`` epochs; the
+returned model is the best-validation one. Deterministic by seed: weight init
+(torch.manual_seed), data order (numpy Generator) and the dropout mask (torch Generator) all
+derive from it; deterministic algorithms are requested. ``resume`` (the state ``on_epoch``
+received) continues an interrupted run from its last finished epoch, with the same numbers.
 """
 
 from __future__ import annotations
@@ -12,6 +18,7 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 import torch
@@ -20,7 +27,7 @@ from tqdm import tqdm
 
 from lcs_sumo.core.commands import Command
 from lcs_sumo.policy.data import ExpertData, split_indices, split_routes
-from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+from lcs_sumo.policy.model import DrivingPolicy
 
 
 @dataclass(frozen=True)
@@ -37,12 +44,15 @@ class TrainConfig:
     warmup_frac: float = 0.03
     grad_clip: float = 1.0
     max_steps: int = 0  # 0 = no cap (tests use a cap)
+    oversample: int = 2  # braking and starting samples per epoch (1 = no oversampling)
+    patience: int = 0  # epochs without a better val loss before stopping (0 = never)
 
     def __post_init__(self) -> None:
         checks = [("epochs", self.epochs >= 1), ("batch_size", self.batch_size >= 1),
                   ("lr", self.lr > 0), ("p_drop", 0.0 <= self.p_drop <= 1.0),
                   ("w_path", self.w_path >= 0), ("w_speed", self.w_speed >= 0),
-                  ("val_frac", 0.0 <= self.val_frac < 1.0), ("max_steps", self.max_steps >= 0)]
+                  ("val_frac", 0.0 <= self.val_frac < 1.0), ("max_steps", self.max_steps >= 0),
+                  ("oversample", self.oversample >= 1), ("patience", self.patience >= 0)]
         for name, ok in checks:
             if not ok:
                 raise ValueError(f"expected a valid {name}, got {getattr(self, name)!r}")
@@ -55,9 +65,36 @@ def apply_command_dropout(command: torch.Tensor, p_drop: float,
     return torch.where(drop, torch.full_like(command, int(Command.NULL)), command)
 
 
-def waypoint_loss(model: DrivingPolicy, batch: dict[str, torch.Tensor], command: torch.Tensor,
+def policy_forward(model: torch.nn.Module, batch: dict[str, torch.Tensor],
+                   command: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """F(I, c) on a data batch: the distance goes to a model whose navigation input has it."""
+    if getattr(model, "navigation", "command") == "command+distance":
+        return model(batch["bev"], batch["speed"], command, batch["distance"])
+    return model(batch["bev"], batch["speed"], command)
+
+
+def policy_encode(model: Any, batch: dict[str, torch.Tensor],
+                  command: torch.Tensor | None = None) -> torch.Tensor:
+    """z = f(I, c) on a data batch (``command`` None: the recorded one)."""
+    command = batch["command"] if command is None else command
+    if getattr(model, "navigation", "command") == "command+distance":
+        return model.encode(batch["bev"], batch["speed"], command, batch["distance"])
+    return model.encode(batch["bev"], batch["speed"], command)
+
+
+def rare_samples(data: ExpertData, idx: np.ndarray) -> np.ndarray:
+    """The samples of ``idx`` where the expert brakes (plans under 75% of the distance that
+    constant speed covers in 2.5 s, above 2 m/s) or starts (under 0.5 m/s, plans > 2 m)."""
+    speed = data.speed[idx]
+    travel = np.hypot(*data.speed_wps[idx, -1].T)
+    braking = (speed > 2.0) & (travel < 0.75 * speed * 2.5)
+    starting = (speed < 0.5) & (travel > 2.0)
+    return idx[braking | starting]
+
+
+def waypoint_loss(model: Any, batch: dict[str, torch.Tensor], command: torch.Tensor,
                   w_path: float, w_speed: float) -> tuple[torch.Tensor, float, float]:
-    path, spd = model(batch["bev"], batch["speed"], command)
+    path, spd = policy_forward(model, batch, command)
     lp = F.smooth_l1_loss(path, batch["path"])
     ls = F.smooth_l1_loss(spd, batch["speed_wps"])
     return w_path * lp + w_speed * ls, float(lp.detach()), float(ls.detach())
@@ -73,7 +110,7 @@ def _lr_lambda(total: int, warmup: int):
 
 
 @torch.no_grad()
-def evaluate_loss(model: DrivingPolicy, data: ExpertData, idx: np.ndarray, cfg: TrainConfig,
+def evaluate_loss(model: torch.nn.Module, data: ExpertData, idx: np.ndarray, cfg: TrainConfig,
                   batch_size: int = 256, null_command: bool = False) -> float | None:
     """Mean weighted loss with the recorded commands (or all null with ``null_command``);
     None when idx is empty."""
@@ -90,24 +127,51 @@ def evaluate_loss(model: DrivingPolicy, data: ExpertData, idx: np.ndarray, cfg: 
     return total / n
 
 
-def train_policy(data: ExpertData, cfg: TrainConfig, model_cfg: PolicyConfig | None = None,
-                 progress: bool = True,
-                 on_epoch: Callable[[DrivingPolicy, dict], None] | None = None,
-                 ) -> tuple[DrivingPolicy, dict]:
-    """Train on the training routes of ``data``; returns (model in eval mode, summary dict).
+def build_policy(model_cfg: Any, data: ExpertData) -> torch.nn.Module:
+    """A fresh model for ``model_cfg``: the navigation model (NavPolicyConfig; its BEV
+    channels default to the data's) or the FiLM model (PolicyConfig or None)."""
+    from dataclasses import replace
 
-    ``on_epoch(model, partial_summary)`` runs after every epoch (the CLI saves a checkpoint
-    there, so an interrupted run keeps its last finished epoch).
+    from lcs_sumo.policy.nav_model import NavPolicy, NavPolicyConfig
+
+    if isinstance(model_cfg, NavPolicyConfig):
+        if not model_cfg.bev_channels:
+            if not data.bev_channels:
+                raise ValueError("expected a data set that names its bev_channels for the "
+                                 "navigation model, got none")
+            model_cfg = replace(model_cfg, bev_channels=tuple(data.bev_channels))
+        if tuple(model_cfg.bev_channels) != tuple(data.bev_channels):
+            raise ValueError(f"expected data with the model's channels "
+                             f"{list(model_cfg.bev_channels)}, got {list(data.bev_channels)}")
+        if (model_cfg.in_channels, model_cfg.image_size, model_cfg.image_size) != data.bev_shape:
+            raise ValueError(f"expected data of shape {data.bev_shape} to match the model's "
+                             f"({model_cfg.in_channels}, {model_cfg.image_size}, "
+                             f"{model_cfg.image_size})")
+        return NavPolicy(model_cfg)
+    if data.bev_shape != (8, 96, 96):
+        raise ValueError(f"expected the 8x96x96 raster for the FiLM model, got {data.bev_shape}")
+    return DrivingPolicy(model_cfg)
+
+
+def train_policy(data: ExpertData, cfg: TrainConfig, model_cfg: Any = None,
+                 progress: bool = True,
+                 on_epoch: Callable[[torch.nn.Module, dict, dict], None] | None = None,
+                 resume: dict | None = None) -> tuple[torch.nn.Module, dict]:
+    """Train on the training routes of ``data``; returns (best model in eval mode, summary).
+
+    ``on_epoch(model, partial_summary, state)`` runs after every epoch with the state to
+    resume from (the CLI saves both, so an interrupted run keeps its last finished epoch);
+    ``resume`` is such a state.
     """
     was_deterministic = torch.are_deterministic_algorithms_enabled()
     torch.use_deterministic_algorithms(True, warn_only=True)
     try:
-        return _train(data, cfg, model_cfg, progress, on_epoch)
+        return _train(data, cfg, model_cfg, progress, on_epoch, resume)
     finally:
         torch.use_deterministic_algorithms(was_deterministic)
 
 
-def _summary(model: DrivingPolicy, cfg: TrainConfig, data: ExpertData, history: list[dict],
+def _summary(model: torch.nn.Module, cfg: TrainConfig, data: ExpertData, history: list[dict],
              step: int, wall: float, n_seen: int, n_train: int, n_val: int,
              val_routes: list[str], complete: bool) -> dict:
     return {
@@ -117,21 +181,27 @@ def _summary(model: DrivingPolicy, cfg: TrainConfig, data: ExpertData, history: 
         "n_samples": len(data), "n_train": n_train, "n_val": n_val,
         "val_routes": val_routes, "n_parameters": model.num_parameters(),
         "torch_version": torch.__version__, "torch_threads": torch.get_num_threads(),
-        "complete": complete,
+        "complete": complete, "best_epoch": min(
+            (h for h in history if h.get("val_loss") is not None),
+            key=lambda h: h["val_loss"], default={"epoch": len(history) - 1})["epoch"],
+        "n_dagger": int(np.sum(data.source == "dagger")) if data.source is not None else 0,
     }
 
 
-def _train(data: ExpertData, cfg: TrainConfig, model_cfg: PolicyConfig | None, progress: bool,
-           on_epoch: Callable[[DrivingPolicy, dict], None] | None) -> tuple[DrivingPolicy, dict]:
+def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
+           on_epoch: Callable[[torch.nn.Module, dict, dict], None] | None,
+           resume: dict | None) -> tuple[torch.nn.Module, dict]:
     torch.manual_seed(cfg.seed)
     val_routes = split_routes(data.route_id, cfg.val_frac, cfg.seed)
     train_idx, val_idx = split_indices(data, val_routes)
     if len(train_idx) == 0:
         raise ValueError(f"expected training samples after the route split, got 0 "
                          f"(val_frac={cfg.val_frac}, {len(set(data.route_id))} routes)")
-    model = DrivingPolicy(model_cfg)
+    model = build_policy(model_cfg, data)
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
-    steps_per_epoch = math.ceil(len(train_idx) / cfg.batch_size)
+    rare = rare_samples(data, train_idx)
+    epoch_idx = np.concatenate([train_idx] + [rare] * (cfg.oversample - 1))
+    steps_per_epoch = math.ceil(len(epoch_idx) / cfg.batch_size)
     total = steps_per_epoch * cfg.epochs
     if cfg.max_steps:
         total = min(total, cfg.max_steps)
@@ -140,11 +210,29 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: PolicyConfig | None, p
     order_rng = np.random.default_rng(cfg.seed)
     drop_gen = torch.Generator().manual_seed(cfg.seed + 7919)
     history: list[dict] = []
-    step, t0, n_seen = 0, time.perf_counter(), 0
-    bar = tqdm(total=total, disable=not progress, desc="train", unit="step", dynamic_ncols=True)
-    for epoch in range(cfg.epochs):
+    step, wall0, n_seen = 0, 0.0, 0
+    best: tuple[float, dict] | None = None
+    if resume is not None:
+        if resume.get("train_config") != asdict(cfg) or resume.get("data_sha256") != data.sha256:
+            raise ValueError("expected the same training config and data to resume, got "
+                             "another (train to a new --out)")
+        model.load_state_dict(resume["model"])
+        opt.load_state_dict(resume["optimizer"])
+        sched.load_state_dict(resume["scheduler"])
+        order_rng.bit_generator.state = resume["order_rng"]
+        drop_gen.set_state(resume["drop_gen"])
+        history, step = list(resume["history"]), int(resume["step"])
+        wall0, n_seen = float(resume["wall_s"]), int(resume["n_seen"])
+        if resume.get("best_state") is not None:
+            best = (float(resume["best_val"]), resume["best_state"])
+    t0 = time.perf_counter() - wall0
+    bar = tqdm(total=total, initial=step, disable=not progress, desc="train", unit="step",
+               dynamic_ncols=True)
+    for epoch in range(len(history), cfg.epochs):
+        if _stalled(history, cfg.patience) or step >= total:
+            break
         model.train()
-        perm = train_idx[order_rng.permutation(len(train_idx))]
+        perm = epoch_idx[order_rng.permutation(len(epoch_idx))]
         sums, n_ep = np.zeros(3), 0
         for start in range(0, len(perm), cfg.batch_size):
             if step >= total:
@@ -173,9 +261,19 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: PolicyConfig | None, p
                         "train_path_loss": float(sums[1] / n_ep),
                         "train_speed_loss": float(sums[2] / n_ep),
                         "val_loss": val, "val_loss_null_command": val_null, "steps": step})
+        if val is not None and (best is None or val < best[0]):
+            best = (val, {k: v.detach().clone() for k, v in model.state_dict().items()})
         if on_epoch is not None:
-            on_epoch(model, _summary(model, cfg, data, history, step, time.perf_counter() - t0,
-                                     n_seen, len(train_idx), len(val_idx), val_routes, False))
+            state = {"train_config": asdict(cfg), "data_sha256": data.sha256,
+                     "model": model.state_dict(), "optimizer": opt.state_dict(),
+                     "scheduler": sched.state_dict(), "order_rng": order_rng.bit_generator.state,
+                     "drop_gen": drop_gen.get_state(), "history": history, "step": step,
+                     "wall_s": time.perf_counter() - t0, "n_seen": n_seen,
+                     "best_val": None if best is None else best[0],
+                     "best_state": None if best is None else best[1]}
+            on_epoch(_best_model(model, best), _summary(
+                model, cfg, data, history, step, time.perf_counter() - t0, n_seen,
+                len(train_idx), len(val_idx), val_routes, False), state)
             model.train()
         if progress:
             val_txt = "n/a" if val is None else f"{val:.4f}"
@@ -184,7 +282,28 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: PolicyConfig | None, p
                       f"val(null command) {null_txt}")
     bar.close()
     wall = time.perf_counter() - t0
+    model = _best_model(model, best)
     model.eval()
     summary = _summary(model, cfg, data, history, step, wall, n_seen, len(train_idx),
                        len(val_idx), val_routes, True)
+    summary["n_oversampled"] = int(len(rare))
     return model, summary
+
+
+def _stalled(history: list[dict], patience: int) -> bool:
+    """True when the last ``patience`` epochs brought no better validation loss."""
+    vals = [h["val_loss"] for h in history if h.get("val_loss") is not None]
+    if patience <= 0 or len(vals) <= patience:
+        return False
+    return min(vals[-patience:]) >= min(vals[:-patience])
+
+
+def _best_model(model: torch.nn.Module, best: tuple[float, dict] | None) -> torch.nn.Module:
+    """A copy of ``model`` with the best-validation weights (``model`` itself when none)."""
+    if best is None:
+        return model
+    import copy
+
+    out = copy.deepcopy(model)
+    out.load_state_dict(best[1])
+    return out.eval()

@@ -21,7 +21,7 @@ from lcs_sumo.routes.suite import RouteSpec, write_suite
 COMMAND_LINE = "python -m lcs_sumo.routes build-suites"
 MIN_PER_COMMAND = 45
 EVAL_ROUTES = 230
-TRAIN_ROUTES = 300
+TRAIN_ROUTES = 720
 TARGET_MEDIAN_M = 220.0
 MIN_PER_SCENARIO = 10
 #: scenario draw weights for the big suites: rare maneuver tags first
@@ -89,14 +89,15 @@ def build_smoke(out_dir: Path) -> Path:
 
 
 def _pool(towns: list[str], per_town: int, split: str, seed: int,
-          exclude: set[tuple[str, ...]]) -> dict[str, list[tuple[RouteSpec, object]]]:
+          exclude: set[tuple[str, ...]], partial: bool = False
+          ) -> dict[str, list[tuple[RouteSpec, object]]]:
     from lcs_sumo.towns import town_net_path
 
     pools = {}
     for t in towns:
         routes = generate_routes(town_net_path(t), per_town, seed, town=t, split=split,
                                  weights=RARE_WEIGHTS, exclude=exclude, config=POOL_CONFIG,
-                                 scenario_weights=SCENARIO_WEIGHTS)
+                                 scenario_weights=SCENARIO_WEIGHTS, partial=partial)
         pools[t] = [(r, r.plan()) for r in routes]
     return pools
 
@@ -160,7 +161,7 @@ def build_train(out_dir: Path, eval_routes: list[RouteSpec], n: int = TRAIN_ROUT
     towns = [t for t in list_towns() if not is_held_out(t)]
     exclude = {tuple(r.edges) for r in eval_routes}
     per = math.ceil(n / len(towns))
-    pools = _pool(towns, 2 * per, "train", seed, exclude)
+    pools = _pool(towns, 2 * per, "train", seed, exclude, partial=True)  # small towns run dry
     chosen = _select(pools, n, min_per_town=max(1, per // 2), max_per_town=2 * per)
     routes = sorted((r for r, _ in chosen), key=lambda r: r.route_id)
     return write_suite(routes, out_dir / "train.rou.xml", _header(

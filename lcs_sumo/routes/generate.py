@@ -93,12 +93,14 @@ def generate_routes(net_path: str | Path, n: int, seed: int, town: str | None = 
                     weights: dict[Command, float] | None = None,
                     scenario_weights: dict[str, float] | None = None,
                     exclude: set[tuple[str, ...]] | None = None,
-                    config: GenConfig | None = None, keep_net: bool = False) -> list[RouteSpec]:
+                    config: GenConfig | None = None, keep_net: bool = False,
+                    partial: bool = False) -> list[RouteSpec]:
     """``n`` random routes on a network; see the module docstring.
 
     ``town`` names the town (default: the file stem without ``.net``); routes whose edge
     list is in ``exclude`` are never produced; ``keep_net`` stores the explicit network path
-    in each route (for networks that are not committed towns).
+    in each route (for networks that are not committed towns). ``partial`` returns the routes
+    found so far when a small network runs out of new ones (else that is a NetworkError).
     """
     if split not in SPLITS:
         raise ValueError(f"expected split in {SPLITS}, got {split!r}")
@@ -145,6 +147,8 @@ def generate_routes(net_path: str | Path, n: int, seed: int, town: str | None = 
             found += 1
             if found >= cfg.candidates:
                 break
+        if best is None and partial and out:
+            break
         if best is None:
             raise NetworkError(
                 f"could not generate route {k + 1} of {n} on '{net_path}' after "

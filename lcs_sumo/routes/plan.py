@@ -26,7 +26,13 @@ Command rules (docs/DESIGN.md, Commands; right-hand traffic; the direction table
 
 Every event is announced ``announce_m`` (default 40 m) before its decision point, clipped at
 the route start and at the previous event's end, and lasts until ``end_s_m`` (the ego has left
-the junction, or finished the lane change). Between events the command is LANEFOLLOW.
+the junction, or the lane-change window has ended). Junction and roundabout commands are
+given from the announcement; a lane change only in its execution window (``given_s_m``, the
+window start, to its end) and only until the ego is on the target lane
+(:meth:`RoutePlan.navigation_at`): given earlier, a policy starts drifting at the
+announcement. Between events the command is LANEFOLLOW. The navigation input a policy gets is
+the command and the distance to its decision point [m] (``NAV_FAR_M`` when no event is in
+force), what a navigation system says ("in 40 m, turn left").
 """
 
 from __future__ import annotations
@@ -37,7 +43,7 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.core.commands import Command, heading_command, movement_command
+from lcs_sumo.core.commands import NAV_FAR_M, Command, heading_command, movement_command
 from lcs_sumo.routes import netinfo
 from lcs_sumo.routes.lanes import change_windows, check_edges, edge_points, plan_lanes
 from lcs_sumo.routes.netinfo import load_net
@@ -74,6 +80,12 @@ class CommandEvent:
     allowed_exits: tuple[str, ...]
     kind: str = "turn"
     ambiguous: bool = False  # another allowed exit maps to the same command
+
+    @property
+    def given_s_m(self) -> float:
+        """Route progress [m] from which the command is given: the announcement, or for a
+        lane change the start of its execution window."""
+        return self.decision_s_m if self.kind == "lane_change" else self.announce_s_m
 
 
 def _junction_command(net: Any, edge: Any, conn: Any) -> tuple[Command, tuple[str, ...], bool] | None:
@@ -181,15 +193,26 @@ class RoutePlan:
 
     # ---- queries -------------------------------------------------------------------------
     def event_at(self, s_m: float) -> CommandEvent | None:
-        """The event active at route progress ``s_m`` [m] (announced and not yet ended)."""
+        """The event in force at route progress ``s_m`` [m] (given and not yet ended)."""
         for ev in self.events:
-            if ev.announce_s_m <= s_m < ev.end_s_m:
+            if ev.given_s_m <= s_m < ev.end_s_m:
                 return ev
         return None
 
     def command_at(self, s_m: float) -> Command:
         ev = self.event_at(s_m)
         return ev.command if ev is not None else Command.LANEFOLLOW
+
+    def navigation_at(self, s_m: float, lane_id: str = "") -> tuple[Command, float]:
+        """(command, distance to its decision point [m]) at progress ``s_m`` [m] with the ego
+        on ``lane_id``: a lane change ends for the ego once it is on the target lane (then
+        LANEFOLLOW); no event in force gives (LANEFOLLOW, NAV_FAR_M)."""
+        ev = self.event_at(s_m)
+        if ev is None:
+            return Command.LANEFOLLOW, NAV_FAR_M
+        if ev.kind == "lane_change" and lane_id == f"{ev.to_edge}_{ev.to_lane_index}":
+            return Command.LANEFOLLOW, NAV_FAR_M
+        return ev.command, float(min(max(ev.decision_s_m - s_m, 0.0), NAV_FAR_M))
 
     def next_event(self, s_m: float) -> CommandEvent | None:
         """The first event whose end lies ahead of ``s_m`` [m]."""

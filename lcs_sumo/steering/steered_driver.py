@@ -20,17 +20,17 @@ import torch
 
 from lcs_sumo.core.driving import Observation, Waypoints
 from lcs_sumo.core.errors import CheckpointError, ObservationError, PolicyError
+from lcs_sumo.policy.navigation import NavigationBound
 from lcs_sumo.steering.base import SteeringVariant
 from lcs_sumo.steering.checker import EncoderCounter
-
-BEV_SHAPE = (8, 96, 96)
 
 
 class PolicyDriver:
     """Implements lcs_sumo.core.driving.Driver for a DrivingPolicy and a SteeringVariant."""
 
     def __init__(self, model: Any, variant: SteeringVariant, table: Any = None,
-                 info: dict | None = None, bev_shape: tuple[int, int, int] = BEV_SHAPE):
+                 info: dict | None = None, bev_shape: tuple[int, int, int] | None = None,
+                 observation: Any = None):
         if not isinstance(variant, SteeringVariant):
             raise TypeError(f"expected a SteeringVariant, got {type(variant).__name__}")
         if variant.needs_table and table is None:
@@ -42,8 +42,14 @@ class PolicyDriver:
         self.variant = variant
         self.table = table
         self.info = dict(info or {})
-        self.bev_shape = tuple(bev_shape)
-        self._counter = EncoderCounter(self.model)
+        from lcs_sumo.policy.shipped import model_observation
+
+        #: what this driver reads (lcs_sumo.core.driving.ObservationSpec): the episode renders it
+        self.observation = observation or model_observation(self.model)
+        self.bev_shape = tuple(bev_shape or self.observation.bev_shape)
+        self._nav = NavigationBound(self.model)
+        self._uses_distance = self.observation.navigation == "command+distance"
+        self._counter = EncoderCounter(self._nav)
         self.latency_ms: list[float] = []
 
     @property
@@ -63,6 +69,7 @@ class PolicyDriver:
             raise ObservationError(f"expected bev uint8 {self.bev_shape}, got "
                                    f"{getattr(bev, 'dtype', type(bev).__name__)} "
                                    f"{getattr(bev, 'shape', '')}")
+        self._nav.bind(float(obs.distance_m) if self._uses_distance else None)
         with torch.inference_mode():
             path, spd = self.variant.predict(
                 self._counter, torch.from_numpy(np.ascontiguousarray(bev))[None],
@@ -139,6 +146,6 @@ def build_driver(policy_name: str, checkpoint: str | None, table: str | None, ba
     variant = steering_registry.create(steering.name, **steering.params_dict)
     info = {"policy": policy_name, **policy.describe()}
     driver = PolicyDriver(policy.eval(), variant, policy.centroid_table(), info=info,
-                          bev_shape=cls.observation_spec().bev_shape)
+                          observation=cls.observation_spec())
     driver.warmup()
     return driver
