@@ -10,8 +10,9 @@ import sys
 import numpy as np
 import pytest
 
-from lcs_sumo.core.errors import NetworkError
-from lcs_sumo.observe import BEV_CHANNELS, BevRenderer, BevSpec, load_static_map
+from lcs_sumo.core.errors import BevSpecError, NetworkError
+from lcs_sumo.observe import (BEV_CHANNELS, DEFAULT_CHANNELS, BevRenderer, BevSpec,
+                              load_static_map)
 from lcs_sumo.core.snapshot import Actors, EgoState, Snapshot, StopLine
 
 NORTH, EAST = math.pi / 2, 0.0
@@ -50,13 +51,17 @@ def rows_cols(layer: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def test_spec_shape_dtype_channels(net_path):
     r = BevRenderer(net_path)
-    assert r.spec.shape == (8, 96, 96) and r.spec.dtype == np.uint8
-    assert r.spec.channels == BEV_CHANNELS == ("drivable", "lane_lines", "vehicles",
-                                               "pedestrians", "tl_red", "tl_yellow",
-                                               "tl_green", "ego")
-    bev = r.render(snap(*ON_ROAD, NORTH))
-    assert bev.shape == r.spec.shape and bev.dtype == np.uint8
-    assert set(np.unique(bev)) <= {0, 255}
+    assert r.spec.shape == (10, 96, 96) and r.spec.dtype == np.uint8
+    assert r.spec.channels == DEFAULT_CHANNELS == BevSpec.preset("nav").channels
+    v1 = BevRenderer(net_path, BevSpec.preset("v1"))
+    assert v1.spec.shape == (8, 96, 96)
+    assert v1.spec.channels == BEV_CHANNELS == ("drivable", "lane_lines", "vehicles",
+                                                "pedestrians", "tl_red", "tl_yellow",
+                                                "tl_green", "ego")
+    for renderer in (r, v1):
+        bev = renderer.render(snap(*ON_ROAD, NORTH))
+        assert bev.shape == renderer.spec.shape and bev.dtype == np.uint8
+        assert set(np.unique(bev)) == {0, 255}
 
 
 def test_vehicle_ahead_and_left(net_path):
@@ -174,7 +179,7 @@ def test_missing_net_raises(tmp_path):
 
 
 def test_spec_validation():
-    with pytest.raises(ValueError, match="expected the ego pixel inside"):
+    with pytest.raises(BevSpecError, match="expected the ego pixel inside"):
         BevSpec(ego_row=200)
 
 

@@ -1,7 +1,9 @@
 """BEV cost per frame with N vehicles in view: ``python -m lcs_sumo.observe.benchmark``.
 
-Places the ego on a car lane of the network and scatters vehicles, persons and stop lines
-(seeded) around it inside the raster, moving the ego a little each frame.
+Places the ego on a car lane of the network and scatters vehicles, persons (both moving, so
+the motion channel has lines to draw) and stop lines (seeded) around it inside the raster,
+moving the ego a little each frame. Each frame is rendered with every preset asked for, in
+turn, so a comparison between presets sees the same frames and the same machine load.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ import numpy as np
 
 from lcs_sumo.cli import main_guard
 from lcs_sumo.core.errors import NetworkError
-from lcs_sumo.observe.bev import BevRenderer, BevSpec
+from lcs_sumo.observe.bev import DEFAULT_PRESET, OBSERVATION_PRESETS, BevRenderer, BevSpec
 from lcs_sumo.core.snapshot import Actors, EgoState, Snapshot, StopLine
 
 
@@ -40,47 +42,67 @@ def _lane_pose(net_path: str) -> tuple[float, float, float]:
 
 
 def _actors(rng: np.random.Generator, n: int, ego: EgoState, length_m: float,
-            width_m: float) -> Actors:
+            width_m: float, max_speed_mps: float) -> Actors:
     fwd = rng.uniform(-5.0, 40.0, n)
     left = rng.uniform(-22.0, 22.0, n)
     c, s = math.cos(ego.yaw_rad), math.sin(ego.yaw_rad)
     xy = np.stack([ego.x_m + c * fwd - s * left, ego.y_m + s * fwd + c * left], axis=1)
     return Actors(tuple(f"v{i}" for i in range(n)), xy, rng.uniform(-math.pi, math.pi, n),
-                  np.full(n, length_m), np.full(n, width_m), np.zeros(n))
+                  np.full(n, length_m), np.full(n, width_m), rng.uniform(0.0, max_speed_mps, n))
 
 
 def bench_bev(net_path: str | Path, n_vehicles: int = 100, frames: int = 500,
-              n_persons: int = 20, n_stop_lines: int = 8, seed: int = 0) -> dict:
-    """Time ``BevRenderer.render`` [ms/frame]; the static map is built before timing."""
+              n_persons: int = 20, n_stop_lines: int = 8, seed: int = 0,
+              preset: str = DEFAULT_PRESET) -> dict:
+    """Time ``BevRenderer.render`` for one preset [ms/frame]; see :func:`bench_presets`."""
+    return bench_presets(net_path, (preset,), n_vehicles, frames, n_persons, n_stop_lines,
+                         seed)[preset]
+
+
+def bench_presets(net_path: str | Path, presets: tuple[str, ...] = ("v1", DEFAULT_PRESET),
+                  n_vehicles: int = 100, frames: int = 500, n_persons: int = 20,
+                  n_stop_lines: int = 8, seed: int = 0) -> dict[str, dict]:
+    """Time ``BevRenderer.render`` [ms/frame] per preset on the same frames, interleaved;
+    the static map is built before timing. A route preset gets the ego's lane line as route."""
     net_path = str(net_path)
+    specs = {name: BevSpec.preset(name) for name in presets}  # unknown names fail first
     rng = np.random.default_rng(seed)
     t0 = time.perf_counter()
-    renderer = BevRenderer(net_path, BevSpec())
+    renderers = {name: BevRenderer(net_path, spec) for name, spec in specs.items()}
     static_s = time.perf_counter() - t0
     x, y, yaw = _lane_pose(net_path)
-    ego0 = EgoState(x, y, yaw, 8.0)
-    vehicles = _actors(rng, n_vehicles, ego0, 4.6, 1.9)
-    persons = _actors(rng, n_persons, ego0, 0.5, 0.5)
-    states = "rGyu"
     c, s = math.cos(yaw), math.sin(yaw)
+    for r in renderers.values():
+        r.set_route(np.array([[x - 50 * c, y - 50 * s], [x + 100 * c, y + 100 * s]]))
+    ego0 = EgoState(x, y, yaw, 8.0)
+    vehicles = _actors(rng, n_vehicles, ego0, 4.6, 1.9, 15.0)
+    persons = _actors(rng, n_persons, ego0, 0.5, 0.5, 2.0)
+    states = "rGyu"
     stops = tuple(StopLine(f"l{i}", "", "", states[i % 4],
                            np.array([[x + 30 * c + 3.2 * (i - 1) * s, y + 30 * s - 3.2 * (i - 1) * c],
                                      [x + 30 * c + 3.2 * i * s, y + 30 * s - 3.2 * i * c]]))
                   for i in range(n_stop_lines))
-    times = np.empty(frames)
+    times = {name: np.empty(frames) for name in renderers}
+    last = {}
     for k in range(frames):
-        ego = EgoState(x + 0.05 * k * math.cos(yaw), y + 0.05 * k * math.sin(yaw),
-                       yaw + 0.002 * k, 8.0)
+        ego = EgoState(x + 0.05 * k * c, y + 0.05 * k * s, yaw + 0.002 * k, 8.0)
         snap = Snapshot(0.05 * k, k, ego, 4.6, 1.9, "", 0.0, vehicles, persons, stops)
-        t = time.perf_counter()
-        bev = renderer.render(snap)
-        times[k] = time.perf_counter() - t
-    vehicle_px = int(np.count_nonzero(bev[renderer.spec.index("vehicles")]))
-    ms = times * 1e3
-    return {"net": net_path, "n_vehicles": n_vehicles, "frames": frames,
+        for name, renderer in renderers.items():
+            t = time.perf_counter()
+            last[name] = renderer.render(snap)
+            times[name][k] = time.perf_counter() - t
+    out = {}
+    for name, renderer in renderers.items():
+        ms = times[name] * 1e3
+        out[name] = {
+            "net": net_path, "preset": name, "channels": list(renderer.spec.channels),
+            "n_vehicles": n_vehicles, "frames": frames,
             "ms_per_frame_mean": float(ms.mean()), "ms_per_frame_p50": float(np.median(ms)),
             "ms_per_frame_p95": float(np.percentile(ms, 95)), "static_map_s": static_s,
-            "map_px": list(renderer.static.image.shape[:2]), "vehicle_px_last_frame": vehicle_px}
+            "map_px": list(renderer.static.image.shape[:2]),
+            "vehicle_px_last_frame": int(np.count_nonzero(
+                last[name][renderer.spec.index("vehicles")]))}
+    return out
 
 
 def _default_net(tmp: str) -> str:
@@ -102,14 +124,23 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--net", help="a .net.xml (default: first networks/*.net.xml, else a grid)")
     ap.add_argument("--vehicles", type=int, default=100)
     ap.add_argument("--frames", type=int, default=500)
+    ap.add_argument("--preset", action="append", metavar="NAME",
+                    help=f"a BEV preset to time, repeatable (default: v1 and {DEFAULT_PRESET}; "
+                         f"known: {', '.join(OBSERVATION_PRESETS)})")
     args = ap.parse_args(argv)
+    presets = tuple(dict.fromkeys(args.preset or ("v1", DEFAULT_PRESET)))
     with tempfile.TemporaryDirectory() as tmp:
         net = args.net or _default_net(tmp)
-        r = bench_bev(net, args.vehicles, args.frames)
-    print(f"BEV {r['map_px'][0]}x{r['map_px'][1]} px map of {r['net']}: "
-          f"{r['ms_per_frame_mean']:.3f} ms/frame mean, {r['ms_per_frame_p50']:.3f} p50, "
-          f"{r['ms_per_frame_p95']:.3f} p95 with {r['n_vehicles']} vehicles over "
-          f"{r['frames']} frames (static map {r['static_map_s']:.2f} s)")
+        res = bench_presets(net, presets, args.vehicles, args.frames)
+    first = res[presets[0]]
+    print(f"BEV of {first['net']} ({first['map_px'][0]}x{first['map_px'][1]} px map, static "
+          f"map {first['static_map_s']:.2f} s), {first['n_vehicles']} vehicles, "
+          f"{first['frames']} frames:")
+    for name, r in res.items():
+        ratio = r["ms_per_frame_mean"] / first["ms_per_frame_mean"]
+        print(f"  {name:>6} ({len(r['channels'])} ch): {r['ms_per_frame_mean']:.3f} ms/frame "
+              f"mean, {r['ms_per_frame_p50']:.3f} p50, {r['ms_per_frame_p95']:.3f} p95 "
+              f"({ratio:.2f}x {presets[0]})")
     return 0
 
 

@@ -3,7 +3,9 @@
 The map image is north-up: pixel (row, col) has its centre at network coordinates
 (x0 + col * m_per_px, y1 - row * m_per_px). sumolib returns shapes in network coordinates,
 i.e. already shifted by netconvert's location offset, the same frame libsumo reports, so no
-offset is applied. Loading is a pure function of (file, mtime, resolution) cached with
+offset is applied. Besides the binary drivable area and lane boundaries, two heading layers
+encode the travel direction of every normal car lane (``encode_heading``), so a frame can tell
+the ego's own lanes from oncoming ones with one lookup per pixel. Loading is a pure function of (file, mtime, resolution) cached with
 ``functools.lru_cache``, so every renderer for a town in a process shares one read-only map.
 """
 
@@ -18,16 +20,33 @@ import numpy as np
 
 from lcs_sumo.core.errors import NetworkError
 
-STATIC_CHANNELS = ("drivable", "lane_lines")
+STATIC_CHANNELS = ("drivable", "lane_lines", "heading_cos", "heading_sin")
 MAX_MAP_PX = 16384  # per side: 8.2 km at 0.5 m/px
 SHIFT = 3  # sub-pixel bits for cv2 drawing
 LANE_LINE_PX = 2  # a 1 px line breaks up under the nearest-neighbour rotated crop
 _SCALE = 1 << SHIFT
+HEADING_ZERO = 128  # heading-layer value of a zero cosine/sine; 0 = no lane
+HEADING_HALF = 127  # heading-layer value step from a zero to a unit cosine/sine
+
+
+def encode_heading(yaw_rad: np.ndarray) -> np.ndarray:
+    """Lane heading(s) [rad] -> (..., 2) uint8 (cos, sin) layer values in 1..255.
+
+    Each component c in [-1, 1] is stored as 1 + round(127 * (c + 1)), so 0 stays free for
+    "no lane" and ``value - HEADING_ZERO`` is proportional to the component.
+    """
+    yaw = np.asarray(yaw_rad, dtype=np.float64)
+    cs = np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
+    return (1 + np.round(HEADING_HALF * (cs + 1.0))).astype(np.uint8)
 
 
 @dataclass(frozen=True)
 class StaticMap:
-    """North-up raster of the static channels: ``image`` (H, W, 2) uint8 (0/255), read-only.
+    """North-up raster of the static channels: ``image`` (H, W, 4) uint8, read-only.
+
+    Channels as :data:`STATIC_CHANNELS`: drivable and lane_lines are 0/255; heading_cos and
+    heading_sin hold the travel direction of the normal car lane covering the pixel
+    (:func:`encode_heading`), 0 off those lanes.
 
     x0_m, y1_m: network coordinates [m] of the centre of pixel (0, 0); m_per_px [m/px].
     """
@@ -115,7 +134,7 @@ def rasterise_net(net_path: str | Path, m_per_px: float, margin_m: float = 60.0)
         raise NetworkError(
             f"expected a network under {MAX_MAP_PX * m_per_px:.0f} m per side, got "
             f"{x1 - x0:.0f} x {y1 - y0:.0f} m in '{path}'")
-    smap = StaticMap(np.zeros((h_px, w_px, 2), np.uint8), float(x0), float(y1),
+    smap = StaticMap(np.zeros((h_px, w_px, len(STATIC_CHANNELS)), np.uint8), float(x0), float(y1),
                      float(m_per_px), str(path))
     drivable = np.zeros((h_px, w_px), np.uint8)
     lines = np.zeros((h_px, w_px), np.uint8)
@@ -140,9 +159,30 @@ def rasterise_net(net_path: str | Path, m_per_px: float, margin_m: float = 60.0)
             cv2.polylines(lines, [px(_offset_polyline(pts, side))], False, 255,
                           thickness=LANE_LINE_PX,
                           lineType=cv2.LINE_8, shift=SHIFT)
-    image = np.ascontiguousarray(np.stack([drivable, lines], axis=-1))
+    heading = _heading_layers((h_px, w_px), normal, px, m_per_px)
+    image = np.ascontiguousarray(np.concatenate([np.stack([drivable, lines], axis=-1), heading],
+                                                axis=-1))
     image.setflags(write=False)
     return StaticMap(image, smap.x0_m, smap.y1_m, smap.m_per_px, smap.net_path)
+
+
+def _heading_layers(hw_px: tuple[int, int], lanes: list, px, m_per_px: float) -> np.ndarray:
+    """(H, W, 2) heading layers: each lane segment drawn lane-width thick in its heading's
+    (cos, sin) code; where lanes overlap, the one drawn last (sorted by lane id) wins."""
+    heading = np.zeros((*hw_px, 2), np.uint8)
+    for lane in sorted(lanes, key=lambda l: l.getID()):
+        pts = np.asarray(lane.getShape(), dtype=np.float64)[:, :2]
+        d = np.diff(pts, axis=0)
+        keep = np.hypot(d[:, 0], d[:, 1]) > 1e-6
+        if not keep.any():
+            continue
+        codes = encode_heading(np.arctan2(d[keep, 1], d[keep, 0])).tolist()
+        ends = px(pts)
+        thick = max(1, int(round(lane.getWidth() / m_per_px)))
+        for i, (hc, hs) in zip(np.flatnonzero(keep).tolist(), codes):
+            cv2.line(heading, ends[i].tolist(), ends[i + 1].tolist(), (hc, hs), thickness=thick,
+                     lineType=cv2.LINE_8, shift=SHIFT)
+    return heading
 
 
 @functools.lru_cache(maxsize=8)
