@@ -104,16 +104,20 @@ def _collect_one(job: tuple) -> dict[str, Any]:
 
 
 def collect(suite: str, out: str | Path, config: Any = None, limit: int | None = None,
-            workers: int = 1, progress: bool = True, log=None, dagger: str | None = None
-            ) -> dict[str, Any]:
+            workers: int = 1, progress: bool = True, log=None, dagger: str | None = None,
+            stride: int = 1) -> dict[str, Any]:
     """Collect (or resume) a data set; returns the final manifest. ``dagger``: a checkpoint
-    whose policy drives (mixed with the expert) while the expert labels (DAgger)."""
+    whose policy drives (mixed with the expert) while the expert labels (DAgger); ``stride``
+    keeps every stride-th route of the suite (a DAgger round over a spread-out subset)."""
     from lcs_sumo.expert.collector import CollectConfig
     from lcs_sumo.observe.bev import BevSpec
     from lcs_sumo.routes.suite import check_routes, load_suite
 
     config = config or CollectConfig()
     routes = load_suite(suite)
+    if stride < 1:
+        raise InputFileError(f"expected --route-stride >= 1, got {stride}")
+    routes = routes[::stride]
     if limit is not None:
         if limit < 1:
             raise InputFileError(f"expected --limit >= 1, got {limit}")
@@ -219,6 +223,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--every", type=int, default=5, help="sample every K steps (5 = 4 Hz)")
     ap.add_argument("--limit", type=int, default=None, help="only the first N routes")
     ap.add_argument("--workers", type=int, default=1, help="processes (one SUMO each)")
+    ap.add_argument("--route-stride", type=int, default=1,
+                    help="only every K-th route of the suite (e.g. a DAgger round's subset)")
     ap.add_argument("--seed", type=int, default=0, help="perturbation seed")
     ap.add_argument("--perturb-prob", type=float, default=PerturbConfig().prob,
                     help="perturbation chance per segment (0 disables)")
@@ -243,7 +249,7 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as exc:
         raise InputFileError(str(exc)) from None
     m = collect(a.routes, a.out, cfg, limit=a.limit, workers=a.workers,
-                progress=not a.no_progress, dagger=a.dagger)
+                progress=not a.no_progress, dagger=a.dagger, stride=a.route_stride)
     n = sum(s["n"] for s in m["shards"])
     wall = sum(r["wall_time_s"] for r in m["route_status"].values())
     print(f"{a.out}: {len(m['done_routes'])} routes done, {len(m['shards'])} shards, {n} samples"

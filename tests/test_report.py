@@ -214,8 +214,9 @@ def test_gif_fallback_and_runner_media_adapter(tmp_path):
     assert out.stat().st_size > 5000
 
 
-def test_video_palette_equals_painting_channels_in_order():
-    """The one-look-up colouring must match painting channel 0..7 in order (later on top)."""
+def test_video_paints_channels_in_order_for_every_preset():
+    """The v1 raster is painted channel 0..7 in order (later on top); a 10-channel frame is
+    read as the nav preset; an unknown channel count is an error."""
     import cv2
 
     from lcs_sumo.report import video
@@ -228,3 +229,15 @@ def test_video_palette_equals_painting_channels_in_order():
     img = video.compose_frame({"bev": bev, "command": 1, "speed_mps": 0.0})
     expect = cv2.resize(painted, (288, 288), interpolation=cv2.INTER_NEAREST)
     assert np.array_equal(img[:288], expect)
+    from lcs_sumo.observe.bev import OBSERVATION_PRESETS
+
+    nav = OBSERVATION_PRESETS["nav"]
+    bev10 = np.zeros((len(nav), 96, 96), np.uint8)
+    bev10[nav.index("motion"), 10, 10] = 255
+    bev10[nav.index("ego"), 10, 10] = 255  # painted later: on top
+    bev10[nav.index("lanes_ego_dir"), 50, 50] = 255
+    img = video.compose_frame({"bev": bev10, "command": 1, "speed_mps": 0.0}, scale=1)
+    assert tuple(img[10, 10]) == video.NAME_RGB["ego"]
+    assert tuple(img[50, 50]) == video.NAME_RGB["lanes_ego_dir"]
+    with pytest.raises(Exception, match="channels are known"):
+        video.compose_frame({"bev": np.zeros((9, 96, 96), np.uint8)})

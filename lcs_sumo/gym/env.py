@@ -15,7 +15,7 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-from lcs_sumo.core.commands import Command
+from lcs_sumo.core.commands import NAV_FAR_M, Command
 from lcs_sumo.core.driving import N_PATH, N_SPEED, Observation, ObservationSpec, Waypoints
 from lcs_sumo.core.errors import UnknownNameError
 
@@ -35,6 +35,7 @@ def observation_space(spec: ObservationSpec | None = None) -> spaces.Dict:
         "bev": spaces.Box(0, 255, spec.bev_shape, dtype=np.uint8),
         "speed": spaces.Box(0.0, np.inf, (1,), dtype=np.float32),  # [m/s]
         "command": spaces.Discrete(len(Command)),  # command id, 0 = null
+        "distance": spaces.Box(0.0, NAV_FAR_M, (1,), dtype=np.float32),  # to its decision [m]
     })
 
 
@@ -225,17 +226,20 @@ class CommandDriveEnv(gymnasium.Env):
     def _observation(self, obs: Observation | None) -> dict:
         if obs is None:
             raise ValueError("expected an observation at a decision step, got none")
-        return self._pack(obs.bev, obs.speed_mps, obs.command)
+        return self._pack(obs.bev, obs.speed_mps, obs.command, obs.distance_m)
 
     def _final_observation(self) -> dict:
         ep = self.episode
-        command = Command(ep.plan.command_at(ep.monitor.progress_m))
-        return self._pack(ep.bev(), ep.snapshot.ego.speed_mps, command)
+        command, distance = ep.plan.navigation_at(ep.monitor.progress_m,
+                                                  ep.snapshot.ego_lane_id)
+        return self._pack(ep.bev(), ep.snapshot.ego.speed_mps, Command(command), distance)
 
-    def _pack(self, bev: np.ndarray, speed_mps: float, command: Command) -> dict:
+    def _pack(self, bev: np.ndarray, speed_mps: float, command: Command,
+              distance_m: float) -> dict:
         self._obs = {"bev": np.array(bev, dtype=np.uint8, copy=True),
                      "speed": np.array([max(float(speed_mps), 0.0)], dtype=np.float32),
-                     "command": np.int64(int(command))}
+                     "command": np.int64(int(command)),
+                     "distance": np.array([float(distance_m)], dtype=np.float32)}
         return self._obs
 
     def _score(self) -> float:

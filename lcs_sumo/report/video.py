@@ -20,41 +20,43 @@ import numpy as np
 from lcs_sumo.core.commands import PHRASES, Command
 from lcs_sumo.core.errors import MetricInputError
 
-BEV_SHAPE = (8, 96, 96)
+BEV_HW = (96, 96)
 EGO_ROW, EGO_COL, M_PER_PX = 84, 48, 0.5
-#: RGB per channel, painted in channel order (later channels on top).
-CHANNEL_RGB: tuple[tuple[int, int, int], ...] = (
-    (55, 55, 55),  # drivable
-    (170, 170, 170),  # lane_lines
-    (40, 120, 255),  # vehicles
-    (255, 60, 220),  # pedestrians
-    (230, 30, 30),  # tl_red
-    (250, 200, 0),  # tl_yellow
-    (30, 200, 60),  # tl_green
-    (255, 255, 255),  # ego
-)
+#: RGB per BEV channel name; a frame is painted in its channel order (later ones on top).
+NAME_RGB: dict[str, tuple[int, int, int]] = {
+    "drivable": (55, 55, 55),
+    "lane_lines": (170, 170, 170),
+    "lanes_ego_dir": (75, 85, 110),
+    "vehicles": (40, 120, 255),
+    "motion": (120, 220, 255),
+    "pedestrians": (255, 60, 220),
+    "tl_red": (230, 30, 30),
+    "tl_yellow": (250, 200, 0),
+    "tl_green": (30, 200, 60),
+    "ego": (255, 255, 255),
+    "route": (140, 90, 40),
+}
+#: The colours of the 8-channel "v1" raster, in its channel order.
+CHANNEL_RGB: tuple[tuple[int, int, int], ...] = tuple(
+    NAME_RGB[n] for n in ("drivable", "lane_lines", "vehicles", "pedestrians", "tl_red",
+                          "tl_yellow", "tl_green", "ego"))
 BANNER_PX = 40
 
 
-def _palette() -> np.ndarray:
-    """(256, 1, 3) RGB for every set of lit channels (bit k = channel k), shaped for cv2.LUT:
-    the highest lit channel wins, as when painting in channel order; one table look-up per
-    frame instead of 8 masks."""
-    pal = np.zeros((256, 1, 3), dtype=np.uint8)
-    for bits in range(1, 256):
-        pal[bits, 0] = CHANNEL_RGB[bits.bit_length() - 1]
-    return pal
+def frame_channels(frame: dict, n_channels: int) -> tuple[str, ...]:
+    """The channel names of a frame's BEV: its own ``channels`` entry, else the one preset
+    (lcs_sumo.observe.bev.OBSERVATION_PRESETS) with that many channels."""
+    from lcs_sumo.observe.bev import OBSERVATION_PRESETS
 
-
-_PALETTE = _palette()  # constant table, never mutated
-
-
-def channel_code(bev: np.ndarray) -> np.ndarray:
-    """(96, 96) uint8 with bit k set where channel k is lit (3.5x cheaper than np.packbits)."""
-    code = np.zeros(bev.shape[1:], dtype=np.uint8)
-    for k in range(bev.shape[0]):
-        code |= (bev[k] != 0).view(np.uint8) << np.uint8(k)
-    return code
+    names = frame.get("channels")
+    if names is not None:
+        names = tuple(str(n) for n in names)
+    else:
+        names = next((v for v in OBSERVATION_PRESETS.values() if len(v) == n_channels), None)
+    if names is None or len(names) != n_channels or any(n not in NAME_RGB for n in names):
+        raise MetricInputError(f"expected a BEV whose {n_channels} channels are known "
+                               f"({', '.join(NAME_RGB)}), got {names}")
+    return names
 
 
 def ego_to_pixel(path_m: np.ndarray, scale: int = 3) -> np.ndarray:
@@ -70,11 +72,13 @@ def compose_frame(frame: dict, scale: int = 3) -> np.ndarray:
     import cv2
 
     bev = np.asarray(frame.get("bev"))
-    if bev.shape != BEV_SHAPE:
-        raise MetricInputError(f"expected a BEV of shape {BEV_SHAPE}, got {bev.shape}")
-    code = channel_code(bev)
-    img = cv2.LUT(cv2.merge([code, code, code]), _PALETTE)
-    img = cv2.resize(img, (BEV_SHAPE[2] * scale, BEV_SHAPE[1] * scale), interpolation=cv2.INTER_NEAREST)
+    if bev.ndim != 3 or bev.shape[1:] != BEV_HW:
+        raise MetricInputError(f"expected a BEV of shape (C, {BEV_HW[0]}, {BEV_HW[1]}), got "
+                               f"{bev.shape}")
+    img = np.zeros((*BEV_HW, 3), dtype=np.uint8)
+    for k, name in enumerate(frame_channels(frame, bev.shape[0])):
+        img[bev[k] != 0] = NAME_RGB[name]
+    img = cv2.resize(img, (BEV_HW[1] * scale, BEV_HW[0] * scale), interpolation=cv2.INTER_NEAREST)
     path = frame.get("path", frame.get("path_m"))  # the episode loop's frames say path_m
     if path is not None:
         pts = ego_to_pixel(np.asarray(path)[:, :2], scale)
