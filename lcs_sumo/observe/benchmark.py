@@ -78,9 +78,8 @@ def bench_presets(net_path: str | Path, presets: tuple[str, ...] = ("v1", DEFAUL
     vehicles = _actors(rng, n_vehicles, ego0, 4.6, 1.9, 15.0)
     persons = _actors(rng, n_persons, ego0, 0.5, 0.5, 2.0)
     states = "rGyu"
-    stops = tuple(StopLine(f"l{i}", "", "", states[i % 4],
-                           np.array([[x + 30 * c + 3.2 * (i - 1) * s, y + 30 * s - 3.2 * (i - 1) * c],
-                                     [x + 30 * c + 3.2 * i * s, y + 30 * s - 3.2 * i * c]]))
+    across = lambda k: (x + 30 * c + 3.2 * k * s, y + 30 * s - 3.2 * k * c)  # noqa: E731
+    stops = tuple(StopLine(f"l{i}", "", "", states[i % 4], np.array([across(i - 1), across(i)]))
                   for i in range(n_stop_lines))
     times = {name: np.empty(frames) for name in renderers}
     last = {}

@@ -4,9 +4,10 @@ The map image is north-up: pixel (row, col) has its centre at network coordinate
 (x0 + col * m_per_px, y1 - row * m_per_px). sumolib returns shapes in network coordinates,
 i.e. already shifted by netconvert's location offset, the same frame libsumo reports, so no
 offset is applied. Besides the binary drivable area and lane boundaries, two heading layers
-encode the travel direction of every normal car lane (``encode_heading``), so a frame can tell
-the ego's own lanes from oncoming ones with one lookup per pixel. Loading is a pure function of (file, mtime, resolution) cached with
-``functools.lru_cache``, so every renderer for a town in a process shares one read-only map.
+encode the travel direction of every normal car lane (:func:`encode_heading`), so a frame can
+tell the ego's own lanes from oncoming ones with one lookup per pixel. Loading is a pure
+function of (file, mtime, resolution) cached with ``functools.lru_cache``, so every renderer
+for a town in a process shares one read-only map.
 """
 
 from __future__ import annotations
