@@ -33,7 +33,10 @@ def test_manifest_and_shard_shapes(collected):
 
     m, arrays = _load(collected)
     assert m["version"] == 1 and m["suite"] == "smoke"
-    assert m["bev_shape"] == [8, 96, 96] and len(m["bev_channels"]) == 8
+    from lcs_sumo.observe.bev import DEFAULT_CHANNELS
+
+    assert m["bev_channels"] == list(DEFAULT_CHANNELS)  # the nav raster
+    assert m["bev_shape"] == [len(DEFAULT_CHANNELS), 96, 96]
     assert len(m["done_routes"]) == 2 and len(m["shards"]) == 2
     assert m["config"]["every"] == 5
     for sh in m["shards"]:
@@ -41,9 +44,15 @@ def test_manifest_and_shard_shapes(collected):
         n = sh["n"]
         assert n > 10
         assert hashlib.sha256((collected / sh["file"]).read_bytes()).hexdigest() == sh["sha256"]
-        assert a["bev"].shape == (n, 8, 96, 96) and a["bev"].dtype == np.uint8
+        assert a["bev"].shape == (n, len(DEFAULT_CHANNELS), 96, 96) and a["bev"].dtype == np.uint8
         assert a["speed"].shape == (n,) and a["speed"].dtype == np.float32
         assert a["command"].shape == (n,) and a["command"].dtype == np.int64
+        assert a["distance"].shape == (n,) and a["distance"].dtype == np.float32
+        assert set(a["source"]) == {"expert"}
+        # the distance counts down to each decision point and is 60 m with no event
+        real = a["distance"] < 60.0
+        assert real.any() and (a["distance"] >= 0).all()
+        assert np.all(np.diff(a["distance"][real][:5]) <= 0.0)
         assert a["path"].shape == (n, 20, 2) and a["path"].dtype == np.float32
         assert a["speed_wps"].shape == (n, 10, 2) and a["speed_wps"].dtype == np.float32
         assert set(a["route_id"]) == set(sh["routes"]) and a["town"].shape == (n,)
@@ -51,7 +60,7 @@ def test_manifest_and_shard_shapes(collected):
         # labels are plausible: path ahead of the ego, 1 m apart, BEV has the ego drawn
         assert np.all(np.abs(np.linalg.norm(np.diff(a["path"], axis=1), axis=2) - 1.0) < 0.05)
         assert np.median(a["path"][:, -1, 0]) > 15.0
-        assert a["bev"][:, 7].any(axis=(1, 2)).all()
+        assert a["bev"][:, DEFAULT_CHANNELS.index("ego")].any(axis=(1, 2)).all()
         # sample every 5 steps at 0.05 s: the ego moved, so speeds vary
         assert a["speed"].max() > 3.0
 
@@ -143,10 +152,14 @@ def test_dagger_labels_come_from_the_expert_while_the_policy_steers(tmp_path):
     res = run_episode(route, policy, cfg, callbacks=[labels, driven])
     for k in TRACE_COLUMNS:  # the expert only labels: the drive is the policy's alone
         np.testing.assert_array_equal(res.trace[k], plain.trace[k])
-    a = labels.arrays(route, (8, 96, 96))
+    from lcs_sumo.observe.bev import DEFAULT_CHANNELS
+
+    shape = (len(DEFAULT_CHANNELS), 96, 96)
+    a = labels.arrays(route, shape)
     n = policy.calls
     assert n == (res.steps + 1) // 2 == len(driven.path) == len(a["path"]) == len(a["speed_wps"])
-    assert a["bev"].shape == (n, 8, 96, 96) and a["bev"][:, 7].any(axis=(1, 2)).all()
+    ego = DEFAULT_CHANNELS.index("ego")
+    assert a["bev"].shape == (n, *shape) and a["bev"][:, ego].any(axis=(1, 2)).all()
     assert np.isfinite(a["path"]).all() and np.isfinite(a["speed_wps"]).all()
     # each sample is the state the decision saw: the speed after the step before it
     before = res.trace["speed"][1:2 * n - 2:2].astype(np.float32)

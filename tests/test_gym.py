@@ -26,7 +26,10 @@ def test_registered_and_spaces_follow_the_harness_observation():
     assert gymnasium.spec(lcs_sumo.gym.ENV_ID).entry_point == "lcs_sumo.gym.env:CommandDriveEnv"
     env = gymnasium.make("lcs_sumo.gym:lcs_sumo/CommandDrive-v0", action_type="waypoints_flat")
     space = env.observation_space
-    assert space["bev"].shape == spec.bev_shape == (8, 96, 96)
+    from lcs_sumo.observe.bev import DEFAULT_CHANNELS
+
+    assert space["bev"].shape == spec.bev_shape == (len(DEFAULT_CHANNELS), 96, 96)
+    assert space["distance"].shape == (1,) and space["distance"].high[0] == 60.0
     assert space["bev"].dtype == np.uint8 and space["command"].n == 7
     assert space["speed"].shape == (1,) and space["speed"].low[0] == 0.0
     flat = env.action_space.sample()
@@ -85,7 +88,8 @@ def test_control_actions_drive_the_motion_model_and_rewards_sum_to_the_ds():
     env = CommandDriveEnv(routes="smoke", action_type="control")
     try:
         obs, info = env.reset(seed=0, options={"route_id": TURN})
-        assert obs["speed"][0] == 0.0
+        assert obs["speed"][0] == 0.0 and env.observation_space.contains(obs)
+        assert obs["distance"][0] == np.float32(env.episode.nav_distance_m)
         rewards = []
         for _ in range(5):  # 10 simulation steps at 1 m/s^2 from standstill
             obs, reward, terminated, truncated, info = env.step(np.array([0.0, 1.0]))

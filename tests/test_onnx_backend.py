@@ -105,3 +105,58 @@ def test_shipped_policy_loads_on_onnxruntime_and_counts_passes():
         a, b = out["onnxruntime", name], out["torchscript", name]
         assert abs(a.path_m - b.path_m).max() < 1e-3
         assert abs(a.speed_m - b.speed_m).max() < 1e-3
+
+
+@pytest.mark.parametrize("spec", ["none", "cfg_action", "cfg_action:batched=true",
+                                  "cfg_latent", "lcs", "lcs_uncond"])
+def test_fused_decision_is_one_call_with_the_unfused_numbers(spec):
+    """On ONNX Runtime a traceable variant's whole decision (encode, steering with its
+    table, decode) is one graph: same waypoints as the eager two-call path, one runtime
+    call per decision, encoder passes still counted; the navigation distance reaches it."""
+    import numpy as np
+
+    from lcs_sumo.core.commands import Command
+    from lcs_sumo.core.driving import Observation
+    from lcs_sumo.policy.centroid_table import CentroidTable
+    from lcs_sumo.policy.nav_model import NavPolicy, NavPolicyConfig
+    from lcs_sumo.steering.registry import SteeringRegistry
+    from lcs_sumo.steering.spec import parse_steering
+    from lcs_sumo.steering.steered_driver import PolicyDriver
+
+    torch.manual_seed(0)
+    channels = ("drivable", "lane_lines", "lanes_ego_dir", "vehicles", "motion",
+                "pedestrians", "tl_red", "tl_yellow", "tl_green", "ego")
+    model = NavPolicy(NavPolicyConfig(bev_channels=channels, conv_channels=(8, 16, 16),
+                                      hidden=32, layers=1)).eval()
+    with torch.no_grad():
+        model.dist_proj.weight.mul_(20.0)
+    g = torch.Generator().manual_seed(1)
+    table = CentroidTable(delta=torch.randn(7, 30, 32, generator=g),
+                          mu=torch.randn(7, 30, 32, generator=g),
+                          mu_g=torch.randn(30, 32, generator=g), counts=(1,) * 7,
+                          ckpt_sha256="x")
+    reg = SteeringRegistry()
+    name, texts = parse_steering(spec)[0]
+
+    def variant():
+        return reg.create(name, **reg.get(name).parse_params(texts))
+
+    ort = onnx_backend.OrtPolicy(model, threads=1)
+    fused = PolicyDriver(ort, variant(), table)
+    plain = PolicyDriver(model, variant(), table)
+    assert fused._fused is not None and plain._fused is None
+    bev = (torch.rand((10, 96, 96), generator=g) > 0.8).to(torch.uint8).numpy() * 255
+    calls = []
+    for d in (35.0, 4.0):
+        obs = Observation(bev, 6.0, Command.LEFT, distance_m=d)
+        a, b = fused.act(obs), plain.act(obs)
+        np.testing.assert_allclose(a.path_m, b.path_m, atol=2e-4)
+        np.testing.assert_allclose(a.speed_m, b.speed_m, atol=2e-4)
+        calls.append(a.path_m)
+    moved = np.abs(calls[0] - calls[1]).max()
+    if name == "lcs_uncond":  # only the null pass, which drops the whole navigation input
+        assert moved == 0.0
+    else:  # the distance is an input of the graph, not a constant
+        assert moved > 1e-3
+    assert fused.encoder_calls == plain.encoder_calls == 2 * fused.variant.num_passes
+    assert len(fused._fused.runners) == 1 and all(fused._fused.runners.values())

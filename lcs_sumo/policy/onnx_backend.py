@@ -138,3 +138,53 @@ def _c(t: torch.Tensor, dtype: torch.dtype) -> torch.Tensor:
     """Contiguous CPU tensor of ``dtype`` (what .numpy() hands to ORT without a copy)."""
     return t.detach().to(dtype=dtype, device="cpu").contiguous()
 
+
+
+class _DecisionGraph(torch.nn.Module):
+    """encode -> steering variant -> decode as one module, for a one-call export."""
+
+    def __init__(self, model: torch.nn.Module, variant: Any, table: Any):
+        super().__init__()
+        self.model, self.variant, self.table = model, variant, table
+
+    def forward(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
+                *navigation: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        from lcs_sumo.policy.navigation import NavigationBound
+
+        bound = NavigationBound(self.model).bind(navigation[0] if navigation else None)
+        return self.variant.predict(bound, bev, speed, command, self.table)
+
+
+class FusedDecision:
+    """A whole decision (encode, the steering variant with its table, decode) in ONE ONNX
+    Runtime call: split into an encode and a decode call with Python between them, a
+    single-pass variant costs visibly more than the plain policy, while the shift itself is
+    three tensor operations. Built per input set on first use and checked against the eager
+    module like every session here; ``None`` from a call means "use the unfused path"
+    (export failed or differed; ``fallback_reason`` says why)."""
+
+    def __init__(self, policy: "OrtPolicy", variant: Any, table: Any):
+        self.policy = policy
+        self.module = _DecisionGraph(policy.model, variant, table).eval()
+        self.runners: dict[Any, Any] = {}
+
+    def __call__(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
+                 distance: torch.Tensor | None = None
+                 ) -> tuple[torch.Tensor, torch.Tensor] | None:
+        feeds = {"bev": _c(bev, torch.uint8), "speed": _c(speed, torch.float32),
+                 "command": _c(command, torch.int64)}
+        if distance is not None:
+            feeds["distance"] = _c(distance, torch.float32)
+        run = self.policy._runner(self.runners, self.module, feeds)
+        if run is False:
+            return None
+        path, spd = run(feeds)
+        return path, spd
+
+
+def fuse(model: Any, variant: Any, table: Any) -> FusedDecision | None:
+    """The one-call decision for ``variant`` on an ONNX Runtime model, or None (another
+    runtime, or a variant that does not declare itself ``traceable``)."""
+    if not isinstance(model, OrtPolicy) or not getattr(variant, "traceable", False):
+        return None
+    return FusedDecision(model, variant, table)

@@ -132,6 +132,10 @@ class SteeringVariant(ABC):
     #: Whether ``predict`` works on the policy's latent z (not only on decoded outputs); a
     #: policy without a latent (lcs_sumo.policy.base.ActionPolicy) refuses such variants.
     needs_latent: ClassVar[bool] = True
+    #: Whether ``predict`` is a pure tensor function of its inputs and frozen parameters (no
+    #: state, no data-dependent Python branches), so a runtime may compile the whole decision
+    #: (encode, steering, decode) into one graph (lcs_sumo.policy.onnx_backend). Plugins opt in.
+    traceable: ClassVar[bool] = False
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)

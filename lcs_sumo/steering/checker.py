@@ -33,6 +33,11 @@ class EncoderCounter:
     def decode(self, z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         return self.model.decode(z)
 
+    def count(self, calls: int, rows: int) -> None:
+        """Passes made outside ``encode`` (a fused one-call decision)."""
+        self.calls += calls
+        self.rows += rows
+
     def reset_counts(self) -> None:
         self.calls = self.rows = 0
 

@@ -17,6 +17,7 @@ class LatentCentroidSteering(SteeringVariant):
     """Single-pass class-level steering from the conditional latent."""
 
     name = "lcs"
+    traceable = True
     parameters = {"gamma": finite(0.1, "centroid shift strength")}
     needs_table = True
 

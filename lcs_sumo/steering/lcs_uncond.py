@@ -17,6 +17,7 @@ class LatentCentroidSteeringUncond(SteeringVariant):
     """Centroid shift applied to z_0 = f(I, 0) instead of z_c."""
 
     name = "lcs_uncond"
+    traceable = True
     parameters = {"gamma": finite(0.1, "centroid shift strength")}
     needs_table = True
 

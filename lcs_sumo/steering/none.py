@@ -13,6 +13,7 @@ class NoSteering(SteeringVariant):
     """Y = g(f(I, c)): no guidance (the baseline of paper Table I)."""
 
     name = "none"
+    traceable = True
     needs_latent = False
 
     def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,

@@ -3,7 +3,8 @@
 It sits above both the policy and the steering layer: it composes them.
 
 Each ``act`` converts the observation to tensors, runs ``variant.predict`` under
-``torch.inference_mode`` and returns ego-frame Waypoints (float32) [m]. It appends the
+``torch.inference_mode`` (on ONNX Runtime with a ``traceable`` variant: the whole decision as
+one runtime call, lcs_sumo.policy.onnx_backend.FusedDecision) and returns ego-frame Waypoints (float32) [m]. It appends the
 decision latency [ms] (observation in to waypoints out, perf_counter) to ``latency_ms`` and
 counts encoder passes in ``encoder_calls`` (encoded rows; batch 1, so passes per decision
 sum up; a batched two-pass CFG counts 2). ``reset`` clears both and resets the variant.
@@ -50,6 +51,10 @@ class PolicyDriver:
         self._nav = NavigationBound(self.model)
         self._uses_distance = self.observation.navigation == "command+distance"
         self._counter = EncoderCounter(self._nav)
+        from lcs_sumo.policy.onnx_backend import fuse
+
+        #: the whole decision as one runtime call, where the runtime and variant allow it
+        self._fused = fuse(self.model, variant, table)
         self.latency_ms: list[float] = []
 
     @property
@@ -71,10 +76,20 @@ class PolicyDriver:
                                    f"{getattr(bev, 'shape', '')}")
         self._nav.bind(float(obs.distance_m) if self._uses_distance else None)
         with torch.inference_mode():
-            path, spd = self.variant.predict(
-                self._counter, torch.from_numpy(np.ascontiguousarray(bev))[None],
-                torch.tensor([float(obs.speed_mps)], dtype=torch.float32),
-                torch.tensor([int(obs.command)], dtype=torch.long), self.table)
+            bev_t = torch.from_numpy(np.ascontiguousarray(bev))[None]
+            speed_t = torch.tensor([float(obs.speed_mps)], dtype=torch.float32)
+            cmd_t = torch.tensor([int(obs.command)], dtype=torch.long)
+            out = None
+            if self._fused is not None:
+                dist_t = (torch.tensor([float(obs.distance_m)], dtype=torch.float32)
+                          if self._uses_distance else None)
+                out = self._fused(bev_t, speed_t, cmd_t, dist_t)
+                if out is not None:
+                    passes = self.variant.num_passes
+                    self._counter.count(passes, passes)
+            if out is None:
+                out = self.variant.predict(self._counter, bev_t, speed_t, cmd_t, self.table)
+            path, spd = out
             wp = Waypoints(path_m=path[0].numpy().astype(np.float32, copy=True),
                            speed_m=spd[0].numpy().astype(np.float32, copy=True))
         self.latency_ms.append((time.perf_counter() - t0) * 1e3)
