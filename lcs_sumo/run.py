@@ -233,12 +233,13 @@ def validate_policies(policies: list[PolicySpec], variants: list[SteeringSpec],
     # these caps (1 thread each: 2 workers on 2 cores, no oversubscription)
     torch.set_num_threads(1)
     cv2.setNumThreads(1)
+    cache: dict = {}  # one load per checkpoint here too; no runtime sessions are built
     for spec in policies:
         if not issubclass(policy_registry.get(spec.name), Policy):
             continue  # a privileged driver: nothing to load, steering does not apply
         for steering in variants:
             build_driver(spec.name, spec.ckpt or None, spec.table or None, spec.backend,
-                         steering, registry, policy_registry)
+                         steering, registry, policy_registry, cache=cache, check_only=True)
 
 
 def make_policy_tasks(routes: list[Any], variants: list[SteeringSpec],

@@ -160,3 +160,27 @@ def test_fused_decision_is_one_call_with_the_unfused_numbers(spec):
         assert moved > 1e-3
     assert fused.encoder_calls == plain.encoder_calls == 2 * fused.variant.num_passes
     assert len(fused._fused.runners) == 1 and all(fused._fused.runners.values())
+
+
+def test_one_model_load_per_checkpoint_shared_by_every_variant():
+    """A worker's cache loads the checkpoint and builds its runtime once for all variants;
+    a parent's check loads it on the eager module without building any session."""
+    from lcs_sumo.policy.shipped import default_checkpoints
+    from lcs_sumo.steering.registry import SteeringRegistry
+    from lcs_sumo.steering.spec import SteeringSpec
+    from lcs_sumo.steering.steered_driver import build_driver
+
+    found = default_checkpoints(existing_only=True)
+    if not found:
+        pytest.skip("no shipped checkpoint")
+    _, ck, tb = found[0]
+    reg, cache = SteeringRegistry(), {}
+    drivers = [build_driver("default", str(ck), str(tb), "onnxruntime",
+                            SteeringSpec(spec), reg, cache=cache)
+               for spec in ("none", "lcs", "cfg_action")]
+    assert len(cache) == 1
+    assert drivers[0].model is drivers[1].model is drivers[2].model
+    assert len(drivers[0].model._ort_enc) <= 1  # one encode session at most, shared
+    checked = build_driver("default", str(ck), str(tb), "onnxruntime",
+                           SteeringSpec("lcs"), reg, cache={}, check_only=True)
+    assert backend_name(checked.model) == "eager" and checked._fused is None

@@ -205,12 +205,14 @@ class EpisodeWorker:
         self.media = media
         self.threads = threads
         self._drivers: dict[tuple, Any] = {}
+        self._policies: dict[tuple, Any] = {}  # loaded models, shared by every variant
         self._registry: Any = None
         self._threads_set = False
 
     def __getstate__(self) -> dict:
         state = dict(self.__dict__)
         state["_drivers"], state["_registry"], state["_threads_set"] = {}, None, False
+        state["_policies"] = {}
         return state
 
     def _setup(self) -> None:
@@ -223,8 +225,9 @@ class EpisodeWorker:
             self._threads_set = True
 
     def driver(self, task: EvalTask) -> Any:
-        """The driver for (policy, steering spec), loaded once per worker; the variant is
-        rebuilt from the spec's parameters."""
+        """The driver for (policy, steering spec), built once per worker; the model (and its
+        runtime) is loaded once per (checkpoint, table, backend) and shared by every
+        variant; the variant is rebuilt from the spec's parameters."""
         from lcs_sumo.steering.steered_driver import build_driver
         from lcs_sumo.steering.registry import SteeringRegistry
 
@@ -238,7 +241,8 @@ class EpisodeWorker:
                 self._drivers.pop(next(iter(self._drivers)))
             p = task.policy
             self._drivers[key] = build_driver(p.name, p.ckpt or None, p.table or None,
-                                              p.backend, task.steering, self._registry)
+                                              p.backend, task.steering, self._registry,
+                                              cache=self._policies)
         return self._drivers[key]
 
     def run(self, task: EvalTask) -> Any:

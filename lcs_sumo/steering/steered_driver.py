@@ -111,32 +111,44 @@ class PolicyDriver:
 
 
 def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_name: str,
-                registry: Any = None, backend: str = "auto", **params: Any) -> PolicyDriver:
+                registry: Any = None, backend: str = "auto", cache: dict | None = None,
+                warm: bool = True, **params: Any) -> PolicyDriver:
     """Checkpoint + centroid table (verified to belong to it) + variant -> PolicyDriver.
 
     ``table_path`` may be None only for variants that do not need the table; ``backend``
-    picks the runtime (a BACKENDS name).
+    picks the runtime (a BACKENDS name). ``cache`` (a dict the caller keeps, e.g. one per
+    worker) shares one loaded model and runtime per (checkpoint, table, backend) among all
+    variants; ``warm`` False skips the warm-up decisions (a check that builds no runtime
+    sessions).
     """
     from lcs_sumo.policy.shipped import ShippedPolicy
     from lcs_sumo.steering.registry import SteeringRegistry
 
     registry = registry or SteeringRegistry()
     variant = registry.create(variant_name, **params)
-    policy = ShippedPolicy.load(str(ckpt_path), backend=backend,
-                                table=None if table_path is None else str(table_path))
-    if table_path is None:  # an explicit None: no table, even when one lies beside it
-        policy = ShippedPolicy(policy.model, None, {**policy.describe(), "centroids": None,
-                                                    "centroids_sha256": None})
+    key = (str(ckpt_path), None if table_path is None else str(table_path), backend)
+    policy = None if cache is None else cache.get(key)
+    if policy is None:
+        policy = ShippedPolicy.load(str(ckpt_path), backend=backend,
+                                    table=None if table_path is None else str(table_path))
+        if table_path is None:  # an explicit None: no table, even when one lies beside it
+            policy = ShippedPolicy(policy.model, None, {**policy.describe(), "centroids": None,
+                                                        "centroids_sha256": None})
+        if cache is not None:
+            cache[key] = policy
     driver = PolicyDriver(policy.model, variant, policy.centroid_table(), info=policy.describe())
-    driver.warmup()
+    if warm:
+        driver.warmup()
     return driver
 
 
 def build_driver(policy_name: str, checkpoint: str | None, table: str | None, backend: str,
-                 steering: Any, steering_registry: Any, registry: Any = None
-                 ) -> Any:
+                 steering: Any, steering_registry: Any, registry: Any = None,
+                 cache: dict | None = None, check_only: bool = False) -> Any:
     """The episode's driver: a PolicyDriver (learned policy + steering variant, warmed up)
-    or the privileged driver itself."""
+    or the privileged driver itself. ``cache``: see :func:`load_policy`; ``check_only``
+    loads and checks the shipped model's checkpoint, table and variant on the eager module
+    (no runtime built, no warm-up), for a parent process that only validates."""
     from lcs_sumo.policy.base import Policy
     from lcs_sumo.policy.registry import PolicyRegistry, check_compatible
     from lcs_sumo.policy.shipped import ShippedPolicy
@@ -151,7 +163,8 @@ def build_driver(policy_name: str, checkpoint: str | None, table: str | None, ba
             raise PolicyError("expected a checkpoint for the default policy "
                               "(--policy default:PATH or --ckpt PATH), got none")
         driver = load_policy(checkpoint, table or None, steering.name, steering_registry,
-                             backend=backend, **steering.params_dict)
+                             backend="eager" if check_only else backend, cache=cache,
+                             warm=not check_only, **steering.params_dict)
         driver.info = {"policy": policy_name, **driver.info}
         return driver
     if table:
