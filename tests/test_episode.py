@@ -38,6 +38,21 @@ def test_completed_route_fills_result_and_trace(net):
     assert back.events == res.events
 
 
+def test_step_phases_are_timed_and_account_for_the_wall_time(net):
+    """Every phase of the loop is timed (the benchmark's per-step breakdown): the rendered
+    BEV, the driver, SUMO's own step; their sum fits inside the episode's wall time."""
+    from lcs_sumo.evaluate.episode import PHASES
+
+    route = fixture_route(net, ("A0A1", "A1B1"), density="light", seed=2)
+    res = run_episode(route, RouteFollowDriver(8.0), EpisodeConfig(capture_frames=True))
+    ms = res.meta["phase_ms_per_step"]
+    assert tuple(ms) == PHASES and all(v >= 0.0 for v in ms.values())
+    for phase in ("bev", "driver", "control", "sumo_step", "world", "monitors", "records",
+                  "callbacks"):
+        assert ms[phase] > 0.0, phase
+    assert sum(ms.values()) * res.steps / 1e3 <= res.wall_time_s
+
+
 def test_same_seed_same_trace_in_one_process(net):
     route = fixture_route(net, ("A0A1", "A1A2"), density="dense", seed=11)
     a = run_episode(route, RouteFollowDriver(9.0))

@@ -86,7 +86,15 @@ def run_bench(quick: bool) -> dict[str, Any]:
     res["bev"] = bench_bev(bev_net, n_vehicles=100, frames=200 if quick else 500)
     res["sim_step"] = bench_sim_step(town_net_path("highway_town"), counts=(50, 100, 200),
                                      steps=150 if quick else 400)
+    from lcs_sumo.bench.closed_loop import bench_step_breakdown
     from lcs_sumo.run import DEFAULT_DECISION_EVERY, episode_kwargs
+
+    res["step_breakdown"] = bench_step_breakdown(
+        "town_all", 2 if quick else 6, policies[0],
+        episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
+    at50 = next((s["step_ms_mean"] for s in res["sim_step"] if s["vehicles_target"] == 50), None)
+    if at50:
+        res["step_breakdown"]["harness_over_sumo_50"] = res["step_breakdown"]["harness_ms"] / at50
 
     res["closed_loop"] = bench_closed_loop(
         "town_all", n_routes=3 if quick else 8, variants=list(VARIANTS), policies=policies,
@@ -121,6 +129,17 @@ def to_markdown(r: dict[str, Any]) -> str:
     for s in r["sim_step"]:
         lines.append(f"| {s['vehicles_target']} | {s['vehicles_mean']:.0f} | "
                      f"{s['step_ms_p50']:.3f} | {s['step_ms_mean']:.3f} |")
+    sb = r.get("step_breakdown")
+    if sb:
+        lines += ["", f"## One closed-loop step [ms, mean over {sb['steps']} steps of "
+                  f"{len(sb['routes'])} routes, `none`, frames captured]", "",
+                  "| " + " | ".join(sb["ms_per_step"]) + " | total | harness (all but SUMO "
+                  "and model) |", "|---" * (len(sb["ms_per_step"]) + 2) + "|",
+                  "| " + " | ".join(f"{v:.3f}" for v in sb["ms_per_step"].values())
+                  + f" | {sb['total_ms']:.3f} | {sb['harness_ms']:.3f} |"]
+        if "harness_over_sumo_50" in sb:
+            lines += ["", f"Harness Python per step / SUMO step at 50 vehicles: "
+                      f"{sb['harness_over_sumo_50']:.2f}"]
     c = r["closed_loop"]
     lines += ["", "## Closed loop (real SUMO + shipped policy, all four variants)", "",
               "| workers | episodes | wall [s] | steps/s per worker | real-time factor per "

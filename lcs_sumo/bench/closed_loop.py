@@ -76,3 +76,31 @@ def bench_closed_loop(suite: str, n_routes: int, variants: list[str], policies: 
                                  f"{len(variants)} variants, episode times with 2 workers; x "
                                  f"{n_seeds} seeds / 2 workers; a small sample, so a rough guide")
     return out
+
+
+def bench_step_breakdown(suite: str, n_routes: int, policy: Any, episode: dict | None = None,
+                         seed: int = 1) -> dict[str, Any]:
+    """Where a closed-loop step's time goes: ``n_routes`` sampled routes driven in this
+    process by ``policy`` (a PolicySpec) with no steering, each phase's mean wall time [ms]
+    per step (lcs_sumo.evaluate.episode.PHASES), over all steps of the sample. ``harness_ms``
+    is the loop's own work: every phase but SUMO's simulationStep and the driver's model."""
+    from lcs_sumo.evaluate.episode import PHASES, EpisodeConfig, run_episode
+    from lcs_sumo.steering.registry import SteeringRegistry
+    from lcs_sumo.steering.spec import SteeringSpec
+    from lcs_sumo.steering.steered_driver import build_driver
+
+    routes, _ = sample_routes(suite, n_routes, seed=seed)
+    reg = SteeringRegistry()
+    driver = build_driver(policy.name, policy.ckpt or None, policy.table or None,
+                          policy.backend, SteeringSpec("none"), reg)
+    totals, steps = dict.fromkeys(PHASES, 0.0), 0
+    for route in routes:
+        res = run_episode(route, driver, EpisodeConfig(**dict(episode or {})))
+        n = int(res.steps)
+        for k, ms in res.meta["phase_ms_per_step"].items():
+            totals[k] += ms * n
+        steps += n
+    per = {k: v / max(steps, 1) for k, v in totals.items()}
+    return {"routes": [r.route_id for r in routes], "steps": steps, "ms_per_step": per,
+            "harness_ms": sum(v for k, v in per.items() if k not in ("sumo_step", "driver")),
+            "total_ms": sum(per.values())}

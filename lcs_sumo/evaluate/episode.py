@@ -27,6 +27,13 @@ from lcs_sumo.core.snapshot import EgoState, Snapshot
 from lcs_sumo.evaluate.callbacks import EpisodeCallback, FrameCapture
 
 
+#: The phases of one step, timed: the BEV raster, the driver's decision (the model), the
+#: tracker and motion model, SUMO's own simulationStep, the rest of the world step (moving
+#: the ego, reading actors, projecting onto the route), the monitors (judges), the trace
+#: row, and the callbacks (frame capture, data collection).
+PHASES = ("bev", "driver", "control", "sumo_step", "world", "monitors", "records", "callbacks")
+
+
 @dataclass(frozen=True)
 class EpisodeConfig:
     """dt_s [s] simulation step; decision_every: steps per driver call; time_cap_s [s]
@@ -185,6 +192,8 @@ class Episode:
         self._rows: list[tuple] = []  # one TRACE_COLUMNS row per step
         self._lanes: list[str] = []
         self._result: EpisodeResult | None = None
+        #: wall time [s] per phase of the loop this episode (see ``phase_ms_per_step``)
+        self.phase_s: dict[str, float] = dict.fromkeys(PHASES, 0.0)
 
     # -- lifecycle -------------------------------------------------------------------------
     def start(self) -> Observation | None:
@@ -230,8 +239,15 @@ class Episode:
     def bev(self) -> np.ndarray:
         """The BEV of ``snapshot``, rendered at most once per step."""
         if self._bev is None or self._bev[0] != self.step_index:
+            t0 = time.perf_counter()
             self._bev = (self.step_index, self.bev_renderer.render(self.snapshot))
+            self.phase_s["bev"] += time.perf_counter() - t0
         return self._bev[1]
+
+    def phase_ms_per_step(self) -> dict[str, float]:
+        """Mean wall time [ms] per step of each phase (PHASES) so far."""
+        n = max(self.step_index, 1)
+        return {k: 1e3 * v / n for k, v in self.phase_s.items()}
 
     def observe(self) -> Observation | None:
         """Begin the current step (``on_step_start`` runs once) and return its Observation,
@@ -244,8 +260,10 @@ class Episode:
         self.route_s_m = self.monitor.progress_m
         command, self.nav_distance_m = self.plan.navigation_at(self.route_s_m, snap.ego_lane_id)
         self.command = Command(command)
+        t0 = time.perf_counter()
         for cb in self.callbacks:
             cb.on_step_start(self)
+        self.phase_s["callbacks"] += time.perf_counter() - t0
         self._begun = True
         self.observation = None
         if self.step_index % c.decision_every == 0 or self._decided is None:
@@ -285,10 +303,14 @@ class Episode:
                     if self.driver is None:
                         raise ValueError(f"expected waypoints for step {self.step_index}, "
                                          "got None and the episode has no driver")
+                    t0 = time.perf_counter()
                     waypoints = self.driver.act(obs)
+                    self.phase_s["driver"] += time.perf_counter() - t0
+                t0 = time.perf_counter()
                 for cb in self.callbacks:
                     other = cb.on_decision(self, obs, waypoints)
                     waypoints = waypoints if other is None else other
+                self.phase_s["callbacks"] += time.perf_counter() - t0
                 self._decided, self._decided_at = waypoints, (ego.x_m, ego.y_m, ego.yaw_rad)
             elif waypoints is not None:
                 raise ValueError(f"expected no waypoints between decisions (step "
@@ -296,21 +318,37 @@ class Episode:
             else:  # held waypoints, seen from where the ego is now
                 waypoints = _reframe(self._decided, self._decided_at, ego)
             self.waypoints = waypoints
+            t0 = time.perf_counter()
             new_ego, accel = self.controller.step(ego, waypoints, c.dt_s)  # 2. control
+            self.phase_s["control"] += time.perf_counter() - t0
             return self._finish_step(ego, new_ego, accel)
 
     def _finish_step(self, ego: EgoState, new_ego: EgoState, accel: float) -> Snapshot:
         """Steps 2 (``on_control``) to 5 of :meth:`step` for the controlled state ``new_ego``."""
+        ph, clock = self.phase_s, time.perf_counter
+        t0 = clock()
         for cb in self.callbacks:
             other = cb.on_control(self, new_ego)
             new_ego = new_ego if other is None else other
+        t1 = clock()
         with _sumo_errors():
+            sumo0 = self.world.sumo_step_s
             snap = self.world.step(new_ego)  # 3. simulate and observe
+            t2 = clock()
+            sumo = self.world.sumo_step_s - sumo0
             reason = self.monitor.update(snap)  # 4. score
+            t3 = clock()
             self._record(ego, new_ego, accel, snap)
+            t4 = clock()
             self.snapshot, self.step_index, self._begun = snap, self.step_index + 1, False
             for cb in self.callbacks:  # 5. check termination
                 cb.on_step_end(self, snap, reason)
+            t5 = clock()
+            ph["callbacks"] += (t1 - t0) + (t5 - t4)
+            ph["sumo_step"] += sumo
+            ph["world"] += (t2 - t1) - sumo
+            ph["monitors"] += t3 - t2
+            ph["records"] += t4 - t3
             status = self._stop or end_status(reason, self.monitor.rc)
             if status is None and self.step_index >= self._cap_steps:
                 self.monitor.end("route_timeout", snap, f"cap {self.monitor.time_cap_s:.0f} s")
@@ -339,7 +377,8 @@ class Episode:
         meta = {"density": config.density or route.density, "seed": int(route.seed),
                 "split": route.split, "held_out": bool(_held_out(is_held_out, route.town)),
                 "time_cap_s": monitor.time_cap_s, "decision_every": config.decision_every,
-                "params": dict(getattr(route, "params", {}) or {}), "lanes": self._lanes}
+                "params": dict(getattr(route, "params", {}) or {}), "lanes": self._lanes,
+                "phase_ms_per_step": self.phase_ms_per_step()}
         return EpisodeResult(
             route_id=route.route_id, town=route.town, scenario=route.scenario, status=self.status,
             rc=float(monitor.rc), route_length_m=float(self.plan.length_m),

@@ -22,15 +22,21 @@ RATIOS = (("lcs", "none"), ("cfg_action", "none"), ("cfg_latent", "none"),
           ("lcs", "cfg_action"))
 
 
-def _observations(k: int, seed: int) -> list[Observation]:
+def _observations(k: int, seed: int, observation: Any) -> list[Observation]:
+    """``k`` rasters of the driver's observation: a road (channel 0) and scattered
+    vehicle pixels, speeds, commands and navigation distances."""
     rng = np.random.default_rng(seed)
+    names = tuple(observation.bev_channels)
+    shape = observation.bev_shape
+    cars = names.index("vehicles") if "vehicles" in names else min(1, shape[0] - 1)
     obs = []
     for i in range(k):
-        bev = np.zeros((8, 96, 96), np.uint8)
+        bev = np.zeros(shape, np.uint8)
         bev[0, :, 28:68] = 255
-        bev[2] = (rng.random((96, 96)) > 0.97) * np.uint8(255)
+        bev[cars] = (rng.random(shape[1:]) > 0.97) * np.uint8(255)
         obs.append(Observation(bev=bev, speed_mps=float(rng.uniform(0, 12)),
-                               command=COMMANDS[i % len(COMMANDS)]))
+                               command=COMMANDS[i % len(COMMANDS)],
+                               distance_m=float(rng.uniform(0, 40))))
     return obs
 
 
@@ -61,7 +67,7 @@ def measure_latency(model: Any, variants: dict[str, SteeringVariant], n: int = 3
     old = torch.get_num_threads()
     torch.set_num_threads(threads)
     try:
-        obs = _observations(16, seed)
+        obs = _observations(16, seed, next(iter(drivers.values())).observation)
         for d in drivers.values():
             for i in range(warmup):
                 d.act(obs[i % len(obs)])

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import os
 import sys
+import time
 from dataclasses import dataclass
 from typing import Any
 
@@ -107,6 +108,7 @@ class WorldSession:
         self.scenario = None
         self._ls = None
         self._step = 0
+        self.sumo_step_s = 0.0
         self._seg = 0
         self._route_s = 0.0
         self._sizes: dict[str, tuple[float, float]] = {}
@@ -139,6 +141,7 @@ class WorldSession:
         from lcs_sumo.world.traffic import BackgroundTraffic
 
         self.close()
+        self.sumo_step_s = 0.0  # wall time [s] inside SUMO's simulationStep this episode
         try:
             self._start()
             ls = self._ls
@@ -235,7 +238,9 @@ class WorldSession:
         ls.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, nav, keepRoute=2,
                             matchThreshold=c.match_threshold_m)
         ls.vehicle.setSpeed(EGO_ID, max(ego.speed_mps, 0.0))
+        t0 = time.perf_counter()
         ls.simulationStep()
+        self.sumo_step_s += time.perf_counter() - t0
         self._step += 1
         self._ego = ego
         # progress first: scenario triggers use it
