@@ -28,7 +28,7 @@ from pathlib import Path
 from typing import Any
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.core.errors import CheckpointError, LcsError
+from lcs_sumo.core.errors import CheckpointError, LcsError, UsageError
 from lcs_sumo.evaluate.executors import EXECUTORS, check_executor
 from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
 from lcs_sumo.steering.spec import SteeringSpec
@@ -71,6 +71,9 @@ def add_run_arguments(p: argparse.ArgumentParser) -> None:
                    "to --ckpt)")
     p.add_argument("--workers", type=int, default=None, help="parallel episodes (default: CPUs)")
     p.add_argument("--executor", default="process", help=f"one of {', '.join(EXECUTORS.names())}")
+    p.add_argument("--ray-address", default=None, metavar="HOST:PORT",
+                   help="with --executor ray: join this running cluster (`ray start --head` "
+                        "prints it) instead of starting a local instance")
     p.add_argument("--out", default=None, help="run folder (default: reports/runs/<suite>)")
     p.add_argument("--resume", action="store_true", help="run only tasks without a valid record")
     p.add_argument("--retry-crashed", action="store_true", help="with --resume, also rerun "
@@ -264,6 +267,9 @@ def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
     from lcs_sumo.evaluate.runner import RunConfig, check_out_dir
 
     check_executor(args.executor)
+    if args.ray_address is not None and args.executor != "ray":
+        raise UsageError(f"expected --ray-address only with --executor ray, got --executor "
+                         f"{args.executor}")
     workers = (os.cpu_count() or 1) if args.workers is None else args.workers
     if workers < 1:
         raise LcsError(f"expected --workers >= 1, got {workers}")
@@ -282,6 +288,7 @@ def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
     tasks = make_policy_tasks(routes, variants, policies, episode, policy_registry)
     return RunConfig(
         suite=args.routes, tasks=tasks, out_dir=out, executor=args.executor, workers=workers,
+        ray_address=args.ray_address,
         resume=args.resume, retry_crashed=args.retry_crashed, progress=not args.no_progress,
         report=not args.no_report, media=not args.no_media,
         extra={"variants": [[v.name, v.params_dict] for v in variants],

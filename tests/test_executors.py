@@ -175,3 +175,68 @@ def test_registry_style():
         broken.get("x")
     with pytest.raises(LcsError, match="has no attribute 'nope'"):
         broken.get("y")
+
+
+def test_ray_address_needs_the_ray_executor(capsys):
+    from lcs_sumo.cli import main_guard
+    from lcs_sumo.run import main as run_main
+
+    rc = main_guard(run_main, ["--routes", "smoke", "--limit", "1", "--ray-address",
+                               "127.0.0.1:6379", "--executor", "process"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "--ray-address only with --executor ray" in err and err.count("\n") == 1
+
+
+def test_two_node_ray_cluster_gives_the_process_pool_rows(tmp_path):
+    """A real two-node Ray cluster on loopback (a head and a second node joining it, both
+    started and stopped here): ``--executor ray --ray-address`` gives the process pool's
+    results row for row."""
+    ray = pytest.importorskip("ray", reason="ray not installed (pip install -e .[ray])")
+    import shutil
+    import socket
+    from pathlib import Path
+
+    from lcs_sumo.evaluate.runner import TIMING_COLUMNS, RunConfig, run_tasks
+    from lcs_sumo.evaluate.store import RecordStore
+    from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
+    from lcs_sumo.policy.shipped import default_checkpoints
+    from lcs_sumo.routes.suite import load_suite
+    from lcs_sumo.steering.spec import SteeringSpec
+
+    found = default_checkpoints(existing_only=True)
+    if not found:
+        pytest.skip("no shipped checkpoint")
+    cli = shutil.which("ray") or str(Path(sys.executable).with_name("ray"))
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        port = sock.getsockname()[1]
+    address = f"127.0.0.1:{port}"
+    env = {**os.environ, "RAY_ENABLE_UV_RUN_RUNTIME_ENV": "0"}
+    seed, ck, tb = found[0]
+    tasks = make_tasks(load_suite("smoke")[:2],
+                       [SteeringSpec("none"), SteeringSpec("lcs", (("gamma", 0.1),))],
+                       [PolicySpec(seed, str(ck), str(tb))],
+                       episode={"time_cap_s": 20.0, "capture_frames": False})
+    try:
+        subprocess.run([cli, "start", "--head", "--node-ip-address=127.0.0.1", f"--port={port}",
+                        "--num-cpus=1", "--include-dashboard=false", "--disable-usage-stats"],
+                       check=True, env=env, capture_output=True, timeout=180)
+        subprocess.run([cli, "start", f"--address={address}", "--node-ip-address=127.0.0.1",
+                        "--num-cpus=1", "--disable-usage-stats"],
+                       check=True, env=env, capture_output=True, timeout=180)
+        rows = {}
+        for name, extra in (("process", {}), ("ray", {"ray_address": address})):
+            out = tmp_path / name
+            run_tasks(RunConfig(suite="smoke", tasks=tasks, out_dir=out, executor=name,
+                                workers=2, progress=False, report=False, media=False, **extra))
+            rows[name] = {r["row"]["task_id"]: r["row"] for r in RecordStore(out).load_records()}
+        assert len(rows["ray"]) == len(tasks) == len(rows["process"])
+        for tid, row in rows["process"].items():
+            got = rows["ray"][tid]
+            for key, value in row.items():
+                if key not in TIMING_COLUMNS:
+                    assert got[key] == value, (tid, key)
+    finally:
+        if ray.is_initialized():
+            ray.shutdown()
+        subprocess.run([cli, "stop", "--force"], env=env, capture_output=True, timeout=120)

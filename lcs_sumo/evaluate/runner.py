@@ -45,6 +45,7 @@ class RunConfig:
     out_dir: Path
     executor: str = "process"
     workers: int = 1
+    ray_address: str | None = None  # an existing Ray cluster (``ray start``) for --executor ray
     resume: bool = False
     retry_crashed: bool = False
     progress: bool = True
@@ -142,7 +143,7 @@ def run_tasks(config: RunConfig) -> RunOutcome:
     interrupted = False
     t0 = time.perf_counter()
     try:
-        with make_pool(config.executor, config.workers) as pool:
+        with make_pool(config.executor, config.workers, config.ray_address) as pool:
             pool.map(Task(worker, num_cpus=1), todo, on_outcome)
     except KeyboardInterrupt:
         interrupted = True

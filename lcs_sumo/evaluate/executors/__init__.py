@@ -28,9 +28,18 @@ def check_executor(name: str) -> type[WorkerPool]:
     return cls
 
 
-def make_pool(name: str, max_workers: int | None = None) -> WorkerPool:
-    """A pool by name (UnknownNameError with the nearest names for an unknown one)."""
-    return EXECUTORS.get(name)(max_workers)
+def make_pool(name: str, max_workers: int | None = None, address: str | None = None
+              ) -> WorkerPool:
+    """A pool by name (UnknownNameError with the nearest names for an unknown one);
+    ``address``: the Ray cluster to join (``ray``'s only: others refuse one)."""
+    cls = EXECUTORS.get(name)
+    if address is None:
+        return cls(max_workers)
+    if name != "ray":
+        from lcs_sumo.core.errors import UsageError
+
+        raise UsageError(f"expected --ray-address only with --executor ray, got --executor {name}")
+    return cls(max_workers, address=address)
 
 
 __all__ = [

@@ -63,17 +63,11 @@ class RayPool(WorkerPool):
     def _ensure_ray(self) -> None:
         ray = self._ray
         if not ray.is_initialized():
-            extra: dict[str, Any] = {}
-            if self._address == "local":
-                path = os.pathsep.join(p for p in sys.path if p)
-                extra["runtime_env"] = {"env_vars": {"PYTHONPATH": path}}
-            ray.init(
-                address=self._address,
-                num_cpus=self._max_workers,
-                include_dashboard=False,
-                log_to_driver=False,
-                **extra,
-            )
+            path = os.pathsep.join(p for p in sys.path if p)
+            extra: dict[str, Any] = {"runtime_env": {"env_vars": {"PYTHONPATH": path}}}
+            if self._address == "local":  # a new instance: this machine, max_workers CPUs
+                extra.update(num_cpus=self._max_workers, include_dashboard=False)
+            ray.init(address=self._address, log_to_driver=False, **extra)
             self._started_here = True
 
     def _map(self, task: Task, items: list[Any], on_outcome: OutcomeCallback) -> list[TaskOutcome]:
