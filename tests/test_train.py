@@ -103,7 +103,8 @@ def test_rare_samples_are_braking_and_starting(tiny):
     for i in idx:
         brake = data.speed[i] > 2.0 and travel[i] < 0.75 * data.speed[i] * 2.5
         start = data.speed[i] < 0.5 and travel[i] > 2.0
-        assert (i in rare) == bool(brake or start)
+        change = data.command[i] in (5, 6)
+        assert (i in rare) == bool(brake or start or change)
 
 
 def test_split_is_by_route_and_seeded(tmp_path):

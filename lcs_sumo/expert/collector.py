@@ -19,10 +19,13 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from lcs_sumo.core.commands import Command
 from lcs_sumo.core.driving import N_PATH, N_SPEED, Observation, Waypoints
 from lcs_sumo.evaluate.callbacks import EpisodeCallback
 from lcs_sumo.expert.expert_driver import ExpertDriver
 from lcs_sumo.expert.perturb import PerturbCallback, PerturbConfig, Perturber, route_rng
+
+LANE_CHANGES = (Command.CHANGELANELEFT, Command.CHANGELANERIGHT)
 
 if TYPE_CHECKING:
     from lcs_sumo.core.snapshot import Snapshot
@@ -37,7 +40,9 @@ class CollectConfig:
     full rate: a policy must learn when to start again). Episodes end as run_episode's do
     (EpisodeMonitor: completion, terminal infractions, time cap) or at the first collision.
     dagger_beta: in a DAgger run, the chance per decision that the expert's waypoints steer
-    instead of the policy's."""
+    instead of the policy's. lane_change_every: the sampling step while a lane-change
+    command is in force (given only in its short window, it would otherwise yield about 4
+    samples per change at 2 Hz)."""
 
     every: int = 5
     seed: int = 0
@@ -46,12 +51,15 @@ class CollectConfig:
     still_after_s: float = 5.0
     still_thin: int = 1
     dagger_beta: float = 0.5
+    lane_change_every: int = 1
 
     def __post_init__(self) -> None:
         if not (isinstance(self.every, int) and self.every >= 1):
             raise ValueError(f"expected every >= 1 (steps), got {self.every!r}")
         if not (isinstance(self.still_thin, int) and self.still_thin >= 1):
             raise ValueError(f"expected still_thin >= 1, got {self.still_thin!r}")
+        if not (isinstance(self.lane_change_every, int) and self.lane_change_every >= 1):
+            raise ValueError(f"expected lane_change_every >= 1, got {self.lane_change_every!r}")
         if not 0.0 <= self.dagger_beta <= 1.0:
             raise ValueError(f"expected dagger_beta in [0, 1], got {self.dagger_beta!r}")
 
@@ -184,6 +192,8 @@ class SampleRecorder(EpisodeCallback):
         c = self.config
         labels = waypoints if self.labeller is None else self.labeller.act(obs)
         every = c.every * (c.still_thin if self.still_s > c.still_after_s else 1)
+        if obs.command in LANE_CHANGES:
+            every = c.lane_change_every
         if ep.step_index % every == 0:
             b = self.bufs
             b["bev"].append(ep.bev())

@@ -84,12 +84,15 @@ def policy_encode(model: Any, batch: dict[str, torch.Tensor],
 
 def rare_samples(data: ExpertData, idx: np.ndarray) -> np.ndarray:
     """The samples of ``idx`` where the expert brakes (plans under 75% of the distance that
-    constant speed covers in 2.5 s, above 2 m/s) or starts (under 0.5 m/s, plans > 2 m)."""
+    constant speed covers in 2.5 s, above 2 m/s) or starts (under 0.5 m/s, plans > 2 m), or
+    that carry a lane-change command (given only inside the short change windows)."""
     speed = data.speed[idx]
     travel = np.hypot(*data.speed_wps[idx, -1].T)
     braking = (speed > 2.0) & (travel < 0.75 * speed * 2.5)
     starting = (speed < 0.5) & (travel > 2.0)
-    return idx[braking | starting]
+    lane_change = np.isin(data.command[idx], (int(Command.CHANGELANELEFT),
+                                               int(Command.CHANGELANERIGHT)))
+    return idx[braking | starting | lane_change]
 
 
 def waypoint_loss(model: Any, batch: dict[str, torch.Tensor], command: torch.Tensor,
