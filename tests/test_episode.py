@@ -74,7 +74,10 @@ def test_decision_every_frames_and_latency(net):
     assert driver.calls == 15 and len(res.latency_ms) == 15
     frames = res.meta["frames"]
     assert [f["step"] for f in frames] == list(range(0, 60, 10))
-    assert frames[0]["bev"].shape[0] == 8 and frames[0]["path_m"].shape == (20, 2)
+    from lcs_sumo.observe.bev import DEFAULT_CHANNELS  # a driver that declares none gets it
+
+    assert frames[0]["bev"].shape[0] == len(DEFAULT_CHANNELS)
+    assert frames[0]["path_m"].shape == (20, 2)
     # a frame window keeps only the last frames (1.0 s at one frame per 0.5 s: 2 + 1)
     windowed = EpisodeConfig(decision_every=4, capture_frames=True, frame_every=10,
                              time_cap_s=3.0, frame_window_s=1.0)

@@ -14,6 +14,7 @@ import pandas as pd
 import pytest
 import torch
 
+from lcs_sumo.core.driving import ObservationSpec
 from lcs_sumo.core.errors import PolicyCheckError, PolicyError, UnknownNameError
 from lcs_sumo.policy.base import ActionPolicy, Policy
 from lcs_sumo.policy.checker import check_policy
@@ -73,6 +74,32 @@ def test_check_policy_names_the_broken_rule():
         check_policy(dict)
 
 
+class _OddRaster(_BatchLeak):
+    observation = ObservationSpec(("drivable", "radar"), (96, 96), 0.5)
+
+
+class _V1Raster(ActionPolicy):
+    observation = ObservationSpec(("drivable", "lane_lines", "vehicles", "pedestrians",
+                                   "tl_red", "tl_yellow", "tl_green", "ego"), (96, 96), 0.5)
+
+    def act(self, bev, speed, command):
+        b = bev.shape[0]
+        return torch.zeros(b, 20, 2) + bev.float().mean(dim=(1, 2, 3))[:, None, None], \
+            torch.zeros(b, 10, 2)
+
+
+def test_any_raster_of_known_channels_is_rendered_and_others_refused():
+    """The harness renders whatever ordered set of its channels a policy declares (the old
+    8-channel raster here); a channel it does not draw is refused with the reason."""
+    check_policy(_V1Raster)
+    with pytest.raises(PolicyCheckError, match="radar"):
+        check_policy(_OddRaster)
+    from lcs_sumo.steering.none import NoSteering
+
+    with pytest.raises(PolicyError, match="cannot render"):
+        check_compatible("odd", _OddRaster, NoSteering)
+
+
 def test_registry_parses_names_checkpoints_and_module_targets():
     reg = PolicyRegistry()
     assert reg.parse("expert") == ("expert", None)
@@ -107,7 +134,10 @@ def test_list_policies_shows_distribution_version_and_observation():
     assert proc.returncode == 0, proc.stderr
     lines = {ln.split()[0]: ln for ln in proc.stdout.splitlines()}
     assert "lcs-example-policy 0.1.0" in lines[EXAMPLE] and "no latent" in lines[EXAMPLE]
-    assert "bev 8x96x96" in lines["default"] and "privileged" in lines["expert"]
+    from lcs_sumo.policy.shipped import ShippedPolicy
+
+    shipped = ShippedPolicy.observation_spec()  # what the shipped checkpoint records
+    assert shipped.describe() in lines["default"] and "privileged" in lines["expert"]
 
 
 def test_example_plugin_drives_smoke_and_refuses_lcs(tmp_path):

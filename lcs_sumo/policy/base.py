@@ -21,11 +21,33 @@ from lcs_sumo.core.driving import N_PATH, N_SPEED, ObservationSpec
 from lcs_sumo.core.errors import PolicyError
 
 
+#: The navigation inputs the harness gives: the command id, or the command and the distance
+#: to its decision point [m] (lcs_sumo.policy.navigation).
+NAVIGATION_INPUTS = ("command", "command+distance")
+
+
 def harness_observation() -> ObservationSpec:
-    """The observation the harness renders (the BEV of lcs_sumo.observe.bev, speed, command)."""
+    """The harness's default observation (the ``nav`` BEV of lcs_sumo.observe.bev, speed,
+    command): what a policy that declares none reads."""
     from lcs_sumo.observe.bev import BevSpec
 
     return BevSpec().observation()
+
+
+def unrenderable(spec: ObservationSpec) -> str | None:
+    """Why the harness cannot give a policy ``spec`` (None: it can). It renders any ordered
+    set of its BEV channels at any size that holds the ego pixel, with speed and either
+    navigation input."""
+    from lcs_sumo.core.errors import BevSpecError
+    from lcs_sumo.observe.bev import BevSpec
+
+    if spec.navigation not in NAVIGATION_INPUTS:
+        return f"navigation input '{spec.navigation}' (the harness gives {NAVIGATION_INPUTS})"
+    try:
+        BevSpec.from_observation(spec)
+    except BevSpecError as exc:
+        return str(exc)
+    return None
 
 
 class Policy(ABC):
@@ -58,7 +80,12 @@ class Policy(ABC):
 
     @classmethod
     def observation_spec(cls) -> ObservationSpec:
+        """What the class reads (its ``observation``, else the harness's default)."""
         return cls.observation if cls.observation is not None else harness_observation()
+
+    def reads(self) -> ObservationSpec:
+        """What this loaded policy reads; the class's spec unless a checkpoint decides."""
+        return type(self).observation_spec()
 
     @abstractmethod
     def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:

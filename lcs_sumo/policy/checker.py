@@ -15,7 +15,7 @@ import torch
 from lcs_sumo.core.commands import Command
 from lcs_sumo.core.driving import N_PATH, N_SPEED, ObservationSpec
 from lcs_sumo.core.errors import LcsError, PolicyCheckError
-from lcs_sumo.policy.base import Policy, harness_observation
+from lcs_sumo.policy.base import Policy, unrenderable
 
 
 def _fail(cls: type, msg: str) -> None:
@@ -50,9 +50,9 @@ def check_policy(cls: type, checkpoint: str | None = None, seed: int = 0,
     spec = cls.observation_spec()
     if not isinstance(spec, ObservationSpec):
         _fail(cls, f"expected observation to be an ObservationSpec, got {spec!r}")
-    if spec != harness_observation():
-        _fail(cls, f"expected the harness's observation {harness_observation().describe()}, "
-                   f"got {spec.describe()}")
+    why = unrenderable(spec)
+    if why:
+        _fail(cls, f"expected an observation the harness renders, got {spec.describe()}: {why}")
     if not isinstance(cls.has_latent, bool):
         _fail(cls, f"expected has_latent to be a bool, got {cls.has_latent!r}")
     try:
@@ -62,6 +62,11 @@ def check_policy(cls: type, checkpoint: str | None = None, seed: int = 0,
     except Exception as exc:  # noqa: BLE001 - a plugin's own failure, reported in one line
         _fail(cls, f"load({checkpoint!r}) raised {type(exc).__name__}: {exc}")
     policy = policy.eval()
+    spec = policy.reads()  # a checkpoint may decide the raster
+    why = unrenderable(spec)
+    if why:
+        _fail(cls, f"expected a loaded policy to read what the harness renders, got "
+                   f"{spec.describe()}: {why}")
     shape = tuple(policy.latent_shape)
     with torch.inference_mode():
         for batch in (1, 2):

@@ -15,7 +15,7 @@ from typing import Any
 
 from lcs_sumo.core.errors import PolicyError, UnknownNameError
 from lcs_sumo.core.registry import EntryPointRegistry
-from lcs_sumo.policy.base import Policy, harness_observation
+from lcs_sumo.policy.base import Policy, unrenderable
 
 GROUP = "lcs_sumo.policies"
 DEFAULT_POLICY = "default"
@@ -71,10 +71,11 @@ def check_compatible(name: str, cls: Any, variant_cls: Any) -> None:
         raise PolicyError(f"steering variant '{variant_cls.name}' needs the policy's latent "
                           f"(encode/decode), and policy '{name}' has none: it runs only "
                           "variants that combine outputs, e.g. none and cfg_action")
-    want, have = cls.observation_spec(), harness_observation()
-    if want != have:
-        raise PolicyError(f"policy '{name}' reads '{want.describe()}' {want.bev_channels}, the "
-                          f"harness renders '{have.describe()}' {have.bev_channels}")
+    want = cls.observation_spec()
+    why = unrenderable(want)
+    if why:
+        raise PolicyError(f"policy '{name}' reads '{want.describe()}', which the harness "
+                          f"cannot render: {why}")
 
 
 def format_policy_list(registry: PolicyRegistry) -> str:

@@ -67,6 +67,20 @@ class ShippedPolicy(Policy):
             info["backend_fallback"] = model.fallback_reason
         return cls(model, tab, info)
 
+    @classmethod
+    def observation_spec(cls) -> Any:
+        """What the shipped seed-0 checkpoint reads (a checkpoint records its raster), else
+        the harness's default."""
+        from lcs_sumo.policy.checkpoint import load_checkpoint
+
+        found = default_checkpoints(existing_only=True)
+        if not found:
+            return super().observation_spec()
+        return model_observation(load_checkpoint(found[0][1]).model)
+
+    def reads(self) -> Any:
+        return model_observation(self._model)
+
     def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
         return self._model.encode(bev, speed, command)
 

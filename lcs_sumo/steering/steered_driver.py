@@ -174,6 +174,6 @@ def build_driver(policy_name: str, checkpoint: str | None, table: str | None, ba
     variant = steering_registry.create(steering.name, **steering.params_dict)
     info = {"policy": policy_name, **policy.describe()}
     driver = PolicyDriver(policy.eval(), variant, policy.centroid_table(), info=info,
-                          observation=cls.observation_spec())
+                          observation=policy.reads())
     driver.warmup()
     return driver
