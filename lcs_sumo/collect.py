@@ -129,6 +129,13 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
     out.mkdir(parents=True, exist_ok=True)
     cfg = config.to_dict()
     if dagger:
+        import cv2
+        import torch
+
+        # worker processes fork from here: no intra-op thread pools in the parent (a forked
+        # child inherits a pool's locks and hangs); each worker then runs one thread
+        torch.set_num_threads(1)
+        cv2.setNumThreads(1)
         from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint
         from lcs_sumo.policy.shipped import model_observation
 

@@ -169,3 +169,35 @@ def test_dagger_labels_come_from_the_expert_while_the_policy_steers(tmp_path):
     # the expert starts from rest (IDM) where the scripted driver asks for 8 m/s at once,
     # and its path starts at the rear axle, the scripted one at the box centre's progress
     assert gap_speed.max() > 2.0 and ((gap_path > 0.1) | (gap_speed > 0.1)).all()
+
+
+def test_dagger_cli_with_workers_labels_with_the_expert(tmp_path):
+    """``collect --dagger CKPT --workers 2``: forked workers load the policy and drive with
+    it (here beta 1: the expert always steers, the policy is still asked every decision);
+    samples are marked dagger, keep the nav raster and the manifest names the checkpoint."""
+    import subprocess
+    import sys
+
+    import torch
+
+    from lcs_sumo.observe.bev import DEFAULT_CHANNELS
+    from lcs_sumo.policy.checkpoint import checkpoint_hash, save_checkpoint
+    from lcs_sumo.policy.nav_model import NavPolicy, NavPolicyConfig
+
+    torch.manual_seed(0)
+    ck = tmp_path / "nav.pt"
+    save_checkpoint(ck, NavPolicy(NavPolicyConfig(bev_channels=DEFAULT_CHANNELS, hidden=16,
+                                                  conv_channels=(8, 8, 8), layers=1)),
+                    "d" * 64, {})
+    out = tmp_path / "dagger"
+    proc = subprocess.run([sys.executable, "-m", "lcs_sumo.collect", "--routes", "smoke",
+                           "--out", str(out), "--limit", "2", "--workers", "2", "--dagger",
+                           str(ck), "--beta", "1.0", "--no-progress"],
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    m, arrays = _load(out)
+    assert m["config"]["dagger_checkpoint_sha256"] == checkpoint_hash(ck)
+    assert m["config"]["dagger_beta"] == 1.0 and len(m["done_routes"]) == 2
+    for a in arrays.values():
+        assert set(a["source"]) == {"dagger"}
+        assert a["bev"].shape[1:] == (len(DEFAULT_CHANNELS), 96, 96)
