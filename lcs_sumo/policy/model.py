@@ -15,6 +15,7 @@ feature tokens, and a per-token MLP. The heads predict per-step offsets that are
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, fields
+from typing import Any
 
 import torch
 import torch.nn.functional as F
@@ -48,16 +49,22 @@ class PolicyConfig:
 
     @classmethod
     def from_dict(cls, d: dict) -> "PolicyConfig":
-        known = {f.name for f in fields(cls)}
-        unknown = set(d) - known
-        if unknown:
-            raise CheckpointError(
-                f"expected model config keys {sorted(known)}, got unknown {sorted(unknown)}"
-            )
-        d = dict(d)
-        if "channels" in d:
-            d["channels"] = tuple(int(c) for c in d["channels"])
-        return cls(**d)
+        return config_from_dict(cls, d, ("channels",))
+
+
+def config_from_dict(cls: type, d: dict, tuple_keys: tuple[str, ...]) -> Any:
+    """A model config dataclass from its JSON dict: unknown keys are a CheckpointError, the
+    ``tuple_keys`` (JSON lists) become tuples."""
+    known = {f.name for f in fields(cls)}
+    unknown = set(d) - known
+    if unknown:
+        raise CheckpointError(
+            f"expected model config keys {sorted(known)}, got unknown {sorted(unknown)}")
+    d = dict(d)
+    for key in tuple_keys:
+        if key in d:
+            d[key] = tuple(d[key])
+    return cls(**d)
 
 
 class _FilmConv(nn.Module):

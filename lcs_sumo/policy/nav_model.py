@@ -17,7 +17,7 @@ keeps the waypoint sequences smooth.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass
 
 import torch
 import torch.nn.functional as F
@@ -25,7 +25,7 @@ from torch import nn
 
 from lcs_sumo.core.commands import NAV_FAR_M, NUM_COMMAND_TOKENS
 from lcs_sumo.core.errors import CheckpointError
-from lcs_sumo.policy.model import N_PATH_TOKENS, N_TOKENS, SPEED_SCALE_MPS
+from lcs_sumo.policy.model import N_PATH_TOKENS, N_TOKENS, SPEED_SCALE_MPS, config_from_dict
 
 ARCH = "nav_transformer"
 NAVIGATION = "command+distance"
@@ -58,16 +58,7 @@ class NavPolicyConfig:
 
     @classmethod
     def from_dict(cls, d: dict) -> "NavPolicyConfig":
-        known = {f.name for f in fields(cls)}
-        unknown = set(d) - known
-        if unknown:
-            raise CheckpointError(f"expected model config keys {sorted(known)}, got unknown "
-                                  f"{sorted(unknown)}")
-        d = dict(d)
-        for key in ("bev_channels", "conv_channels"):
-            if key in d:
-                d[key] = tuple(d[key])
-        cfg = cls(**d)
+        cfg = config_from_dict(cls, d, ("bev_channels", "conv_channels"))
         if cfg.arch != ARCH or not cfg.bev_channels:
             raise CheckpointError(f"expected a '{ARCH}' config with bev_channels, got arch "
                                   f"{cfg.arch!r} and {len(cfg.bev_channels)} channels")
