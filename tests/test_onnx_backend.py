@@ -90,8 +90,13 @@ def test_shipped_policy_loads_on_onnxruntime_and_counts_passes():
     found = default_checkpoints(existing_only=True)
     if not found:
         pytest.skip("no shipped checkpoint")
+    from lcs_sumo.policy.checkpoint import load_checkpoint
+    from lcs_sumo.policy.shipped import model_observation
+
     _, ck, tb = found[0]
-    bev = (_inputs(1, 5)[0][0]).numpy()
+    shape = model_observation(load_checkpoint(ck).model).bev_shape  # the checkpoint's raster
+    g = torch.Generator().manual_seed(5)
+    bev = (torch.randint(0, 2, shape, generator=g, dtype=torch.uint8) * 255).numpy()
     obs = Observation(bev=bev, speed_mps=4.0, command=Command.LEFT)
     out = {}
     for backend in ("onnxruntime", "torchscript"):
