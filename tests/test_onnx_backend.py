@@ -113,11 +113,11 @@ def test_shipped_policy_loads_on_onnxruntime_and_counts_passes():
 
 
 @pytest.mark.parametrize("spec", ["none", "cfg_action", "cfg_action:batched=true",
-                                  "cfg_latent", "lcs", "lcs_uncond"])
+                                  "cfg_latent", "cfg_latent:batched=true", "lcs", "lcs_uncond"])
 def test_fused_decision_is_one_call_with_the_unfused_numbers(spec):
     """On ONNX Runtime a traceable variant's whole decision (encode, steering with its
-    table, decode) is one graph: same waypoints as the eager two-call path, one runtime
-    call per decision, encoder passes still counted; the navigation distance reaches it."""
+    table, decode) is one graph (sequential CFG stays two calls): same waypoints as the
+    eager path, encoder passes still counted; the navigation distance reaches it."""
     import numpy as np
 
     from lcs_sumo.core.commands import Command
@@ -149,7 +149,11 @@ def test_fused_decision_is_one_call_with_the_unfused_numbers(spec):
     ort = onnx_backend.OrtPolicy(model, threads=1)
     fused = PolicyDriver(ort, variant(), table)
     plain = PolicyDriver(model, variant(), table)
-    assert fused._fused is not None and plain._fused is None
+    assert plain._fused is None
+    if spec in ("cfg_action", "cfg_latent"):  # sequential CFG: two passes, two calls
+        assert fused._fused is None
+    else:
+        assert fused._fused is not None
     bev = (torch.rand((10, 96, 96), generator=g) > 0.8).to(torch.uint8).numpy() * 255
     calls = []
     for d in (35.0, 4.0):
@@ -164,7 +168,8 @@ def test_fused_decision_is_one_call_with_the_unfused_numbers(spec):
     else:  # the distance is an input of the graph, not a constant
         assert moved > 1e-3
     assert fused.encoder_calls == plain.encoder_calls == 2 * fused.variant.num_passes
-    assert len(fused._fused.runners) == 1 and all(fused._fused.runners.values())
+    if fused._fused is not None:
+        assert len(fused._fused.runners) == 1 and all(fused._fused.runners.values())
 
 
 def test_one_model_load_per_checkpoint_shared_by_every_variant():

@@ -246,6 +246,12 @@ class GuidanceScaleVariant(SteeringVariant):
     def num_passes(self) -> int:
         return 1 if self._params["w"] == 1.0 else 2
 
+    @property
+    def traceable(self) -> bool:  # type: ignore[override]
+        """One graph for one pass (w = 1) or the batched pair; sequential CFG stays what it
+        is, two passes as two runtime calls (the two-pass cost LCS is compared with)."""
+        return bool(self._params["batched"]) or self._params["w"] == 1.0
+
     def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
                 table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
         if self._params["w"] == 1.0:

@@ -18,7 +18,6 @@ class CfgAction(GuidanceScaleVariant):
     """Action-space CFG: Y_0 + w (Y_c - Y_0)."""
 
     name = "cfg_action"
-    traceable = True
     needs_latent = False
 
     def combine(self, model: Any, z0: torch.Tensor, zc: torch.Tensor, w: float

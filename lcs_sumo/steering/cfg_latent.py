@@ -17,7 +17,6 @@ class CfgLatent(GuidanceScaleVariant):
     """Latent-space CFG: g(z_0 + w (z_c - z_0))."""
 
     name = "cfg_latent"
-    traceable = True
 
     def combine(self, model: Any, z0: torch.Tensor, zc: torch.Tensor, w: float
                 ) -> tuple[torch.Tensor, torch.Tensor]:
