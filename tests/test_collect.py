@@ -201,3 +201,37 @@ def test_dagger_cli_with_workers_labels_with_the_expert(tmp_path):
     for a in arrays.values():
         assert set(a["source"]) == {"dagger"}
         assert a["bev"].shape[1:] == (len(DEFAULT_CHANNELS), 96, 96)
+
+
+def test_dagger_labels_reuse_the_mixed_drivers_expert(tmp_path, monkeypatch):
+    """DAgger asks one expert per decision: the labels taken from the mixed driver's own
+    expert equal those of a second, separately run expert, sample for sample (real SUMO,
+    a real policy steering 30% of the decisions)."""
+    import torch
+
+    from lcs_sumo.core.commands import Command
+    from lcs_sumo.core.driving import Observation
+    from lcs_sumo.expert import ExpertDriver
+    from lcs_sumo.expert.collector import CollectConfig, MixedDriver, drive_route
+    from lcs_sumo.observe.bev import DEFAULT_CHANNELS
+    from lcs_sumo.policy.checkpoint import save_checkpoint
+    from lcs_sumo.policy.nav_model import NavPolicy, NavPolicyConfig
+    from lcs_sumo.routes.suite import load_suite
+    from lcs_sumo.steering.steered_driver import load_policy
+
+    torch.manual_seed(0)
+    ck = tmp_path / "nav.pt"
+    save_checkpoint(ck, NavPolicy(NavPolicyConfig(bev_channels=DEFAULT_CHANNELS, hidden=16,
+                                                  conv_channels=(8, 8, 8), layers=1)),
+                    "d" * 64, {})
+    mixed = MixedDriver(ExpertDriver(), ExpertDriver(), 0.5, np.random.default_rng(0))
+    stale = Observation(np.zeros((1, 96, 96), np.uint8), 0.0, Command.LANEFOLLOW)
+    with pytest.raises(ValueError, match="just made"):  # no decision made yet
+        mixed.labels().act(stale)
+    route, cfg = load_suite("smoke")[0], CollectConfig(every=10, dagger_beta=0.7)
+    shared = drive_route(route, cfg, policy=load_policy(ck, None, "none"))
+    monkeypatch.setattr(MixedDriver, "labels", lambda self: ExpertDriver())
+    separate = drive_route(route, cfg, policy=load_policy(ck, None, "none"))
+    assert shared.n > 10 and shared.status == separate.status
+    for key in ("bev", "speed", "command", "distance", "path", "speed_wps"):
+        np.testing.assert_array_equal(shared.arrays[key], separate.arrays[key], err_msg=key)

@@ -242,24 +242,44 @@ class CollisionStop(EpisodeCallback):
 class MixedDriver:
     """DAgger's driver: at each decision the expert's waypoints steer with probability
     ``beta`` (a seeded draw), else the policy's; both are asked every time, so either one's
-    state follows the episode. ``observation`` is the policy's (what the episode renders)."""
+    state follows the episode. ``observation`` is the policy's (what the episode renders).
+    ``labels()`` is the run's labeller: the expert's waypoints of the same decision, which a
+    second expert would only compute again."""
 
     def __init__(self, policy: Any, expert: Any, beta: float, rng: np.random.Generator):
         self.policy, self.expert, self.beta, self.rng = policy, expert, float(beta), rng
         self.observation = getattr(policy, "observation", None)
-        self.expert_decisions = 0
+        self._last: tuple[Observation, Waypoints] | None = None
 
     def reset(self, route: Any) -> None:
         self.policy.reset(route)
         self.expert.reset(route)
-        self.expert_decisions = 0
+        self._last = None
 
     def act(self, obs: Observation) -> Waypoints:
         own, expert = self.policy.act(obs), self.expert.act(obs)
-        if self.rng.random() < self.beta:
-            self.expert_decisions += 1
-            return expert
-        return own
+        self._last = (obs, expert)
+        return expert if self.rng.random() < self.beta else own
+
+    def labels(self) -> Any:
+        return _ExpertLabels(self)
+
+
+class _ExpertLabels:
+    """SampleRecorder's labeller for a MixedDriver: its expert's waypoints for the decision
+    just made (the recorder asks right after the driver acted on the same observation)."""
+
+    def __init__(self, mixed: MixedDriver):
+        self.mixed = mixed
+
+    def reset(self, route: Any) -> None:
+        """Nothing: the episode resets the mixed driver, and with it the expert."""
+
+    def act(self, obs: Observation) -> Waypoints:
+        last = self.mixed._last
+        if last is None or last[0] is not obs:
+            raise ValueError("expected the labels of the decision the mixed driver just made")
+        return last[1]
 
 
 def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
@@ -287,7 +307,7 @@ def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
     labeller = None
     if policy is not None:
         driver = MixedDriver(policy, ExpertDriver(), config.dagger_beta, rng)
-        labeller = ExpertDriver()
+        labeller = driver.labels()
         declared = driver.observation
         if declared is not None and tuple(declared.bev_channels) != tuple(bev_r.spec.channels):
             from lcs_sumo.core.errors import ObservationError
