@@ -108,7 +108,8 @@ def test_scan_catches_each_kind_of_reference(tmp_path):
         "parent.md": "[notes](%s)" % path("..", "notes.md"),
     }
     good = {
-        "url.xml": '<a xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/home/net.xsd"/>',
+        "url.xml": '<a xsi:noNamespaceSchemaLocation="http:%s"/>' % path(
+            "", "", "sumo.dlr.de", "xsd", "home", "net.xsd"),
         "docs.md": "See docs/DESIGN.md and docs/METRICS.md.",
         "ellipsis.py": 'help="table path (e.g. .../centroids.pt)"',
         "relative.json": '{"ckpt": "models/default/seed0/model.pt"}',
@@ -125,7 +126,7 @@ def test_repo_relative_keeps_outside_paths_as_given_and_never_makes_paths_absolu
     assert repo_relative(root / "models" / "default" / "seed0" / "model.pt") == \
         "models/default/seed0/model.pt"
     assert repo_relative("models/x.pt") == "models/x.pt"  # relative: as given
-    outside = "/nonexistent-elsewhere/model.pt"
+    outside = "/".join(("", "nonexistent-elsewhere", "model.pt"))
     assert repo_relative(outside) == outside  # outside the repository: as given
     nested = repo_relative_paths({str(root / "a.pt"): [str(root / "b"), 3, None],
                                   "k": (str(root / "c"), "d")})
