@@ -41,7 +41,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--patience", type=int, default=0,
                    help="stop after this many epochs without a better val loss (0 = never)")
     p.add_argument("--oversample", type=int, default=2,
-                   help="times per epoch a braking or starting sample is seen (1 = once)")
+                   help="times per epoch a braking, starting or lane-change sample is seen "
+                        "(1 = once)")
     p.add_argument("--resume", action="store_true",
                    help="continue from CKPT.state.pt (same data and settings)")
     p.add_argument("--no-verify", action="store_true", help="skip shard sha256 checks")

@@ -19,11 +19,12 @@ import torch
 
 from lcs_sumo.core.driving import N_PATH, N_SPEED, ObservationSpec
 from lcs_sumo.core.errors import PolicyError
+from lcs_sumo.policy.navigation import NAV_WITH_DISTANCE
 
 
 #: The navigation inputs the harness gives: the command id, or the command and the distance
 #: to its decision point [m] (lcs_sumo.policy.navigation).
-NAVIGATION_INPUTS = ("command", "command+distance")
+NAVIGATION_INPUTS = ("command", NAV_WITH_DISTANCE)
 
 
 def harness_observation() -> ObservationSpec:

@@ -25,10 +25,10 @@ from torch import nn
 
 from lcs_sumo.core.commands import NAV_FAR_M, NUM_COMMAND_TOKENS
 from lcs_sumo.core.errors import CheckpointError
+from lcs_sumo.policy.navigation import NAV_WITH_DISTANCE
 from lcs_sumo.policy.model import N_PATH_TOKENS, N_TOKENS, SPEED_SCALE_MPS, config_from_dict
 
 ARCH = "nav_transformer"
-NAVIGATION = "command+distance"
 _DIST_SCALE_M = 20.0  # distances are fed as d / 20 m and exp(-d / 10 m)
 
 
@@ -102,7 +102,7 @@ class _Block(nn.Module):
 class NavPolicy(nn.Module):
     """f (encode) and g (decode) of the paper; see the module docstring."""
 
-    navigation = NAVIGATION
+    navigation = NAV_WITH_DISTANCE
 
     def __init__(self, config: NavPolicyConfig):
         super().__init__()

@@ -99,10 +99,7 @@ class OrtPolicy(TracedPolicy):
 
     def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
                distance: torch.Tensor | None = None) -> torch.Tensor:
-        feeds = {"bev": _c(bev, torch.uint8), "speed": _c(speed, torch.float32),
-                 "command": _c(command, torch.int64)}  # the graph's input types
-        if distance is not None:
-            feeds["distance"] = _c(distance, torch.float32)
+        feeds = _encode_feeds(bev, speed, command, distance)
         run = self._runner(self._ort_enc, self._enc_module, feeds)
         return super().encode(bev, speed, command, distance) if run is False else run(feeds)[0]
 
@@ -139,6 +136,15 @@ def _c(t: torch.Tensor, dtype: torch.dtype) -> torch.Tensor:
     return t.detach().to(dtype=dtype, device="cpu").contiguous()
 
 
+def _encode_feeds(bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
+                  distance: torch.Tensor | None) -> dict[str, torch.Tensor]:
+    """The inputs of an encode (or whole-decision) graph, in the graph's input types."""
+    feeds = {"bev": _c(bev, torch.uint8), "speed": _c(speed, torch.float32),
+             "command": _c(command, torch.int64)}
+    if distance is not None:
+        feeds["distance"] = _c(distance, torch.float32)
+    return feeds
+
 
 class _DecisionGraph(torch.nn.Module):
     """encode -> steering variant -> decode as one module, for a one-call export."""
@@ -171,10 +177,7 @@ class FusedDecision:
     def __call__(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
                  distance: torch.Tensor | None = None
                  ) -> tuple[torch.Tensor, torch.Tensor] | None:
-        feeds = {"bev": _c(bev, torch.uint8), "speed": _c(speed, torch.float32),
-                 "command": _c(command, torch.int64)}
-        if distance is not None:
-            feeds["distance"] = _c(distance, torch.float32)
+        feeds = _encode_feeds(bev, speed, command, distance)
         run = self.policy._runner(self.runners, self.module, feeds)
         if run is False:
             return None

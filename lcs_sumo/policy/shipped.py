@@ -3,6 +3,7 @@ and the runtime that executes it, behind the :class:`~lcs_sumo.policy.base.Polic
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 from typing import Any
 
@@ -19,14 +20,23 @@ def model_observation(model: Any) -> Any:
     raster with the command only (the FiLM model)."""
     from lcs_sumo.core.driving import ObservationSpec
     from lcs_sumo.observe.bev import BEV_CHANNELS, BevSpec
+    from lcs_sumo.policy.navigation import NAV_WITH_DISTANCE
 
     cfg = getattr(model, "config", None)
     channels = tuple(getattr(cfg, "bev_channels", ()) or ())
     m_per_px = BevSpec().m_per_px
     if channels:
         size = int(cfg.image_size)
-        return ObservationSpec(channels, (size, size), m_per_px, navigation="command+distance")
+        return ObservationSpec(channels, (size, size), m_per_px, navigation=NAV_WITH_DISTANCE)
     return ObservationSpec(tuple(BEV_CHANNELS), (96, 96), m_per_px, navigation="command")
+
+
+@functools.lru_cache(maxsize=4)
+def _recorded_observation(path: str, mtime_ns: int) -> Any:
+    """model_observation of the checkpoint at ``path`` (keyed by its mtime too)."""
+    from lcs_sumo.policy.checkpoint import load_checkpoint
+
+    return model_observation(load_checkpoint(path).model)
 
 
 class ShippedPolicy(Policy):
@@ -70,13 +80,13 @@ class ShippedPolicy(Policy):
     @classmethod
     def observation_spec(cls) -> Any:
         """What the shipped seed-0 checkpoint reads (a checkpoint records its raster), else
-        the harness's default."""
-        from lcs_sumo.policy.checkpoint import load_checkpoint
-
+        the harness's default. Asked for every (policy, variant) a run builds: the file is
+        read once per version."""
         found = default_checkpoints(existing_only=True)
         if not found:
             return super().observation_spec()
-        return model_observation(load_checkpoint(found[0][1]).model)
+        path = found[0][1].resolve()
+        return _recorded_observation(str(path), path.stat().st_mtime_ns)
 
     def reads(self) -> Any:
         return model_observation(self._model)

@@ -4,7 +4,8 @@ Loss = w_path * smoothL1(path) + w_speed * smoothL1(speed waypoints); with proba
 a sample's command is replaced by the null token 0 so one network learns f(I, c) and f(I, 0)
 (the navigation model masks the distance with it: the whole navigation input is dropped).
 Each epoch visits every training sample once plus ``oversample - 1`` extra times each sample
-where the expert brakes or starts from standstill (the rare, costly moments). Training stops
+where the expert brakes or starts from standstill, or a lane change is commanded (the rare,
+costly moments; :func:`rare_samples`). Training stops
 after ``epochs`` or when the validation loss has not improved for ``patience`` epochs; the
 returned model is the best-validation one. Deterministic by seed: weight init
 (torch.manual_seed), data order (numpy Generator) and the dropout mask (torch Generator) all
@@ -28,6 +29,7 @@ from tqdm import tqdm
 from lcs_sumo.core.commands import Command
 from lcs_sumo.policy.data import ExpertData, split_indices, split_routes
 from lcs_sumo.policy.model import DrivingPolicy
+from lcs_sumo.policy.navigation import uses_distance
 
 
 @dataclass(frozen=True)
@@ -44,7 +46,7 @@ class TrainConfig:
     warmup_frac: float = 0.03
     grad_clip: float = 1.0
     max_steps: int = 0  # 0 = no cap (tests use a cap)
-    oversample: int = 2  # braking and starting samples per epoch (1 = no oversampling)
+    oversample: int = 2  # visits of braking, starting and lane-change samples (1 = once)
     patience: int = 0  # epochs without a better val loss before stopping (0 = never)
 
     def __post_init__(self) -> None:
@@ -68,18 +70,9 @@ def apply_command_dropout(command: torch.Tensor, p_drop: float,
 def policy_forward(model: torch.nn.Module, batch: dict[str, torch.Tensor],
                    command: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     """F(I, c) on a data batch: the distance goes to a model whose navigation input has it."""
-    if getattr(model, "navigation", "command") == "command+distance":
+    if uses_distance(model):
         return model(batch["bev"], batch["speed"], command, batch["distance"])
     return model(batch["bev"], batch["speed"], command)
-
-
-def policy_encode(model: Any, batch: dict[str, torch.Tensor],
-                  command: torch.Tensor | None = None) -> torch.Tensor:
-    """z = f(I, c) on a data batch (``command`` None: the recorded one)."""
-    command = batch["command"] if command is None else command
-    if getattr(model, "navigation", "command") == "command+distance":
-        return model.encode(batch["bev"], batch["speed"], command, batch["distance"])
-    return model.encode(batch["bev"], batch["speed"], command)
 
 
 def rare_samples(data: ExpertData, idx: np.ndarray) -> np.ndarray:

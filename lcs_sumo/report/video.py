@@ -19,6 +19,7 @@ import numpy as np
 
 from lcs_sumo.core.commands import PHRASES, Command
 from lcs_sumo.core.errors import MetricInputError
+from lcs_sumo.observe.bev_spec import BEV_CHANNELS, OBSERVATION_PRESETS
 
 BEV_HW = (96, 96)
 EGO_ROW, EGO_COL, M_PER_PX = 84, 48, 0.5
@@ -37,17 +38,13 @@ NAME_RGB: dict[str, tuple[int, int, int]] = {
     "route": (140, 90, 40),
 }
 #: The colours of the 8-channel "v1" raster, in its channel order.
-CHANNEL_RGB: tuple[tuple[int, int, int], ...] = tuple(
-    NAME_RGB[n] for n in ("drivable", "lane_lines", "vehicles", "pedestrians", "tl_red",
-                          "tl_yellow", "tl_green", "ego"))
+CHANNEL_RGB: tuple[tuple[int, int, int], ...] = tuple(NAME_RGB[n] for n in BEV_CHANNELS)
 BANNER_PX = 40
 
 
 def frame_channels(frame: dict, n_channels: int) -> tuple[str, ...]:
     """The channel names of a frame's BEV: its own ``channels`` entry, else the one preset
     (lcs_sumo.observe.bev.OBSERVATION_PRESETS) with that many channels."""
-    from lcs_sumo.observe.bev import OBSERVATION_PRESETS
-
     names = frame.get("channels")
     if names is not None:
         names = tuple(str(n) for n in names)

@@ -21,7 +21,7 @@ import torch
 
 from lcs_sumo.core.driving import Observation, Waypoints
 from lcs_sumo.core.errors import CheckpointError, ObservationError, PolicyError
-from lcs_sumo.policy.navigation import NavigationBound
+from lcs_sumo.policy.navigation import NAV_WITH_DISTANCE, NavigationBound
 from lcs_sumo.steering.base import SteeringVariant
 from lcs_sumo.steering.checker import EncoderCounter
 
@@ -49,7 +49,7 @@ class PolicyDriver:
         self.observation = observation or model_observation(self.model)
         self.bev_shape = tuple(bev_shape or self.observation.bev_shape)
         self._nav = NavigationBound(self.model)
-        self._uses_distance = self.observation.navigation == "command+distance"
+        self._uses_distance = self.observation.navigation == NAV_WITH_DISTANCE
         self._counter = EncoderCounter(self._nav)
         from lcs_sumo.policy.onnx_backend import fuse
 
@@ -74,15 +74,15 @@ class PolicyDriver:
             raise ObservationError(f"expected bev uint8 {self.bev_shape}, got "
                                    f"{getattr(bev, 'dtype', type(bev).__name__)} "
                                    f"{getattr(bev, 'shape', '')}")
-        self._nav.bind(float(obs.distance_m) if self._uses_distance else None)
         with torch.inference_mode():
             bev_t = torch.from_numpy(np.ascontiguousarray(bev))[None]
             speed_t = torch.tensor([float(obs.speed_mps)], dtype=torch.float32)
             cmd_t = torch.tensor([int(obs.command)], dtype=torch.long)
+            dist_t = (torch.tensor([float(obs.distance_m)], dtype=torch.float32)
+                      if self._uses_distance else None)
+            self._nav.bind(dist_t)
             out = None
             if self._fused is not None:
-                dist_t = (torch.tensor([float(obs.distance_m)], dtype=torch.float32)
-                          if self._uses_distance else None)
                 out = self._fused(bev_t, speed_t, cmd_t, dist_t)
                 if out is not None:
                     passes = self.variant.num_passes
