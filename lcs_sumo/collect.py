@@ -85,12 +85,14 @@ def _dagger_policy(checkpoint: str) -> Any:
 
 def _collect_one(job: tuple) -> dict[str, Any]:
     """Worker: one route -> plain dict (picklable), never raises."""
-    idx, route, config, dagger = job
+    idx, route, config, dagger, channels = job
     from lcs_sumo.expert.collector import drive_route
+    from lcs_sumo.observe.bev import BevRenderer, BevSpec
 
     try:
         policy = _dagger_policy(dagger) if dagger else None
-        data = drive_route(route, config, policy=policy)
+        renderer = BevRenderer(route.net_path, BevSpec(channels=channels))
+        data = drive_route(route, config, policy=policy, renderer=renderer)
         return {"idx": idx, "route_id": route.route_id, "status": data.status,
                 "dagger": bool(dagger),
                 "arrays": data.arrays, "steps": data.steps, "sim_time_s": data.sim_time_s,
@@ -105,15 +107,18 @@ def _collect_one(job: tuple) -> dict[str, Any]:
 
 def collect(suite: str, out: str | Path, config: Any = None, limit: int | None = None,
             workers: int = 1, progress: bool = True, log=None, dagger: str | None = None,
-            stride: int = 1) -> dict[str, Any]:
+            stride: int = 1, observation: str = "nav") -> dict[str, Any]:
     """Collect (or resume) a data set; returns the final manifest. ``dagger``: a checkpoint
     whose policy drives (mixed with the expert) while the expert labels (DAgger); ``stride``
-    keeps every stride-th route of the suite (a DAgger round over a spread-out subset)."""
+    keeps every stride-th route of the suite (a DAgger round over a spread-out subset);
+    ``observation``: the raster preset recorded (``route`` for the planned-route ablation,
+    ``v1`` for the FiLM model's 8 channels); the manifest names its channels."""
     from lcs_sumo.expert.collector import CollectConfig
     from lcs_sumo.observe.bev import BevSpec
     from lcs_sumo.routes.suite import check_routes, load_suite
 
     config = config or CollectConfig()
+    spec = BevSpec.preset(observation)
     routes = load_suite(suite)
     if stride < 1:
         raise InputFileError(f"expected --route-stride >= 1, got {stride}")
@@ -141,25 +146,28 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
 
         cfg["dagger_checkpoint_sha256"] = checkpoint_hash(dagger)
         # checked without building a runtime here: worker processes load their own
-        observation = model_observation(load_checkpoint(dagger).model)
-        if tuple(observation.bev_channels) != tuple(BevSpec().channels):
-            raise InputFileError(f"expected a --dagger policy that reads {list(BevSpec().channels)},"
-                                 f" got {list(observation.bev_channels)}")
+        read = tuple(model_observation(load_checkpoint(dagger).model).bev_channels)
+        if read != tuple(spec.channels):
+            raise InputFileError(f"expected a --dagger policy that reads {list(spec.channels)} "
+                                 f"(--observation {observation}), got {list(read)}")
     manifest = load_manifest(out)
     if manifest is None:
         manifest = {"version": VERSION, "suite": str(suite),
-                    "bev_channels": list(BevSpec().channels),
-                    "bev_shape": list(BevSpec().shape), "config": cfg, "shards": [],
+                    "bev_channels": list(spec.channels),
+                    "bev_shape": list(spec.shape), "config": cfg, "shards": [],
                     "done_routes": [], "route_status": {}}
     elif manifest.get("suite") != str(suite):
         raise InputFileError(f"{out / MANIFEST}: expected suite '{manifest.get('suite')}' to "
                              f"resume, got '{suite}' (use another --out)")
+    elif manifest.get("bev_channels") != list(spec.channels):
+        raise InputFileError(f"{out / MANIFEST}: expected the raster {manifest.get('bev_channels')}"
+                             f" to resume, got --observation {observation} {list(spec.channels)}")
     elif manifest.get("config") != json.loads(json.dumps(cfg)):
         raise InputFileError(f"{out / MANIFEST}: expected the same collection config to resume, "
                              f"got {manifest.get('config')} vs {cfg}")
     done = set(manifest["done_routes"])
-    todo = [(i, r, config, str(dagger) if dagger else None) for i, r in enumerate(routes)
-            if r.route_id not in done]
+    todo = [(i, r, config, str(dagger) if dagger else None, tuple(spec.channels))
+            for i, r in enumerate(routes) if r.route_id not in done]
     log = log or (lambda msg: print(msg, file=sys.stderr))
     log(f"collect: {len(routes)} routes, {len(routes) - len(todo)} done, {len(todo)} to go")
 
@@ -240,6 +248,9 @@ def main(argv: list[str] | None = None) -> int:
                          "--beta) and the expert labels every sample")
     ap.add_argument("--beta", type=float, default=0.5,
                     help="DAgger: chance per decision that the expert steers")
+    ap.add_argument("--observation", default="nav", metavar="PRESET",
+                    help="BEV channel preset recorded: nav (default), route (the planned "
+                         "route drawn, for the ablation only) or v1 (the FiLM model's)")
     ap.add_argument("--no-progress", action="store_true")
     a = ap.parse_args(argv)
     if a.every < 1:
@@ -256,7 +267,8 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as exc:
         raise InputFileError(str(exc)) from None
     m = collect(a.routes, a.out, cfg, limit=a.limit, workers=a.workers,
-                progress=not a.no_progress, dagger=a.dagger, stride=a.route_stride)
+                progress=not a.no_progress, dagger=a.dagger, stride=a.route_stride,
+                observation=a.observation)
     n = sum(s["n"] for s in m["shards"])
     wall = sum(r["wall_time_s"] for r in m["route_status"].values())
     print(f"{a.out}: {len(m['done_routes'])} routes done, {len(m['shards'])} shards, {n} samples"

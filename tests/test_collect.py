@@ -126,6 +126,35 @@ def test_bad_suite_is_a_one_line_error(tmp_path, capsys):
     assert rc == 2 and err.count("\n") == 1 and "no_such_suite" in err
 
 
+def test_route_observation_draws_the_plan_and_resume_keeps_the_raster(tmp_path, capsys):
+    """--observation route (the ablation raster) records the planned route as an extra
+    channel, the same samples otherwise; resuming with another raster is refused."""
+    from lcs_sumo.observe.bev import OBSERVATION_PRESETS
+
+    nav, route = tmp_path / "nav", tmp_path / "route"
+    args = ["--routes", "smoke", "--limit", "1", "--every", "20", "--no-progress"]
+    assert main_guard(main, args + ["--out", str(nav)]) == 0
+    assert main_guard(main, args + ["--out", str(route), "--observation", "route"]) == 0
+    (mn, an), (mr, ar) = _load(nav), _load(route)
+    assert mr["bev_channels"] == list(OBSERVATION_PRESETS["route"]) != mn["bev_channels"]
+    a, b = next(iter(an.values())), next(iter(ar.values()))
+    k = mr["bev_channels"].index("route")
+    assert b["bev"].shape[1] == a["bev"].shape[1] + 1
+    # the plan is drawn under the ego in every frame; every other channel is the nav one
+    assert b["bev"][:, k].any(axis=(1, 2)).all()
+    for i, name in enumerate(mn["bev_channels"]):
+        np.testing.assert_array_equal(b["bev"][:, mr["bev_channels"].index(name)],
+                                      a["bev"][:, i])
+    np.testing.assert_array_equal(a["path"], b["path"])
+    capsys.readouterr()
+    rc = main_guard(main, args + ["--out", str(route)])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.count("\n") == 1 and "--observation nav" in err
+    rc = main_guard(main, args + ["--out", str(tmp_path / "x"), "--observation", "colour"])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.count("\n") == 1 and "colour" in err
+
+
 def test_dagger_labels_come_from_the_expert_while_the_policy_steers(tmp_path):
     """DAgger with the episode hooks: a scripted driver steers a real-SUMO route, the
     expert labels every decision's observation and does not change the drive."""
