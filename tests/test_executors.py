@@ -224,6 +224,11 @@ def test_two_node_ray_cluster_gives_the_process_pool_rows(tmp_path):
         subprocess.run([cli, "start", f"--address={address}", "--node-ip-address=127.0.0.1",
                         "--num-cpus=1", "--disable-usage-stats"],
                        check=True, env=env, capture_output=True, timeout=180)
+        # the cluster has both nodes, one CPU each: the run's two one-CPU actors need both
+        ray.init(address=address, log_to_driver=False)
+        alive = [n for n in ray.nodes() if n["Alive"]]
+        assert len(alive) == 2 and ray.cluster_resources().get("CPU") == 2.0
+        ray.shutdown()
         rows = {}
         for name, extra in (("process", {}), ("ray", {"ray_address": address})):
             out = tmp_path / name
