@@ -99,6 +99,11 @@ def run_bench(quick: bool) -> dict[str, Any]:
     res["closed_loop"] = bench_closed_loop(
         "town_all", n_routes=3 if quick else 8, variants=list(VARIANTS), policies=policies,
         n_seeds=len(policies), episode=episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
+    from lcs_sumo.bench.closed_loop import bench_main_job_estimate
+
+    res["main_job"] = bench_main_job_estimate(
+        "town_all", list(VARIANTS), policies, n_seeds=len(policies),
+        episode=episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
     res["bench_wall_s"] = time.perf_counter() - t0
     return res
 
@@ -148,10 +153,14 @@ def to_markdown(r: dict[str, Any]) -> str:
         lines.append(f"| {run['workers']} | {run['episodes']} | {run['wall_s']:.1f} | "
                      f"{run['steps_per_s_per_worker']:.0f} | {run['rtf_per_worker']:.1f} |")
     if "scaling_2_over_1" in c:
-        est = c["main_job_estimate_s"]
-        lines += ["", f"Scaling 2 workers / 1 worker: {c['scaling_2_over_1']:.2f}", "",
-                  f"Default main job (`python -m lcs_sumo.run --routes town_all`), extrapolated: "
-                  f"**{est / 60:.1f} min** ({c['main_job_basis']})."]
+        lines += ["", f"Scaling 2 workers / 1 worker: {c['scaling_2_over_1']:.2f}"]
+    mj = r.get("main_job")
+    if mj:
+        lines += ["", f"Default main job (`python -m lcs_sumo.run --routes town_all`, "
+                  f"{mj['job_episodes']} episodes), estimated: "
+                  f"**{mj['main_job_estimate_s'] / 60:.1f} min** ({mj['basis']}; the sample "
+                  f"ran {mj['sample_episodes']} episodes in {mj['sample_wall_s']:.0f} s).", "",
+                  "Sample: " + ", ".join(f"`{x}`" for x in mj["sample_routes"])]
     lines += ["", f"Benchmark wall time: {r['bench_wall_s']:.0f} s", ""]
     return "\n".join(lines)
 
