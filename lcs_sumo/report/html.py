@@ -145,7 +145,7 @@ def table_html(table: tables.Table, head: str | None = None) -> str:
     tag = f'<span class="incomplete-tag">{_e(head)}</span>' if head else ""
     out = [f'<table id="table-{_e(table.name)}">', f"<caption>{tag}{_e(table.title)}</caption>",
            "<thead><tr>" + "".join(f"<th>{_e(c)}</th>" for c in table.columns) + "</tr></thead>", "<tbody>"]
-    out += ["<tr>" + "".join(f"<td>{_e(tables._fmt(c, False))}</td>" for c in row) + "</tr>"
+    out += ["<tr>" + "".join(f"<td>{_e(tables.format_cell(c, False))}</td>" for c in row) + "</tr>"
             for row in table.rows]
     out.append("</tbody></table>")
     out += [f'<p class="note">{_e(n)}</p>' for n in table.notes]

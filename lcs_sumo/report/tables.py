@@ -66,7 +66,9 @@ def _num(v) -> float | None:
     return v if np.isfinite(v) else None
 
 
-def _fmt(cell: Any, tex: bool) -> str:
+def format_cell(cell: Any, tex: bool) -> str:
+    """One table cell as text: a MeanStd as "m ± s", a Diff with its CI, "--" when missing
+    (``tex``: LaTeX's $\\pm$)."""
     pm = "$\\pm$" if tex else " ± "
     if isinstance(cell, MeanStd):
         if _num(cell.mean) is None:
@@ -111,7 +113,7 @@ def to_markdown(table: Table, summary: dict | None = None) -> str:
     lines.append("| " + " | ".join(table.columns) + " |")
     lines.append("|" + "|".join(["---"] + [":---:"] * (len(table.columns) - 1)) + "|")
     for row in table.rows:
-        lines.append("| " + " | ".join(_fmt(c, False) for c in row) + " |")
+        lines.append("| " + " | ".join(format_cell(c, False) for c in row) + " |")
     lines += [""] + [f"_{n}_" for n in table.notes]
     return "\n".join(lines).rstrip() + "\n"
 
@@ -123,7 +125,7 @@ def to_latex(table: Table, summary: dict | None = None) -> str:
     out = [f"% {head}" if head else "% complete suite", "\\begin{table}[t]", "\\centering", "\\small",
            f"\\caption{{{caption}}}", f"\\label{{tab:{table.name}}}", f"\\begin{{tabular}}{{{cols}}}",
            "\\toprule", " & ".join(_tex_escape(c) for c in table.columns) + " \\\\", "\\midrule"]
-    out += [" & ".join(_fmt(c, True) for c in row) + " \\\\" for row in table.rows]
+    out += [" & ".join(format_cell(c, True) for c in row) + " \\\\" for row in table.rows]
     out += ["\\bottomrule", "\\end{tabular}", "\\end{table}"]
     return "\n".join(out) + "\n"
 

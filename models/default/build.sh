@@ -1,38 +1,45 @@
 #!/usr/bin/env bash
-# Builds the navigation model (lcs_sumo/policy/nav_model.py) from scratch, into
+# Rebuilds the shipped default model (lcs_sumo/policy/nav_model.py) from scratch into
 # models/default/seed{0,1,2} (run from the repository root):
-#   bash models/nav/build.sh
+#   bash models/default/build.sh
 # Every step resumes where it stopped (collections skip finished routes, training continues
 # from CKPT.state.pt), so the script can be rerun after an interruption, across sessions.
-# Data: the expert on the `train` suite only (720 routes, never town_all / smoke), 2 Hz,
-# perturbations up to a full lane, inside junctions too; then DAgger rounds in which the
-# latest policy drives (mixed with the expert, beta) and the expert labels every state.
-# Training: the navigation model (policy/nav_model.py), command dropout 0.3, best
-# validation epoch kept; three seeds on all the data. Then the centroid tables, the
-# open-loop table and the latent-geometry plot for the model card.
+#
+# Data: the expert on the `train` suite only (720 routes on the six training towns, never
+# town_all / smoke routes or the held-out town), 2 Hz, perturbations up to a full lane,
+# inside junctions too. Round 0: one model on the expert data. DAgger round 1: the round-0
+# policy drives (the expert steers a decision with chance beta = 0.5) every 2nd training
+# route and the expert labels every visited state. The shipped models were trained on the
+# first DAGGER1_ROUTES = 121 of those 360 routes (the part collected in the time there was;
+# raise it, then add a second round, to continue the recipe).
+# Training: the navigation model, command dropout 0.3, best validation epoch kept, three
+# seeds on expert + DAgger data. Centroid tables from the expert data's training split.
 set -euo pipefail
 DATA=${DATA:-data}
-EPOCHS=${EPOCHS:-30}
-ROUND_EPOCHS=${ROUND_EPOCHS:-8}
+EPOCHS=${EPOCHS:-8}
+DAGGER1_ROUTES=${DAGGER1_ROUTES:-121}
+OUT=${OUT:-models/default}
 COLLECT="python -m lcs_sumo.collect --routes train --every 10 --workers 2 --no-progress"
-TRAIN="python -m lcs_sumo.train --p-drop 0.3 --patience 4 --quiet --resume"
+TRAIN="python -m lcs_sumo.train --p-drop 0.3 --epochs $EPOCHS --resume --quiet"
 
 $COLLECT --out "$DATA/expert"
-$TRAIN --data "$DATA/expert" --out "$DATA/round0/model.pt" --seed 0 --epochs "$ROUND_EPOCHS" --threads 2
-$COLLECT --out "$DATA/dagger1" --dagger "$DATA/round0/model.pt" --beta 0.5 --route-stride 2
-$TRAIN --data "$DATA/expert" "$DATA/dagger1" --out "$DATA/round1/model.pt" --seed 0 \
-  --epochs "$ROUND_EPOCHS" --threads 2
-$COLLECT --out "$DATA/dagger2" --dagger "$DATA/round1/model.pt" --beta 0.25 --route-stride 2
-ALL=("$DATA/expert" "$DATA/dagger1" "$DATA/dagger2")
+$TRAIN --data "$DATA/expert" --out "$DATA/round0/model.pt" --seed 0 --patience 3 --threads 2
+$COLLECT --out "$DATA/dagger1" --dagger "$DATA/round0/model.pt" --beta 0.5 --route-stride 2 \
+  --limit "$DAGGER1_ROUTES"
+# three one-thread trainings side by side (on 2 cores more samples per second in all than
+# one two-thread training after another)
 for s in 0 1 2; do
-  $TRAIN --data "${ALL[@]}" --out "models/default/seed$s/model.pt" --seed "$s" \
-    --epochs "$EPOCHS" --threads 1 &
+  $TRAIN --data "$DATA/expert" "$DATA/dagger1" --out "$DATA/ship/seed$s/model.pt" --seed "$s" \
+    --patience 3 --threads 1 &
 done
 wait
 for s in 0 1 2; do
-  python -m lcs_sumo.centroids --ckpt "models/default/seed$s/model.pt" --data "$DATA/expert" \
-    --out "models/default/seed$s/centroids.pt"
+  mkdir -p "$OUT/seed$s"
+  cp "$DATA/ship/seed$s/model.pt" "$DATA/ship/seed$s/model.pt.summary.json" "$OUT/seed$s/"
+  python -m lcs_sumo.centroids --ckpt "$OUT/seed$s/model.pt" --data "$DATA/expert" \
+    --out "$OUT/seed$s/centroids.pt"
 done
-python -m lcs_sumo.openloop --data "$DATA/expert" --out reports/openloop
-python -m lcs_sumo.latents --ckpt models/default/seed0/model.pt --data "$DATA/expert" \
+python -m lcs_sumo.openloop --data "$DATA/expert" --ckpt "$OUT"/seed{0,1,2}/model.pt \
+  --out reports/openloop
+python -m lcs_sumo.latents --ckpt "$OUT/seed0/model.pt" --data "$DATA/expert" \
   --out reports/latents/latents_seed0.png
