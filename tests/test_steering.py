@@ -309,6 +309,29 @@ def test_openloop_collision_geometry_and_zero_error():
     assert not boxes_hit_pixels(left, mask)  # passes 4 m to the left
 
 
+def test_openloop_collisions_read_the_vehicles_channel_by_name():
+    """The nav raster has lanes_ego_dir where v1 has vehicles: a straight path over lane
+    pixels only is no collision; over a vehicle pixel it is one, in either order."""
+    from types import SimpleNamespace
+
+    from lcs_sumo.observe.bev import OBSERVATION_PRESETS
+    from lcs_sumo.policy.openloop_metrics import openloop_metrics, vehicle_channel
+
+    nav = OBSERVATION_PRESETS["nav"]
+    bev = np.zeros((2, len(nav), 96, 96), np.uint8)
+    bev[:, nav.index("lanes_ego_dir"), 60:84, 44:52] = 255  # the ego's lane ahead
+    bev[1, nav.index("vehicles"), 70:74, 46:50] = 255  # sample 1: a car 5-7 m ahead
+    straight = np.stack([np.linspace(1.0, 10.0, 10), np.zeros(10)], axis=1)[None].repeat(2, 0)
+    data = SimpleNamespace(bev_channels=nav, path=np.zeros((2, 20, 2)), speed_wps=straight,
+                           bev=lambda idx: bev[idx])
+    assert vehicle_channel(data) == nav.index("vehicles") != 2
+    out = openloop_metrics(np.zeros((2, 20, 2)), straight, data, np.arange(2))
+    assert out["collision_rate"] == 0.5 == out["expert_collision_rate"]
+    assert vehicle_channel(SimpleNamespace(bev_channels=())) == 2  # unnamed: the v1 raster
+    with pytest.raises(ValueError, match="vehicles"):
+        vehicle_channel(SimpleNamespace(bev_channels=("drivable", "ego")))
+
+
 def test_openloop_and_latents_cli(tmp_path):
     from lcs_sumo.centroids import main as centroids_main
     from lcs_sumo.latents import main as latents_main

@@ -22,7 +22,7 @@ import torch
 from lcs_sumo.core.vehicle import EGO_VEHICLE
 
 T_INDEX = {"l2_1s": 3, "l2_2s": 7, "l2_2.5s": 9}
-VEHICLE_CHANNEL = 2
+V1_VEHICLE_CHANNEL = 2  # data sets that name no channels hold the v1 raster
 M_PER_PX = 0.5
 EGO_ROW, EGO_COL = 84, 48
 EGO_LENGTH_M, EGO_WIDTH_M = EGO_VEHICLE.length_m, EGO_VEHICLE.width_m
@@ -66,6 +66,17 @@ def predict_all(model: Any, variant: Any, table: Any, data: Any, idx: np.ndarray
     return np.concatenate(paths), np.concatenate(speeds)
 
 
+def vehicle_channel(data: Any) -> int:
+    """Index of the ``vehicles`` channel in ``data``'s raster (found by name: the channel
+    order differs between observations, e.g. v1 and nav)."""
+    names = tuple(getattr(data, "bev_channels", ()) or ())
+    if not names:
+        return V1_VEHICLE_CHANNEL
+    if "vehicles" not in names:
+        raise ValueError(f"expected a raster with a 'vehicles' channel, got {list(names)}")
+    return names.index("vehicles")
+
+
 def openloop_metrics(pred_path: np.ndarray, pred_speed: np.ndarray, data: Any,
                      idx: np.ndarray, batch_size: int = 512) -> dict[str, float]:
     """The metrics of the module docstring for predictions on rows ``idx``."""
@@ -78,9 +89,10 @@ def openloop_metrics(pred_path: np.ndarray, pred_speed: np.ndarray, data: Any,
     out["path_ade"] = float(err_p.mean())
     out["path_fde"] = float(err_p[:, -1].mean())
     hits = hits_expert = 0
+    channel = vehicle_channel(data)
     for start in range(0, len(idx), batch_size):
         chunk = idx[start:start + batch_size]
-        veh = data.bev(chunk)[:, VEHICLE_CHANNEL]
+        veh = data.bev(chunk)[:, channel]
         for j in range(len(chunk)):
             hits += boxes_hit_pixels(pred_speed[start + j], veh[j])
             hits_expert += boxes_hit_pixels(gt_speed[start + j], veh[j])
