@@ -13,26 +13,29 @@
 # first DAGGER1_ROUTES = 121 of those 360 routes (the part collected in the time there was;
 # raise it, then add a second round, to continue the recipe).
 # Training: the navigation model, command dropout 0.3, best validation epoch kept, three
-# seeds on expert + DAgger data. Centroid tables from the expert data's training split.
+# seeds on expert + DAgger data, 5 epochs each (what one session's time allowed; a longer
+# schedule is a new run: --resume cannot extend a finished one, so give it another DATA/ship).
+# Centroid tables from the expert data's training split.
 set -euo pipefail
 DATA=${DATA:-data}
-EPOCHS=${EPOCHS:-8}
+ROUND_EPOCHS=${ROUND_EPOCHS:-8}
+SEED_EPOCHS=${SEED_EPOCHS:-5}
 DAGGER1_ROUTES=${DAGGER1_ROUTES:-121}
 OUT=${OUT:-models/default}
 COLLECT="python -m lcs_sumo.collect --routes train --every 10 --workers 2 --no-progress"
-TRAIN="python -m lcs_sumo.train --p-drop 0.3 --epochs $EPOCHS --resume --quiet"
+TRAIN="python -m lcs_sumo.train --p-drop 0.3 --resume --quiet"
 
 $COLLECT --out "$DATA/expert"
-$TRAIN --data "$DATA/expert" --out "$DATA/round0/model.pt" --seed 0 --patience 3 --threads 2
+$TRAIN --data "$DATA/expert" --out "$DATA/round0/model.pt" --seed 0 --patience 3 --threads 2 \
+  --epochs "$ROUND_EPOCHS"
 $COLLECT --out "$DATA/dagger1" --dagger "$DATA/round0/model.pt" --beta 0.5 --route-stride 2 \
   --limit "$DAGGER1_ROUTES"
-# three one-thread trainings side by side (on 2 cores more samples per second in all than
-# one two-thread training after another)
+# one seed after another, two threads each (on the 2-core machine three one-thread trainings
+# side by side were slower in all), SEED_EPOCHS each
 for s in 0 1 2; do
   $TRAIN --data "$DATA/expert" "$DATA/dagger1" --out "$DATA/ship/seed$s/model.pt" --seed "$s" \
-    --patience 3 --threads 1 &
+    --patience 3 --threads 2 --epochs "$SEED_EPOCHS"
 done
-wait
 for s in 0 1 2; do
   mkdir -p "$OUT/seed$s"
   cp "$DATA/ship/seed$s/model.pt" "$DATA/ship/seed$s/model.pt.summary.json" "$OUT/seed$s/"
