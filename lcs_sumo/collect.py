@@ -85,13 +85,13 @@ def _dagger_policy(checkpoint: str) -> Any:
 
 def _collect_one(job: tuple) -> dict[str, Any]:
     """Worker: one route -> plain dict (picklable), never raises."""
-    idx, route, config, dagger, channels = job
+    idx, route, config, dagger, spec = job
     from lcs_sumo.expert.collector import drive_route
-    from lcs_sumo.observe.bev import BevRenderer, BevSpec
+    from lcs_sumo.observe.bev import BevRenderer
 
     try:
         policy = _dagger_policy(dagger) if dagger else None
-        renderer = BevRenderer(route.net_path, BevSpec(channels=channels))
+        renderer = BevRenderer(route.net_path, spec)
         data = drive_route(route, config, policy=policy, renderer=renderer)
         return {"idx": idx, "route_id": route.route_id, "status": data.status,
                 "dagger": bool(dagger),
@@ -166,7 +166,7 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
         raise InputFileError(f"{out / MANIFEST}: expected the same collection config to resume, "
                              f"got {manifest.get('config')} vs {cfg}")
     done = set(manifest["done_routes"])
-    todo = [(i, r, config, str(dagger) if dagger else None, tuple(spec.channels))
+    todo = [(i, r, config, str(dagger) if dagger else None, spec)
             for i, r in enumerate(routes) if r.route_id not in done]
     log = log or (lambda msg: print(msg, file=sys.stderr))
     log(f"collect: {len(routes)} routes, {len(routes) - len(todo)} done, {len(todo)} to go")

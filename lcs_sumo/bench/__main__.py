@@ -98,7 +98,7 @@ def run_bench(quick: bool) -> dict[str, Any]:
 
     res["closed_loop"] = bench_closed_loop(
         "town_all", n_routes=3 if quick else 8, variants=list(VARIANTS), policies=policies,
-        n_seeds=len(policies), episode=episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
+        episode=episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
     from lcs_sumo.bench.closed_loop import bench_main_job_estimate
 
     res["main_job"] = bench_main_job_estimate(

@@ -22,13 +22,13 @@ from typing import Any
 import numpy as np
 
 
-def sample_routes(suite: str, k: int, seed: int = 0) -> tuple[list[Any], int]:
-    """k routes drawn without replacement by a seeded generator, and the suite size."""
+def sample_routes(suite: str, k: int, seed: int = 0) -> list[Any]:
+    """k routes drawn without replacement by a seeded generator."""
     from lcs_sumo.routes.suite import load_suite
 
     routes = load_suite(suite)
     idx = np.random.default_rng(seed).choice(len(routes), size=min(k, len(routes)), replace=False)
-    return [routes[i] for i in sorted(idx)], len(routes)
+    return [routes[i] for i in sorted(idx)]
 
 
 def stratified_routes(suite: str, seed: int = 0) -> tuple[list[Any], list[Any]]:
@@ -41,7 +41,8 @@ def stratified_routes(suite: str, seed: int = 0) -> tuple[list[Any], list[Any]]:
     chosen: list[Any] = []
 
     def pick(pool: list[Any]) -> None:
-        fresh = [r for r in pool if r.town not in {c.town for c in chosen}] or pool
+        have = {c.town for c in chosen}
+        fresh = [r for r in pool if r.town not in have] or pool
         chosen.append(fresh[int(rng.integers(len(fresh)))])
 
     for scenario in sorted({r.scenario for r in routes}):
@@ -51,7 +52,9 @@ def stratified_routes(suite: str, seed: int = 0) -> tuple[list[Any], list[Any]]:
     return sorted(chosen, key=lambda r: r.route_id), routes
 
 
-def _run(tasks: list, workers: int, out: Path, media: bool = False) -> dict[str, Any]:
+def _run(tasks: list, workers: int, out: Path,
+         media: bool = False) -> tuple[dict[str, Any], list[dict]]:
+    """Run ``tasks`` into ``out``: (throughput figures, the records' rows)."""
     from lcs_sumo.evaluate.runner import RunConfig, run_tasks
     from lcs_sumo.evaluate.store import RecordStore
 
@@ -68,29 +71,24 @@ def _run(tasks: list, workers: int, out: Path, media: bool = False) -> dict[str,
             "crashed": sum(str(r["status"]).startswith("Crashed") for r in rows),
             "episode_wall_s": {v: float(np.mean([r["wall_time_s"] for r in rows
                                                  if r["variant"] == v]))
-                               for v in sorted({r["variant"] for r in rows})},
-            "rows": rows}
+                               for v in sorted({r["variant"] for r in rows})}}, rows
 
 
 def bench_closed_loop(suite: str, n_routes: int, variants: list[str], policies: list,
-                      n_seeds: int, workers=(1, 2), episode: dict | None = None) -> dict[str, Any]:
-    """Run the sample once per worker count; return per-run figures and the estimate.
+                      workers=(1, 2), episode: dict | None = None) -> dict[str, Any]:
+    """Run the sample once per worker count; return per-run figures and the 2/1 scaling.
 
     ``episode``: EpisodeConfig keyword arguments (the main job's defaults, frame capture
-    included, so the estimate covers what ``python -m lcs_sumo.run`` really does)."""
+    included, so the figures cover what ``python -m lcs_sumo.run`` really does)."""
     from lcs_sumo.evaluate.tasks import make_tasks
     from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.steering.spec import resolve_steering
 
-    routes, suite_size = sample_routes(suite, n_routes)
+    routes = sample_routes(suite, n_routes)
     var_params = resolve_steering(",".join(variants), SteeringRegistry())
     tasks = make_tasks(routes, var_params, policies[:1], episode=episode)
-    runs = []
     with tempfile.TemporaryDirectory(prefix="lcs_bench_") as tmp:
-        for w in workers:
-            run = _run(tasks, w, Path(tmp) / f"w{w}")
-            run.pop("rows")
-            runs.append(run)
+        runs = [_run(tasks, w, Path(tmp) / f"w{w}")[0] for w in workers]
     by_w = {r["workers"]: r for r in runs}
     out: dict[str, Any] = {"sample_routes": [r.route_id for r in routes], "runs": runs,
                            "episode": dict(episode or {})}
@@ -139,9 +137,9 @@ def bench_main_job_estimate(suite: str, variants: list[str], policies: list, n_s
                             [PolicySpec(0, "", "", name="expert")], episode=episode)
         rows_for.append(("expert", 1))
     with tempfile.TemporaryDirectory(prefix="lcs_bench_") as tmp:
-        run = _run(sorted(tasks, key=lambda t: t.task_id), workers, Path(tmp) / "sample",
-                   media=True)
-    estimate = scale_sample_wall(run["rows"], routes, rows_for, run["wall_s"])
+        run, rows = _run(sorted(tasks, key=lambda t: t.task_id), workers,
+                         Path(tmp) / "sample", media=True)
+    estimate = scale_sample_wall(rows, routes, rows_for, run["wall_s"])
     n_episodes = len(routes) * sum(seeds for _, seeds in rows_for)
     return {"sample_routes": [r.route_id for r in sample],
             "sample_scenarios": sorted({r.scenario for r in sample}),
@@ -166,7 +164,7 @@ def bench_step_breakdown(suite: str, n_routes: int, policy: Any, episode: dict |
     from lcs_sumo.steering.spec import SteeringSpec
     from lcs_sumo.steering.steered_driver import build_driver
 
-    routes, _ = sample_routes(suite, n_routes, seed=seed)
+    routes = sample_routes(suite, n_routes, seed=seed)
     reg = SteeringRegistry()
     driver = build_driver(policy.name, policy.ckpt or None, policy.table or None,
                           policy.backend, SteeringSpec("none"), reg)

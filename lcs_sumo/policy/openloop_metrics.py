@@ -69,7 +69,7 @@ def predict_all(model: Any, variant: Any, table: Any, data: Any, idx: np.ndarray
 def vehicle_channel(data: Any) -> int:
     """Index of the ``vehicles`` channel in ``data``'s raster (found by name: the channel
     order differs between observations, e.g. v1 and nav)."""
-    names = tuple(getattr(data, "bev_channels", ()) or ())
+    names = tuple(data.bev_channels)
     if not names:
         return V1_VEHICLE_CHANNEL
     if "vehicles" not in names:
