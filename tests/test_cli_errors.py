@@ -191,7 +191,7 @@ CASES = [  # (module, argv with {g} for the fixture folder, substring of the mes
     ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --steering lcs --gamma nan "
      "--out {g}/r", "lcs: expected gamma to be finite, got nan"),
     ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --steering lcs:gama=0.2 "
-     "--out {g}/r", "valid parameters: gamma; did you mean 'gamma'?"),
+     "--out {g}/r", "valid parameters: centroids, gamma; did you mean 'gamma'?"),
     ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --steering cfg_action:w=inf "
      "--out {g}/r", "cfg_action: expected w to be finite, got inf"),
     ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --steering cfg_latent:batched=2 "

@@ -78,17 +78,17 @@ def test_list_steering_lists_the_builtin_variants_and_parameters():
     assert set(BUILTIN) <= names
     assert all("lcs_sumo" in line for line in lines if line.split()[0] in BUILTIN)
     by_name = {line.split()[0]: line for line in lines}
-    assert by_name["lcs"].endswith("gamma: float = 0.1")
+    assert by_name["lcs"].endswith("gamma: float = 0.1, centroids: str = all")
     assert by_name["cfg_latent"].endswith("w: float = 3, batched: bool = false")
 
 
 def test_misspelt_spec_key_names_the_valid_one():
     """The spec is checked before anything else: one line naming gamma, exit 2."""
     proc = _run("--routes", "smoke", "--steering", "lcs:gama=0.2")
-    line = _one_line_error(proc, "unknown parameter 'gama'", "valid parameters: gamma",
+    line = _one_line_error(proc, "unknown parameter 'gama'", "valid parameters: centroids, gamma",
                            "did you mean 'gamma'?")
     assert line == ("error: unknown parameter 'gama' for steering variant 'lcs'; valid "
-                    "parameters: gamma; did you mean 'gamma'?")
+                    "parameters: centroids, gamma; did you mean 'gamma'?")
     _one_line_error(_run("--routes", "smoke", "--steering", "cfg_action:w=two"),
                     "cfg_action: expected w to be a number, got 'two'")
     _one_line_error(_run("--routes", "smoke", "--steering", "lcs,lcsx:gamma=1"),
@@ -117,7 +117,7 @@ def test_spec_carried_through_a_real_smoke_run(tmp_path):
     assert df.loc["lcs", "param_gamma"] == 0.2 and df.loc["cfg_action", "param_w"] == 2.0
     assert pd.isna(df.loc["lcs", "param_w"]) and pd.isna(df.loc["cfg_action", "param_gamma"])
     assert "param_batched" not in df.columns
-    for variant, config in (("lcs", {"name": "lcs", "gamma": 0.2}),
+    for variant, config in (("lcs", {"name": "lcs", "gamma": 0.2, "centroids": "all"}),
                             ("cfg_action", {"name": "cfg_action", "w": 2.0, "batched": False})):
         rec = json.loads((out / "records" / f"{df.loc[variant, 'task_id']}.json").read_text())
         assert not rec["status"].startswith("Crashed"), rec["status"]

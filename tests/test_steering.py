@@ -194,7 +194,8 @@ def test_registry_names_lookup_and_errors(reg):
     assert [r[0] for r in rows] == BUILTIN and all(r[1] == "lcs_sumo" for r in rows)
     lines = format_steering_list(reg).splitlines()
     assert len(lines) == 5
-    assert lines[2].split() == ["lcs", "lcs_sumo", rows[2][2], "gamma:", "float", "=", "0.1"]
+    assert lines[2].split() == ["lcs", "lcs_sumo", rows[2][2], "gamma:", "float", "=", "0.1,",
+                                "centroids:", "str", "=", "all"]
     assert lines[0].split()[3:] == ["w:", "float", "=", "3,", "batched:", "bool", "=", "false"]
     assert lines[4].split()[3:] == ["-"]
 
@@ -286,7 +287,7 @@ def test_train_centroids_load_policy_pipeline(tmp_path, reg):
     table = CentroidTable.load(tb)
     assert sum(table.counts) == 30  # training split only: 3 of 4 routes
     drv = load_policy(ck, tb, "lcs", reg, gamma=0.2)
-    assert drv.describe()["steering"] == {"name": "lcs", "gamma": 0.2}
+    assert drv.describe()["steering"] == {"name": "lcs", "gamma": 0.2, "centroids": "all"}
     assert drv.act(_obs()).speed_m.shape == (10, 2) and drv.encoder_calls == 1
     other = tmp_path / "m2.pt"
     assert train_main(["--data", str(data), "--out", str(other), "--epochs", "1", "--quiet",
@@ -386,7 +387,7 @@ def test_measure_latency_interleaved_and_restores_threads(reg):
 
 # -- declared parameters and --steering specs ------------------------------------------------
 def test_declared_parameters_are_the_one_table(reg):
-    assert dict(reg.get("lcs").defaults) == {"gamma": 0.1}
+    assert dict(reg.get("lcs").defaults) == {"gamma": 0.1, "centroids": "all"}
     assert dict(reg.get("cfg_latent").defaults) == {"w": 3.0, "batched": False}
     assert dict(reg.get("none").parameters) == {}
     p = reg.get("cfg_action").parameters
@@ -436,7 +437,7 @@ def test_spec_text_parses_into_checked_specs(reg):
 
 @pytest.mark.parametrize("text,error,needle", [
     ("lcs:gama=0.2", SteeringError, "unknown parameter 'gama' for steering variant 'lcs'; "
-                                    "valid parameters: gamma; did you mean 'gamma'?"),
+                                    "valid parameters: centroids, gamma; did you mean 'gamma'?"),
     ("cfg_action:ww=2", SteeringError, "valid parameters: batched, w; did you mean 'w'?"),
     ("none:gamma=1", SteeringError, "valid parameters: (none)"),
     ("lcs:gamma=abc", SteeringError, "lcs: expected gamma to be a number, got 'abc'"),

@@ -5,6 +5,12 @@ mu_c = mean of f(I_i, c_i) over samples with c_i = c; mu_g = mean over all sampl
 delta_c = mu_c - mu_g. Rows are indexed by Command id; delta[NULL] = 0, and a command
 with no samples gets delta 0 and a warning. The table records the sha256 of its checkpoint
 and refuses to load for another one.
+
+A second shift table, ``delta_decision``, is taken over decision-window samples only
+(:func:`decision_mask`: a junction command within DECISION_WINDOW_M of its decision point,
+any lane-change command, every lane-follow sample): the paper's centroids average over all
+samples, most of them far from where the command acts, so their shift is diluted by
+straight driving; ``lcs:centroids=decision`` steers with the other one.
 """
 
 from __future__ import annotations
@@ -22,6 +28,22 @@ from lcs_sumo.policy.checkpoint import atomic_torch_save, safe_torch_load
 from lcs_sumo.policy.navigation import NavigationBound
 
 FORMAT = "lcs_sumo.centroids"
+#: A junction command's samples count as its decision window within this distance [m] of
+#: the decision point (the announcement starts at 40 m).
+DECISION_WINDOW_M = 20.0
+#: Which centroids a shift reads: every training sample (the paper) or decision windows only.
+CENTROID_SETS = ("all", "decision")
+
+
+def decision_mask(command: np.ndarray, distance: np.ndarray,
+                  window_m: float = DECISION_WINDOW_M) -> np.ndarray:
+    """bool [N]: the samples where the command is being acted on (module docstring)."""
+    command = np.asarray(command)
+    junction = np.isin(command, [int(Command.LEFT), int(Command.RIGHT), int(Command.STRAIGHT)])
+    near = np.asarray(distance, dtype=float) <= window_m
+    other = np.isin(command, [int(Command.LANEFOLLOW), int(Command.CHANGELANELEFT),
+                              int(Command.CHANGELANERIGHT)])
+    return (junction & near) | other
 
 
 @dataclass(frozen=True)
@@ -34,14 +56,29 @@ class CentroidTable:
     counts: tuple[int, ...]
     ckpt_sha256: str
     meta: dict | None = None
+    #: The decision-window shift table (module docstring); None in tables made before it.
+    delta_decision: torch.Tensor | None = None
 
     @property
     def latent_shape(self) -> tuple[int, int]:
         return tuple(self.delta.shape[1:])  # type: ignore[return-value]
 
-    def delta_for(self, command: torch.Tensor) -> torch.Tensor:
-        """Shift vectors for a batch of command ids: [B] long -> [B, 30, H]."""
-        return self.delta.index_select(0, command.long().reshape(-1))
+    def delta_for(self, command: torch.Tensor, centroids: str = "all") -> torch.Tensor:
+        """Shift vectors for a batch of command ids: [B] long -> [B, 30, H], from every
+        training sample's centroids (``all``) or the decision windows' (``decision``)."""
+        return self.shifts(centroids).index_select(0, command.long().reshape(-1))
+
+    def shifts(self, centroids: str = "all") -> torch.Tensor:
+        """The whole shift table [7, 30, H] of one centroid set."""
+        if centroids == "all":
+            return self.delta
+        if centroids != "decision":
+            raise CheckpointError(f"expected centroids in {CENTROID_SETS}, got {centroids!r}")
+        if self.delta_decision is None:
+            raise CheckpointError("expected a centroid table with decision-window centroids "
+                                  "(recompute it with python -m lcs_sumo.centroids), got one "
+                                  "without")
+        return self.delta_decision
 
     def save(self, path: str | Path) -> None:
         atomic_torch_save({
@@ -50,6 +87,8 @@ class CentroidTable:
             "mu_g": self.mu_g.contiguous(), "counts": list(self.counts),
             "commands": [c.name for c in Command], "latent_shape": list(self.latent_shape),
             "ckpt_sha256": self.ckpt_sha256, "meta": dict(self.meta or {}),
+            **({} if self.delta_decision is None
+               else {"delta_decision": self.delta_decision.contiguous()}),
         }, path)
 
     @classmethod
@@ -62,12 +101,18 @@ class CentroidTable:
         try:
             table = cls(delta=obj["delta"].float(), mu=obj["mu"].float(), mu_g=obj["mu_g"].float(),
                         counts=tuple(int(c) for c in obj["counts"]),
-                        ckpt_sha256=str(obj["ckpt_sha256"]), meta=dict(obj.get("meta") or {}))
+                        ckpt_sha256=str(obj["ckpt_sha256"]), meta=dict(obj.get("meta") or {}),
+                        delta_decision=(None if obj.get("delta_decision") is None
+                                        else obj["delta_decision"].float()))
         except (KeyError, AttributeError, TypeError, ValueError) as exc:
             raise CheckpointError(f"{path}: malformed centroid table ({exc})") from None
         if table.delta.ndim != 3 or table.delta.shape[0] != NUM_COMMAND_TOKENS:
             raise CheckpointError(f"{path}: expected delta [{NUM_COMMAND_TOKENS}, 30, H], got "
                                   f"{list(table.delta.shape)}")
+        if table.delta_decision is not None and table.delta_decision.shape != table.delta.shape:
+            raise CheckpointError(f"{path}: expected delta_decision of delta's shape "
+                                  f"{list(table.delta.shape)}, got "
+                                  f"{list(table.delta_decision.shape)}")
         if expected_ckpt_hash is not None and table.ckpt_sha256 != expected_ckpt_hash:
             raise CheckpointError(f"centroid table {path} was computed for checkpoint "
                                   f"{table.ckpt_sha256}, not {expected_ckpt_hash}")
@@ -92,7 +137,10 @@ def compute_centroids(model: torch.nn.Module, data, idx: np.ndarray, ckpt_sha256
     if len(idx) == 0:
         raise CheckpointError("expected training samples to compute centroids from, got none")
     sums: torch.Tensor | None = None
+    dsums: torch.Tensor | None = None
     counts = torch.zeros(NUM_COMMAND_TOKENS, dtype=torch.float64)
+    dcounts = torch.zeros(NUM_COMMAND_TOKENS, dtype=torch.float64)
+    window = torch.from_numpy(decision_mask(data.command[idx], data.distances[idx]))
     for start in tqdm(range(0, len(idx), batch_size), disable=not progress, desc="centroids"):
         b = data.batch(idx[start:start + batch_size])
         cmd = b["command"].long()
@@ -102,9 +150,31 @@ def compute_centroids(model: torch.nn.Module, data, idx: np.ndarray, ckpt_sha256
         z = NavigationBound(model).bind(b["distance"]).encode(b["bev"], b["speed"], cmd).double()
         if sums is None:
             sums = torch.zeros((NUM_COMMAND_TOKENS, *z.shape[1:]), dtype=torch.float64)
+            dsums = torch.zeros_like(sums)
         sums.index_add_(0, cmd, z)
         counts += torch.bincount(cmd, minlength=NUM_COMMAND_TOKENS).double()
-    assert sums is not None
+        keep = window[start:start + batch_size]
+        dsums.index_add_(0, cmd[keep], z[keep])
+        dcounts += torch.bincount(cmd[keep], minlength=NUM_COMMAND_TOKENS).double()
+    assert sums is not None and dsums is not None
+    mu, mu_g, delta, missing = _shift_table(sums, counts)
+    if missing:
+        warnings.warn(f"no training samples for command(s) {', '.join(missing)}; "
+                      f"their shift delta is 0", stacklevel=2)
+    delta_decision = None
+    if dcounts[1:].sum() > 0:  # else no decision-window sample at all: no second table
+        delta_decision = _shift_table(dsums, dcounts)[2].float()
+    return CentroidTable(delta=delta.float(), mu=mu.float(), mu_g=mu_g.float(),
+                         counts=tuple(int(c) for c in counts), ckpt_sha256=ckpt_sha256,
+                         meta={"n_samples": int(len(idx)), "missing_commands": missing,
+                               "decision_counts": [int(c) for c in dcounts],
+                               "decision_window_m": DECISION_WINDOW_M},
+                         delta_decision=delta_decision)
+
+
+def _shift_table(sums: torch.Tensor, counts: torch.Tensor
+                 ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, list[str]]:
+    """(mu, mu_g, delta, commands without samples) from per-command latent sums."""
     real = counts.clone()
     real[int(Command.NULL)] = 0  # null-command samples (if any) are not a command cluster
     if real.sum() == 0:
@@ -118,9 +188,4 @@ def compute_centroids(model: torch.nn.Module, data, idx: np.ndarray, ckpt_sha256
         if real[i] == 0:
             delta[i] = 0
             mu[i] = mu_g
-    if missing:
-        warnings.warn(f"no training samples for command(s) {', '.join(missing)}; "
-                      f"their shift delta is 0", stacklevel=2)
-    return CentroidTable(delta=delta.float(), mu=mu.float(), mu_g=mu_g.float(),
-                         counts=tuple(int(c) for c in counts), ckpt_sha256=ckpt_sha256,
-                         meta={"n_samples": int(len(idx)), "missing_commands": missing})
+    return mu, mu_g, delta, missing

@@ -41,7 +41,8 @@ class Param:
     type: bool, int, float or str. check: optional test of a typed value; ``expect`` says
     what it wants ("finite"), for the error. recorded: part of the task id and the results
     row even at its default (the tuning knobs, gamma and w); a switch that leaves the
-    waypoints alone (``batched``) appears there only when set to something else.
+    waypoints alone (``batched``), or an option added later whose default is what earlier
+    results ran (``centroids``), appears there only when set to something else.
     """
 
     type: type
@@ -215,6 +216,18 @@ class SteeringVariant(ABC):
     def __repr__(self) -> str:
         args = ", ".join(f"{k}={v!r}" for k, v in self._params.items())
         return f"{type(self).__name__}({args})"
+
+
+#: The parameters of the centroid-shift variants (lcs, lcs_uncond): the strength, and which
+#: centroids the shift comes from (every training sample, the paper's, or decision windows
+#: only; lcs_sumo.policy.centroid_table).
+CENTROID_SHIFT_PARAMETERS = {
+    "gamma": finite(0.1, "centroid shift strength"),
+    "centroids": Param(str, "all", "centroid set: all (every training sample, the paper) or "
+                       "decision (decision-window samples only)",
+                       check=lambda v: v in ("all", "decision"), expect="all or decision",
+                       recorded=False),
+}
 
 
 def null_like(command: torch.Tensor) -> torch.Tensor:

@@ -2,6 +2,7 @@
 
 z_LCS = f(I, c) + gamma * delta_c, delta_c = mu_c - mu_g from the centroid table
 (lcs_sumo.policy.centroid_table); Y = g(z_LCS); gamma = 0.1 by default. One encoder pass.
+``centroids=decision`` takes delta_c from decision-window samples only (the table's second set).
 """
 
 from __future__ import annotations
@@ -10,7 +11,7 @@ from typing import Any
 
 import torch
 
-from lcs_sumo.steering.base import SteeringVariant, finite
+from lcs_sumo.steering.base import CENTROID_SHIFT_PARAMETERS, SteeringVariant
 
 
 class LatentCentroidSteering(SteeringVariant):
@@ -18,10 +19,10 @@ class LatentCentroidSteering(SteeringVariant):
 
     name = "lcs"
     traceable = True
-    parameters = {"gamma": finite(0.1, "centroid shift strength")}
+    parameters = CENTROID_SHIFT_PARAMETERS
     needs_table = True
 
     def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
                 table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
-        delta = self._require_table(table).delta_for(command)
+        delta = self._require_table(table).delta_for(command, self._params["centroids"])
         return model.decode(model.encode(bev, speed, command) + self._params["gamma"] * delta)

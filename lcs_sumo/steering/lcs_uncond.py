@@ -10,7 +10,7 @@ from typing import Any
 
 import torch
 
-from lcs_sumo.steering.base import SteeringVariant, finite, null_like
+from lcs_sumo.steering.base import CENTROID_SHIFT_PARAMETERS, SteeringVariant, null_like
 
 
 class LatentCentroidSteeringUncond(SteeringVariant):
@@ -18,11 +18,11 @@ class LatentCentroidSteeringUncond(SteeringVariant):
 
     name = "lcs_uncond"
     traceable = True
-    parameters = {"gamma": finite(0.1, "centroid shift strength")}
+    parameters = CENTROID_SHIFT_PARAMETERS
     needs_table = True
 
     def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
                 table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
-        delta = self._require_table(table).delta_for(command)
+        delta = self._require_table(table).delta_for(command, self._params["centroids"])
         z0 = model.encode(bev, speed, null_like(command))
         return model.decode(z0 + self._params["gamma"] * delta)
