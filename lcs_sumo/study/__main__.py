@@ -1,0 +1,323 @@
+"""The paper's study: ``python -m lcs_sumo.study [--out reports/study] [--resume]``.
+
+    python -m lcs_sumo.study --data data/expert              # everything, from scratch
+    python -m lcs_sumo.study --resume                        # finish / rebuild from the ledger
+    python -m lcs_sumo.study --routes smoke --seeds 0 --limit 2 --out /tmp/s   # a quick look
+
+Runs, on the shipped seeds: Table I (none, cfg_action, cfg_latent, lcs, lcs with decision
+centroids, and the expert), the w and gamma sweeps (Fig. 2 and Fig. 4), Table III (lcs vs
+lcs_uncond), the per-decision latency, and, with ``--data`` (an expert data set with the
+checkpoints' validation routes), Table II (open loop), the command-following gap, the
+steering scale and Fig. 3 (latent PCA and t-SNE). Writes OUT/tables.md, OUT/figures/,
+OUT/study.json, OUT/CLAIMS.md and OUT/claims.json. Every part resumes: closed-loop tasks
+with a row in OUT/results.csv (the committed ledger) or a record in OUT/runs are not rerun,
+and the offline parts are kept while the checkpoints (and data) are the same.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from lcs_sumo.cli import main_guard
+from lcs_sumo.core.errors import CheckpointError, LcsError
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from lcs_sumo.study.design import GAMMA_VALUES, W_VALUES
+
+    p = argparse.ArgumentParser(prog="python -m lcs_sumo.study",
+                                description=__doc__.split("\n")[0])
+    p.add_argument("--out", default=None, help="study folder (default reports/study)")
+    p.add_argument("--resume", action="store_true", help="continue / rebuild an existing study")
+    p.add_argument("--routes", default="town_all", help="route suite (default town_all)")
+    p.add_argument("--seeds", default="0,1,2", help="shipped training seeds (default 0,1,2)")
+    p.add_argument("--limit", type=int, default=None, help="first K routes only (a quick look)")
+    p.add_argument("--w-values", default=",".join(f"{w:g}" for w in W_VALUES))
+    p.add_argument("--gamma-values", default=",".join(f"{g:g}" for g in GAMMA_VALUES))
+    p.add_argument("--data", default=None, help="expert data set for the offline parts "
+                   "(e.g. data/expert); without it they are kept from an earlier run or skipped")
+    p.add_argument("--max-samples", type=int, default=3000,
+                   help="held-out samples per seed for the offline parts")
+    p.add_argument("--workers", type=int, default=None, help="parallel episodes (default: CPUs)")
+    p.add_argument("--executor", default="process", help="process, sequential or ray")
+    p.add_argument("--media", action="store_true", help="videos / plots of failed routes")
+    p.add_argument("--no-progress", action="store_true")
+    return p
+
+
+def _floats(text: str, flag: str) -> tuple[float, ...]:
+    try:
+        values = tuple(sorted({float(v) for v in text.split(",") if v.strip()}))
+    except ValueError:
+        raise LcsError(f"expected comma-separated numbers for {flag}, got '{text}'") from None
+    if not values:
+        raise LcsError(f"expected at least one value for {flag}, got none")
+    return values
+
+
+def _seeds(text: str) -> tuple[int, ...]:
+    try:
+        return tuple(int(s) for s in text.split(",") if s.strip())
+    except ValueError:
+        raise LcsError(f"expected comma-separated integers for --seeds, got '{text}'") from None
+
+
+def shipped_checkpoints(seeds: tuple[int, ...]) -> list[tuple[int, Path, Path, str]]:
+    """(seed, checkpoint, table, checkpoint sha256) of the requested shipped seeds."""
+    from lcs_sumo.policy.data import sha256_file
+    from lcs_sumo.policy.shipped import default_checkpoints
+
+    shipped = {int(s): (Path(c), Path(t)) for s, c, t in default_checkpoints()}
+    unknown = [s for s in seeds if s not in shipped]
+    if unknown:
+        raise CheckpointError(f"expected seeds among {sorted(shipped)}, got {unknown}")
+    out = []
+    for s in seeds:
+        ckpt, table = shipped[s]
+        if not ckpt.is_file():
+            raise CheckpointError(f"expected a checkpoint file, got missing '{ckpt}'")
+        out.append((s, ckpt, table, sha256_file(ckpt)))
+    return out
+
+
+def check_study_dir(out: Path, resume: bool, identity: dict[str, Any]) -> None:
+    """A study folder holds one design on one set of checkpoints."""
+    meta = out / "study.json"
+    if not meta.is_file():
+        return
+    if not resume:
+        raise LcsError(f"{out} already holds a study; pass --resume to continue it or choose "
+                       f"another --out")
+    try:
+        old = json.loads(meta.read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise LcsError(f"{meta}: cannot read it ({exc})") from None
+    for key in ("design", "checkpoints"):
+        if old.get(key) != identity[key]:
+            raise LcsError(f"{out} was made with other {key} ({old.get(key)}); use a new --out")
+
+
+def _cached(path: Path, fingerprint: dict[str, Any]) -> dict[str, Any] | None:
+    if not path.is_file():
+        return None
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError):
+        return None
+    return data if data.get("fingerprint") == fingerprint else None
+
+
+def _write_json(path: Path, data: Any) -> None:
+    from lcs_sumo.evaluate.store import atomic_write_json
+
+    atomic_write_json(path, data)
+
+
+def offline_part(args: argparse.Namespace, ckpts: list, design: Any, out: Path
+                 ) -> dict[str, Any] | None:
+    """offline.json: computed with --data, else kept from an earlier run on these weights."""
+    shas = [c[3] for c in ckpts]
+    cache = out / "offline.json"
+    old = None
+    if cache.is_file():
+        try:
+            old = json.loads(cache.read_text())
+        except (OSError, json.JSONDecodeError):
+            old = None
+    if args.data is None:
+        if old and old.get("fingerprint", {}).get("checkpoints") == shas:
+            return old
+        print("study: no --data and no offline results for these checkpoints: Table II, the "
+              "command gap, the steering scale and Fig. 3 are skipped", file=sys.stderr)
+        return None
+    import numpy as np
+    import torch
+
+    from lcs_sumo.policy.centroid_table import CentroidTable
+    from lcs_sumo.policy.checkpoint import load_checkpoint
+    from lcs_sumo.policy.data import load_expert_data
+    from lcs_sumo.study import offline
+
+    data = load_expert_data(args.data)
+    fingerprint = {"checkpoints": shas, "data_sha256": data.sha256,
+                   "max_samples": args.max_samples}
+    if old and old.get("fingerprint") == fingerprint:
+        return old
+    torch.set_num_threads(2)
+    seeds, per_seed_ol = [], []
+    for seed, ckpt_path, table_path, _ in ckpts:
+        ck = load_checkpoint(ckpt_path)
+        table = CentroidTable.load(table_path, expected_ckpt_hash=ck.sha256)
+        idx = offline.held_out(data, ck, args.max_samples)
+        if len(idx) == 0:
+            raise LcsError(f"{args.data}: no held-out samples of {ckpt_path}'s validation routes")
+        passes = offline.paired_passes(ck.model, data, idx)
+        entry: dict[str, Any] = {
+            "seed": seed, "samples": int(len(idx)),
+            "gap": offline.command_gap(passes, data, idx),
+            "scale": offline.steering_scale(passes, table, data, idx, design.gamma_values,
+                                            design.w_values)}
+        if seed == ckpts[0][0]:
+            entry["latents"] = offline.latent_figure(
+                passes["zc"], data.command[idx], out / "figures" / f"latents_seed{seed}.png")
+        ol = offline.openloop_rows(ck.model, table, data, idx)
+        per_seed_ol.append(ol)
+        entry["openloop"] = {s: {k: v for k, v in m.items() if k != "per_sample_l2_avg"}
+                             for s, m in ol.items()}
+        seeds.append(entry)
+        print(f"study: offline seed {seed} done ({len(idx)} samples)", file=sys.stderr)
+    result = {"fingerprint": fingerprint, "seeds": seeds,
+              "openloop": offline.summarize_openloop(per_seed_ol),
+              "definitions": "lcs_sumo/study/offline.py"}
+    result = json.loads(json.dumps(result, default=lambda o: np.asarray(o).tolist()))
+    _write_json(cache, result)
+    return result
+
+
+def latency_part(ckpts: list, out: Path) -> dict[str, Any]:
+    """latency.json: per seed on the default runtime; kept while the checkpoints are."""
+    import platform
+
+    shas = [c[3] for c in ckpts]
+    cached = _cached(out / "latency.json", {"checkpoints": shas})
+    if cached is not None:
+        return cached
+    from lcs_sumo.policy.centroid_table import CentroidTable
+    from lcs_sumo.policy.checkpoint import load_checkpoint
+    from lcs_sumo.study import offline
+
+    seeds = []
+    for seed, ckpt_path, table_path, _ in ckpts:
+        ck = load_checkpoint(ckpt_path)
+        table = CentroidTable.load(table_path, expected_ckpt_hash=ck.sha256)
+        seeds.append({"seed": seed, **offline.latency(ck, table)})
+    result = {"fingerprint": {"checkpoints": shas}, "backend": seeds[0]["backend"],
+              "machine": f"{platform.machine()}, {__import__('os').cpu_count()} CPUs",
+              "threads": 1, "seeds": seeds}
+    _write_json(out / "latency.json", result)
+    return result
+
+
+def offline_markdown(offline: dict[str, Any] | None, latency: dict[str, Any]) -> str:
+    """Table II, the gap, the scale and latency as markdown."""
+    from lcs_sumo.study.closed_loop import _fmt
+
+    lines = ["## Latency (per decision, model only)", "",
+             f"{latency['backend']}, {latency['machine']}, {latency['threads']} thread.", "",
+             "| seed | none [ms] | cfg_action | cfg_latent | lcs | lcs/none | lcs/cfg_action |",
+             "|---|---|---|---|---|---|---|"]
+    for s in latency["seeds"]:
+        ms, r = s["latency_ms"], s["ratios"]
+        lines.append(f"| {s['seed']} | {_fmt(ms['none'], 3)} | {_fmt(ms['cfg_action'], 3)} | "
+                     f"{_fmt(ms['cfg_latent'], 3)} | {_fmt(ms['lcs'], 3)} | "
+                     f"{_fmt(r.get('lcs/none'), 3)} | {_fmt(r.get('lcs/cfg_action'), 3)} |")
+    if not offline:
+        return "\n".join(lines + ["", "(No offline measurements: run with --data.)"]) + "\n"
+    lines += ["", "## Table II: open loop (held-out samples, mean ± std over seeds)", "",
+              "Horizon 2.5 s: the speed waypoints end there, so the paper's 3 s column is "
+              "2.5 s here.", "",
+              "| setting | L2 1 s [m] | L2 2 s | L2 2.5 s | L2 avg | collision rate |",
+              "|---|---|---|---|---|---|"]
+    for s, r in offline["openloop"]["rows"].items():
+        lines.append(f"| {s} | " + " | ".join(
+            f"{_fmt(r[c][0], 3)} ± {_fmt(r[c][1], 3)}"
+            for c in ("l2_1s", "l2_2s", "l2_2.5s", "l2_avg", "collision_rate")) + " |")
+    d = offline["openloop"]["lcs_vs_none_l2_avg"]
+    lines += ["", f"lcs - none, average L2: {_fmt(d['diff'], 4)} m, 95% CI "
+              f"[{_fmt(d['ci95'][0], 4)}, {_fmt(d['ci95'][1], 4)}] over {d['n_samples']} "
+              f"samples.", "", "## Command-following gap at decision events", "",
+              "| seed | command | events | sensitivity [m] | expert separation [m] | ratio | "
+              "ignored [%] | mean bias [m] |", "|---" * 8 + "|"]
+    for s in offline["seeds"]:
+        for c, v in s["gap"]["by_command"].items():
+            lines.append(f"| {s['seed']} | {c} | {v['events']} | {_fmt(v['sensitivity_m'])} | "
+                         f"{_fmt(v['expert_separation_m'])} | {_fmt(v['ratio'])} | "
+                         f"{_fmt(100 * v['ignored_share'], 1)} | {_fmt(v['mean_bias_m'])} |")
+    lines += ["", "## Steering scale (medians over held-out samples)", "",
+              "| seed | gamma | LCS shift / abs(z) (all) | (decision) |", "|---|---|---|---|"]
+    for s in offline["seeds"]:
+        sc = s["scale"]
+        for g, v in sc.get("lcs_shift_over_z_all", {}).items():
+            dec = sc.get("lcs_shift_over_z_decision", {}).get(g)
+            lines.append(f"| {s['seed']} | {g} | {_fmt(v, 3)} | {_fmt(dec, 3)} |")
+    lines += ["", "| seed | w | latent CFG shift / abs(z) | action CFG shift [m] |",
+              "|---|---|---|---|"]
+    for s in offline["seeds"]:
+        sc = s["scale"]
+        for w, v in sc["cfg_latent_shift_over_z"].items():
+            lines.append(f"| {s['seed']} | {w} | {_fmt(v, 3)} | "
+                         f"{_fmt(sc['cfg_action_shift_m'][w], 3)} |")
+    return "\n".join(lines) + "\n"
+
+
+def design_command(args: argparse.Namespace) -> str:
+    """The study's command line with its design options only (no folder, no --resume), so
+    the files it writes are the same on every machine and every resume."""
+    defaults = build_parser().parse_args([])
+    parts = ["python -m lcs_sumo.study"]
+    for flag in ("routes", "seeds", "limit", "w_values", "gamma_values", "max_samples"):
+        value = getattr(args, flag)
+        if value != getattr(defaults, flag):
+            parts.append(f"--{flag.replace('_', '-')} {value}")
+    return " ".join(parts)
+
+
+def main(argv: list[str] | None = None) -> int:
+    from lcs_sumo.paths import reports_dir, repo_relative_paths
+    from lcs_sumo.study.claims import build_claims, claims_markdown
+    from lcs_sumo.study.closed_loop import (closed_loop_tables, plot_sweeps, run_settings,
+                                            tables_markdown)
+    from lcs_sumo.study.design import StudyDesign
+
+    args = build_parser().parse_args(argv)
+    if args.limit is not None and args.limit < 1:
+        raise LcsError(f"expected --limit >= 1, got {args.limit}")
+    if args.max_samples < 1:
+        raise LcsError(f"expected --max-samples >= 1, got {args.max_samples}")
+    design = StudyDesign(suite=args.routes, seeds=_seeds(args.seeds),
+                         w_values=_floats(args.w_values, "--w-values"),
+                         gamma_values=_floats(args.gamma_values, "--gamma-values"),
+                         limit=args.limit)
+    out = Path(args.out) if args.out else reports_dir() / "study"
+    ckpts = shipped_checkpoints(design.seeds)
+    identity = {"design": design.describe(),
+                "checkpoints": {str(s): sha for s, _, _, sha in ckpts}}
+    check_study_dir(out, args.resume, identity)
+    out.mkdir(parents=True, exist_ok=True)
+    _write_json(out / "study.json", {**identity, "complete": False})
+    rows, tasks, interrupted = run_settings(design, out, args.workers, args.executor,
+                                            args.media, not args.no_progress)
+    if interrupted:
+        print("study: interrupted; finished tasks are in the ledger, rerun with --resume",
+              file=sys.stderr)
+        return 130
+    tables = closed_loop_tables(rows, design)
+    plot_sweeps(tables["sweeps"], out / "figures" / "sweeps.png")
+    offline = offline_part(args, ckpts, design, out)
+    latency = latency_part(ckpts, out)
+    claims = build_claims(tables, offline, latency)
+    n_done = int(rows["task_id"].nunique())
+    header = (f"# Claims of the paper, checked\n\nSuite `{design.suite}`"
+              f"{'' if design.limit is None else f' (first {design.limit} routes)'}, shipped "
+              f"seeds {', '.join(map(str, design.seeds))}, {n_done} of {len(tasks)} closed-loop "
+              f"tasks; rules in lcs_sumo/study/claims.py. Command: `{design_command(args)}`.")
+    from lcs_sumo.evaluate.store import atomic_write_text
+
+    atomic_write_text(out / "tables.md", "# Study tables\n\n" + tables_markdown(tables) + "\n"
+                      + offline_markdown(offline, latency))
+    atomic_write_text(out / "CLAIMS.md", claims_markdown(claims, header))
+    _write_json(out / "claims.json", claims)
+    _write_json(out / "study.json", repo_relative_paths({
+        **identity, "complete": n_done == len(tasks), "tasks": len(tasks), "tasks_done": n_done,
+        "tables": tables, "written": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}))
+    print(claims_markdown(claims, header))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main_guard(main))

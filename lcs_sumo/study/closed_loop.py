@@ -1,0 +1,326 @@
+"""The study's closed-loop part: one run folder for every setting, a committed ledger, tables.
+
+Every (route, setting, seed) task runs through the ordinary runner into ``OUT/runs`` (its
+records, traces and logs stay local: 20 KB a record, 13 000 tasks). What is committed is the
+ledger ``OUT/results.csv``: one row per finished task, the same columns as a run's
+results.csv. On ``--resume`` a task with a ledger row or a valid record is not run again, so
+a clean clone with the committed ledger rebuilds every table without a simulator.
+
+Statistics: per setting, mean +- std over training seeds of the seed means (as the paper
+reports), and 95% bootstrap intervals over routes (each route's mean over seeds) and over
+route x seed episodes. Paired differences resample routes (or episodes) jointly.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from lcs_sumo.core.commands import COMMANDS
+from lcs_sumo.evaluate.store import atomic_write
+from lcs_sumo.metrics import stats
+from lcs_sumo.study.design import StudyDesign, study_specs
+
+EXPERT = "expert"
+LEDGER = "results.csv"
+
+
+def setting_of(task: Any) -> str:
+    """A task's setting text: the steering spec (``lcs:gamma=0.1``) or ``expert``."""
+    from lcs_sumo.steering.spec import SteeringSpec
+
+    if task.policy.name != "default":
+        return task.policy.name
+    return str(SteeringSpec(task.variant, tuple(task.params)))
+
+
+def run_arguments(design: StudyDesign, out: Path, workers: int | None, executor: str,
+                  media: bool, progress: bool) -> argparse.Namespace:
+    """The run command line the study's tasks are planned with."""
+    from lcs_sumo.run import build_parser
+
+    argv = ["--routes", design.suite, "--seeds", ",".join(str(s) for s in design.seeds),
+            "--out", str(out / "runs"), "--resume", "--no-report", "--executor", executor,
+            "--decision-every", str(design.decision_every)]
+    argv += [] if workers is None else ["--workers", str(workers)]
+    argv += [] if design.limit is None else ["--limit", str(design.limit)]
+    argv += [] if media else ["--no-media"]
+    argv += [] if progress else ["--no-progress"]
+    return build_parser().parse_args(argv)
+
+
+def read_ledger(path: Path) -> pd.DataFrame:
+    """The committed rows (empty frame when there is none)."""
+    if not path.is_file():
+        return pd.DataFrame(columns=["task_id"])
+    return pd.read_csv(path, low_memory=False)
+
+
+def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
+                 executor: str = "process", media: bool = False, progress: bool = True
+                 ) -> tuple[pd.DataFrame, list[Any], bool]:
+    """Run what the ledger and the records lack; (rows with a ``setting`` column, tasks,
+    interrupted). The ledger is rewritten with every row there is, also when interrupted."""
+    from lcs_sumo.evaluate.runner import results_frame, run_tasks
+    from lcs_sumo.evaluate.store import RecordStore
+    from lcs_sumo.run import plan
+    from lcs_sumo.steering.registry import SteeringRegistry
+
+    registry = SteeringRegistry()
+    specs = study_specs(design, registry)
+    args = run_arguments(design, out, workers, executor, media, progress)
+    config = plan(args, specs, registry, out, {"study": design.describe()}, "default,expert")
+    tasks = config.tasks
+    ledger = read_ledger(out / LEDGER)
+    known = set(ledger["task_id"].astype(str))
+    store = RecordStore(out / "runs")
+    recorded = store.valid_ids()
+    missing = [t for t in tasks if t.task_id not in known and t.task_id not in recorded]
+    interrupted = False
+    if missing:
+        print(f"study: {len(tasks)} tasks, {len(tasks) - len(missing)} done, "
+              f"{len(missing)} to run", file=sys.stderr)
+        outcome = run_tasks(dataclasses.replace(config, tasks=missing, resume=True,
+                                                report=False))
+        interrupted = outcome.interrupted
+    fresh = results_frame(store, [t for t in tasks if t.task_id not in known])
+    ids = {t.task_id for t in tasks}
+    kept = ledger[ledger["task_id"].astype(str).isin(ids)]
+    rows = pd.concat([kept, fresh], ignore_index=True) if len(fresh) else kept.copy()
+    rows = rows.drop_duplicates("task_id", keep="last").sort_values("task_id", kind="stable")
+    rows = rows.reset_index(drop=True)
+    atomic_write(out / LEDGER, lambda f: f.write(rows.to_csv(index=False).encode()))
+    by_id = {t.task_id: setting_of(t) for t in tasks}
+    rows["setting"] = rows["task_id"].astype(str).map(by_id)
+    return rows, tasks, interrupted
+
+
+# -- statistics ---------------------------------------------------------------------------------
+def _episodes(frame: pd.DataFrame, setting: str) -> pd.DataFrame:
+    return frame[frame["setting"] == setting]
+
+
+def _bool(col: pd.Series) -> np.ndarray:
+    return col.astype(str).str.lower().isin(("true", "1", "1.0")).to_numpy(float)
+
+
+def _ratio_ci(ok: np.ndarray, n: np.ndarray) -> list[float]:
+    """Bootstrap CI of sum(ok) / sum(n) resampling routes (deterministic)."""
+    if n.sum() == 0:
+        return [float("nan"), float("nan")]
+    rng = np.random.default_rng(stats.BOOTSTRAP_SEED)
+    idx = rng.integers(0, len(n), size=(stats.N_RESAMPLES, len(n)))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        r = ok[idx].sum(axis=1) / n[idx].sum(axis=1) * 100.0
+    lo, hi = np.nanquantile(r, [0.025, 0.975])
+    return [float(lo), float(hi)]
+
+
+def episode_values(frame: pd.DataFrame) -> pd.DataFrame:
+    """Per-episode ds, sr [0/100], efficiency, comfort [%], event counts."""
+    f = pd.DataFrame({"route_id": frame["route_id"].astype(str),
+                      "seed": frame["seed"].astype(int),
+                      "ds": pd.to_numeric(frame["ds"], errors="coerce").fillna(0.0),
+                      "sr": _bool(frame["success"]) * 100.0,
+                      "efficiency": pd.to_numeric(frame.get("efficiency"), errors="coerce"),
+                      "comfort": pd.to_numeric(frame.get("comfort"), errors="coerce") * 100.0})
+    for c in COMMANDS:
+        for k in ("n", "ok"):
+            col = f"ev_{c.name}_{k}"
+            f[col] = pd.to_numeric(frame[col], errors="coerce").fillna(0.0) if col in frame else 0.0
+    f["ev_n"] = f[[f"ev_{c.name}_n" for c in COMMANDS]].sum(axis=1)
+    f["ev_ok"] = f[[f"ev_{c.name}_ok" for c in COMMANDS]].sum(axis=1)
+    return f.reset_index(drop=True)
+
+
+def setting_stats(frame: pd.DataFrame, setting: str) -> dict[str, Any]:
+    """The study's numbers for one setting (module docstring)."""
+    ep = episode_values(_episodes(frame, setting))
+    out: dict[str, Any] = {"setting": setting, "episodes": int(len(ep)),
+                           "n_routes": int(ep["route_id"].nunique()),
+                           "n_seeds": int(ep["seed"].nunique())}
+    if ep.empty:
+        return out
+    seeds = ep.groupby("seed")
+    for m in ("ds", "sr", "efficiency", "comfort"):
+        out[m], out[f"{m}_std"] = stats.mean_std(seeds[m].mean())
+        per_route = ep.groupby("route_id")[m].mean().dropna().to_numpy()
+        out[f"{m}_ci_routes"] = list(stats.bootstrap_ci(per_route))
+        out[f"{m}_ci_episodes"] = list(stats.bootstrap_ci(ep[m].dropna().to_numpy()))
+    adh = seeds["ev_ok"].sum() / seeds["ev_n"].sum().replace(0, np.nan) * 100.0
+    out["adherence"], out["adherence_std"] = stats.mean_std(adh)
+    routes = ep.groupby("route_id")[["ev_ok", "ev_n"]].sum()
+    out["adherence_ci_routes"] = _ratio_ci(routes["ev_ok"].to_numpy(), routes["ev_n"].to_numpy())
+    per_cmd = {}
+    for c in COMMANDS:
+        n = float(ep[f"ev_{c.name}_n"].sum())
+        per_cmd[c.name] = float(ep[f"ev_{c.name}_ok"].sum()) / n * 100.0 if n else None
+    out["adherence_by_command"] = per_cmd
+    return out
+
+
+def paired(frame: pd.DataFrame, a: str, b: str, metric: str) -> dict[str, Any]:
+    """mean(a - b) of ``metric`` (ds, sr, adherence) on shared routes, with bootstrap CIs
+    over routes and over route x seed episodes."""
+    ea, eb = episode_values(_episodes(frame, a)), episode_values(_episodes(frame, b))
+    key = ["route_id", "seed"]
+    if metric == "adherence":
+        ra = ea.groupby("route_id")[["ev_ok", "ev_n"]].sum()
+        rb = eb.groupby("route_id")[["ev_ok", "ev_n"]].sum()
+        shared = ra.index.intersection(rb.index)
+        ra, rb = ra.loc[shared], rb.loc[shared]
+        keep = (ra["ev_n"] > 0) & (rb["ev_n"] > 0)
+        da = (ra["ev_ok"] / ra["ev_n"].where(keep))[keep] * 100.0
+        db = (rb["ev_ok"] / rb["ev_n"].where(keep))[keep] * 100.0
+        d = stats.paired_difference(da.to_numpy(), db.to_numpy())
+        return {"a": a, "b": b, "metric": metric, "diff": d["diff"],
+                "ci95": [d["ci_lo"], d["ci_hi"]], "n_routes": d["n_routes"]}
+    ma = ea.groupby("route_id")[metric].mean()
+    mb = eb.groupby("route_id")[metric].mean()
+    shared = ma.index.intersection(mb.index)
+    d = stats.paired_difference(ma[shared].to_numpy(), mb[shared].to_numpy())
+    both = ea.merge(eb, on=key, suffixes=("_a", "_b"))
+    e = stats.paired_difference(both[f"{metric}_a"].to_numpy(), both[f"{metric}_b"].to_numpy())
+    return {"a": a, "b": b, "metric": metric, "diff": d["diff"],
+            "ci95": [d["ci_lo"], d["ci_hi"]], "ci95_episodes": [e["ci_lo"], e["ci_hi"]],
+            "n_routes": d["n_routes"], "n_episodes": e["n_routes"]}
+
+
+# -- the paper's closed-loop tables -------------------------------------------------------------
+def spec_text(name: str, **params: Any) -> str:
+    """The setting text of a built-in spec, e.g. spec_text('lcs', gamma=0.1)."""
+    from lcs_sumo.steering.registry import SteeringRegistry
+    from lcs_sumo.steering.spec import build_spec
+
+    return str(build_spec(SteeringRegistry(), name, params, tuple(params)))
+
+
+def table1_settings() -> list[tuple[str, str]]:
+    """(row label, setting) of Table I, the expert last."""
+    from lcs_sumo.study.design import DECISION_ROW, TABLE1
+
+    rows = [(name, spec_text(name, **params)) for name, params in TABLE1]
+    rows.append(("lcs (decision centroids)", spec_text(DECISION_ROW[0], **DECISION_ROW[1])))
+    return rows + [("Expert (privileged)", EXPERT)]
+
+
+def sweep_settings(design: StudyDesign) -> list[tuple[str, str, float, str]]:
+    """(variant, parameter, value, setting) of the Fig. 2 / Fig. 4 sweeps."""
+    out = [(v, "w", w, spec_text(v, w=w)) for v in ("cfg_action", "cfg_latent")
+           for w in design.w_values]
+    return out + [("lcs", "gamma", g, spec_text("lcs", gamma=g)) for g in design.gamma_values]
+
+
+def closed_loop_tables(frame: pd.DataFrame, design: StudyDesign) -> dict[str, Any]:
+    """Table I, the sweeps, Table III and the paired comparisons the claims read."""
+    table1 = [{"row": label, **setting_stats(frame, s)} for label, s in table1_settings()]
+    sweeps = [{"variant": v, "param": p, "value": x, **setting_stats(frame, s)}
+              for v, p, x, s in sweep_settings(design)]
+    table3 = []
+    for g in design.base_gammas:
+        cond, uncond = spec_text("lcs", gamma=g), spec_text("lcs_uncond", gamma=g)
+        table3.append({"gamma": g, "cond": setting_stats(frame, cond),
+                       "uncond": setting_stats(frame, uncond),
+                       "ds_diff": paired(frame, cond, uncond, "ds"),
+                       "sr_diff": paired(frame, cond, uncond, "sr")})
+    none, lcs = spec_text("none"), spec_text("lcs", gamma=0.1)
+    cfg_a, cfg_l = spec_text("cfg_action", w=3.0), spec_text("cfg_latent", w=3.0)
+    comparisons = {
+        "lcs_vs_none_ds": paired(frame, lcs, none, "ds"),
+        "lcs_vs_none_sr": paired(frame, lcs, none, "sr"),
+        "cfg_action_vs_none_ds": paired(frame, cfg_a, none, "ds"),
+        "cfg_latent_vs_none_ds": paired(frame, cfg_l, none, "ds"),
+        "lcs_vs_cfg_action_adherence": paired(frame, lcs, cfg_a, "adherence"),
+        "lcs_vs_cfg_latent_adherence": paired(frame, lcs, cfg_l, "adherence"),
+        "lcs_vs_none_adherence": paired(frame, lcs, none, "adherence"),
+    }
+    return {"table1": table1, "sweeps": sweeps, "table3": table3, "comparisons": comparisons}
+
+
+def _fmt(v: Any, digits: int = 2) -> str:
+    return "-" if v is None or (isinstance(v, float) and not np.isfinite(v)) else f"{v:.{digits}f}"
+
+
+def _pm(s: dict, m: str) -> str:
+    return f"{_fmt(s.get(m))} ± {_fmt(s.get(m + '_std'))}"
+
+
+def _ci(ci: Any) -> str:
+    return "-" if not ci else f"[{_fmt(ci[0])}, {_fmt(ci[1])}]"
+
+
+def tables_markdown(tables: dict[str, Any]) -> str:
+    """Table I, Table III and the sweep table as markdown."""
+    lines = ["## Table I: closed loop", "",
+             "Mean ± std over training seeds; 95% bootstrap CI of DS over routes and over "
+             "route x seed episodes.", "",
+             "| setting | DS | DS CI routes | DS CI episodes | SR [%] | Efficiency | "
+             "Comfortness [%] | adherence [%] | episodes |", "|---" * 9 + "|"]
+    for r in tables["table1"]:
+        lines.append(f"| {r['row']} | {_pm(r, 'ds')} | {_ci(r.get('ds_ci_routes'))} | "
+                     f"{_ci(r.get('ds_ci_episodes'))} | {_pm(r, 'sr')} | "
+                     f"{_pm(r, 'efficiency')} | {_pm(r, 'comfort')} | {_pm(r, 'adherence')} | "
+                     f"{r['episodes']} |")
+    cmds = [c.name for c in COMMANDS]
+    lines += ["", "### Adherence by command [%]", "", "| setting | " + " | ".join(cmds) + " |",
+              "|---" * (len(cmds) + 1) + "|"]
+    for r in tables["table1"]:
+        by = r.get("adherence_by_command") or {}
+        lines.append(f"| {r['row']} | " + " | ".join(_fmt(by.get(c), 1) for c in cmds) + " |")
+    lines += ["", "## Table III: steering base", "",
+              "| gamma | base | DS | SR [%] | DS diff cond - uncond (CI routes) |",
+              "|---|---|---|---|---|"]
+    for r in tables["table3"]:
+        d = r["ds_diff"]
+        lines.append(f"| {r['gamma']:g} | z_uncond + gamma delta | {_pm(r['uncond'], 'ds')} | "
+                     f"{_pm(r['uncond'], 'sr')} | |")
+        lines.append(f"| {r['gamma']:g} | z_cond + gamma delta (LCS) | {_pm(r['cond'], 'ds')} | "
+                     f"{_pm(r['cond'], 'sr')} | {_fmt(d.get('diff'))} {_ci(d.get('ci95'))} |")
+    lines += ["", "## Sweeps (Fig. 2 and Fig. 4)", "",
+              "| variant | param | value | DS | DS CI routes | SR [%] | SR CI routes | "
+              "adherence [%] |", "|---" * 8 + "|"]
+    for r in tables["sweeps"]:
+        lines.append(f"| {r['variant']} | {r['param']} | {r['value']:g} | {_pm(r, 'ds')} | "
+                     f"{_ci(r.get('ds_ci_routes'))} | {_pm(r, 'sr')} | "
+                     f"{_ci(r.get('sr_ci_routes'))} | {_pm(r, 'adherence')} |")
+    return "\n".join(lines) + "\n"
+
+
+def plot_sweeps(sweeps: list[dict[str, Any]], path: Path) -> Path:
+    """DS and SR against w (both CFG variants) and gamma (lcs), 95% CI bands over routes."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7))
+    for col, param in enumerate(("w", "gamma")):
+        for row, metric in enumerate(("ds", "sr")):
+            ax = axes[row][col]
+            for variant in sorted({r["variant"] for r in sweeps if r["param"] == param}):
+                pts = [r for r in sweeps if r["param"] == param and r["variant"] == variant
+                       and r.get(metric) is not None]
+                if not pts:
+                    continue
+                x = [p["value"] for p in pts]
+                y = [p[metric] for p in pts]
+                lo = [p[f"{metric}_ci_routes"][0] for p in pts]
+                hi = [p[f"{metric}_ci_routes"][1] for p in pts]
+                ax.plot(x, y, marker="o", label=variant)
+                ax.fill_between(x, lo, hi, alpha=0.2)
+            ax.set_xlabel(param)
+            ax.set_ylabel("Driving Score" if metric == "ds" else "Success Rate [%]")
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=8)
+    fig.suptitle("Steering strength sweeps (95% CI over routes)")
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

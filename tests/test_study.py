@@ -1,0 +1,212 @@
+"""The study command: its design, statistics, verdict rules, offline measures on a real
+(small) trained model, decision-window centroids, and a real closed-loop study on one smoke
+route that a resume rebuilds without running anything."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import torch
+
+from lcs_sumo.core.commands import Command
+from lcs_sumo.core.errors import CheckpointError, SteeringError
+from lcs_sumo.steering.registry import SteeringRegistry
+from lcs_sumo.study import claims as C
+from lcs_sumo.study.closed_loop import paired, setting_stats
+from lcs_sumo.study.design import StudyDesign, study_specs
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def test_design_has_every_setting_once_with_the_off_points():
+    specs = [str(s) for s in study_specs(StudyDesign(), SteeringRegistry())]
+    assert len(specs) == len(set(specs)) == 20
+    for must in ("none", "cfg_action:w=1", "cfg_latent:w=5", "lcs:gamma=0", "lcs:gamma=0.3",
+                 "lcs_uncond:gamma=0.1", "lcs_uncond:gamma=0.3",
+                 "lcs:centroids=decision,gamma=0.1"):
+        assert must in specs
+    # cfg_action at w = 3 is in Table I and the w sweep, and runs once
+    assert specs.count("cfg_action:w=3") == 1
+
+
+def _frame(setting: str, ds: list[list[float]], ok: list[list[int]] | None = None):
+    rows = []
+    for seed, per_route in enumerate(ds):
+        for r, v in enumerate(per_route):
+            row = {"task_id": f"{setting}_{r}_{seed}", "setting": setting, "route_id": f"r{r}",
+                   "seed": seed, "ds": v, "success": v == 100, "efficiency": 100.0,
+                   "comfort": 0.5}
+            if ok is not None:
+                row.update({"ev_LEFT_n": 1, "ev_LEFT_ok": ok[seed][r]})
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def test_setting_stats_and_paired_differences():
+    a = _frame("a", [[100, 80, 60, 100], [100, 70, 60, 90]], ok=[[1, 1, 0, 1], [1, 0, 0, 1]])
+    b = _frame("b", [[50, 40, 30, 60], [60, 50, 20, 40]], ok=[[0, 0, 0, 1], [0, 0, 0, 0]])
+    f = pd.concat([a, b], ignore_index=True)
+    s = setting_stats(f, "a")
+    assert s["episodes"] == 8 and s["n_routes"] == 4 and s["n_seeds"] == 2
+    assert s["ds"] == pytest.approx(np.mean([85.0, 80.0]))
+    assert s["ds_std"] == pytest.approx(np.std([85.0, 80.0], ddof=1))
+    assert s["sr"] == pytest.approx(np.mean([50.0, 25.0]))
+    assert s["adherence"] == pytest.approx(np.mean([75.0, 50.0]))
+    assert s["adherence_by_command"]["LEFT"] == pytest.approx(62.5)
+    lo, hi = s["ds_ci_routes"]
+    assert lo <= s["ds"] <= hi
+    d = paired(f, "a", "b", "ds")
+    assert d["diff"] == pytest.approx(np.mean([85 - 50, 80 - 40, 60 - 25, 95 - 50]))
+    assert d["ci95"][0] > 0 and d["n_routes"] == 4 and d["n_episodes"] == 8
+    assert C.diff_verdict(d["ci95"]) == "reproduced"
+    assert C.diff_verdict(paired(f, "b", "a", "ds")["ci95"]) == "opposite"
+    adh = paired(f, "a", "b", "adherence")
+    assert adh["diff"] > 0 and adh["n_routes"] == 4
+
+
+def test_verdict_rules():
+    assert C.diff_verdict([-1.0, 2.0]) == "not reproduced"
+    assert C.diff_verdict([0.5, 2.0]) == "reproduced"
+    assert C.diff_verdict([-0.2, -0.1], higher_is_better=False) == "reproduced"
+    assert C.diff_verdict([0.1, 0.2], higher_is_better=False) == "opposite"
+    assert C.diff_verdict(None) == "not measured"
+    row = lambda v, ds: {"value": v, "ds": ds, "ds_ci_routes": [ds - 1, ds + 1]}  # noqa: E731
+    peak = [row(1, 70), row(2, 75), row(3, 80), row(5, 72)]
+    assert C._sweep_claim("c", "p", peak, 3.0, 1.0, "")["verdict"] == "reproduced"
+    falling = [row(1, 80), row(2, 75), row(3, 70), row(5, 60)]
+    got = C._sweep_claim("c", "p", falling, 3.0, 1.0, "ctx")
+    assert got["verdict"] == "opposite" and "ctx" in got["reason"]
+    other = [row(1, 70), row(2, 80), row(3, 75), row(5, 60)]
+    assert C._sweep_claim("c", "p", other, 3.0, 1.0, "")["verdict"] == "not reproduced"
+
+
+def test_claims_without_inputs_are_not_measured_with_every_field():
+    claims = C.build_claims(None, None, None)
+    assert len(claims) >= 10
+    for c in claims:
+        assert set(c) == {"claim", "paper", "ours", "ci95", "verdict", "reason"}
+        assert c["verdict"] in C.VERDICTS
+    assert {c["verdict"] for c in claims} == {"not measured"}
+
+
+@pytest.fixture(scope="module")
+def small_model(tmp_path_factory):
+    """A real (tiny) navigation model trained on the synthetic data set, with its table."""
+    from lcs_sumo.centroids import main as centroids_main
+    from lcs_sumo.policy.synthetic import write_synthetic_dataset
+    from lcs_sumo.train import main as train_main
+
+    tmp = tmp_path_factory.mktemp("study_model")
+    data = write_synthetic_dataset(tmp / "d", n_routes=4, samples_per_route=30)
+    ck, tb = tmp / "m" / "model.pt", tmp / "m" / "centroids.pt"
+    assert train_main(["--data", str(data), "--out", str(ck), "--epochs", "2", "--quiet",
+                       "--hidden", "16", "--val-frac", "0.25", "--threads", "1"]) == 0
+    assert centroids_main(["--ckpt", str(ck), "--data", str(data), "--out", str(tb)]) == 0
+    return data, ck, tb
+
+
+def test_decision_centroids_are_their_own_table(small_model, tmp_path):
+    from lcs_sumo.policy.centroid_table import CentroidTable, decision_mask
+
+    _, _, tb = small_model
+    table = CentroidTable.load(tb)
+    assert table.delta_decision is not None
+    # the synthetic data has no distances (60 m): junction commands are never in a window
+    assert table.meta["decision_counts"][int(Command.LEFT)] == 0
+    assert table.meta["decision_counts"][int(Command.CHANGELANELEFT)] > 0
+    assert not torch.allclose(table.shifts("all"), table.shifts("decision"))
+    cmd = torch.tensor([int(Command.LEFT), int(Command.CHANGELANELEFT)])
+    assert torch.equal(table.delta_for(cmd, "decision")[1], table.delta_decision[5])
+    assert decision_mask(np.array([1, 1, 4, 5]), np.array([10.0, 30.0, 60.0, 60.0])).tolist() \
+        == [True, False, True, True]
+    old = CentroidTable(delta=table.delta, mu=table.mu, mu_g=table.mu_g, counts=table.counts,
+                        ckpt_sha256=table.ckpt_sha256)
+    old.save(tmp_path / "old.pt")
+    with pytest.raises(CheckpointError, match="decision-window centroids"):
+        CentroidTable.load(tmp_path / "old.pt").delta_for(cmd, "decision")
+    with pytest.raises(SteeringError, match="expected centroids to be all or decision"):
+        SteeringRegistry().create("lcs", centroids="window")
+
+
+def test_offline_measures_on_a_trained_model(small_model, tmp_path):
+    from lcs_sumo.policy.centroid_table import CentroidTable
+    from lcs_sumo.policy.checkpoint import load_checkpoint
+    from lcs_sumo.policy.data import load_expert_data
+    from lcs_sumo.study import offline
+
+    data_dir, ck_path, tb = small_model
+    data = load_expert_data(data_dir)
+    data.distance = np.where(np.isin(data.command, [1, 2, 3]), 10.0, 60.0).astype(np.float32)
+    ck = load_checkpoint(ck_path)
+    table = CentroidTable.load(tb, expected_ckpt_hash=ck.sha256)
+    idx = offline.held_out(data, ck, 0)
+    assert len(idx) == 30  # one validation route of 30 samples
+    passes = offline.paired_passes(ck.model, data, idx)
+    gap = offline.command_gap(passes, data, idx)
+    assert gap["events"] == int((data.command[idx] != int(Command.LANEFOLLOW)).sum())
+    for v in gap["by_command"].values():
+        assert v["expert_separation_m"] > 0 and 0 <= v["ignored_share"] <= 1
+        assert v["ratio"] == pytest.approx(v["sensitivity_m"] / v["expert_separation_m"])
+    scale = offline.steering_scale(passes, table, data, idx, (0.0, 0.1, 0.2), (1.0, 3.0))
+    assert scale["lcs_shift_over_z_all"]["0"] == 0.0
+    assert scale["lcs_shift_over_z_all"]["0.2"] == pytest.approx(
+        2 * scale["lcs_shift_over_z_all"]["0.1"])
+    assert scale["cfg_latent_shift_over_z"]["1"] == 0.0
+    ol = offline.openloop_rows(ck.model, table, data, idx)
+    assert set(ol) == {"none", "cfg_action:w=3", "cfg_latent:w=3", "lcs:gamma=0.1",
+                       "lcs:centroids=decision,gamma=0.1"}
+    assert ol["none"]["per_sample_l2_avg"].shape == (30,)
+    assert ol["none"]["l2_avg"] == pytest.approx(ol["none"]["per_sample_l2_avg"].mean(), rel=1e-5)
+    summary = offline.summarize_openloop([ol])
+    assert summary["lcs_vs_none_l2_avg"]["n_samples"] == 30
+    fig = offline.latent_figure(passes["zc"], data.command[idx], tmp_path / "lat.png")
+    assert (tmp_path / "lat.png").stat().st_size > 10_000 and fig["samples"] == 30
+    lat = offline.latency(ck, table, n=20)
+    assert set(lat["ratios"]) == {"lcs/none", "cfg_action/none", "cfg_latent/none",
+                                  "lcs/cfg_action"}
+
+
+def _study(out: Path, *extra: str) -> subprocess.CompletedProcess:
+    cmd = [sys.executable, "-m", "lcs_sumo.study", "--routes", "smoke", "--seeds", "0",
+           "--limit", "1", "--w-values", "1,3", "--gamma-values", "0,0.1", "--workers", "2",
+           "--no-progress", "--out", str(out), *extra]
+    return subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=900)
+
+
+def test_study_end_to_end_on_one_smoke_route_and_resume_rebuilds_it(tmp_path):
+    out = tmp_path / "study"
+    first = _study(out)
+    assert first.returncode == 0, first.stderr[-2000:]
+    ledger = pd.read_csv(out / "results.csv")
+    # 11 settings of the shipped seed 0 + the expert, on one route, all through real SUMO
+    assert len(ledger) == 12 and ledger["status"].notna().all()
+    assert not ledger["status"].astype(str).str.startswith("Crashed").any()
+    claims = json.loads((out / "claims.json").read_text())
+    assert all(set(c) == {"claim", "paper", "ours", "ci95", "verdict", "reason"}
+               for c in claims)
+    by_claim = {c["claim"]: c for c in claims}
+    lat = by_claim["LCS costs about half of two-pass CFG"]
+    assert lat["verdict"] in ("reproduced", "not reproduced") and lat["ours"] != "n/a"
+    assert (out / "figures" / "sweeps.png").is_file()
+    tables = (out / "tables.md").read_text()
+    assert "Table I" in tables and "Table III" in tables and "Expert (privileged)" in tables
+    before = {p.name: p.read_bytes() for p in (out / "results.csv", out / "claims.json",
+                                               out / "tables.md", out / "CLAIMS.md")}
+    # the ledger alone (records removed, as on a clean clone) rebuilds every file
+    import shutil
+
+    shutil.rmtree(out / "runs")
+    again = _study(out, "--resume")
+    assert again.returncode == 0, again.stderr[-2000:]
+    assert "to run" not in again.stderr
+    for name, content in before.items():
+        assert (out / name).read_bytes() == content, name
+    refused = _study(out)
+    assert refused.returncode == 2 and "pass --resume" in refused.stderr
+    assert "Traceback" not in refused.stderr
