@@ -259,6 +259,33 @@ def make_policy_tasks(routes: list[Any], variants: list[SteeringSpec],
     return sorted(tasks, key=lambda t: t.task_id)
 
 
+def weight_hashes(policies: list[PolicySpec]) -> dict[str, str]:
+    """sha256 of every checkpoint and centroid table the run reads (path -> hash)."""
+    from lcs_sumo.paths import repo_relative_paths
+    from lcs_sumo.policy.data import sha256_file
+
+    files = sorted({f for s in policies for f in (s.ckpt, s.table) if f and Path(f).is_file()})
+    return {str(repo_relative_paths(f)): sha256_file(f) for f in files}
+
+
+def check_same_weights(out: Path, weights: dict[str, str]) -> None:
+    """A resumed folder's records must come from the same files: a retrained checkpoint (or
+    recomputed table) at the same path would otherwise mix two models in one table."""
+    import json
+
+    meta = out / "run.json"
+    if not meta.is_file():
+        return
+    try:
+        old = json.loads(meta.read_text()).get("weights") or {}
+    except (OSError, ValueError, AttributeError):
+        return  # unreadable metadata: the records themselves are still checked one by one
+    for path, sha in weights.items():
+        if path in old and old[path] != sha:
+            raise LcsError(f"expected {out} to hold results of {path} sha256 {sha[:12]}, got "
+                           f"records made with sha256 {old[path][:12]}; use a new --out")
+
+
 def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
          default_root: Path, extra: dict[str, Any], default_policies: str = "default"):
     """Validate everything the command names; the RunConfig to execute."""
@@ -284,6 +311,8 @@ def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
     check_routes(routes, args.routes)  # bad edges/town: one line now, not Crashed records later
     out = Path(args.out) if args.out else default_root / suite_label(args.routes)
     check_out_dir(out, args.resume)
+    weights = weight_hashes(policies)
+    check_same_weights(out, weights)
     validate_policies(policies, variants, registry, policy_registry)
     tasks = make_policy_tasks(routes, variants, policies, episode, policy_registry)
     return RunConfig(
@@ -294,7 +323,8 @@ def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
         extra={"variants": [[v.name, v.params_dict] for v in variants],
                "steering": [str(v) for v in variants], "policies": [s.name for s in policies],
                "seeds": sorted({s.seed for s in policies if s.name == "default"}),
-               "checkpoints": [dataclasses.asdict(s) for s in policies], "episode": episode,
+               "checkpoints": [dataclasses.asdict(s) for s in policies], "weights": weights,
+               "episode": episode,
                "limit": args.limit, **extra},
     )
 

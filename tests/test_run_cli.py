@@ -125,3 +125,27 @@ def test_spec_carried_through_a_real_smoke_run(tmp_path):
     run = json.loads((out / "run.json").read_text())
     assert sorted(run["steering"]) == [
         "cfg_action:w=2", "lcs:gamma=0.2"]
+
+
+def test_resume_refuses_records_of_another_checkpoint(tmp_path):
+    """A retrained checkpoint at the same path must not mix into the old records."""
+    import shutil
+
+    repo = Path(__file__).resolve().parents[1]
+    ck = tmp_path / "m"
+    ck.mkdir()
+    for name in ("model.pt", "centroids.pt"):
+        shutil.copy(repo / "models" / "default" / "seed0" / name, ck / name)
+    out = tmp_path / "o"
+    args = ("--routes", "smoke", "--limit", "1", "--steering", "none", "--policy", "default",
+            "--ckpt", str(ck / "model.pt"), "--no-media", "--no-report", "--workers", "1",
+            "--no-progress", "--out", str(out))
+    first = _run(*args, cwd=repo)
+    assert first.returncode == 0, first.stderr[-1500:]
+    assert len(list((out / "records").glob("*.json"))) == 1
+    assert _run(*args, "--resume", cwd=repo).returncode == 0  # same files: resumes
+    for name in ("model.pt", "centroids.pt"):  # "retrained": another seed's weights
+        shutil.copy(repo / "models" / "default" / "seed1" / name, ck / name)
+    _one_line_error(_run(*args, "--resume", cwd=repo), "to hold results of", "sha256",
+                    "use a new --out")
+    assert len(list((out / "records").glob("*.json"))) == 1
