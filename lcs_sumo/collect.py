@@ -97,7 +97,8 @@ def _collect_one(job: tuple) -> dict[str, Any]:
                 "dagger": bool(dagger),
                 "arrays": data.arrays, "steps": data.steps, "sim_time_s": data.sim_time_s,
                 "wall_time_s": data.wall_time_s, "perturbations": data.perturbations,
-                "collision": data.collision, "infractions": data.infractions, "error": ""}
+                "collision": data.collision, "infractions": data.infractions,
+                "start": data.start, "error": ""}
     except Exception as exc:  # a crashed route becomes a recorded status, not a dead run
         return {"idx": idx, "route_id": route.route_id, "status": f"Crashed: {exc}",
                 "arrays": None, "steps": 0, "sim_time_s": 0.0, "wall_time_s": 0.0,
@@ -222,7 +223,8 @@ def _store(out: Path, manifest: dict[str, Any], res: dict[str, Any], log) -> Non
         "status": status, "n": int(len(arrays["speed"])) if keep else 0, "kept": keep,
         "steps": res["steps"], "sim_time_s": res["sim_time_s"],
         "wall_time_s": round(res["wall_time_s"], 3), "perturbations": res["perturbations"],
-        "collision": res["collision"], "infractions": res.get("infractions", [])}
+        "collision": res["collision"], "infractions": res.get("infractions", []),
+        **({"start": res["start"]} if res.get("start", "base") != "base" else {})}
     if rid not in manifest["done_routes"]:
         manifest["done_routes"].append(rid)
     write_manifest(out, manifest)
@@ -251,6 +253,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--observation", default="nav", metavar="PRESET",
                     help="BEV channel preset recorded: nav (default), route (the planned "
                          "route drawn, for the ablation only) or v1 (the FiLM model's)")
+    ap.add_argument("--starts", default="base", choices=("base", "mixed"),
+                    help="base: every route starts at its base (as evaluation); mixed: each "
+                         "route at its base, standing at its first stop line or on its first "
+                         "roundabout ring (drawn per route)")
     ap.add_argument("--no-progress", action="store_true")
     a = ap.parse_args(argv)
     if a.every < 1:
@@ -263,7 +269,7 @@ def main(argv: list[str] | None = None) -> int:
         raise InputFileError(str(exc)) from None
     try:
         cfg = CollectConfig(every=a.every, seed=a.seed, perturb=a.perturb_prob > 0,
-                            perturbation=pc, dagger_beta=a.beta)
+                            perturbation=pc, dagger_beta=a.beta, starts=a.starts)
     except ValueError as exc:
         raise InputFileError(str(exc)) from None
     m = collect(a.routes, a.out, cfg, limit=a.limit, workers=a.workers,

@@ -264,3 +264,62 @@ def test_dagger_labels_reuse_the_mixed_drivers_expert(tmp_path, monkeypatch):
     assert shared.n > 10 and shared.status == separate.status
     for key in ("bev", "speed", "command", "distance", "path", "speed_wps"):
         np.testing.assert_array_equal(shared.arrays[key], separate.arrays[key], err_msg=key)
+
+
+def _train_routes(town):
+    from lcs_sumo.routes.suite import load_suite
+
+    return [r for r in load_suite("train") if r.town == town]
+
+
+def test_mixed_starts_offer_stop_lines_and_rings_deterministically():
+    from lcs_sumo.expert.starts import choose_start, start_options
+    from lcs_sumo.routes.netinfo import load_net, roundabout_of
+    from lcs_sumo.routes.plan import RoutePlan
+
+    routes = _train_routes("roundabout_town")[:40]
+    net = load_net(routes[0].net_path)
+    ring = frozenset(roundabout_of(net))
+    kinds = set()
+    for r in routes:
+        plan = RoutePlan.build(net, r.edges)
+        opts = start_options(plan, ring)
+        assert opts["base"] == 3.0
+        for kind, s in opts.items():
+            assert 3.0 <= s <= plan.length_m - 30.0
+        if "stop_line" in opts:
+            first = next(e for e in plan.events if e.kind != "lane_change")
+            assert opts["stop_line"] == pytest.approx(first.decision_s_m - 5.0)
+        if "ring" in opts:
+            step = next(st for st in plan.lanes if st.edge_id in ring)
+            assert step.s_start_m <= opts["ring"] < step.s_end_m  # on the ring's first edge
+        got = choose_start(r, plan, ring, 0, "mixed")
+        assert got == choose_start(r, plan, ring, 0, "mixed")  # deterministic per route
+        assert got[0] in opts and got[1] == opts[got[0]]
+        assert choose_start(r, plan, ring, 0, "base") == ("base", 3.0)
+        kinds.add(got[0])
+    assert kinds == {"base", "stop_line", "ring"}
+
+
+def test_a_ring_start_stands_on_the_ring_and_the_expert_drives_off(tmp_path):
+    """Real SUMO: the ego starts at standstill on the roundabout's ring edge and the expert
+    leaves it (no standstill trap); the manifest records the start."""
+    from lcs_sumo.collect import collect
+    from lcs_sumo.expert.collector import CollectConfig, drive_route
+    from lcs_sumo.expert.starts import choose_start
+    from lcs_sumo.routes.netinfo import load_net, roundabout_of
+    from lcs_sumo.routes.plan import RoutePlan
+
+    routes = _train_routes("roundabout_town")
+    net = load_net(routes[0].net_path)
+    ring = frozenset(roundabout_of(net))
+    cfg = CollectConfig(every=10, perturb=False, starts="mixed")
+    route = next(r for r in routes
+                 if choose_start(r, RoutePlan.build(net, r.edges), ring, 0, "mixed")[0] == "ring")
+    data = drive_route(route, cfg)
+    assert data.start == "ring" and data.n > 10
+    assert data.arrays["speed"][0] == pytest.approx(0.0, abs=0.05)
+    assert data.arrays["speed"].max() > 3.0 and data.status == "Completed"
+    with pytest.raises(ValueError, match="starts"):
+        CollectConfig(starts="anywhere")
+    assert "starts" not in CollectConfig().to_dict()  # old manifests resume unchanged

@@ -42,7 +42,9 @@ class CollectConfig:
     dagger_beta: in a DAgger run, the chance per decision that the expert's waypoints steer
     instead of the policy's. lane_change_every: the sampling step while a lane-change
     command is in force (given only in its short window, it would otherwise yield about 4
-    samples per change at 2 Hz)."""
+    samples per change at 2 Hz). starts: ``base`` (every route at its base, as evaluation) or
+    ``mixed`` (each route at its base, standing at its first stop line or on its first
+    roundabout ring: lcs_sumo.expert.starts)."""
 
     every: int = 5
     seed: int = 0
@@ -52,6 +54,7 @@ class CollectConfig:
     still_thin: int = 1
     dagger_beta: float = 0.5
     lane_change_every: int = 1
+    starts: str = "base"
 
     def __post_init__(self) -> None:
         if not (isinstance(self.every, int) and self.every >= 1):
@@ -62,9 +65,18 @@ class CollectConfig:
             raise ValueError(f"expected lane_change_every >= 1, got {self.lane_change_every!r}")
         if not 0.0 <= self.dagger_beta <= 1.0:
             raise ValueError(f"expected dagger_beta in [0, 1], got {self.dagger_beta!r}")
+        from lcs_sumo.expert.starts import START_MODES
+
+        if self.starts not in START_MODES:
+            raise ValueError(f"expected starts in {START_MODES}, got {self.starts!r}")
 
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        """The manifest's config; ``starts`` only when not ``base``, so data sets collected
+        before the option existed resume with the same config."""
+        d = asdict(self)
+        if d["starts"] == "base":
+            del d["starts"]
+        return d
 
 
 @dataclass
@@ -81,6 +93,7 @@ class RouteData:
     perturbations: int = 0
     collision: str = ""
     infractions: list = field(default_factory=list)
+    start: str = "base"
 
     @property
     def n(self) -> int:
@@ -301,6 +314,19 @@ def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
 
     wc = world_config or WorldConfig()
     t0 = time.perf_counter()
+    plan, start = None, "base"
+    if config.starts != "base":
+        import dataclasses
+
+        from lcs_sumo.expert.starts import choose_start
+        from lcs_sumo.routes.netinfo import load_net, roundabout_of
+        from lcs_sumo.routes.plan import RoutePlan
+
+        net = load_net(route.net_path)
+        plan = RoutePlan.build(net, route.edges)
+        start, s0 = choose_start(route, plan, frozenset(roundabout_of(net)), config.seed,
+                                 config.starts)
+        wc = dataclasses.replace(wc, start_offset_m=s0, initial_speed_mps=0.0)
     bev_r = renderer or BevRenderer(route.net_path)
     rng = route_rng(config.seed, route.seed, route.route_id)
     driver: Any = ExpertDriver()
@@ -326,10 +352,11 @@ def drive_route(route: Any, config: CollectConfig, world_config: Any = None,
     callbacks.append(stop)
     res = run_episode(route, driver, EpisodeConfig(dt_s=wc.step_length_s,
                                                    driver_bev=policy is not None),
-                      bev_renderer=bev_r, callbacks=callbacks, world_config=wc)
+                      bev_renderer=bev_r, plan=plan, callbacks=callbacks, world_config=wc)
     n_pert = pert.count if pert is not None else 0
     source = "expert" if policy is None else "dagger"
     return RouteData(route.route_id, route.town, res.status,
                      samples.arrays(route, bev_r.spec.shape, source), res.steps, res.sim_time_s,
                      time.perf_counter() - t0, n_pert, stop.collision,
-                     [(i.kind, round(float(i.time_s), 2), str(i.other)) for i in res.infractions])
+                     [(i.kind, round(float(i.time_s), 2), str(i.other)) for i in res.infractions],
+                     start)

@@ -24,6 +24,8 @@ from lcs_sumo.core.vehicle import EGO_VEHICLE, VehicleSpec
 from lcs_sumo.world.static import StaticNet, build_static
 
 EGO_ID = "ego"
+#: A start further along than a quarter of the route leaves at least this much of it [m].
+START_LEFT_M = 30.0
 #: Id prefix of scenario actors (lcs_sumo.world.scenario_actors): not background traffic.
 SCENARIO_ID_PREFIX = "scn_"
 
@@ -187,9 +189,11 @@ class WorldSession:
 
     # -- ego -------------------------------------------------------------------------------
     def initial_state(self) -> EgoState:
-        """Rear axle `start_offset_m` along the route polyline, heading along it [rad]."""
+        """Rear axle `start_offset_m` along the route polyline, heading along it [rad]; at most
+        a quarter of the route, or all but START_LEFT_M of it when that is more (a collection
+        start at a stop line or on a ring, lcs_sumo.expert.starts)."""
         p, s = self.plan.polyline_m, self.plan.s_m
-        s0 = min(self.config.start_offset_m, float(s[-1]) / 4)
+        s0 = min(self.config.start_offset_m, max(float(s[-1]) / 4, float(s[-1]) - START_LEFT_M))
         i = int(np.searchsorted(s, s0))
         i = min(max(i, 0), len(p) - 2)
         j = min(i + 3, len(p) - 1)
