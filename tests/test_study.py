@@ -153,6 +153,8 @@ def test_offline_measures_on_a_trained_model(small_model, tmp_path):
     for v in gap["by_command"].values():
         assert v["expert_separation_m"] > 0 and 0 <= v["ignored_share"] <= 1
         assert v["ratio"] == pytest.approx(v["sensitivity_m"] / v["expert_separation_m"])
+        assert 0 <= v["needs_command"] <= v["events"]
+    assert gap["needs_command"] == sum(v["needs_command"] for v in gap["by_command"].values())
     scale = offline.steering_scale(passes, table, data, idx, (0.0, 0.1, 0.2), (1.0, 3.0))
     assert scale["lcs_shift_over_z_all"]["0"] == 0.0
     assert scale["lcs_shift_over_z_all"]["0.2"] == pytest.approx(

@@ -208,7 +208,10 @@ def offline_markdown(offline: dict[str, Any] | None, latency: dict[str, Any]) ->
     from lcs_sumo.study.closed_loop import _fmt
 
     lines = ["## Latency (per decision, model only)", "",
-             f"{latency['backend']}, {latency['machine']}, {latency['threads']} thread.", "",
+             f"{latency['backend']}, {latency['machine']}, {latency['threads']} thread, median "
+             f"of 300 interleaved decisions per variant, measured by the study run itself (a "
+             f"busy machine inflates the spread; `python -m lcs_sumo.bench` measures it "
+             f"alone).", "",
              "| seed | none [ms] | cfg_action | cfg_latent | lcs | lcs/none | lcs/cfg_action |",
              "|---|---|---|---|---|---|---|"]
     for s in latency["seeds"]:
@@ -231,13 +234,18 @@ def offline_markdown(offline: dict[str, Any] | None, latency: dict[str, Any]) ->
     lines += ["", f"lcs - none, average L2: {_fmt(d['diff'], 4)} m, 95% CI "
               f"[{_fmt(d['ci95'][0], 4)}, {_fmt(d['ci95'][1], 4)}] over {d['n_samples']} "
               f"samples.", "", "## Command-following gap at decision events", "",
-              "| seed | command | events | sensitivity [m] | expert separation [m] | ratio | "
-              "ignored [%] | mean bias [m] |", "|---" * 8 + "|"]
+              "Path distances [m] (mean L2 over the 20 path points); definitions in "
+              "docs/STUDY.md.", "",
+              "| seed | command | events | sensitivity | expert separation | ratio | "
+              "error F(I, null) | error F(I, c) | need the command | of those, ignored [%] | "
+              "mean bias |", "|---" * 11 + "|"]
     for s in offline["seeds"]:
         for c, v in s["gap"]["by_command"].items():
             lines.append(f"| {s['seed']} | {c} | {v['events']} | {_fmt(v['sensitivity_m'])} | "
                          f"{_fmt(v['expert_separation_m'])} | {_fmt(v['ratio'])} | "
-                         f"{_fmt(100 * v['ignored_share'], 1)} | {_fmt(v['mean_bias_m'])} |")
+                         f"{_fmt(v['null_error_m'])} | {_fmt(v['cond_error_m'])} | "
+                         f"{v['needs_command']} | {_fmt(100 * v['ignored_share'], 1)} | "
+                         f"{_fmt(v['mean_bias_m'])} |")
     lines += ["", "## Steering scale (medians over held-out samples)", "",
               "| seed | gamma | LCS shift / abs(z) (all) | (decision) |", "|---|---|---|---|"]
     for s in offline["seeds"]:

@@ -54,9 +54,11 @@ def _context(offline: dict[str, Any] | None) -> str:
     shift = (scale.get("lcs_shift_over_z_all") or {}).get("0.1")
     cfg = (scale.get("cfg_latent_shift_over_z") or {}).get("3")
     return (f"seed {s0['seed']}: command sensitivity / expert separation at decision events: "
-            f"{ratios}; the command is ignored at {_f(100 * (gap.get('ignored_share') or 0), 1)}%"
-            f" of them; LCS at gamma 0.1 moves z by {_f(100 * shift if shift else None, 1)}% of "
-            f"|z|, latent CFG at w 3 by {_f(100 * cfg if cfg else None, 1)}%")
+            f"{ratios}; {gap.get('needs_command', 0)} of {gap.get('events', 0)} need the "
+            f"command (F(I, null) misses the expert) and "
+            f"{_f(100 * (gap.get('ignored_share') or 0), 1)}% of those ignore it; LCS at gamma "
+            f"0.1 moves z by {_f(100 * shift if shift else None, 1)}% of |z|, latent CFG at w 3 "
+            f"by {_f(100 * cfg if cfg else None, 1)}%")
 
 
 def _difference_claim(claim: str, paper: str, cmp: dict[str, Any] | None, unit: str,

@@ -8,11 +8,13 @@ Definitions (paths in the ego frame [m]; a path distance is the mean L2 over its
   window), the policy's *command sensitivity* is the path distance between F(I, c) and
   F(I, null). The expert's *command separation* for c is the path distance between the
   expert's mean path over c's decision events and its mean path over every decision event:
-  how far the command moves the right answer, on average. Their ratio is 1 where the
-  command moves the policy as much as it moves the expert, and near 0 under conditional
-  collapse. A decision event *ignores the command* when its sensitivity is under a quarter
-  of c's separation. ``mean_bias_m`` is the path distance between the policy's and the
-  expert's mean paths for c: what is left for steering to fix on average.
+  how far the command moves the right answer, on average. Their ratio is near 0 under
+  conditional collapse. A low ratio alone is no failure: where the scene already shows the
+  way (a turn lane, a junction half crossed), F(I, null) is right too. So an event *needs
+  the command* when F(I, null) misses the expert's path by more than half of c's
+  separation, and such an event *ignores the command* when F(I, c) removes less than half
+  of that miss. ``mean_bias_m`` is the path distance between the policy's and the expert's
+  mean paths for c: what is left for class-level steering (LCS) to fix on average.
 - **steering scale.** LCS moves z_c by gamma * |delta_c|; CFG in latent space by
   (w - 1) * |z_c - z_0|; both are reported relative to |z_c| (medians over the samples), and
   action-space CFG's shift (w - 1) * |F(I, c) - F(I, null)| in metres.
@@ -29,8 +31,11 @@ import torch
 from lcs_sumo.core.commands import Command
 from lcs_sumo.metrics import stats
 
-#: A decision event ignores its command below this share of the expert's separation.
-IGNORED_SHARE = 0.25
+#: An event needs the command when F(I, null) misses the expert by more than this share of
+#: the command's separation; it ignores the command when F(I, c) removes less than
+#: FIXED_SHARE of that miss.
+NEEDS_SHARE = 0.5
+FIXED_SHARE = 0.5
 GAP_COMMANDS = (Command.LEFT, Command.RIGHT, Command.STRAIGHT, Command.CHANGELANELEFT,
                 Command.CHANGELANERIGHT)
 #: Table II's settings (the study's Table I rows without the expert).
@@ -80,11 +85,14 @@ def paired_passes(model: Any, data: Any, idx: np.ndarray, batch_size: int = 256
 
 
 def command_gap(passes: dict[str, np.ndarray], data: Any, idx: np.ndarray) -> dict[str, Any]:
-    """Per command: sensitivity, expert separation, their ratio, ignored share, mean bias."""
+    """Per command: sensitivity, expert separation, their ratio, the share of events that
+    need the command and the share of those that ignore it, the mean bias (docstring)."""
     cmd, dist = data.command[idx], data.distances[idx]
     events = decision_events(cmd, dist)
     expert = data.path[idx]
     sens = _path_dist(passes["path_c"], passes["path_0"])
+    err_0 = _path_dist(passes["path_0"], expert)
+    err_c = _path_dist(passes["path_c"], expert)
     if not events.any():
         return {"events": 0, "by_command": {}}
     marginal = expert[events].mean(0)
@@ -94,16 +102,21 @@ def command_gap(passes: dict[str, np.ndarray], data: Any, idx: np.ndarray) -> di
         if not rows.any():
             continue
         sep = float(_path_dist(expert[rows].mean(0), marginal))
-        s = sens[rows]
-        by[c.name] = {"events": int(rows.sum()), "sensitivity_m": float(s.mean()),
+        needs = err_0[rows] > NEEDS_SHARE * sep
+        ignored = needs & (err_c[rows] > (1 - FIXED_SHARE) * err_0[rows])
+        by[c.name] = {"events": int(rows.sum()), "sensitivity_m": float(sens[rows].mean()),
                       "expert_separation_m": sep,
-                      "ratio": float(s.mean() / sep) if sep > 0 else None,
-                      "ignored_share": float((s < IGNORED_SHARE * sep).mean()),
+                      "ratio": float(sens[rows].mean() / sep) if sep > 0 else None,
+                      "null_error_m": float(err_0[rows].mean()),
+                      "cond_error_m": float(err_c[rows].mean()),
+                      "needs_command": int(needs.sum()),
+                      "ignored_share": float(ignored.sum() / needs.sum()) if needs.any() else 0.0,
                       "mean_bias_m": float(_path_dist(passes["path_c"][rows].mean(0),
                                                       expert[rows].mean(0)))}
-    n = sum(v["events"] for v in by.values())
-    return {"events": int(events.sum()), "by_command": by,
-            "ignored_share": sum(v["ignored_share"] * v["events"] for v in by.values()) / n}
+    needed = sum(v["needs_command"] for v in by.values())
+    ignored_n = sum(v["ignored_share"] * v["needs_command"] for v in by.values())
+    return {"events": int(events.sum()), "by_command": by, "needs_command": needed,
+            "ignored_share": ignored_n / needed if needed else 0.0}
 
 
 def steering_scale(passes: dict[str, np.ndarray], table: Any, data: Any, idx: np.ndarray,
