@@ -20,6 +20,8 @@ set -euo pipefail
 DATA=${DATA:-data}
 ROUND_EPOCHS=${ROUND_EPOCHS:-8}
 SEED_EPOCHS=${SEED_EPOCHS:-5}
+# where the seeds train (a longer schedule is a new folder: SEED_EPOCHS=12 SHIP=long12)
+SHIP=${SHIP:-ship}
 DAGGER1_ROUTES=${DAGGER1_ROUTES:-121}
 OUT=${OUT:-models/default}
 COLLECT="python -m lcs_sumo.collect --routes train --every 10 --workers 2 --no-progress"
@@ -33,12 +35,12 @@ $COLLECT --out "$DATA/dagger1" --dagger "$DATA/round0/model.pt" --beta 0.5 --rou
 # one seed after another, two threads each (on the 2-core machine three one-thread trainings
 # side by side were slower in all), SEED_EPOCHS each
 for s in 0 1 2; do
-  $TRAIN --data "$DATA/expert" "$DATA/dagger1" --out "$DATA/ship/seed$s/model.pt" --seed "$s" \
+  $TRAIN --data "$DATA/expert" "$DATA/dagger1" --out "$DATA/$SHIP/seed$s/model.pt" --seed "$s" \
     --patience 3 --threads 2 --epochs "$SEED_EPOCHS"
 done
 for s in 0 1 2; do
   mkdir -p "$OUT/seed$s"
-  cp "$DATA/ship/seed$s/model.pt" "$DATA/ship/seed$s/model.pt.summary.json" "$OUT/seed$s/"
+  cp "$DATA/$SHIP/seed$s/model.pt" "$DATA/$SHIP/seed$s/model.pt.summary.json" "$OUT/seed$s/"
   python -m lcs_sumo.centroids --ckpt "$OUT/seed$s/model.pt" --data "$DATA/expert" \
     --out "$OUT/seed$s/centroids.pt"
 done
