@@ -2,7 +2,7 @@
 
     python -m lcs_sumo.study --data data/expert              # everything, from scratch
     python -m lcs_sumo.study --resume                        # finish / rebuild from the ledger
-    python -m lcs_sumo.study --routes smoke --seeds 0 --limit 2 --out /tmp/s   # a quick look
+    python -m lcs_sumo.study --routes smoke --seeds 0 --limit 2 --out quick_study   # a quick look
 
 Runs, on the shipped seeds: Table I (none, cfg_action, cfg_latent, lcs, lcs with decision
 centroids, and the expert), the w and gamma sweeps (Fig. 2 and Fig. 4), Table III (lcs vs
