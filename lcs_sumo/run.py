@@ -48,7 +48,7 @@ def _csv(text: str) -> list[str]:
     return [p.strip() for p in text.split(",") if p.strip()]
 
 
-def _int_list(text: str, what: str) -> list[int]:
+def int_list(text: str, what: str) -> list[int]:
     try:
         return [int(p) for p in _csv(text)]
     except ValueError:
@@ -169,7 +169,7 @@ def _shipped_specs(args: argparse.Namespace, ckpt_arg: str | None) -> list[Polic
     else:
         if args.table:
             raise LcsError("expected --table only together with --ckpt")
-        wanted = None if args.seeds is None else _int_list(args.seeds, "--seeds")
+        wanted = None if args.seeds is None else int_list(args.seeds, "--seeds")
         from lcs_sumo.policy.shipped import default_checkpoints
 
         shipped = {int(s): PolicySpec(int(s), str(c), str(t)) for s, c, t in default_checkpoints()}

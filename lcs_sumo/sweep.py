@@ -42,13 +42,14 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-def parse_values(text: str) -> list[float]:
+def parse_values(text: str, flag: str = "--values") -> list[float]:
+    """Comma-separated numbers -> sorted distinct floats (one-line errors naming ``flag``)."""
     try:
         values = [float(v) for v in text.split(",") if v.strip()]
     except ValueError:
-        raise LcsError(f"expected comma-separated numbers for --values, got '{text}'") from None
+        raise LcsError(f"expected comma-separated numbers for {flag}, got '{text}'") from None
     if not values:
-        raise LcsError("expected at least one value in --values, got none")
+        raise LcsError(f"expected at least one value in {flag}, got none")
     return sorted(set(values))
 
 

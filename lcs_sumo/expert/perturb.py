@@ -50,9 +50,12 @@ class PerturbConfig:
             raise ValueError(f"expected segment_s > 0 [s], got {self.segment_s}")
 
 
-def route_rng(seed: int, route_seed: int, route_id: str) -> np.random.Generator:
-    return np.random.default_rng([int(seed) & 0xFFFFFFFF, int(route_seed) & 0xFFFFFFFF,
-                                  zlib.crc32(route_id.encode())])
+def route_rng(seed: int, route_seed: int, route_id: str, stream: int | None = None
+              ) -> np.random.Generator:
+    """The route's own generator; ``stream`` names an independent one (e.g. the start draw)
+    beside the perturbations' (None), which stays what it always was."""
+    key = [int(seed) & 0xFFFFFFFF, int(route_seed) & 0xFFFFFFFF, zlib.crc32(route_id.encode())]
+    return np.random.default_rng(key if stream is None else key + [int(stream)])
 
 
 class Perturber:

@@ -15,10 +15,12 @@ always start at the base.
 
 from __future__ import annotations
 
-import zlib
 from typing import Any
 
 import numpy as np
+
+from lcs_sumo.expert.perturb import route_rng
+from lcs_sumo.world.session import START_LEFT_M, WorldConfig
 
 START_MODES = ("base", "mixed")
 START_KINDS = ("base", "stop_line", "ring")
@@ -26,10 +28,14 @@ START_KINDS = ("base", "stop_line", "ring")
 #: and the never-started routes began there, so a ring start, where possible, is drawn as
 #: often as the other two together.
 START_WEIGHTS = {"base": 1.0, "stop_line": 1.0, "ring": 2.0}
-STANDARD_OFFSET_M = 3.0
+#: The evaluation's start (WorldConfig's default rear-axle progress) [m].
+STANDARD_OFFSET_M = WorldConfig.start_offset_m
 STOP_LINE_BACK_M = 5.0
 RING_IN_M = 2.0
-MIN_LEFT_M = 30.0
+#: The world keeps at least this much route ahead of any start [m].
+MIN_LEFT_M = START_LEFT_M
+#: The start draw's stream beside the route's perturbation stream.
+START_STREAM = 0x57A27
 
 
 def start_options(plan: Any, ring_edges: set[str] | frozenset[str]) -> dict[str, float]:
@@ -60,8 +66,7 @@ def choose_start(route: Any, plan: Any, ring_edges: set[str] | frozenset[str], s
     options = start_options(plan, ring_edges)
     if mode == "base":
         return "base", options["base"]
-    rng = np.random.default_rng([int(seed) & 0xFFFFFFFF, int(route.seed) & 0xFFFFFFFF,
-                                 zlib.crc32(route.route_id.encode()), 0x57A27])
+    rng = route_rng(seed, route.seed, route.route_id, stream=START_STREAM)
     kinds = [k for k in START_KINDS if k in options]
     w = np.array([START_WEIGHTS[k] for k in kinds])
     kind = kinds[int(rng.choice(len(kinds), p=w / w.sum()))]

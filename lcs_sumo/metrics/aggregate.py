@@ -40,7 +40,7 @@ VARIANT_ORDER: tuple[str, ...] = ("none", "cfg_action", "cfg_latent", "lcs", "lc
 
 def _held_out(result: EpisodeResult) -> bool:
     if "held_out" in result.meta:
-        return _as_bool(result.meta["held_out"])
+        return as_bool(result.meta["held_out"])
     try:  # towns belong to another module; a town it does not know is "seen"
         from lcs_sumo.towns import is_held_out
 
@@ -149,7 +149,7 @@ def complete_frame(df: pd.DataFrame, expected=None) -> pd.DataFrame:
         out[c] = pd.to_numeric(out[c], errors="coerce") if c in out.columns else np.nan
     crashed = out["status"].astype(str).str.startswith("Crashed")
     out.loc[crashed, ["ds", "success"]] = 0
-    out["held_out"] = out["held_out"].map(_as_bool)
+    out["held_out"] = out["held_out"].map(as_bool)
     for c in (c for c in out.columns if c.startswith(PARAM_PREFIX)):  # missing tasks inherit
         single = out.groupby("variant")[c].agg(lambda x: x.dropna().iloc[0] if x.nunique() == 1 else np.nan)
         out[c] = out[c].where(out[c].notna(), out["variant"].map(single))
@@ -157,7 +157,8 @@ def complete_frame(df: pd.DataFrame, expected=None) -> pd.DataFrame:
     return out.reset_index(drop=True)
 
 
-def _as_bool(v) -> bool:
+def as_bool(v) -> bool:
+    """A results cell as a bool: True/False, 1/0, or their text (a CSV read back)."""
     if isinstance(v, str):
         return v.strip().lower() in ("1", "true", "yes")
     return bool(v) if v is not None and not (isinstance(v, float) and math.isnan(v)) else False
@@ -354,7 +355,7 @@ def scenario_breakdown(frame: pd.DataFrame) -> pd.DataFrame:
 
 def town_split_breakdown(frame: pd.DataFrame) -> pd.DataFrame:
     """Seen vs held-out towns: column ``split`` with values ``seen``/``held_out``."""
-    f = frame.assign(split=np.where(frame["held_out"].map(_as_bool), "held_out", "seen"))
+    f = frame.assign(split=np.where(frame["held_out"].map(as_bool), "held_out", "seen"))
     return _breakdown(f, "split")
 
 

@@ -42,6 +42,25 @@ def bootstrap_ci(values, n_resamples: int = N_RESAMPLES, level: float = CI_LEVEL
     return float(lo), float(hi)
 
 
+def bootstrap_ratio_ci(num, den, n_resamples: int = N_RESAMPLES, level: float = CI_LEVEL,
+                       seed: int = BOOTSTRAP_SEED) -> tuple[float, float]:
+    """Percentile CI of sum(num) / sum(den), resampling the aligned per-route pairs (a pooled
+    rate, e.g. adherence = executed events / events); nan when there is no denominator."""
+    num = np.asarray(num, dtype=float).ravel()
+    den = np.asarray(den, dtype=float).ravel()
+    if num.shape != den.shape:
+        raise MetricInputError(f"expected aligned arrays, got {num.size} and {den.size}")
+    if den.sum() == 0:
+        return float("nan"), float("nan")
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, den.size, size=(n_resamples, den.size))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ratios = num[idx].sum(axis=1) / den[idx].sum(axis=1)
+    alpha = (1.0 - level) / 2.0
+    lo, hi = np.nanquantile(ratios, [alpha, 1.0 - alpha])
+    return float(lo), float(hi)
+
+
 def paired_difference(a, b, n_resamples: int = N_RESAMPLES, level: float = CI_LEVEL,
                       seed: int = BOOTSTRAP_SEED) -> dict[str, float]:
     """Mean of a - b over the same routes (aligned arrays) and its bootstrap CI."""

@@ -28,6 +28,7 @@ from typing import Any, ClassVar
 import torch
 
 from lcs_sumo.core.errors import SteeringError
+from lcs_sumo.policy.centroid_table import CENTROID_SETS
 from lcs_sumo.steering.spec import format_value
 
 _TRUE = ("true", "1", "yes", "on")
@@ -225,7 +226,7 @@ CENTROID_SHIFT_PARAMETERS = {
     "gamma": finite(0.1, "centroid shift strength"),
     "centroids": Param(str, "all", "centroid set: all (every training sample, the paper) or "
                        "decision (decision-window samples only)",
-                       check=lambda v: v in ("all", "decision"), expect="all or decision",
+                       check=lambda v: v in CENTROID_SETS, expect=" or ".join(CENTROID_SETS),
                        recorded=False),
 }
 

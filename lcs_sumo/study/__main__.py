@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -25,6 +26,7 @@ from typing import Any
 
 from lcs_sumo.cli import main_guard
 from lcs_sumo.core.errors import CheckpointError, LcsError
+from lcs_sumo.evaluate.store import atomic_write_json
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -50,21 +52,13 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-def _floats(text: str, flag: str) -> tuple[float, ...]:
-    try:
-        values = tuple(sorted({float(v) for v in text.split(",") if v.strip()}))
-    except ValueError:
-        raise LcsError(f"expected comma-separated numbers for {flag}, got '{text}'") from None
-    if not values:
-        raise LcsError(f"expected at least one value for {flag}, got none")
-    return values
-
-
 def _seeds(text: str) -> tuple[int, ...]:
-    try:
-        return tuple(int(s) for s in text.split(",") if s.strip())
-    except ValueError:
-        raise LcsError(f"expected comma-separated integers for --seeds, got '{text}'") from None
+    from lcs_sumo.run import int_list
+
+    seeds = tuple(int_list(text, "--seeds"))
+    if not seeds:
+        raise LcsError("expected at least one seed in --seeds, got none")
+    return seeds
 
 
 def shipped_checkpoints(seeds: tuple[int, ...]) -> list[tuple[int, Path, Path, str]]:
@@ -102,20 +96,21 @@ def check_study_dir(out: Path, resume: bool, identity: dict[str, Any]) -> None:
             raise LcsError(f"{out} was made with other {key} ({old.get(key)}); use a new --out")
 
 
-def _cached(path: Path, fingerprint: dict[str, Any]) -> dict[str, Any] | None:
-    if not path.is_file():
-        return None
+def _read_json(path: Path) -> dict[str, Any] | None:
+    """A cached result, or None when it is missing or unreadable (then it is remade)."""
     try:
-        data = json.loads(path.read_text())
+        return json.loads(path.read_text()) if path.is_file() else None
     except (OSError, json.JSONDecodeError):
         return None
-    return data if data.get("fingerprint") == fingerprint else None
 
 
-def _write_json(path: Path, data: Any) -> None:
-    from lcs_sumo.evaluate.store import atomic_write_json
+def _load_seed(ckpt_path: Path, table_path: Path) -> tuple[Any, Any]:
+    """(checkpoint, its centroid table), the table checked against the checkpoint."""
+    from lcs_sumo.policy.centroid_table import CentroidTable
+    from lcs_sumo.policy.checkpoint import load_checkpoint
 
-    atomic_write_json(path, data)
+    ck = load_checkpoint(ckpt_path)
+    return ck, CentroidTable.load(table_path, expected_ckpt_hash=ck.sha256)
 
 
 def offline_part(args: argparse.Namespace, ckpts: list, design: Any, out: Path
@@ -123,12 +118,7 @@ def offline_part(args: argparse.Namespace, ckpts: list, design: Any, out: Path
     """offline.json: computed with --data, else kept from an earlier run on these weights."""
     shas = [c[3] for c in ckpts]
     cache = out / "offline.json"
-    old = None
-    if cache.is_file():
-        try:
-            old = json.loads(cache.read_text())
-        except (OSError, json.JSONDecodeError):
-            old = None
+    old = _read_json(cache)
     if args.data is None:
         if old and old.get("fingerprint", {}).get("checkpoints") == shas:
             return old
@@ -138,8 +128,6 @@ def offline_part(args: argparse.Namespace, ckpts: list, design: Any, out: Path
     import numpy as np
     import torch
 
-    from lcs_sumo.policy.centroid_table import CentroidTable
-    from lcs_sumo.policy.checkpoint import load_checkpoint
     from lcs_sumo.policy.data import load_expert_data
     from lcs_sumo.study import offline
 
@@ -151,8 +139,7 @@ def offline_part(args: argparse.Namespace, ckpts: list, design: Any, out: Path
     torch.set_num_threads(2)
     seeds, per_seed_ol = [], []
     for seed, ckpt_path, table_path, _ in ckpts:
-        ck = load_checkpoint(ckpt_path)
-        table = CentroidTable.load(table_path, expected_ckpt_hash=ck.sha256)
+        ck, table = _load_seed(ckpt_path, table_path)
         idx = offline.held_out(data, ck, args.max_samples)
         if len(idx) == 0:
             raise LcsError(f"{args.data}: no held-out samples of {ckpt_path}'s validation routes")
@@ -175,7 +162,7 @@ def offline_part(args: argparse.Namespace, ckpts: list, design: Any, out: Path
               "openloop": offline.summarize_openloop(per_seed_ol),
               "definitions": "lcs_sumo/study/offline.py"}
     result = json.loads(json.dumps(result, default=lambda o: np.asarray(o).tolist()))
-    _write_json(cache, result)
+    atomic_write_json(cache, result)
     return result
 
 
@@ -184,22 +171,19 @@ def latency_part(ckpts: list, out: Path) -> dict[str, Any]:
     import platform
 
     shas = [c[3] for c in ckpts]
-    cached = _cached(out / "latency.json", {"checkpoints": shas})
-    if cached is not None:
+    cached = _read_json(out / "latency.json")
+    if cached is not None and cached.get("fingerprint") == {"checkpoints": shas}:
         return cached
-    from lcs_sumo.policy.centroid_table import CentroidTable
-    from lcs_sumo.policy.checkpoint import load_checkpoint
     from lcs_sumo.study import offline
 
     seeds = []
     for seed, ckpt_path, table_path, _ in ckpts:
-        ck = load_checkpoint(ckpt_path)
-        table = CentroidTable.load(table_path, expected_ckpt_hash=ck.sha256)
+        ck, table = _load_seed(ckpt_path, table_path)
         seeds.append({"seed": seed, **offline.latency(ck, table)})
     result = {"fingerprint": {"checkpoints": shas}, "backend": seeds[0]["backend"],
-              "machine": f"{platform.machine()}, {__import__('os').cpu_count()} CPUs",
+              "machine": f"{platform.machine()}, {os.cpu_count()} CPUs",
               "threads": 1, "seeds": seeds}
-    _write_json(out / "latency.json", result)
+    atomic_write_json(out / "latency.json", result)
     return result
 
 
@@ -281,6 +265,7 @@ def main(argv: list[str] | None = None) -> int:
     from lcs_sumo.study.closed_loop import (closed_loop_tables, plot_sweeps, run_settings,
                                             tables_markdown)
     from lcs_sumo.study.design import StudyDesign
+    from lcs_sumo.sweep import parse_values
 
     args = build_parser().parse_args(argv)
     if args.limit is not None and args.limit < 1:
@@ -288,8 +273,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.max_samples < 1:
         raise LcsError(f"expected --max-samples >= 1, got {args.max_samples}")
     design = StudyDesign(suite=args.routes, seeds=_seeds(args.seeds),
-                         w_values=_floats(args.w_values, "--w-values"),
-                         gamma_values=_floats(args.gamma_values, "--gamma-values"),
+                         w_values=tuple(parse_values(args.w_values, "--w-values")),
+                         gamma_values=tuple(parse_values(args.gamma_values, "--gamma-values")),
                          limit=args.limit)
     out = Path(args.out) if args.out else reports_dir() / "study"
     ckpts = shipped_checkpoints(design.seeds)
@@ -297,7 +282,7 @@ def main(argv: list[str] | None = None) -> int:
                 "checkpoints": {str(s): sha for s, _, _, sha in ckpts}}
     check_study_dir(out, args.resume, identity)
     out.mkdir(parents=True, exist_ok=True)
-    _write_json(out / "study.json", {**identity, "complete": False})
+    atomic_write_json(out / "study.json", {**identity, "complete": False})
     rows, tasks, interrupted = run_settings(design, out, args.workers, args.executor,
                                             args.media, not args.no_progress)
     if interrupted:
@@ -319,8 +304,8 @@ def main(argv: list[str] | None = None) -> int:
     atomic_write_text(out / "tables.md", "# Study tables\n\n" + tables_markdown(tables) + "\n"
                       + offline_markdown(offline, latency))
     atomic_write_text(out / "CLAIMS.md", claims_markdown(claims, header))
-    _write_json(out / "claims.json", claims)
-    _write_json(out / "study.json", repo_relative_paths({
+    atomic_write_json(out / "claims.json", claims)
+    atomic_write_json(out / "study.json", repo_relative_paths({
         **identity, "complete": n_done == len(tasks), "tasks": len(tasks), "tasks_done": n_done,
         "tables": tables, "written": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}))
     print(claims_markdown(claims, header))

@@ -25,6 +25,7 @@ import pandas as pd
 from lcs_sumo.core.commands import COMMANDS
 from lcs_sumo.evaluate.store import atomic_write
 from lcs_sumo.metrics import stats
+from lcs_sumo.metrics.aggregate import as_bool
 from lcs_sumo.study.design import StudyDesign, study_specs
 
 EXPERT = "expert"
@@ -106,28 +107,12 @@ def _episodes(frame: pd.DataFrame, setting: str) -> pd.DataFrame:
     return frame[frame["setting"] == setting]
 
 
-def _bool(col: pd.Series) -> np.ndarray:
-    return col.astype(str).str.lower().isin(("true", "1", "1.0")).to_numpy(float)
-
-
-def _ratio_ci(ok: np.ndarray, n: np.ndarray) -> list[float]:
-    """Bootstrap CI of sum(ok) / sum(n) resampling routes (deterministic)."""
-    if n.sum() == 0:
-        return [float("nan"), float("nan")]
-    rng = np.random.default_rng(stats.BOOTSTRAP_SEED)
-    idx = rng.integers(0, len(n), size=(stats.N_RESAMPLES, len(n)))
-    with np.errstate(invalid="ignore", divide="ignore"):
-        r = ok[idx].sum(axis=1) / n[idx].sum(axis=1) * 100.0
-    lo, hi = np.nanquantile(r, [0.025, 0.975])
-    return [float(lo), float(hi)]
-
-
 def episode_values(frame: pd.DataFrame) -> pd.DataFrame:
     """Per-episode ds, sr [0/100], efficiency, comfort [%], event counts."""
     f = pd.DataFrame({"route_id": frame["route_id"].astype(str),
                       "seed": frame["seed"].astype(int),
                       "ds": pd.to_numeric(frame["ds"], errors="coerce").fillna(0.0),
-                      "sr": _bool(frame["success"]) * 100.0,
+                      "sr": frame["success"].map(as_bool).to_numpy(float) * 100.0,
                       "efficiency": pd.to_numeric(frame.get("efficiency"), errors="coerce"),
                       "comfort": pd.to_numeric(frame.get("comfort"), errors="coerce") * 100.0})
     for c in COMMANDS:
@@ -156,7 +141,8 @@ def setting_stats(frame: pd.DataFrame, setting: str) -> dict[str, Any]:
     adh = seeds["ev_ok"].sum() / seeds["ev_n"].sum().replace(0, np.nan) * 100.0
     out["adherence"], out["adherence_std"] = stats.mean_std(adh)
     routes = ep.groupby("route_id")[["ev_ok", "ev_n"]].sum()
-    out["adherence_ci_routes"] = _ratio_ci(routes["ev_ok"].to_numpy(), routes["ev_n"].to_numpy())
+    out["adherence_ci_routes"] = [100.0 * v for v in stats.bootstrap_ratio_ci(
+        routes["ev_ok"].to_numpy(), routes["ev_n"].to_numpy())]
     per_cmd = {}
     for c in COMMANDS:
         n = float(ep[f"ev_{c.name}_n"].sum())
@@ -176,8 +162,8 @@ def paired(frame: pd.DataFrame, a: str, b: str, metric: str) -> dict[str, Any]:
         shared = ra.index.intersection(rb.index)
         ra, rb = ra.loc[shared], rb.loc[shared]
         keep = (ra["ev_n"] > 0) & (rb["ev_n"] > 0)
-        da = (ra["ev_ok"] / ra["ev_n"].where(keep))[keep] * 100.0
-        db = (rb["ev_ok"] / rb["ev_n"].where(keep))[keep] * 100.0
+        da = (ra["ev_ok"] / ra["ev_n"])[keep] * 100.0
+        db = (rb["ev_ok"] / rb["ev_n"])[keep] * 100.0
         d = stats.paired_difference(da.to_numpy(), db.to_numpy())
         return {"a": a, "b": b, "metric": metric, "diff": d["diff"],
                 "ci95": [d["ci_lo"], d["ci_hi"]], "n_routes": d["n_routes"]}
