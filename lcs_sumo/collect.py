@@ -106,6 +106,16 @@ def _collect_one(job: tuple) -> dict[str, Any]:
                 "error": traceback.format_exc()}
 
 
+def _config_changes(recorded: dict, now: dict) -> str:
+    """The keys whose value differs between a manifest's config and this run's, as one line
+    ('' when equal). A key missing from an old manifest (an option added since) shows as
+    'unrecorded'."""
+    keys = sorted(set(recorded) | set(now))
+    diff = [f"{k}: {recorded.get(k, 'unrecorded')!r} -> {now.get(k, 'unrecorded')!r}"
+            for k in keys if recorded.get(k, "unrecorded") != now.get(k, "unrecorded")]
+    return "; ".join(diff)
+
+
 def collect(suite: str, out: str | Path, config: Any = None, limit: int | None = None,
             workers: int = 1, progress: bool = True, log=None, dagger: str | None = None,
             stride: int = 1, observation: str = "nav") -> dict[str, Any]:
@@ -163,13 +173,17 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
     elif manifest.get("bev_channels") != list(spec.channels):
         raise InputFileError(f"{out / MANIFEST}: expected the raster {manifest.get('bev_channels')}"
                              f" to resume, got --observation {observation} {list(spec.channels)}")
-    elif manifest.get("config") != json.loads(json.dumps(cfg)):
-        raise InputFileError(f"{out / MANIFEST}: expected the same collection config to resume, "
-                             f"got {manifest.get('config')} vs {cfg}")
     done = set(manifest["done_routes"])
     todo = [(i, r, config, str(dagger) if dagger else None, spec)
             for i, r in enumerate(routes) if r.route_id not in done]
     log = log or (lambda msg: print(msg, file=sys.stderr))
+    changed = _config_changes(json.loads(json.dumps(manifest.get("config") or {})),
+                              json.loads(json.dumps(cfg)))
+    if changed and todo:
+        raise InputFileError(f"{out / MANIFEST}: expected the same collection config to resume, "
+                             f"got {changed} (use another --out)")
+    if changed:  # nothing left to collect, so no sample mixes two configs: say so, go on
+        log(f"collect: {out} is complete; it was collected with another config ({changed})")
     log(f"collect: {len(routes)} routes, {len(routes) - len(todo)} done, {len(todo)} to go")
 
     def results():

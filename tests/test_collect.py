@@ -87,6 +87,29 @@ def test_resume_recollects_only_the_missing_route(collected, tmp_path):
             np.testing.assert_array_equal(before[f][k], after[f][k])
 
 
+def test_changed_config_resumes_only_a_finished_collection(collected, tmp_path, capsys):
+    """A manifest from before an option existed (key missing) is refused while routes are
+    left to collect (they would mix two configs) and accepted, with the difference said,
+    once nothing is left: a rebuild script can rerun its finished collection steps."""
+    import shutil
+
+    out = tmp_path / "old"
+    shutil.copytree(collected, out)
+    m = json.loads((out / MANIFEST).read_text())
+    del m["config"]["lane_change_every"]
+    (out / MANIFEST).write_text(json.dumps(m))
+    args = ["--routes", "smoke", "--out", str(out), "--no-progress"]
+    assert main_guard(main, args + ["--limit", "2"]) == 0
+    err = capsys.readouterr().err
+    assert "is complete" in err and "lane_change_every: 'unrecorded' -> 1" in err
+    assert json.loads((out / MANIFEST).read_text()) == m  # nothing rewritten
+    rc = main_guard(main, args + ["--limit", "3"])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.count("\n") == 1
+    assert "same collection config" in err and "lane_change_every" in err
+    assert len(json.loads((out / MANIFEST).read_text())["done_routes"]) == 2
+
+
 def test_two_collections_are_identical(collected, tmp_path):
     out = tmp_path / "again"
     assert main_guard(main, ["--routes", "smoke", "--out", str(out), "--limit", "2",
