@@ -189,7 +189,7 @@ def latency_part(ckpts: list, out: Path) -> dict[str, Any]:
 
 def offline_markdown(offline: dict[str, Any] | None, latency: dict[str, Any]) -> str:
     """Table II, the gap, the scale and latency as markdown."""
-    from lcs_sumo.study.closed_loop import _fmt
+    from lcs_sumo.study.closed_loop import fmt
 
     lines = ["## Latency (per decision, model only)", "",
              f"{latency['backend']}, {latency['machine']}, {latency['threads']} thread, median "
@@ -200,9 +200,9 @@ def offline_markdown(offline: dict[str, Any] | None, latency: dict[str, Any]) ->
              "|---|---|---|---|---|---|---|"]
     for s in latency["seeds"]:
         ms, r = s["latency_ms"], s["ratios"]
-        lines.append(f"| {s['seed']} | {_fmt(ms['none'], 3)} | {_fmt(ms['cfg_action'], 3)} | "
-                     f"{_fmt(ms['cfg_latent'], 3)} | {_fmt(ms['lcs'], 3)} | "
-                     f"{_fmt(r.get('lcs/none'), 3)} | {_fmt(r.get('lcs/cfg_action'), 3)} |")
+        lines.append(f"| {s['seed']} | {fmt(ms['none'], 3)} | {fmt(ms['cfg_action'], 3)} | "
+                     f"{fmt(ms['cfg_latent'], 3)} | {fmt(ms['lcs'], 3)} | "
+                     f"{fmt(r.get('lcs/none'), 3)} | {fmt(r.get('lcs/cfg_action'), 3)} |")
     if not offline:
         return "\n".join(lines + ["", "(No offline measurements: run with --data.)"]) + "\n"
     lines += ["", "## Table II: open loop (held-out samples, mean ± std over seeds)", "",
@@ -212,11 +212,11 @@ def offline_markdown(offline: dict[str, Any] | None, latency: dict[str, Any]) ->
               "|---|---|---|---|---|---|"]
     for s, r in offline["openloop"]["rows"].items():
         lines.append(f"| {s} | " + " | ".join(
-            f"{_fmt(r[c][0], 3)} ± {_fmt(r[c][1], 3)}"
+            f"{fmt(r[c][0], 3)} ± {fmt(r[c][1], 3)}"
             for c in ("l2_1s", "l2_2s", "l2_2.5s", "l2_avg", "collision_rate")) + " |")
     d = offline["openloop"]["lcs_vs_none_l2_avg"]
-    lines += ["", f"lcs - none, average L2: {_fmt(d['diff'], 4)} m, 95% CI "
-              f"[{_fmt(d['ci95'][0], 4)}, {_fmt(d['ci95'][1], 4)}] over {d['n_samples']} "
+    lines += ["", f"lcs - none, average L2: {fmt(d['diff'], 4)} m, 95% CI "
+              f"[{fmt(d['ci95'][0], 4)}, {fmt(d['ci95'][1], 4)}] over {d['n_samples']} "
               f"samples.", "", "## Command-following gap at decision events", "",
               "Path distances [m] (mean L2 over the 20 path points); definitions in "
               "docs/STUDY.md.", "",
@@ -225,25 +225,25 @@ def offline_markdown(offline: dict[str, Any] | None, latency: dict[str, Any]) ->
               "mean bias |", "|---" * 11 + "|"]
     for s in offline["seeds"]:
         for c, v in s["gap"]["by_command"].items():
-            lines.append(f"| {s['seed']} | {c} | {v['events']} | {_fmt(v['sensitivity_m'])} | "
-                         f"{_fmt(v['expert_separation_m'])} | {_fmt(v['ratio'])} | "
-                         f"{_fmt(v['null_error_m'])} | {_fmt(v['cond_error_m'])} | "
-                         f"{v['needs_command']} | {_fmt(100 * v['ignored_share'], 1)} | "
-                         f"{_fmt(v['mean_bias_m'])} |")
+            lines.append(f"| {s['seed']} | {c} | {v['events']} | {fmt(v['sensitivity_m'])} | "
+                         f"{fmt(v['expert_separation_m'])} | {fmt(v['ratio'])} | "
+                         f"{fmt(v['null_error_m'])} | {fmt(v['cond_error_m'])} | "
+                         f"{v['needs_command']} | {fmt(100 * v['ignored_share'], 1)} | "
+                         f"{fmt(v['mean_bias_m'])} |")
     lines += ["", "## Steering scale (medians over held-out samples)", "",
               "| seed | gamma | LCS shift / abs(z) (all) | (decision) |", "|---|---|---|---|"]
     for s in offline["seeds"]:
         sc = s["scale"]
         for g, v in sc.get("lcs_shift_over_z_all", {}).items():
             dec = sc.get("lcs_shift_over_z_decision", {}).get(g)
-            lines.append(f"| {s['seed']} | {g} | {_fmt(v, 3)} | {_fmt(dec, 3)} |")
+            lines.append(f"| {s['seed']} | {g} | {fmt(v, 3)} | {fmt(dec, 3)} |")
     lines += ["", "| seed | w | latent CFG shift / abs(z) | action CFG shift [m] |",
               "|---|---|---|---|"]
     for s in offline["seeds"]:
         sc = s["scale"]
         for w, v in sc["cfg_latent_shift_over_z"].items():
-            lines.append(f"| {s['seed']} | {w} | {_fmt(v, 3)} | "
-                         f"{_fmt(sc['cfg_action_shift_m'][w], 3)} |")
+            lines.append(f"| {s['seed']} | {w} | {fmt(v, 3)} | "
+                         f"{fmt(sc['cfg_action_shift_m'][w], 3)} |")
     return "\n".join(lines) + "\n"
 
 

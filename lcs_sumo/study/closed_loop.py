@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import functools
 import sys
 from pathlib import Path
 from typing import Any
@@ -179,12 +180,19 @@ def paired(frame: pd.DataFrame, a: str, b: str, metric: str) -> dict[str, Any]:
 
 
 # -- the paper's closed-loop tables -------------------------------------------------------------
+@functools.lru_cache(maxsize=1)
+def _registry() -> Any:
+    """One steering registry for every setting text (building one reads the entry points)."""
+    from lcs_sumo.steering.registry import SteeringRegistry
+
+    return SteeringRegistry()
+
+
 def spec_text(name: str, **params: Any) -> str:
     """The setting text of a built-in spec, e.g. spec_text('lcs', gamma=0.1)."""
-    from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.steering.spec import build_spec
 
-    return str(build_spec(SteeringRegistry(), name, params, tuple(params)))
+    return str(build_spec(_registry(), name, params, tuple(params)))
 
 
 def table1_settings() -> list[tuple[str, str]]:
@@ -229,16 +237,17 @@ def closed_loop_tables(frame: pd.DataFrame, design: StudyDesign) -> dict[str, An
     return {"table1": table1, "sweeps": sweeps, "table3": table3, "comparisons": comparisons}
 
 
-def _fmt(v: Any, digits: int = 2) -> str:
+def fmt(v: Any, digits: int = 2) -> str:
+    """A table cell: ``v`` with ``digits`` decimals, '-' for a missing or non-finite value."""
     return "-" if v is None or (isinstance(v, float) and not np.isfinite(v)) else f"{v:.{digits}f}"
 
 
 def _pm(s: dict, m: str) -> str:
-    return f"{_fmt(s.get(m))} ± {_fmt(s.get(m + '_std'))}"
+    return f"{fmt(s.get(m))} ± {fmt(s.get(m + '_std'))}"
 
 
 def _ci(ci: Any) -> str:
-    return "-" if not ci else f"[{_fmt(ci[0])}, {_fmt(ci[1])}]"
+    return "-" if not ci else f"[{fmt(ci[0])}, {fmt(ci[1])}]"
 
 
 def tables_markdown(tables: dict[str, Any]) -> str:
@@ -258,7 +267,7 @@ def tables_markdown(tables: dict[str, Any]) -> str:
               "|---" * (len(cmds) + 1) + "|"]
     for r in tables["table1"]:
         by = r.get("adherence_by_command") or {}
-        lines.append(f"| {r['row']} | " + " | ".join(_fmt(by.get(c), 1) for c in cmds) + " |")
+        lines.append(f"| {r['row']} | " + " | ".join(fmt(by.get(c), 1) for c in cmds) + " |")
     lines += ["", "## Table III: steering base", "",
               "| gamma | base | DS | SR [%] | DS diff cond - uncond (CI routes) |",
               "|---|---|---|---|---|"]
@@ -267,7 +276,7 @@ def tables_markdown(tables: dict[str, Any]) -> str:
         lines.append(f"| {r['gamma']:g} | z_uncond + gamma delta | {_pm(r['uncond'], 'ds')} | "
                      f"{_pm(r['uncond'], 'sr')} | |")
         lines.append(f"| {r['gamma']:g} | z_cond + gamma delta (LCS) | {_pm(r['cond'], 'ds')} | "
-                     f"{_pm(r['cond'], 'sr')} | {_fmt(d.get('diff'))} {_ci(d.get('ci95'))} |")
+                     f"{_pm(r['cond'], 'sr')} | {fmt(d.get('diff'))} {_ci(d.get('ci95'))} |")
     lines += ["", "## Sweeps (Fig. 2 and Fig. 4)", "",
               "| variant | param | value | DS | DS CI routes | SR [%] | SR CI routes | "
               "adherence [%] |", "|---" * 8 + "|"]
