@@ -95,6 +95,10 @@ def main(argv: list[str] | None = None) -> int:
           f"({data.bev_store.nbytes / 2**20:.0f} MiB bev{' bit-packed' if data.packed else ''})",
           file=sys.stderr)
     state_path = Path(str(args.out) + ".state.pt")
+    if args.resume and _finished(args.out, cfg, data.sha256):
+        print(f"{args.out}: already trained with this config and data; left as it is",
+              file=sys.stderr)
+        return 0
     resume = None
     if args.resume and state_path.is_file():
         resume = safe_torch_load(state_path, "training state")
@@ -121,6 +125,27 @@ def main(argv: list[str] | None = None) -> int:
           f"last train loss {last.get('train_loss', float('nan')):.4f}, "
           f"val loss {last.get('val_loss')}")
     return 0
+
+
+def _finished(out: str, cfg, data_sha256: str) -> bool:
+    """True when OUT is the finished result of this config on this data (its summary says
+    complete and names OUT's own sha256): a rerun with --resume, as build.sh makes, must not
+    rewrite it (a new summary would change the checkpoint's sha256 and orphan its results)."""
+    from dataclasses import asdict
+
+    from lcs_sumo.policy.checkpoint import checkpoint_hash
+
+    summary = Path(str(out) + ".summary.json")
+    if not (summary.is_file() and Path(out).is_file()):
+        return False
+    try:
+        done = json.loads(summary.read_text())
+    except (OSError, ValueError):
+        return False
+    return (isinstance(done, dict) and done.get("complete") is True
+            and done.get("train_config") == json.loads(json.dumps(asdict(cfg)))
+            and done.get("data_sha256") == data_sha256
+            and done.get("checkpoint_sha256") == checkpoint_hash(out))
 
 
 if __name__ == "__main__":

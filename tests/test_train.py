@@ -135,3 +135,23 @@ def test_train_cli_bad_input_is_one_line_error(tmp_path, capsys):
     err = capsys.readouterr().err
     assert rc == 2 and err.startswith("error:") and "manifest.json" in err
     assert err.count("\n") == 1
+
+
+def test_resuming_a_finished_run_leaves_it_byte_identical(tiny, tmp_path, capsys):
+    """build.sh reruns every training step with --resume: a finished checkpoint must keep
+    its bytes (a rewritten summary would change its sha256 and orphan its run records and
+    centroid table); another epoch count is not this finished run and trains."""
+    out = tmp_path / "m" / "model.pt"
+    args = ["--data", str(tiny), "--out", str(out), "--epochs", "1", "--batch-size", "16",
+            "--seed", "0", "--quiet", "--threads", "1", "--hidden", "16", "--resume"]
+    assert train_main(args) == 0
+    before = out.read_bytes(), (tmp_path / "m" / "model.pt.summary.json").read_bytes()
+    capsys.readouterr()
+    assert train_main(args) == 0
+    assert "already trained" in capsys.readouterr().err
+    assert (out.read_bytes(), (tmp_path / "m" / "model.pt.summary.json").read_bytes()) == before
+    from lcs_sumo.core.errors import InputFileError
+
+    with pytest.raises(InputFileError, match="same training config"):  # the state is another's
+        train_main(args[:5] + ["2"] + args[6:])
+    assert out.read_bytes() == before[0]

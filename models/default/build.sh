@@ -16,6 +16,10 @@
 # seeds on expert + DAgger data, 5 epochs each (what one session's time allowed; a longer
 # schedule is a new run: --resume cannot extend a finished one, so give it another DATA/ship).
 # Centroid tables from the expert data's training split.
+# The shipped data/expert was collected before lane-change windows were sampled at every step
+# (its manifest has no lane_change_every: windows at the base 2 Hz, 182 + 139 lane-change
+# samples); a rebuild from scratch samples them at every step, so its data set differs. A
+# finished collection or training is left as it is on a rerun (collect says what differs).
 set -euo pipefail
 DATA=${DATA:-data}
 ROUND_EPOCHS=${ROUND_EPOCHS:-8}
@@ -45,6 +49,6 @@ for s in 0 1 2; do
     --out "$OUT/seed$s/centroids.pt"
 done
 python -m lcs_sumo.openloop --data "$DATA/expert" --ckpt "$OUT"/seed{0,1,2}/model.pt \
-  --out reports/openloop
+  --max-samples 3000 --threads 1 --out reports/openloop
 python -m lcs_sumo.latents --ckpt "$OUT/seed0/model.pt" --data "$DATA/expert" \
   --out reports/latents/latents_seed0.png
