@@ -133,3 +133,29 @@ def test_expert_completes_smoke_route_without_infraction(route):
                                                     for i in res.infractions])
     assert res.rc == 100.0
     assert res.infractions == []
+
+
+def test_collector_believes_a_sumo_collision_report_only_where_the_boxes_touch():
+    """The collector drops an expert route at its first contact; it judges SUMO's reports
+    as the monitor does: a report of any type (SUMO mirrors the moved ego's box on a lane
+    facing the other way) counts only where the boxes, grown by the report margin, touch."""
+    from dataclasses import replace
+
+    from lcs_sumo.expert.collector import ego_collision
+    from lcs_sumo.world.monitors import REPORT_MARGIN_M
+
+    ego = EgoState(x_m=0.0, y_m=0.0, yaw_rad=0.0, speed_mps=5.0)
+    rtc = 1.4  # rear axle to box centre [m]
+    beside = [(rtc, 4.0, 0.0, 4.5, 1.8, 5.0)]  # 4 m to the left: 2.2 m of gap
+    grazing = [(rtc, 1.8 + REPORT_MARGIN_M, 0.0, 4.5, 1.8, 5.0)]  # inside the grown boxes
+    overlap = [(rtc + 3.0, 0.0, 0.0, 4.5, 1.8, 5.0)]
+    for kind in ("lane", "junction"):
+        far = replace(snapshot(ego, beside), sumo_collisions=(("ego", "v0", kind),))
+        assert ego_collision(far, rtc) == ""  # a report across a 2.2 m gap is not believed
+        close = replace(snapshot(ego, grazing), sumo_collisions=(("v0", "ego", kind),))
+        assert ego_collision(close, rtc) == "v0"
+    assert ego_collision(snapshot(ego, overlap), rtc) == "v0"  # no report: the box test
+    assert ego_collision(snapshot(ego, beside), rtc) == ""
+    standing = replace(ego, speed_mps=0.0)
+    assert ego_collision(replace(snapshot(standing, overlap),
+                                 sumo_collisions=(("v0", "ego", "lane"),)), rtc) == ""

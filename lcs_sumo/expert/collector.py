@@ -126,20 +126,26 @@ def box_overlaps(ego_c: np.ndarray, others: np.ndarray) -> np.ndarray:
 
 
 def ego_collision(snap: Any, rear_to_centre_m: float) -> str:
-    """Id of an actor the ego touches ('' if none): SUMO's report, else box overlap.
-
-    SUMO's 'junction' reports are skipped: for the moved ego SUMO uses its own shape along
-    the matched internal lane, and it reports contacts there while the boxes are ~1 m apart
-    (seen on ped_grid/grid_tls double turn lanes); the box test below still catches real ones.
-    """
-    for col in snap.sumo_collisions:
-        if str(col[2]).lower() != "junction":
-            return col[1] if col[0] == "ego" else col[0]
+    """Id of an actor the ego touches ('' if none), by the judges' rule
+    (lcs_sumo.world.monitors): a SUMO collision report of any type counts only where the two
+    boxes, grown by the monitor's report margin, touch (SUMO mirrors the moved ego's box when
+    it matches it to a lane facing the other way, and checks junctions with its own shape
+    along the matched internal lane); otherwise the plain box test decides. Contacts while
+    the ego stands do not count (Bench2Drive ignores them; so does the monitor)."""
     e = snap.ego
     if e.speed_mps < 0.1:
-        return ""  # Bench2Drive ignores contacts while the ego stands
+        return ""
     cxy = np.array([[e.x_m + rear_to_centre_m * math.cos(e.yaw_rad),
                      e.y_m + rear_to_centre_m * math.sin(e.yaw_rad)]])
+    reported = [victim if collider == "ego" else collider
+                for collider, victim, _ in snap.sumo_collisions]
+    if reported:
+        from lcs_sumo.world.monitors import EpisodeMonitor
+
+        near = EpisodeMonitor.near_boxes(snap, float(cxy[0, 0]), float(cxy[0, 1]))
+        for other in reported:
+            if other in near:
+                return other
     ego_c = _corners(cxy, np.array([e.yaw_rad]), np.array([snap.ego_length_m]),
                      np.array([snap.ego_width_m]))[0]
     for actors in (snap.vehicles, snap.persons):
