@@ -13,8 +13,9 @@
 # first DAGGER1_ROUTES = 121 of those 360 routes (the part collected in the time there was;
 # raise it, then add a second round, to continue the recipe).
 # Training: the navigation model, command dropout 0.3, best validation epoch kept, three
-# seeds on expert + DAgger data, 5 epochs each (what one session's time allowed; a longer
-# schedule is a new run: --resume cannot extend a finished one, so give it another DATA/ship).
+# seeds on expert + DAgger data, 12 epochs each (the seeds shipped on 2026-12-16 had 5, in
+# DATA/ship; another schedule is a new run: --resume cannot extend a finished one, so give
+# it its own SHIP folder).
 # Centroid tables from the expert data's training split.
 # The shipped data/expert was collected before lane-change windows were sampled at every step
 # (its manifest has no lane_change_every: windows at the base 2 Hz, 182 + 139 lane-change
@@ -23,9 +24,9 @@
 set -euo pipefail
 DATA=${DATA:-data}
 ROUND_EPOCHS=${ROUND_EPOCHS:-8}
-SEED_EPOCHS=${SEED_EPOCHS:-5}
-# where the seeds train (a longer schedule is a new folder: SEED_EPOCHS=12 SHIP=long12)
-SHIP=${SHIP:-ship}
+SEED_EPOCHS=${SEED_EPOCHS:-12}
+# where the seeds train (another schedule needs its own folder, e.g. SEED_EPOCHS=5 SHIP=ship)
+SHIP=${SHIP:-long12}
 DAGGER1_ROUTES=${DAGGER1_ROUTES:-121}
 OUT=${OUT:-models/default}
 COLLECT="python -m lcs_sumo.collect --routes train --every 10 --workers 2 --no-progress"
