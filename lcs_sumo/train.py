@@ -68,7 +68,8 @@ def main(argv: list[str] | None = None) -> int:
     import torch
 
     from lcs_sumo.policy.checkpoint import atomic_torch_save, safe_torch_load, save_checkpoint
-    from lcs_sumo.policy.data import concat_data, load_expert_data
+    from lcs_sumo.policy.data import (combined_sha256, concat_data, load_expert_data,
+                                      manifest_sha256)
     from lcs_sumo.policy.model import PolicyConfig
     from lcs_sumo.policy.nav_model import NavPolicyConfig
     from lcs_sumo.policy.train_loop import TrainConfig, train_policy
@@ -90,15 +91,18 @@ def main(argv: list[str] | None = None) -> int:
         model_cfg = replace(base, hidden=args.hidden) if args.hidden else base
     except ValueError as exc:
         raise InputFileError(str(exc)) from None
+    state_path = Path(str(args.out) + ".state.pt")
+    summary_path = Path(str(args.out) + ".summary.json")
+    # checked on the manifests' hashes, before the samples are loaded (about 1 GB)
+    if args.resume and _finished(args.out, summary_path, cfg,
+                                 combined_sha256([manifest_sha256(d) for d in args.data])):
+        print(f"{args.out}: already trained with this config and data; left as it is",
+              file=sys.stderr)
+        return 0
     data = concat_data([load_expert_data(d, verify=not args.no_verify) for d in args.data])
     print(f"loaded {len(data)} samples from {' + '.join(args.data)} "
           f"({data.bev_store.nbytes / 2**20:.0f} MiB bev{' bit-packed' if data.packed else ''})",
           file=sys.stderr)
-    state_path = Path(str(args.out) + ".state.pt")
-    if args.resume and _finished(args.out, cfg, data.sha256):
-        print(f"{args.out}: already trained with this config and data; left as it is",
-              file=sys.stderr)
-        return 0
     resume = None
     if args.resume and state_path.is_file():
         resume = safe_torch_load(state_path, "training state")
@@ -117,7 +121,7 @@ def main(argv: list[str] | None = None) -> int:
         raise InputFileError(str(exc)) from None
     summary["data_dir"] = data_dirs
     digest = save_checkpoint(args.out, model, data.sha256, summary)
-    Path(str(args.out) + ".summary.json").write_text(json.dumps(
+    summary_path.write_text(json.dumps(
         {**summary, "checkpoint_sha256": digest, "data_sha256": data.sha256}, indent=1))
     last = summary["history"][-1] if summary["history"] else {}
     print(f"wrote {args.out} (sha256 {digest[:12]}); {summary['steps']} steps, "
@@ -127,15 +131,14 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def _finished(out: str, cfg, data_sha256: str) -> bool:
-    """True when OUT is the finished result of this config on this data (its summary says
+def _finished(out: str, summary: Path, cfg, data_sha256: str) -> bool:
+    """True when OUT is the finished result of this config on this data (its SUMMARY says
     complete and names OUT's own sha256): a rerun with --resume, as build.sh makes, must not
     rewrite it (a new summary would change the checkpoint's sha256 and orphan its results)."""
     from dataclasses import asdict
 
     from lcs_sumo.policy.checkpoint import checkpoint_hash
 
-    summary = Path(str(out) + ".summary.json")
     if not (summary.is_file() and Path(out).is_file()):
         return False
     try:

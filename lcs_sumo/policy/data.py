@@ -206,6 +206,14 @@ def split_indices(data: ExpertData, val_routes: list[str]) -> tuple[np.ndarray, 
     return np.flatnonzero(~is_val), np.flatnonzero(is_val)
 
 
+def combined_sha256(part_sha256s: list[str]) -> str:
+    """The identity of data sets trained on together, in order: one set keeps its manifest
+    hash; several hash their manifest hashes (what :func:`concat_data` records)."""
+    if len(part_sha256s) == 1:
+        return part_sha256s[0]
+    return hashlib.sha256("".join(part_sha256s).encode()).hexdigest()
+
+
 def concat_data(parts: list[ExpertData]) -> ExpertData:
     """One data set from several (the expert's and DAgger rounds'): same raster required;
     its sha256 hashes the parts' manifest hashes in order."""
@@ -233,7 +241,7 @@ def concat_data(parts: list[ExpertData]) -> ExpertData:
         speed_wps=np.concatenate([p.speed_wps for p in parts]),
         route_id=np.concatenate([p.route_id for p in parts]),
         town=np.concatenate([p.town for p in parts]),
-        sha256=hashlib.sha256("".join(p.sha256 for p in parts).encode()).hexdigest(),
+        sha256=combined_sha256([p.sha256 for p in parts]),
         distance=np.concatenate([p.distances for p in parts]),
         bev_shape=first.bev_shape, bev_channels=first.bev_channels,
         source=np.concatenate([p.source if p.source is not None
