@@ -18,7 +18,7 @@ from lcs_sumo.core.commands import Command
 from lcs_sumo.core.errors import CheckpointError, SteeringError
 from lcs_sumo.steering.registry import SteeringRegistry
 from lcs_sumo.study import claims as C
-from lcs_sumo.study.closed_loop import paired, setting_stats
+from lcs_sumo.study.closed_loop import paired, setting_stats, stratified_order
 from lcs_sumo.study.design import StudyDesign, study_specs
 
 REPO = Path(__file__).resolve().parents[1]
@@ -46,6 +46,23 @@ def _frame(setting: str, ds: list[list[float]], ok: list[list[int]] | None = Non
                 row.update({"ev_LEFT_n": 1, "ev_LEFT_ok": ok[seed][r]})
             rows.append(row)
     return pd.DataFrame(rows)
+
+
+def test_stratified_order_keeps_routes_together_and_draws_towns_evenly():
+    from types import SimpleNamespace as NS
+
+    towns = {"a": 2, "b": 6}  # a small town and a big one
+    tasks = [NS(route=NS(town=town, route_id=f"{town}_{k}"), task_id=f"{town}_{k}__{v}")
+             for town, n in towns.items() for k in range(n) for v in ("lcs", "none")]
+    order = stratified_order(tasks[::-1])
+    assert sorted(t.task_id for t in order) == sorted(t.task_id for t in tasks)
+    routes = [t.route.route_id for t in order]
+    runs = [r for i, r in enumerate(routes) if i == 0 or r != routes[i - 1]]
+    assert len(runs) == 8  # each route's tasks are next to each other
+    first_half = {r.split("_")[0] for r in runs[:4]}
+    assert first_half == {"a", "b"}  # not the first town's routes first
+    assert sum(r.startswith("a") for r in runs[:4]) == 1  # in proportion: 1 of 2, 3 of 6
+    assert [t.task_id for t in order[:2]] == sorted(t.task_id for t in order[:2])
 
 
 def test_setting_stats_and_paired_differences():

@@ -64,6 +64,24 @@ def read_ledger(path: Path) -> pd.DataFrame:
     return pd.read_csv(path, low_memory=False)
 
 
+def stratified_order(tasks: list[Any]) -> list[Any]:
+    """The tasks in the order a stopped study is most useful in: route by route (every
+    setting and seed of a route together, so partial tables are paired), the routes drawn
+    evenly from every town (the k-th of a town's n routes at k / n), so the routes finished
+    when a long study is cut short are a proportional sample of the suite, not its first
+    towns in alphabetical order. Results do not depend on the order."""
+    by_town: dict[str, list[str]] = {}
+    for t in tasks:
+        ids = by_town.setdefault(t.route.town, [])
+        if t.route.route_id not in ids:
+            ids.append(t.route.route_id)
+    rank = {}
+    for town, ids in by_town.items():
+        for k, rid in enumerate(sorted(ids)):
+            rank[rid] = ((k + 0.5) / len(ids), town, rid)
+    return sorted(tasks, key=lambda t: (rank[t.route.route_id], t.task_id))
+
+
 def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
                  executor: str = "process", media: bool = False, progress: bool = True
                  ) -> tuple[pd.DataFrame, list[Any], bool]:
@@ -88,7 +106,8 @@ def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
     if missing:
         print(f"study: {len(tasks)} tasks, {len(tasks) - len(missing)} done, "
               f"{len(missing)} to run", file=sys.stderr)
-        outcome = run_tasks(dataclasses.replace(config, tasks=missing, resume=True,
+        outcome = run_tasks(dataclasses.replace(config, tasks=stratified_order(missing),
+                                                resume=True,
                                                 report=False))
         interrupted = outcome.interrupted
     fresh = results_frame(store, [t for t in tasks if t.task_id not in known])
