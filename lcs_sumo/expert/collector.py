@@ -100,31 +100,6 @@ class RouteData:
         return int(len(self.arrays.get("speed", ())))
 
 
-def _corners(xy, yaw, length, width) -> np.ndarray:
-    c, s = np.cos(yaw), np.sin(yaw)
-    out = np.empty((len(xy), 4, 2))
-    for k, (a, b) in enumerate(((0.5, 0.5), (0.5, -0.5), (-0.5, -0.5), (-0.5, 0.5))):
-        out[:, k, 0] = xy[:, 0] + a * length * c - b * width * s
-        out[:, k, 1] = xy[:, 1] + a * length * s + b * width * c
-    return out
-
-
-def box_overlaps(ego_c: np.ndarray, others: np.ndarray) -> np.ndarray:
-    """Separating-axis test: ego corners (4, 2) vs others (K, 4, 2) -> (K,) bool."""
-    if len(others) == 0:
-        return np.zeros(0, dtype=bool)
-    hit = np.ones(len(others), dtype=bool)
-    polys = [np.broadcast_to(ego_c, others.shape), others]
-    for poly in polys:
-        for e in range(2):  # two edge directions per rectangle
-            ax = poly[:, e + 1] - poly[:, e]
-            ax = np.stack([-ax[:, 1], ax[:, 0]], axis=1)
-            pa = np.einsum("kij,kj->ki", np.broadcast_to(ego_c, others.shape), ax)
-            pb = np.einsum("kij,kj->ki", others, ax)
-            hit &= ~((pa.max(1) < pb.min(1)) | (pb.max(1) < pa.min(1)))
-    return hit
-
-
 def ego_collision(snap: Any, rear_to_centre_m: float) -> str:
     """Id of an actor the ego touches ('' if none), by the judges' rule
     (lcs_sumo.world.monitors): a SUMO collision report of any type counts only where the two
@@ -135,31 +110,29 @@ def ego_collision(snap: Any, rear_to_centre_m: float) -> str:
     e = snap.ego
     if e.speed_mps < 0.1:
         return ""
-    cxy = np.array([[e.x_m + rear_to_centre_m * math.cos(e.yaw_rad),
-                     e.y_m + rear_to_centre_m * math.sin(e.yaw_rad)]])
+    cx = e.x_m + rear_to_centre_m * math.cos(e.yaw_rad)
+    cy = e.y_m + rear_to_centre_m * math.sin(e.yaw_rad)
     reported = [victim if collider == "ego" else collider
                 for collider, victim, _ in snap.sumo_collisions]
     if reported:
         from lcs_sumo.world.monitors import EpisodeMonitor
 
-        near = EpisodeMonitor.near_boxes(snap, float(cxy[0, 0]), float(cxy[0, 1]))
+        near = EpisodeMonitor.near_boxes(snap, cx, cy)
         for other in reported:
             if other in near:
                 return other
-    ego_c = _corners(cxy, np.array([e.yaw_rad]), np.array([snap.ego_length_m]),
-                     np.array([snap.ego_width_m]))[0]
+    from lcs_sumo.world.collision import overlaps
+
     for actors in (snap.vehicles, snap.persons):
         if not len(actors):
             continue
-        xy = np.asarray(actors.xy_m, dtype=np.float64)
-        near = np.hypot(*(xy - cxy[0]).T) < 12.0
-        if not near.any():
-            continue
-        oc = _corners(xy[near], np.asarray(actors.yaw_rad)[near], np.asarray(actors.length_m)[near],
-                      np.asarray(actors.width_m)[near])
-        hit = box_overlaps(ego_c, oc)
+        hit = overlaps(cx, cy, e.yaw_rad, snap.ego_length_m,
+                       snap.ego_width_m, np.asarray(actors.xy_m, dtype=np.float64),
+                       np.asarray(actors.yaw_rad, dtype=np.float64),
+                       np.asarray(actors.length_m, dtype=np.float64),
+                       np.asarray(actors.width_m, dtype=np.float64))
         if hit.any():
-            return np.asarray(actors.ids)[near][int(np.argmax(hit))]
+            return str(np.asarray(actors.ids)[int(np.argmax(hit))])
     return ""
 
 
