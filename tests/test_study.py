@@ -226,6 +226,18 @@ def test_study_end_to_end_on_one_smoke_route_and_resume_rebuilds_it(tmp_path):
     assert "to run" not in again.stderr
     for name, content in before.items():
         assert (out / name).read_bytes() == content, name
+    # a partial study: --no-run runs nothing and says the verdicts are preliminary
+    kept = pd.read_csv(out / "results.csv")
+    dropped = int(kept["variant"].eq("lcs").sum())  # gamma 0, 0.1, 0.3, decision centroids
+    assert dropped == 4
+    kept[~kept["variant"].eq("lcs")].to_csv(out / "results.csv", index=False)
+    partial = _study(out, "--resume", "--no-run")
+    assert partial.returncode == 0, partial.stderr[-2000:]
+    assert "left out (--no-run)" in partial.stderr
+    assert not (out / "runs" / "records").exists() or not any((out / "runs" / "records").iterdir())
+    assert f"Partial study: {dropped} tasks have not run" in (out / "CLAIMS.md").read_text()
+    meta = json.loads((out / "study.json").read_text())
+    assert meta["complete"] is False and meta["tasks_done"] == 12 - dropped
     refused = _study(out)
     assert refused.returncode == 2 and "pass --resume" in refused.stderr
     assert "Traceback" not in refused.stderr

@@ -47,6 +47,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="held-out samples per seed for the offline parts")
     p.add_argument("--workers", type=int, default=None, help="parallel episodes (default: CPUs)")
     p.add_argument("--executor", default="process", help="process, sequential or ray")
+    p.add_argument("--no-run", action="store_true",
+                   help="run no episode: write the tables and claims of the tasks done so far "
+                   "(a partial study says so in CLAIMS.md and study.json)")
     p.add_argument("--media", action="store_true", help="videos / plots of failed routes")
     p.add_argument("--no-progress", action="store_true")
     return p
@@ -284,7 +287,8 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     atomic_write_json(out / "study.json", {**identity, "complete": False})
     rows, tasks, interrupted = run_settings(design, out, args.workers, args.executor,
-                                            args.media, not args.no_progress)
+                                            args.media, not args.no_progress,
+                                            run=not args.no_run)
     if interrupted:
         print("study: interrupted; finished tasks are in the ledger, rerun with --resume",
               file=sys.stderr)
@@ -299,6 +303,13 @@ def main(argv: list[str] | None = None) -> int:
               f"{'' if design.limit is None else f' (first {design.limit} routes)'}, shipped "
               f"seeds {', '.join(map(str, design.seeds))}, {n_done} of {len(tasks)} closed-loop "
               f"tasks; rules in lcs_sumo/study/claims.py. Command: `{design_command(args)}`.")
+    if n_done < len(tasks):
+        n_routes = int(rows["route_id"].nunique()) if len(rows) else 0
+        header += (f"\n\n**Partial study: {len(tasks) - n_done} tasks have not run.** The "
+                   f"closed-loop verdicts below are preliminary: they rest on the settings' "
+                   f"shared routes among the {n_routes} with results (the study runs routes "
+                   f"drawn evenly from every town, so a partial study is a proportional sample "
+                   f"of the suite). `python -m lcs_sumo.study --resume` finishes it.")
     from lcs_sumo.evaluate.store import atomic_write_text
 
     atomic_write_text(out / "tables.md", "# Study tables\n\n" + tables_markdown(tables) + "\n"

@@ -83,10 +83,11 @@ def stratified_order(tasks: list[Any]) -> list[Any]:
 
 
 def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
-                 executor: str = "process", media: bool = False, progress: bool = True
-                 ) -> tuple[pd.DataFrame, list[Any], bool]:
-    """Run what the ledger and the records lack; (rows with a ``setting`` column, tasks,
-    interrupted). The ledger is rewritten with every row there is, also when interrupted."""
+                 executor: str = "process", media: bool = False, progress: bool = True,
+                 run: bool = True) -> tuple[pd.DataFrame, list[Any], bool]:
+    """Run what the ledger and the records lack (nothing when ``run`` is False: the tables
+    of a partial study); (rows with a ``setting`` column, tasks, interrupted). The ledger is
+    rewritten with every row there is, also when interrupted."""
     from lcs_sumo.evaluate.runner import results_frame, run_tasks
     from lcs_sumo.evaluate.store import RecordStore
     from lcs_sumo.run import plan
@@ -105,7 +106,8 @@ def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
     interrupted = False
     if missing:
         print(f"study: {len(tasks)} tasks, {len(tasks) - len(missing)} done, "
-              f"{len(missing)} to run", file=sys.stderr)
+              f"{len(missing)} {'to run' if run else 'left out (--no-run)'}", file=sys.stderr)
+    if missing and run:
         outcome = run_tasks(dataclasses.replace(config, tasks=stratified_order(missing),
                                                 resume=True,
                                                 report=False))
