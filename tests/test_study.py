@@ -235,7 +235,8 @@ def test_study_end_to_end_on_one_smoke_route_and_resume_rebuilds_it(tmp_path):
     assert partial.returncode == 0, partial.stderr[-2000:]
     assert "left out (--no-run)" in partial.stderr
     assert not (out / "runs" / "records").exists() or not any((out / "runs" / "records").iterdir())
-    assert f"Partial study: {dropped} tasks have not run" in (out / "CLAIMS.md").read_text()
+    text = (out / "CLAIMS.md").read_text()
+    assert f"Partial study: {dropped} tasks have not run; 0 routes have every setting" in text
     meta = json.loads((out / "study.json").read_text())
     assert meta["complete"] is False and meta["tasks_done"] == 12 - dropped
     refused = _study(out)

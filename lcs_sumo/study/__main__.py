@@ -304,12 +304,15 @@ def main(argv: list[str] | None = None) -> int:
               f"seeds {', '.join(map(str, design.seeds))}, {n_done} of {len(tasks)} closed-loop "
               f"tasks; rules in lcs_sumo/study/claims.py. Command: `{design_command(args)}`.")
     if n_done < len(tasks):
-        n_routes = int(rows["route_id"].nunique()) if len(rows) else 0
-        header += (f"\n\n**Partial study: {len(tasks) - n_done} tasks have not run.** The "
-                   f"closed-loop verdicts below are preliminary: they rest on the settings' "
-                   f"shared routes among the {n_routes} with results (the study runs routes "
-                   f"drawn evenly from every town, so a partial study is a proportional sample "
-                   f"of the suite). `python -m lcs_sumo.study --resume` finishes it.")
+        done = set(rows["task_id"].astype(str))
+        open_routes = {t.route.route_id for t in tasks if t.task_id not in done}
+        n_full = len({t.route.route_id for t in tasks} - open_routes)
+        header += (f"\n\n**Partial study: {len(tasks) - n_done} tasks have not run; "
+                   f"{n_full} routes have every setting.** The closed-loop verdicts below are "
+                   f"preliminary: each comparison rests on the routes both of its settings "
+                   f"have (the study runs routes drawn evenly from every town, so a partial "
+                   f"study is a proportional sample of the suite). `python -m lcs_sumo.study "
+                   f"--resume` finishes it.")
     from lcs_sumo.evaluate.store import atomic_write_text
 
     atomic_write_text(out / "tables.md", "# Study tables\n\n" + tables_markdown(tables) + "\n"
