@@ -18,7 +18,7 @@ from lcs_sumo.core.commands import Command
 from lcs_sumo.core.errors import CheckpointError, SteeringError
 from lcs_sumo.steering.registry import SteeringRegistry
 from lcs_sumo.study import claims as C
-from lcs_sumo.study.closed_loop import paired, setting_stats, stratified_order
+from lcs_sumo.study.closed_loop import paired, run_order, setting_stats, stratified_order
 from lcs_sumo.study.design import StudyDesign, study_specs
 
 REPO = Path(__file__).resolve().parents[1]
@@ -63,6 +63,24 @@ def test_stratified_order_keeps_routes_together_and_draws_towns_evenly():
     assert first_half == {"a", "b"}  # not the first town's routes first
     assert sum(r.startswith("a") for r in runs[:4]) == 1  # in proportion: 1 of 2, 3 of 6
     assert [t.task_id for t in order[:2]] == sorted(t.task_id for t in order[:2])
+
+
+def test_run_order_puts_table1_on_every_route_before_any_sweep():
+    from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
+    from lcs_sumo.routes.suite import load_suite
+    from lcs_sumo.steering.spec import SteeringSpec
+    from lcs_sumo.study.closed_loop import setting_of
+
+    routes = load_suite("smoke")[:3]
+    specs = study_specs(StudyDesign(suite="smoke", seeds=(0,)), SteeringRegistry())
+    tasks = make_tasks(routes, specs, [PolicySpec(0, "m.pt", "c.pt")])
+    tasks += make_tasks(routes, [SteeringSpec("none")], [PolicySpec(0, "", "", name="expert")])
+    order = run_order(tasks)
+    assert sorted(t.task_id for t in order) == sorted(t.task_id for t in tasks)
+    first = {"none", "cfg_action:w=3", "cfg_latent:w=3", "lcs:gamma=0.1", "expert"}
+    head = [setting_of(t) in first for t in order]
+    n = sum(head)
+    assert n == 3 * len(first) and all(head[:n]) and not any(head[n:])
 
 
 def test_setting_stats_and_paired_differences():

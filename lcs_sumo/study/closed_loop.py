@@ -82,6 +82,19 @@ def stratified_order(tasks: list[Any]) -> list[Any]:
     return sorted(tasks, key=lambda t: (rank[t.route.route_id], t.task_id))
 
 
+def run_order(tasks: list[Any]) -> list[Any]:
+    """Table I's settings (the default main job's rows: none, cfg_action and cfg_latent at
+    w = 3, lcs at gamma = 0.1, the expert) on every route first, then the rest; each part in
+    :func:`stratified_order`. A study stopped half-way then has a complete Table I (and the
+    main job's records) before any sweep is complete."""
+    from lcs_sumo.study.design import TABLE1
+
+    first = {spec_text(name, **params) for name, params in TABLE1} | {EXPERT}
+    head = [t for t in tasks if setting_of(t) in first]
+    tail = [t for t in tasks if setting_of(t) not in first]
+    return stratified_order(head) + stratified_order(tail)
+
+
 def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
                  executor: str = "process", media: bool = False, progress: bool = True,
                  run: bool = True) -> tuple[pd.DataFrame, list[Any], bool]:
@@ -108,7 +121,7 @@ def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
         print(f"study: {len(tasks)} tasks, {len(tasks) - len(missing)} done, "
               f"{len(missing)} {'to run' if run else 'left out (--no-run)'}", file=sys.stderr)
     if missing and run:
-        outcome = run_tasks(dataclasses.replace(config, tasks=stratified_order(missing),
+        outcome = run_tasks(dataclasses.replace(config, tasks=run_order(missing),
                                                 resume=True,
                                                 report=False))
         interrupted = outcome.interrupted
