@@ -260,3 +260,27 @@ def test_study_end_to_end_on_one_smoke_route_and_resume_rebuilds_it(tmp_path):
     refused = _study(out)
     assert refused.returncode == 2 and "pass --resume" in refused.stderr
     assert "Traceback" not in refused.stderr
+
+
+def test_the_committed_study_rebuilds_from_its_ledger(tmp_path):
+    """reports/study/ as committed: its ledger and offline results rebuild the same tables
+    and claims without a simulator (apart from the timestamp in study.json)."""
+    import shutil
+
+    src = REPO / "reports" / "study"
+    if not (src / "results.csv").is_file():
+        pytest.skip("no committed study")
+    out = tmp_path / "study"
+    out.mkdir()
+    for name in ("results.csv", "study.json", "offline.json", "latency.json"):
+        if (src / name).is_file():
+            shutil.copy(src / name, out / name)
+    cmd = [sys.executable, "-m", "lcs_sumo.study", "--resume", "--no-run", "--no-progress",
+           "--out", str(out)]
+    res = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=900)
+    assert res.returncode == 0, res.stderr[-2000:]
+    for name in ("claims.json", "CLAIMS.md", "tables.md", "results.csv"):
+        assert (out / name).read_text() == (src / name).read_text(), name
+    old, new = (json.loads((d / "study.json").read_text()) for d in (src, out))
+    old.pop("written"), new.pop("written")
+    assert new == old

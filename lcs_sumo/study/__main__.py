@@ -179,15 +179,21 @@ def latency_part(ckpts: list, out: Path) -> dict[str, Any]:
         return cached
     from lcs_sumo.study import offline
 
+    load_before = os.getloadavg()[0]  # other work on the machine inflates every latency
     seeds = []
     for seed, ckpt_path, table_path, _ in ckpts:
         ck, table = _load_seed(ckpt_path, table_path)
         seeds.append({"seed": seed, **offline.latency(ck, table)})
     result = {"fingerprint": {"checkpoints": shas}, "backend": seeds[0]["backend"],
               "machine": f"{platform.machine()}, {os.cpu_count()} CPUs",
-              "threads": 1, "seeds": seeds}
+              "threads": 1, "load_average_1min": round(load_before, 2), "seeds": seeds}
     atomic_write_json(out / "latency.json", result)
     return result
+
+
+def _load_text(latency: dict[str, Any]) -> str:
+    load = latency.get("load_average_1min")
+    return "" if load is None else f" at a 1-minute load average of {load:g}"
 
 
 def offline_markdown(offline: dict[str, Any] | None, latency: dict[str, Any]) -> str:
@@ -196,9 +202,9 @@ def offline_markdown(offline: dict[str, Any] | None, latency: dict[str, Any]) ->
 
     lines = ["## Latency (per decision, model only)", "",
              f"{latency['backend']}, {latency['machine']}, {latency['threads']} thread, median "
-             f"of 300 interleaved decisions per variant, measured by the study run itself (a "
-             f"busy machine inflates the spread; `python -m lcs_sumo.bench` measures it "
-             f"alone).", "",
+             f"of 300 interleaved decisions per variant, measured by the study run itself"
+             f"{_load_text(latency)} (a busy machine inflates the spread; "
+             f"`python -m lcs_sumo.bench` measures it alone).", "",
              "| seed | none [ms] | cfg_action | cfg_latent | lcs | lcs/none | lcs/cfg_action |",
              "|---|---|---|---|---|---|---|"]
     for s in latency["seeds"]:
