@@ -166,7 +166,7 @@ def offline_part(args: argparse.Namespace, ckpts: list, design: Any, out: Path
               "definitions": "lcs_sumo/study/offline.py"}
     result = json.loads(json.dumps(result, default=lambda o: np.asarray(o).tolist()))
     atomic_write_json(cache, result)
-    return result
+    return _read_json(cache)  # as a resume reads it (sorted keys): the same files either way
 
 
 def latency_part(ckpts: list, out: Path) -> dict[str, Any]:
@@ -179,21 +179,36 @@ def latency_part(ckpts: list, out: Path) -> dict[str, Any]:
         return cached
     from lcs_sumo.study import offline
 
-    load_before = os.getloadavg()[0]  # other work on the machine inflates every latency
+    busy0, own0, t0 = _busy_cpu_s(), time.process_time(), time.monotonic()
     seeds = []
     for seed, ckpt_path, table_path, _ in ckpts:
         ck, table = _load_seed(ckpt_path, table_path)
         seeds.append({"seed": seed, **offline.latency(ck, table)})
+    busy1, own1, t1 = _busy_cpu_s(), time.process_time(), time.monotonic()
+    other = (None if busy0 is None or busy1 is None else
+             round(max(0.0, (busy1 - busy0) - (own1 - own0)) / max(t1 - t0, 1e-9), 2))
     result = {"fingerprint": {"checkpoints": shas}, "backend": seeds[0]["backend"],
               "machine": f"{platform.machine()}, {os.cpu_count()} CPUs",
-              "threads": 1, "load_average_1min": round(load_before, 2), "seeds": seeds}
+              "threads": 1, "other_cpus_busy": other, "seeds": seeds}
     atomic_write_json(out / "latency.json", result)
-    return result
+    return _read_json(out / "latency.json")  # as a resume reads it
+
+
+def _busy_cpu_s() -> float | None:
+    """CPU seconds the whole machine has spent busy (user, nice, system, irq, softirq; not
+    idle, iowait or a hypervisor's steal), from /proc/stat; None where there is none."""
+    try:
+        fields = Path("/proc/stat").read_text().split("\n", 1)[0].split()
+        user, nice, system, _idle, _iowait, irq, softirq = (int(v) for v in fields[1:8])
+    except (OSError, ValueError, IndexError):
+        return None
+    return (user + nice + system + irq + softirq) / os.sysconf("SC_CLK_TCK")
 
 
 def _load_text(latency: dict[str, Any]) -> str:
-    load = latency.get("load_average_1min")
-    return "" if load is None else f" at a 1-minute load average of {load:g}"
+    other = latency.get("other_cpus_busy")
+    return "" if other is None else (f", while other processes used {other:g} CPUs on "
+                                     f"average")
 
 
 def offline_markdown(offline: dict[str, Any] | None, latency: dict[str, Any]) -> str:
