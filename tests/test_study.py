@@ -18,7 +18,8 @@ from lcs_sumo.core.commands import Command
 from lcs_sumo.core.errors import CheckpointError, SteeringError
 from lcs_sumo.steering.registry import SteeringRegistry
 from lcs_sumo.study import claims as C
-from lcs_sumo.study.closed_loop import paired, run_order, setting_stats, stratified_order
+from lcs_sumo.study.closed_loop import (paired, run_order, setting_stats, shared_routes,
+                                        stratified_order)
 from lcs_sumo.study.design import StudyDesign, study_specs
 
 REPO = Path(__file__).resolve().parents[1]
@@ -81,6 +82,16 @@ def test_run_order_puts_table1_on_every_route_before_any_sweep():
     head = [setting_of(t) in first for t in order]
     n = sum(head)
     assert n == 3 * len(first) and all(head[:n]) and not any(head[n:])
+
+
+def test_a_sweep_compares_its_points_on_the_routes_all_of_them_have():
+    frame = pd.DataFrame({"setting": ["a", "a", "a", "b", "b", "c"],
+                          "route_id": ["r1", "r2", "r3", "r1", "r2", "r1"]})
+    two = shared_routes(frame, ["a", "b"])
+    assert sorted(two["route_id"]) == ["r1", "r1", "r2", "r2"]
+    three = shared_routes(frame, ["a", "b", "c"])
+    assert sorted(three["route_id"]) == ["r1", "r1", "r1"]
+    assert set(three["setting"]) == {"a", "b", "c"}
 
 
 def test_setting_stats_and_paired_differences():

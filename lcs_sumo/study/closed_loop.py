@@ -245,16 +245,32 @@ def sweep_settings(design: StudyDesign) -> list[tuple[str, str, float, str]]:
     return out + [("lcs", "gamma", g, spec_text("lcs", gamma=g)) for g in design.gamma_values]
 
 
+def shared_routes(frame: pd.DataFrame, settings: list[str]) -> pd.DataFrame:
+    """The rows of ``settings`` on the routes every one of them has: the points of a sweep
+    (or a Table III pair) are compared on the same routes, also in a partial study (where
+    a sweep's w = 3 point, a Table I setting, has more routes than its other points)."""
+    rows = frame[frame["setting"].isin(settings)]
+    per = [set(rows.loc[rows["setting"] == s, "route_id"].astype(str)) for s in settings]
+    common = set.intersection(*per) if per else set()
+    return rows[rows["route_id"].astype(str).isin(common)]
+
+
 def closed_loop_tables(frame: pd.DataFrame, design: StudyDesign) -> dict[str, Any]:
     """Table I, the sweeps, Table III and the paired comparisons the claims read."""
     table1 = [{"row": label, **setting_stats(frame, s)} for label, s in table1_settings()]
-    sweeps = [{"variant": v, "param": p, "value": x, **setting_stats(frame, s)}
-              for v, p, x, s in sweep_settings(design)]
+    points = sweep_settings(design)
+    sweeps = []
+    for variant in dict.fromkeys(v for v, _, _, _ in points):
+        mine = [(v, p, x, s) for v, p, x, s in points if v == variant]
+        shared = shared_routes(frame, [s for _, _, _, s in mine])
+        sweeps += [{"variant": v, "param": p, "value": x, **setting_stats(shared, s)}
+                   for v, p, x, s in mine]
     table3 = []
     for g in design.base_gammas:
         cond, uncond = spec_text("lcs", gamma=g), spec_text("lcs_uncond", gamma=g)
-        table3.append({"gamma": g, "cond": setting_stats(frame, cond),
-                       "uncond": setting_stats(frame, uncond),
+        pair = shared_routes(frame, [cond, uncond])
+        table3.append({"gamma": g, "cond": setting_stats(pair, cond),
+                       "uncond": setting_stats(pair, uncond),
                        "ds_diff": paired(frame, cond, uncond, "ds"),
                        "sr_diff": paired(frame, cond, uncond, "sr")})
     none, lcs = spec_text("none"), spec_text("lcs", gamma=0.1)
@@ -303,21 +319,25 @@ def tables_markdown(tables: dict[str, Any]) -> str:
         by = r.get("adherence_by_command") or {}
         lines.append(f"| {r['row']} | " + " | ".join(fmt(by.get(c), 1) for c in cmds) + " |")
     lines += ["", "## Table III: steering base", "",
-              "| gamma | base | DS | SR [%] | DS diff cond - uncond (CI routes) |",
-              "|---|---|---|---|---|"]
+              "Both bases on the routes both have.", "",
+              "| gamma | base | DS | SR [%] | DS diff cond - uncond (CI routes) | routes |",
+              "|---|---|---|---|---|---|"]
     for r in tables["table3"]:
         d = r["ds_diff"]
         lines.append(f"| {r['gamma']:g} | z_uncond + gamma delta | {_pm(r['uncond'], 'ds')} | "
-                     f"{_pm(r['uncond'], 'sr')} | |")
+                     f"{_pm(r['uncond'], 'sr')} | | {r['uncond'].get('n_routes', 0)} |")
         lines.append(f"| {r['gamma']:g} | z_cond + gamma delta (LCS) | {_pm(r['cond'], 'ds')} | "
-                     f"{_pm(r['cond'], 'sr')} | {fmt(d.get('diff'))} {_ci(d.get('ci95'))} |")
+                     f"{_pm(r['cond'], 'sr')} | {fmt(d.get('diff'))} {_ci(d.get('ci95'))} | "
+                     f"{r['cond'].get('n_routes', 0)} |")
     lines += ["", "## Sweeps (Fig. 2 and Fig. 4)", "",
+              "Each sweep on the routes all of its points have.", "",
               "| variant | param | value | DS | DS CI routes | SR [%] | SR CI routes | "
-              "adherence [%] |", "|---" * 8 + "|"]
+              "adherence [%] | routes |", "|---" * 9 + "|"]
     for r in tables["sweeps"]:
         lines.append(f"| {r['variant']} | {r['param']} | {r['value']:g} | {_pm(r, 'ds')} | "
                      f"{_ci(r.get('ds_ci_routes'))} | {_pm(r, 'sr')} | "
-                     f"{_ci(r.get('sr_ci_routes'))} | {_pm(r, 'adherence')} |")
+                     f"{_ci(r.get('sr_ci_routes'))} | {_pm(r, 'adherence')} | "
+                     f"{r.get('n_routes', 0)} |")
     return "\n".join(lines) + "\n"
 
 
