@@ -205,7 +205,7 @@ def _busy_cpu_s() -> float | None:
     return (user + nice + system + irq + softirq) / os.sysconf("SC_CLK_TCK")
 
 
-def _load_text(latency: dict[str, Any]) -> str:
+def _other_cpus_text(latency: dict[str, Any]) -> str:
     other = latency.get("other_cpus_busy")
     return "" if other is None else (f", while other processes used {other:g} CPUs on "
                                      f"average")
@@ -218,7 +218,7 @@ def offline_markdown(offline: dict[str, Any] | None, latency: dict[str, Any]) ->
     lines = ["## Latency (per decision, model only)", "",
              f"{latency['backend']}, {latency['machine']}, {latency['threads']} thread, median "
              f"of 300 interleaved decisions per variant, measured by the study run itself"
-             f"{_load_text(latency)} (a busy machine inflates the spread; "
+             f"{_other_cpus_text(latency)} (a busy machine inflates the spread; "
              f"`python -m lcs_sumo.bench` measures it alone).", "",
              "| seed | none [ms] | cfg_action | cfg_latent | lcs | lcs/none | lcs/cfg_action |",
              "|---|---|---|---|---|---|---|"]

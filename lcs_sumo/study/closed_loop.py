@@ -70,11 +70,9 @@ def stratified_order(tasks: list[Any]) -> list[Any]:
     evenly from every town (the k-th of a town's n routes at k / n), so the routes finished
     when a long study is cut short are a proportional sample of the suite, not its first
     towns in alphabetical order. Results do not depend on the order."""
-    by_town: dict[str, list[str]] = {}
+    by_town: dict[str, set[str]] = {}
     for t in tasks:
-        ids = by_town.setdefault(t.route.town, [])
-        if t.route.route_id not in ids:
-            ids.append(t.route.route_id)
+        by_town.setdefault(t.route.town, set()).add(t.route.route_id)
     rank = {}
     for town, ids in by_town.items():
         for k, rid in enumerate(sorted(ids)):
@@ -90,8 +88,9 @@ def run_order(tasks: list[Any]) -> list[Any]:
     from lcs_sumo.study.design import TABLE1
 
     first = {spec_text(name, **params) for name, params in TABLE1} | {EXPERT}
-    head = [t for t in tasks if setting_of(t) in first]
-    tail = [t for t in tasks if setting_of(t) not in first]
+    in_first = [setting_of(t) in first for t in tasks]
+    head = [t for t, f in zip(tasks, in_first) if f]
+    tail = [t for t, f in zip(tasks, in_first) if not f]
     return stratified_order(head) + stratified_order(tail)
 
 
