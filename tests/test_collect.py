@@ -346,3 +346,27 @@ def test_a_ring_start_stands_on_the_ring_and_the_expert_drives_off(tmp_path):
     with pytest.raises(ValueError, match="starts"):
         CollectConfig(starts="anywhere")
     assert "starts" not in CollectConfig().to_dict()  # old manifests resume unchanged
+
+
+def test_a_stop_line_start_is_judged_from_where_it_starts(tmp_path):
+    """Real SUMO: a route started standing at its first stop line, part-way along it,
+    completes under the expert. The monitor counts progress (and follows the route's edges)
+    from the start; from 0 the progress never passed its jump limit, so the expert drove
+    past the route's end into a 'wrong exit'."""
+    from lcs_sumo.expert.collector import CollectConfig, drive_route
+    from lcs_sumo.expert.starts import choose_start
+    from lcs_sumo.routes.netinfo import load_net, roundabout_of
+    from lcs_sumo.routes.plan import RoutePlan
+
+    routes = _train_routes("grid_priority")
+    net = load_net(routes[0].net_path)
+    ring = frozenset(roundabout_of(net))
+    cfg = CollectConfig(every=10, perturb=False, starts="mixed")
+    route, s0 = next((r, s) for r in routes
+                     for k, s in [choose_start(r, RoutePlan.build(net, r.edges), ring, 0,
+                                               "mixed")] if k == "stop_line" and s > 40.0)
+    data = drive_route(route, cfg)
+    assert data.start == "stop_line"
+    assert data.arrays["speed"][0] == pytest.approx(0.0, abs=0.05)
+    assert data.status == "Completed", data.infractions
+    assert not any(kind == "route_deviation" for kind, _, _ in data.infractions)

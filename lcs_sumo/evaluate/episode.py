@@ -204,7 +204,8 @@ class Episode:
         with _sumo_errors():
             self.snapshot = snap = self.world.reset()
             self.monitor = EpisodeMonitor(self.plan, self.world.static, self.world.libsumo, c.dt_s,
-                                          MonitorConfig(time_cap_s=c.time_cap_s), t0_s=snap.time_s)
+                                          MonitorConfig(time_cap_s=c.time_cap_s), t0_s=snap.time_s,
+                                          start_s_m=snap.progress.s_m)
             self.controller.reset()
             if self.driver is not None:
                 self.driver.reset(self.route)

@@ -75,11 +75,24 @@ def route_junctions(plan: Any, static: StaticNet) -> frozenset[str]:
     return frozenset(out)
 
 
+def start_edge_index(plan: Any, edges: list[str], start_s_m: float) -> int:
+    """Index in ``edges`` of the route edge under route progress ``start_s_m`` [m]: the last
+    normal lane step that begins at or before it (0 for a start on the first edge)."""
+    index = 0
+    for step in getattr(plan, "lanes", ()):
+        if step.s_start_m > start_s_m:
+            break
+        if step.edge_id in edges[index:]:
+            index = edges.index(step.edge_id, index)
+    return index
+
+
 class EpisodeMonitor:
     """``update(snapshot) -> terminal reason or None``; read results from attributes."""
 
     def __init__(self, plan: Any, static: StaticNet, libsumo: Any, dt_s: float,
-                 config: MonitorConfig | None = None, t0_s: float = 0.0):
+                 config: MonitorConfig | None = None, t0_s: float = 0.0,
+                 start_s_m: float = 0.0):
         self.plan, self.static, self.ls, self.dt = plan, static, libsumo, dt_s
         self.t0_s = t0_s  # simulation time of the reset snapshot [s]; the cap counts from it
         self.c = config or MonitorConfig()
@@ -90,7 +103,9 @@ class EpisodeMonitor:
         self.time_cap_s = self.c.time_cap_s or default_time_cap_s(plan, static)
         self.commands = CommandTracker(plan, static, libsumo)
         self.infractions: list[Infraction] = []
-        self.progress_m = 0.0
+        # progress counts from the start: a route started part-way along (a collection start at
+        # a stop line or on a ring) would otherwise never pass the progress jump limit
+        self.progress_m = max(float(start_s_m), 0.0)
         self.rc = 0.0
         self.distance_m = 0.0
         self.outside_m = 0.0
@@ -111,8 +126,8 @@ class EpisodeMonitor:
         self._no_lane = 0
         self._on_frames = 0
         self._offroad = False
-        self._ei = 0  # index of the last route edge the ego was on
-        self._last_normal = self.edges[0] if self.edges else ""
+        self._ei = start_edge_index(plan, self.edges, start_s_m)  # last route edge the ego was on
+        self._last_normal = self.edges[self._ei] if self.edges else ""
         self._last_normal_yaw = 0.0
         self._last_normal_lane = ""
         self._via_junction = False
