@@ -43,6 +43,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--oversample", type=int, default=2,
                    help="times per epoch a braking, starting or lane-change sample is seen "
                         "(1 = once)")
+    p.add_argument("--init", metavar="CKPT", default=None,
+                   help="fine-tune: start from this checkpoint's weights and model config, "
+                        "with a fresh optimiser and learning-rate schedule over --epochs")
     p.add_argument("--resume", action="store_true",
                    help="continue from CKPT.state.pt (same data and settings)")
     p.add_argument("--no-verify", action="store_true", help="skip shard sha256 checks")
@@ -82,6 +85,15 @@ def main(argv: list[str] | None = None) -> int:
         raise InputFileError(f"expected --hidden >= 1 and divisible by {heads}, got {args.hidden}")
     check_out_path(args.out, "--out")
     torch.set_num_threads(args.threads)
+    init = None
+    if args.init is not None:
+        from lcs_sumo.policy.checkpoint import load_checkpoint
+
+        start = load_checkpoint(args.init)  # a missing or foreign file: one-line CheckpointError
+        if Path(args.init).resolve() == Path(args.out).resolve():
+            raise InputFileError(f"expected --out to differ from --init, got '{args.out}' twice")
+        init = ({k: v.detach().clone() for k, v in start.model.state_dict().items()},
+                start.sha256)
     try:
         cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, lr=args.lr,
                           weight_decay=args.weight_decay, p_drop=args.p_drop,
@@ -89,13 +101,16 @@ def main(argv: list[str] | None = None) -> int:
                           seed=args.seed, max_steps=args.max_steps, oversample=args.oversample,
                           patience=args.patience)
         model_cfg = replace(base, hidden=args.hidden) if args.hidden else base
+        if init is not None:
+            model_cfg = start.config
     except ValueError as exc:
         raise InputFileError(str(exc)) from None
     state_path = Path(str(args.out) + ".state.pt")
     summary_path = Path(str(args.out) + ".summary.json")
     # checked on the manifests' hashes, before the samples are loaded (about 1 GB)
     if args.resume and _finished(args.out, summary_path, cfg,
-                                 combined_sha256([manifest_sha256(d) for d in args.data])):
+                                 combined_sha256([manifest_sha256(d) for d in args.data]),
+                                 None if init is None else init[1]):
         print(f"{args.out}: already trained with this config and data; left as it is",
               file=sys.stderr)
         return 0
@@ -116,7 +131,7 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         model, summary = train_policy(data, cfg, model_cfg, progress=not args.quiet,
-                                      on_epoch=save_epoch, resume=resume)
+                                      on_epoch=save_epoch, resume=resume, init=init)
     except ValueError as exc:
         raise InputFileError(str(exc)) from None
     summary["data_dir"] = data_dirs
@@ -131,7 +146,8 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def _finished(out: str, summary: Path, cfg, data_sha256: str) -> bool:
+def _finished(out: str, summary: Path, cfg, data_sha256: str,
+              init_sha256: str | None = None) -> bool:
     """True when OUT is the finished result of this config on this data (its SUMMARY says
     complete and names OUT's own sha256): a rerun with --resume, as build.sh makes, must not
     rewrite it (a new summary would change the checkpoint's sha256 and orphan its results)."""
@@ -148,6 +164,7 @@ def _finished(out: str, summary: Path, cfg, data_sha256: str) -> bool:
     return (isinstance(done, dict) and done.get("complete") is True
             and done.get("train_config") == json.loads(json.dumps(asdict(cfg)))
             and done.get("data_sha256") == data_sha256
+            and done.get("init_checkpoint_sha256") == init_sha256
             and done.get("checkpoint_sha256") == checkpoint_hash(out))
 
 

@@ -155,3 +155,42 @@ def test_resuming_a_finished_run_leaves_it_byte_identical(tiny, tmp_path, capsys
     with pytest.raises(InputFileError, match="same training config"):  # the state is another's
         train_main(args[:5] + ["2"] + args[6:])
     assert out.read_bytes() == before[0]
+
+
+def test_fine_tuning_starts_from_the_init_checkpoint(tiny, tmp_path, capsys):
+    """--init CKPT: the weights and model config start from CKPT (a fresh optimiser), the
+    summary names CKPT's sha256, a rerun is left as it is, and resuming it from another
+    start is refused."""
+    from lcs_sumo.cli import main_guard
+
+    base = tmp_path / "base" / "model.pt"
+    common = ["--data", str(tiny), "--batch-size", "16", "--seed", "0", "--quiet",
+              "--threads", "1"]
+    assert train_main(common + ["--out", str(base), "--epochs", "1", "--hidden", "16"]) == 0
+    start = load_checkpoint(base)
+    tuned = tmp_path / "tuned" / "model.pt"
+    # no --hidden: the config is the checkpoint's; a vanishing learning rate keeps its weights
+    args = common + ["--out", str(tuned), "--epochs", "1", "--lr", "1e-12", "--init", str(base),
+                     "--resume"]
+    assert train_main(args) == 0
+    ck = load_checkpoint(tuned)
+    assert ck.config == start.config and ck.config.hidden == 16
+    assert ck.summary["init_checkpoint_sha256"] == start.sha256
+    for k, v in start.model.state_dict().items():
+        assert torch.allclose(ck.model.state_dict()[k].float(), v.float(), atol=1e-6), k
+    assert "init_checkpoint_sha256" not in start.summary  # runs from scratch: as they were
+    capsys.readouterr()
+    assert train_main(args) == 0 and "already trained" in capsys.readouterr().err
+    other = tmp_path / "other" / "model.pt"
+    assert train_main(common + ["--out", str(other), "--epochs", "1", "--hidden", "16",
+                                "--seed", "1"]) == 0
+    from lcs_sumo.core.errors import InputFileError
+
+    (tmp_path / "tuned" / "model.pt.summary.json").unlink()  # not finished: resume the state
+    with pytest.raises(InputFileError, match="same training config"):
+        train_main(args[:args.index("--init") + 1] + [str(other), "--resume"])
+    capsys.readouterr()
+    rc = main_guard(train_main, common + ["--out", str(tmp_path / "x.pt"), "--init",
+                                          str(tmp_path / "missing.pt")])
+    err = capsys.readouterr().err
+    assert rc != 0 and err.startswith("error:") and "missing.pt" in err and err.count("\n") == 1

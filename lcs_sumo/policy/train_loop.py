@@ -152,19 +152,23 @@ def build_policy(model_cfg: Any, data: ExpertData) -> torch.nn.Module:
 def train_policy(data: ExpertData, cfg: TrainConfig, model_cfg: Any = None,
                  progress: bool = True,
                  on_epoch: Callable[[torch.nn.Module, dict, dict], None] | None = None,
-                 resume: dict | None = None) -> tuple[torch.nn.Module, dict]:
+                 resume: dict | None = None,
+                 init: tuple[dict, str] | None = None) -> tuple[torch.nn.Module, dict]:
     """Train on the training routes of ``data``; returns (best model in eval mode, summary).
 
     ``on_epoch(model, partial_summary, state)`` runs after every epoch with the state to
     resume from (the CLI saves both, so an interrupted run keeps its last finished epoch);
-    ``resume`` is such a state.
+    ``resume`` is such a state. ``init`` = (state_dict, its checkpoint's sha256): fine-tuning,
+    the weights start there (``model_cfg`` must be that checkpoint's) with a fresh optimiser
+    and schedule; the summary records the sha256 as ``init_checkpoint_sha256``.
     """
     was_deterministic = torch.are_deterministic_algorithms_enabled()
     torch.use_deterministic_algorithms(True, warn_only=True)
     try:
-        return _train(data, cfg, model_cfg, progress, on_epoch, resume)
+        model, summary = _train(data, cfg, model_cfg, progress, on_epoch, resume, init)
     finally:
         torch.use_deterministic_algorithms(was_deterministic)
+    return model, summary
 
 
 def _summary(model: torch.nn.Module, cfg: TrainConfig, data: ExpertData, history: list[dict],
@@ -186,7 +190,7 @@ def _summary(model: torch.nn.Module, cfg: TrainConfig, data: ExpertData, history
 
 def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
            on_epoch: Callable[[torch.nn.Module, dict, dict], None] | None,
-           resume: dict | None) -> tuple[torch.nn.Module, dict]:
+           resume: dict | None, init: tuple[dict, str] | None) -> tuple[torch.nn.Module, dict]:
     torch.manual_seed(cfg.seed)
     val_routes = split_routes(data.route_id, cfg.val_frac, cfg.seed)
     train_idx, val_idx = split_indices(data, val_routes)
@@ -194,6 +198,9 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
         raise ValueError(f"expected training samples after the route split, got 0 "
                          f"(val_frac={cfg.val_frac}, {len(set(data.route_id))} routes)")
     model = build_policy(model_cfg, data)
+    init_sha = None if init is None else init[1]
+    if init is not None:
+        model.load_state_dict(init[0])
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     rare = rare_samples(data, train_idx)
     epoch_idx = np.concatenate([train_idx] + [rare] * (cfg.oversample - 1))
@@ -209,7 +216,8 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
     step, wall0, n_seen = 0, 0.0, 0
     best: tuple[float, dict] | None = None
     if resume is not None:
-        if resume.get("train_config") != asdict(cfg) or resume.get("data_sha256") != data.sha256:
+        if (resume.get("train_config") != asdict(cfg) or resume.get("data_sha256") != data.sha256
+                or resume.get("init_checkpoint_sha256") != init_sha):
             raise ValueError("expected the same training config and data to resume, got "
                              "another (train to a new --out)")
         model.load_state_dict(resume["model"])
@@ -261,15 +269,16 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
             best = (val, {k: v.detach().clone() for k, v in model.state_dict().items()})
         if on_epoch is not None:
             state = {"train_config": asdict(cfg), "data_sha256": data.sha256,
+                     "init_checkpoint_sha256": init_sha,
                      "model": model.state_dict(), "optimizer": opt.state_dict(),
                      "scheduler": sched.state_dict(), "order_rng": order_rng.bit_generator.state,
                      "drop_gen": drop_gen.get_state(), "history": history, "step": step,
                      "wall_s": time.perf_counter() - t0, "n_seen": n_seen,
                      "best_val": None if best is None else best[0],
                      "best_state": None if best is None else best[1]}
-            on_epoch(_best_model(model, best), _summary(
-                model, cfg, data, history, step, time.perf_counter() - t0, n_seen,
-                len(train_idx), len(val_idx), val_routes, False), state)
+            partial = _summary(model, cfg, data, history, step, time.perf_counter() - t0,
+                               n_seen, len(train_idx), len(val_idx), val_routes, False)
+            on_epoch(_best_model(model, best), _with_init(partial, init_sha), state)
             model.train()
         if progress:
             val_txt = "n/a" if val is None else f"{val:.4f}"
@@ -283,7 +292,13 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
     summary = _summary(model, cfg, data, history, step, wall, n_seen, len(train_idx),
                        len(val_idx), val_routes, True)
     summary["n_oversampled"] = int(len(rare))
-    return model, summary
+    return model, _with_init(summary, init_sha)
+
+
+def _with_init(summary: dict, init_sha: str | None) -> dict:
+    """The summary, naming the checkpoint a fine-tuning started from (absent otherwise, so a
+    run from scratch keeps the summary it always had)."""
+    return summary if init_sha is None else {**summary, "init_checkpoint_sha256": init_sha}
 
 
 def _stalled(history: list[dict], patience: int) -> bool:
