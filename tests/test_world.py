@@ -115,6 +115,25 @@ def test_lead_brake_actor_stops_after_trigger(net):
         assert after and after[-1] < 0.5  # braked to a stop
 
 
+def test_lead_brake_lead_spawns_ahead_of_a_start_part_way_along(net):
+    """A collection start part-way along the route (a stop line): the lead car appears
+    gap + 5 m ahead of the ego's front, not behind it where a base start's lead would be."""
+    import libsumo
+
+    from lcs_sumo.core.projection import RouteProjector
+
+    route = fixture_route(net, ("A0A1", "A1A2"), scenario="lead_brake",
+                          params={"trigger_s": 90.0, "gap_m": 15.0, "decel_mps2": 6.0})
+    for offset in (3.0, 40.0):
+        with WorldSession(route, WorldConfig(start_offset_m=offset)) as world:
+            snap = world.reset()
+            proj = RouteProjector(world.plan.polyline_m, world.plan.s_m)
+            lead_s = proj.project_global(libsumo.vehicle.getPosition("scn_lead"))[0]
+            ego_s = proj.project_global((snap.ego.x_m, snap.ego.y_m))[0]
+            assert ego_s == pytest.approx(offset, abs=1.0)
+            assert lead_s - (max(ego_s, 3.0) + 4.0) == pytest.approx(15.0 + 5.0, abs=1.0)
+
+
 def test_unknown_scenario_tag_is_an_error_naming_the_nearest(net):
     import libsumo
 

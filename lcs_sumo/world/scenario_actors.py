@@ -118,7 +118,10 @@ class LeadBrake(ScenarioActor):
         self.hold_steps = int(float(self.params.get("hold_s", 5.0)) / 0.05)
         self.stopped_at: int | None = None
         self.released = False
-        s0 = float(self.plan.s_m[0]) + 3.0 + 4.0  # about the ego's front at reset
+        s0 = float(self.plan.s_m[0]) + 3.0 + 4.0  # about the ego's front at a base start
+        ego_s = self.projector.project_global((ego.x_m, ego.y_m))[0]
+        if ego_s > s0:  # a start part-way along (collect --starts mixed): ahead of the ego
+            s0 = ego_s + 4.0
         self.ok = self._add_car("scn_lead", s0 + self.gap_m + 5.0)
         if self.ok:
             self.ls.vehicle.setColor("scn_lead", (255, 160, 0, 255))
