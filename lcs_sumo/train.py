@@ -92,8 +92,7 @@ def main(argv: list[str] | None = None) -> int:
         start = load_checkpoint(args.init)  # a missing or foreign file: one-line CheckpointError
         if Path(args.init).resolve() == Path(args.out).resolve():
             raise InputFileError(f"expected --out to differ from --init, got '{args.out}' twice")
-        init = ({k: v.detach().clone() for k, v in start.model.state_dict().items()},
-                start.sha256)
+        init = (start.model.state_dict(), start.sha256)
     try:
         cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, lr=args.lr,
                           weight_decay=args.weight_decay, p_drop=args.p_drop,

@@ -165,10 +165,9 @@ def train_policy(data: ExpertData, cfg: TrainConfig, model_cfg: Any = None,
     was_deterministic = torch.are_deterministic_algorithms_enabled()
     torch.use_deterministic_algorithms(True, warn_only=True)
     try:
-        model, summary = _train(data, cfg, model_cfg, progress, on_epoch, resume, init)
+        return _train(data, cfg, model_cfg, progress, on_epoch, resume, init)
     finally:
         torch.use_deterministic_algorithms(was_deterministic)
-    return model, summary
 
 
 def _summary(model: torch.nn.Module, cfg: TrainConfig, data: ExpertData, history: list[dict],
