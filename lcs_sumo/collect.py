@@ -144,6 +144,10 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
         raise InputFileError(f"expected --out to be a directory, got the existing file '{out}'")
     out.mkdir(parents=True, exist_ok=True)
     cfg = config.to_dict()
+    from lcs_sumo.core.commands import NAV_DISTANCE
+    from lcs_sumo.policy.data import manifest_navigation
+
+    navigation = NAV_DISTANCE  # the expert drives: the default input; DAgger: the policy's
     if dagger:
         import cv2
         import torch
@@ -157,14 +161,15 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
 
         cfg["dagger_checkpoint_sha256"] = checkpoint_hash(dagger)
         # checked without building a runtime here: worker processes load their own
-        read = tuple(model_observation(load_checkpoint(dagger).model).bev_channels)
+        declared = model_observation(load_checkpoint(dagger).model)
+        read, navigation = tuple(declared.bev_channels), declared.navigation
         if read != tuple(spec.channels):
             raise InputFileError(f"expected a --dagger policy that reads {list(spec.channels)} "
                                  f"(--observation {observation}), got {list(read)}")
     manifest = load_manifest(out)
     if manifest is None:
         manifest = {"version": VERSION, "suite": str(suite),
-                    "bev_channels": list(spec.channels),
+                    "bev_channels": list(spec.channels), "navigation": navigation,
                     "bev_shape": list(spec.shape), "config": cfg, "shards": [],
                     "done_routes": [], "route_status": {}}
     elif manifest.get("suite") != str(suite):
@@ -174,6 +179,10 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
         raise InputFileError(f"{out / MANIFEST}: expected the raster {manifest.get('bev_channels')}"
                              f" to resume, got --observation {observation} {list(spec.channels)}")
     done = set(manifest["done_routes"])
+    recorded_nav = manifest_navigation(manifest)
+    if recorded_nav != navigation and any(r.route_id not in done for r in routes):
+        raise InputFileError(f"{out / MANIFEST}: expected the navigation input '{recorded_nav}' "
+                             f"to resume, got '{navigation}' (use another --out)")
     todo = [(i, r, config, str(dagger) if dagger else None, spec)
             for i, r in enumerate(routes) if r.route_id not in done]
     log = log or (lambda msg: print(msg, file=sys.stderr))

@@ -37,6 +37,7 @@ def test_manifest_and_shard_shapes(collected):
 
     assert m["bev_channels"] == list(DEFAULT_CHANNELS)  # the nav raster
     assert m["bev_shape"] == [len(DEFAULT_CHANNELS), 96, 96]
+    assert m["navigation"] == "command+distance/v2"  # the expert drives: the default input
     assert len(m["done_routes"]) == 2 and len(m["shards"]) == 2
     assert m["config"]["every"] == 5
     for sh in m["shards"]:
@@ -108,6 +109,28 @@ def test_changed_config_resumes_only_a_finished_collection(collected, tmp_path, 
     assert rc == 2 and err.count("\n") == 1
     assert "same collection config" in err and "lane_change_every" in err
     assert len(json.loads((out / MANIFEST).read_text())["done_routes"]) == 2
+
+
+def test_a_collection_of_another_navigation_input_is_not_resumed(collected, tmp_path, capsys):
+    """A manifest without ``navigation`` was recorded with the first input (roundabout
+    distances held at 0 m on the ring): adding routes to it under the new one would mix two
+    meanings of the distance, so it is refused while routes are left, and left as it is
+    once nothing is."""
+    import shutil
+
+    out = tmp_path / "v1"
+    shutil.copytree(collected, out)
+    m = json.loads((out / MANIFEST).read_text())
+    del m["navigation"]
+    (out / MANIFEST).write_text(json.dumps(m))
+    args = ["--routes", "smoke", "--out", str(out), "--no-progress"]
+    assert main_guard(main, args + ["--limit", "2"]) == 0
+    capsys.readouterr()
+    rc = main_guard(main, args + ["--limit", "3"])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.count("\n") == 1
+    assert "navigation input 'command+distance' to resume" in err and "v2" in err
+    assert json.loads((out / MANIFEST).read_text()) == m  # nothing rewritten
 
 
 def test_two_collections_are_identical(collected, tmp_path):
@@ -238,8 +261,11 @@ def test_dagger_cli_with_workers_labels_with_the_expert(tmp_path):
 
     torch.manual_seed(0)
     ck = tmp_path / "nav.pt"
+    # a policy of the first navigation input: the episode gives it that input, and the
+    # data set says so (a later round of another input would be refused beside it)
     save_checkpoint(ck, NavPolicy(NavPolicyConfig(bev_channels=DEFAULT_CHANNELS, hidden=16,
-                                                  conv_channels=(8, 8, 8), layers=1)),
+                                                  conv_channels=(8, 8, 8), layers=1,
+                                                  navigation="command+distance")),
                     "d" * 64, {})
     out = tmp_path / "dagger"
     proc = subprocess.run([sys.executable, "-m", "lcs_sumo.collect", "--routes", "smoke",
@@ -250,6 +276,7 @@ def test_dagger_cli_with_workers_labels_with_the_expert(tmp_path):
     m, arrays = _load(out)
     assert m["config"]["dagger_checkpoint_sha256"] == checkpoint_hash(ck)
     assert m["config"]["dagger_beta"] == 1.0 and len(m["done_routes"]) == 2
+    assert m["navigation"] == "command+distance"
     for a in arrays.values():
         assert set(a["source"]) == {"dagger"}
         assert a["bev"].shape[1:] == (len(DEFAULT_CHANNELS), 96, 96)
@@ -273,8 +300,11 @@ def test_dagger_labels_reuse_the_mixed_drivers_expert(tmp_path, monkeypatch):
 
     torch.manual_seed(0)
     ck = tmp_path / "nav.pt"
+    # a policy of the first navigation input: the episode gives it that input, and the
+    # data set says so (a later round of another input would be refused beside it)
     save_checkpoint(ck, NavPolicy(NavPolicyConfig(bev_channels=DEFAULT_CHANNELS, hidden=16,
-                                                  conv_channels=(8, 8, 8), layers=1)),
+                                                  conv_channels=(8, 8, 8), layers=1,
+                                                  navigation="command+distance")),
                     "d" * 64, {})
     mixed = MixedDriver(ExpertDriver(), ExpertDriver(), 0.5, np.random.default_rng(0))
     stale = Observation(np.zeros((1, 96, 96), np.uint8), 0.0, Command.LANEFOLLOW)

@@ -57,6 +57,89 @@ def test_plan_gives_a_lane_change_only_in_its_window_and_until_the_target_lane()
     assert plan.navigation_at(turn.decision_s_m + 1.0, "")[1] == 0.0  # inside the junction
 
 
+def _roundabout(route_id: str):
+    from lcs_sumo.routes.suite import load_suite
+
+    route = next(r for r in load_suite("town_all") if r.route_id == route_id)
+    plan = route.plan()
+    return route, plan, next(e for e in plan.events if e.kind == "roundabout")
+
+
+def test_on_a_roundabout_ring_the_distance_counts_down_to_the_commanded_exit():
+    """Two routes enter the same roundabout from the same approach, one to turn off at the
+    first exit (RIGHT), one to go on to the second (STRAIGHT). Before the entry both inputs
+    count down to it. On the ring the first input reads 0 m for both, so the two cannot be
+    told apart at the first exit; the current one counts down to each route's own exit."""
+    from lcs_sumo.core.commands import NAV_DISTANCE, NAV_DISTANCE_V1
+
+    _, p_right, right = _roundabout("roundabout_town_eval_7_019")
+    route, p_straight, straight = _roundabout("roundabout_town_eval_7_042")
+    assert (right.command, straight.command) == (Command.RIGHT, Command.STRAIGHT)
+    assert right.from_edge == straight.from_edge
+    assert right.decision_s_m == pytest.approx(straight.decision_s_m)
+    for plan, ev in ((p_right, right), (p_straight, straight)):
+        assert ev.decision_s_m < ev.exit_s_m < ev.end_s_m
+        s = ev.decision_s_m - 10.0
+        for nav in (NAV_DISTANCE, NAV_DISTANCE_V1):
+            cmd, d = plan.navigation_at(s, "", nav)
+            assert cmd is ev.command and d == pytest.approx(10.0)
+        ring = np.linspace(ev.decision_s_m + 0.5, ev.exit_s_m - 0.5, 25)
+        assert all(plan.navigation_at(s, "", NAV_DISTANCE_V1)[1] == 0.0 for s in ring)
+        d = np.array([plan.navigation_at(s, "", NAV_DISTANCE)[1] for s in ring])
+        assert np.all(np.diff(d) <= 0.0) and d[-1] == pytest.approx(0.5)
+        np.testing.assert_allclose(d[d < NAV_FAR_M], ev.exit_s_m - ring[d < NAV_FAR_M])
+        assert plan.navigation_at(ev.exit_s_m + 1.0, "", NAV_DISTANCE) == (ev.command, 0.0)
+    # where the RIGHT route turns off, the STRAIGHT one is still told its exit lies ahead
+    first_exit = right.exit_s_m - 0.5
+    assert p_right.navigation_at(first_exit, "", NAV_DISTANCE)[1] == pytest.approx(0.5)
+    assert p_straight.navigation_at(first_exit, "", NAV_DISTANCE)[1] > 20.0
+    assert p_straight.navigation_at(first_exit, "", NAV_DISTANCE_V1)[1] == 0.0
+    # the exit point is where the ring meets the exit road: that edge's start node
+    net_exit = route.plan().point_at(straight.exit_s_m)
+    from lcs_sumo.routes.netinfo import load_net
+
+    node = load_net(route.net_path).getEdge(straight.to_edge).getFromNode().getCoord()
+    assert np.hypot(*(net_exit - np.asarray(node[:2]))) < 8.0
+
+
+def test_the_episode_gives_a_driver_the_navigation_input_it_declares():
+    """Closed loop on a real roundabout (the expert steers, a recorder declares the input):
+    a driver of the first input reads 0 m all round the ring, one of the current input a
+    countdown to its exit, and a driver that declares nothing gets the current input."""
+    from lcs_sumo.core.commands import NAV_DISTANCE, NAV_DISTANCE_V1
+    from lcs_sumo.evaluate.episode import run_episode
+    from lcs_sumo.expert.expert_driver import ExpertDriver
+    from lcs_sumo.observe.bev import BevSpec
+
+    route, plan, ev = _roundabout("roundabout_town_eval_7_019")
+
+    class Recorder(ExpertDriver):
+        def __init__(self, navigation):
+            super().__init__()
+            if navigation:
+                self.observation = dataclasses.replace(BevSpec().observation(),
+                                                       navigation=navigation)
+            self.seen: list[tuple[float, float]] = []
+
+        def act(self, obs):
+            self.seen.append((obs.privileged.route_s_m, obs.distance_m))
+            return super().act(obs)
+
+    import dataclasses
+
+    on_ring = {}
+    for nav in (NAV_DISTANCE_V1, NAV_DISTANCE, None):
+        rec = Recorder(nav)
+        run_episode(route, rec)
+        ring = [(s, d) for s, d in rec.seen if ev.decision_s_m + 1.0 < s < ev.exit_s_m - 1.0]
+        assert len(ring) > 20, nav  # the expert drove round the ring
+        on_ring[nav] = np.array(ring)
+    assert np.all(on_ring[NAV_DISTANCE_V1][:, 1] == 0.0)
+    s, d = on_ring[NAV_DISTANCE].T
+    np.testing.assert_allclose(d, np.minimum(ev.exit_s_m - s, NAV_FAR_M), atol=1e-4)
+    np.testing.assert_array_equal(on_ring[None], on_ring[NAV_DISTANCE])
+
+
 def test_null_command_drops_the_distance_and_a_real_one_reads_it(model):
     bev, speed, command, distance = _inputs()
     null = torch.zeros_like(command)
@@ -114,7 +197,7 @@ def test_checkpoint_names_its_architecture_and_observation(model, tmp_path):
     ck = load_checkpoint(tmp_path / "nav.pt")
     assert isinstance(ck.model, NavPolicy) and ck.config == model.config
     spec = model_observation(ck.model)
-    assert spec.bev_channels == CHANNELS and spec.navigation == "command+distance"
+    assert spec.bev_channels == CHANNELS and spec.navigation == "command+distance/v2"
     bev, speed, command, distance = _inputs()
     with torch.no_grad():
         np.testing.assert_array_equal(ck.model.encode(bev, speed, command, distance),
@@ -126,13 +209,45 @@ def test_checkpoint_names_its_architecture_and_observation(model, tmp_path):
     assert model_observation(old.model).navigation == "command"
 
 
+def test_a_checkpoint_keeps_the_navigation_input_it_was_trained_on(model, tmp_path):
+    """A config saved before the input was recorded is one of the first models' (the ring
+    distance held at 0 m): it loads as such and its driver is given that input; an input
+    the harness does not know is a one-line CheckpointError."""
+    import dataclasses
+
+    from lcs_sumo.core.errors import CheckpointError
+    from lcs_sumo.policy.checkpoint import load_checkpoint, save_checkpoint
+    from lcs_sumo.policy.shipped import model_observation
+    from lcs_sumo.steering.none import NoSteering
+    from lcs_sumo.steering.steered_driver import PolicyDriver
+
+    save_checkpoint(tmp_path / "nav.pt", model, "d" * 64, {})
+    obj = torch.load(tmp_path / "nav.pt", weights_only=True)
+    assert obj["config"]["navigation"] == "command+distance/v2"
+    del obj["config"]["navigation"]
+    torch.save(obj, tmp_path / "old.pt")
+    old = load_checkpoint(tmp_path / "old.pt")
+    assert old.model.navigation == "command+distance"
+    assert model_observation(old.model).navigation == "command+distance"
+    assert PolicyDriver(old.model, NoSteering()).observation.navigation == "command+distance"
+    np.testing.assert_array_equal(old.model.state_dict()["dist_proj.weight"],
+                                  model.state_dict()["dist_proj.weight"])
+    obj["config"]["navigation"] = "command+eta"
+    torch.save(obj, tmp_path / "bad.pt")
+    with pytest.raises(CheckpointError, match="navigation input") as exc:
+        load_checkpoint(tmp_path / "bad.pt")
+    assert "\n" not in str(exc.value)
+    with pytest.raises(ValueError, match="navigation input"):
+        NavPolicy(dataclasses.replace(model.config, navigation="command"))
+
+
 def test_policy_driver_feeds_the_observation_distance(model):
     from lcs_sumo.core.driving import Observation
     from lcs_sumo.steering.none import NoSteering
     from lcs_sumo.steering.steered_driver import PolicyDriver
 
     driver = PolicyDriver(model, NoSteering())
-    assert driver.observation.navigation == "command+distance"
+    assert driver.observation.navigation == "command+distance/v2"
     bev, speed, _, _ = _inputs(batch=1)
     obs = [Observation(bev[0].numpy(), float(speed[0]), Command.LEFT, distance_m=d)
            for d in (35.0, 5.0)]

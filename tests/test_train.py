@@ -194,3 +194,35 @@ def test_fine_tuning_starts_from_the_init_checkpoint(tiny, tmp_path, capsys):
                                           str(tmp_path / "missing.pt")])
     err = capsys.readouterr().err
     assert rc != 0 and err.startswith("error:") and "missing.pt" in err and err.count("\n") == 1
+
+
+def test_a_model_reads_the_navigation_input_its_data_recorded(tiny, tmp_path, capsys):
+    """A data set without ``navigation`` (recorded with the first input) trains a model of
+    that input; fine-tuning it on data of the current input gives a model of the current
+    one; data sets of two inputs are refused in one line (their distances mean different
+    things on a roundabout ring)."""
+    import shutil
+
+    from lcs_sumo.cli import main_guard
+    from lcs_sumo.policy.shipped import model_observation
+
+    v2 = tmp_path / "v2"
+    shutil.copytree(tiny, v2)
+    m = json.loads((v2 / "manifest.json").read_text())
+    m["navigation"] = "command+distance/v2"
+    (v2 / "manifest.json").write_text(json.dumps(m))
+    common = ["--batch-size", "16", "--seed", "0", "--quiet", "--threads", "1", "--epochs", "1"]
+    old = tmp_path / "old" / "model.pt"
+    assert train_main(["--data", str(tiny), "--out", str(old), "--hidden", "16"] + common) == 0
+    assert load_checkpoint(old).model.navigation == "command+distance"
+    tuned = tmp_path / "tuned" / "model.pt"
+    assert train_main(["--data", str(v2), "--out", str(tuned), "--init", str(old)] + common) == 0
+    ck = load_checkpoint(tuned)
+    assert ck.config.hidden == 16 and ck.model.navigation == "command+distance/v2"
+    assert model_observation(ck.model).navigation == "command+distance/v2"
+    capsys.readouterr()
+    rc = main_guard(train_main, ["--data", str(tiny), str(v2), "--out",
+                                 str(tmp_path / "mixed.pt")] + common)
+    err = capsys.readouterr().err
+    assert rc != 0 and err.count("\n") == 1 and "one navigation input" in err
+    assert not (tmp_path / "mixed.pt").exists()

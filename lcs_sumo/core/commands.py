@@ -41,6 +41,19 @@ NUM_COMMAND_TOKENS = len(Command)
 #: The navigation distance [m] while no event is in force: beyond any announcement (40 m).
 NAV_FAR_M = 60.0
 
+#: The navigation inputs a policy may read (``ObservationSpec.navigation``), by name:
+#: the command id only (the FiLM model); the command and the distance to its decision point
+#: [m] with a roundabout's distance measured to its entry all the way round the ring (the
+#: first navigation models; on the ring it reads 0 m at every exit, so which exit is meant
+#: cannot be seen); and the same with the distance on the ring counting down to the end of
+#: the ring edge where the commanded exit leaves it (the default since 2026-12-19).
+NAV_COMMAND = "command"
+NAV_DISTANCE_V1 = "command+distance"
+NAV_DISTANCE = "command+distance/v2"
+NAVIGATION_INPUTS = (NAV_COMMAND, NAV_DISTANCE_V1, NAV_DISTANCE)
+#: The inputs that carry a distance (what a navigation system says: "in 40 m, turn left").
+NAV_WITH_DISTANCES = (NAV_DISTANCE_V1, NAV_DISTANCE)
+
 
 def parse_command(value: str | int) -> Command:
     """Accept an id, a name (case-insensitive) or a phrase."""

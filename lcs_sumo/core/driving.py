@@ -24,10 +24,12 @@ class ObservationSpec:
     the harness renders before a run starts.
 
     bev_channels: the raster's channel names, in order; bev_hw_px: (height, width) [px];
-    m_per_px [m/px]; navigation: the navigation input ("command": the command id, 0 = the
-    null command of the dropout; "command+distance": also the distance to the command's
-    decision point [m], dropped with the command); speed: whether the ego speed [m/s] is an
-    input.
+    m_per_px [m/px]; navigation: the navigation input (lcs_sumo.core.commands:
+    "command": the command id, 0 = the null command of the dropout; "command+distance/v2":
+    also the distance to the command's decision point [m], dropped with the command, on a
+    roundabout ring counting down to the commanded exit; "command+distance": the same with
+    the ring's distance held at 0 m, the first navigation models'); speed: whether the ego
+    speed [m/s] is an input.
     """
 
     bev_channels: tuple[str, ...]

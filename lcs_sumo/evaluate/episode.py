@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.core.commands import NAV_FAR_M, Command
+from lcs_sumo.core.commands import NAV_DISTANCE, NAV_FAR_M, Command
 from lcs_sumo.core.errors import LcsError, SimulationError
 from lcs_sumo.core.driving import Observation, Waypoints
 from lcs_sumo.core.records import TRACE_COLUMNS, EpisodeResult
@@ -160,6 +160,10 @@ class Episode:
             bev_renderer = BevRenderer(route.net_path, None if declared is None
                                        else BevSpec.from_observation(declared))
         self.bev_renderer = bev_renderer
+        #: the navigation input given (the driver's declared one; a driver that declares
+        #: none, as the expert, gets the default)
+        self.navigation = str(getattr(getattr(driver, "observation", None), "navigation", "")
+                              or NAV_DISTANCE)
         self.callbacks: list[EpisodeCallback] = []
         if config.capture_frames:  # first: later callbacks see meta["frames"] at the end
             window = None
@@ -259,7 +263,8 @@ class Episode:
             return self.observation
         c, snap = self.config, self.snapshot
         self.route_s_m = self.monitor.progress_m
-        command, self.nav_distance_m = self.plan.navigation_at(self.route_s_m, snap.ego_lane_id)
+        command, self.nav_distance_m = self.plan.navigation_at(self.route_s_m, snap.ego_lane_id,
+                                                                self.navigation)
         self.command = Command(command)
         t0 = time.perf_counter()
         for cb in self.callbacks:

@@ -231,7 +231,7 @@ class CommandDriveEnv(gymnasium.Env):
     def _final_observation(self) -> dict:
         ep = self.episode
         command, distance = ep.plan.navigation_at(ep.monitor.progress_m,
-                                                  ep.snapshot.ego_lane_id)
+                                                  ep.snapshot.ego_lane_id, ep.navigation)
         return self._pack(ep.bev(), ep.snapshot.ego.speed_mps, Command(command), distance)
 
     def _pack(self, bev: np.ndarray, speed_mps: float, command: Command,

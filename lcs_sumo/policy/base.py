@@ -19,12 +19,12 @@ import torch
 
 from lcs_sumo.core.driving import N_PATH, N_SPEED, ObservationSpec
 from lcs_sumo.core.errors import PolicyError
-from lcs_sumo.policy.navigation import NAV_WITH_DISTANCE
+from lcs_sumo.core.commands import NAVIGATION_INPUTS  # noqa: F401 - re-exported
 
-
-#: The navigation inputs the harness gives: the command id, or the command and the distance
-#: to its decision point [m] (lcs_sumo.policy.navigation).
-NAVIGATION_INPUTS = ("command", NAV_WITH_DISTANCE)
+#: The navigation inputs the harness gives (lcs_sumo.core.commands): the command id, or the
+#: command and the distance to its decision point [m], a roundabout's measured to the entry
+#: only ("command+distance", the first navigation models) or on the ring to the exit
+#: ("command+distance/v2").
 
 
 def harness_observation() -> ObservationSpec:

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from lcs_sumo.core.commands import NAV_DISTANCE_V1
 from lcs_sumo.core.errors import InputFileError
 
 BEV_SHAPE = (8, 96, 96)  # the "v1" raster of data sets without bev_channels
@@ -80,6 +81,8 @@ class ExpertData:
     bev_shape: tuple[int, int, int] = BEV_SHAPE
     bev_channels: tuple[str, ...] = ()  # names in order ('' tuple: the v1 raster)
     source: np.ndarray | None = None  # (N,) str: "expert" or "dagger"
+    #: the navigation input the distances were recorded with (lcs_sumo.core.commands)
+    navigation: str = NAV_DISTANCE_V1
 
     def __len__(self) -> int:
         return int(self.speed.shape[0])
@@ -182,7 +185,14 @@ def load_expert_data(data_dir: str | Path, verify: bool = True, pack: bool = Tru
         bev_shape=bev_shape,  # type: ignore[arg-type]
         bev_channels=tuple(manifest.get("bev_channels") or ()),
         source=np.concatenate(parts["source"]).astype(str),
+        navigation=manifest_navigation(manifest),
     )
+
+
+def manifest_navigation(manifest: dict) -> str:
+    """The navigation input a data set's distances were recorded with; a manifest without
+    the key is from before roundabout exits were counted down to ("v1")."""
+    return str(manifest.get("navigation", NAV_DISTANCE_V1))
 
 
 def split_routes(route_ids: np.ndarray, val_frac: float, seed: int) -> list[str]:
@@ -226,6 +236,9 @@ def concat_data(parts: list[ExpertData]) -> ExpertData:
         if p.bev_shape != first.bev_shape or p.bev_channels != first.bev_channels:
             raise InputFileError(f"expected data sets of one raster, got {list(first.bev_channels)}"
                                  f" {first.bev_shape} and {list(p.bev_channels)} {p.bev_shape}")
+        if p.navigation != first.navigation:
+            raise InputFileError(f"expected data sets of one navigation input, got "
+                                 f"'{first.navigation}' and '{p.navigation}'")
     packed = all(p.packed for p in parts)
 
     def store(p: ExpertData) -> np.ndarray:
@@ -246,4 +259,5 @@ def concat_data(parts: list[ExpertData]) -> ExpertData:
         bev_shape=first.bev_shape, bev_channels=first.bev_channels,
         source=np.concatenate([p.source if p.source is not None
                                else np.full(len(p), "expert") for p in parts]).astype(str),
+        navigation=first.navigation,
     )

@@ -23,9 +23,9 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from lcs_sumo.core.commands import NAV_FAR_M, NUM_COMMAND_TOKENS
+from lcs_sumo.core.commands import (NAV_DISTANCE, NAV_DISTANCE_V1, NAV_FAR_M,
+                                    NAV_WITH_DISTANCES, NUM_COMMAND_TOKENS)
 from lcs_sumo.core.errors import CheckpointError
-from lcs_sumo.policy.navigation import NAV_WITH_DISTANCE
 from lcs_sumo.policy.model import N_PATH_TOKENS, N_TOKENS, SPEED_SCALE_MPS, config_from_dict
 
 ARCH = "nav_transformer"
@@ -35,7 +35,9 @@ _DIST_SCALE_M = 20.0  # distances are fed as d / 20 m and exp(-d / 10 m)
 @dataclass(frozen=True)
 class NavPolicyConfig:
     """Plain JSON-able hyper-parameters (saved in every checkpoint), with the observation the
-    model was trained on: ``bev_channels`` (names, in order) and ``image_size`` [px]."""
+    model was trained on: ``bev_channels`` (names, in order), ``image_size`` [px] and
+    ``navigation``, the navigation input its distances were recorded with
+    (lcs_sumo.core.commands; a config without it is one of the first models': "v1")."""
 
     bev_channels: tuple[str, ...] = ()
     image_size: int = 96
@@ -45,6 +47,7 @@ class NavPolicyConfig:
     layers: int = 2
     n_commands: int = NUM_COMMAND_TOKENS
     arch: str = ARCH
+    navigation: str = NAV_DISTANCE
 
     @property
     def in_channels(self) -> int:
@@ -58,10 +61,15 @@ class NavPolicyConfig:
 
     @classmethod
     def from_dict(cls, d: dict) -> "NavPolicyConfig":
-        cfg = config_from_dict(cls, d, ("bev_channels", "conv_channels"))
+        # a config saved without the key is one of the first models': their input is "v1"
+        cfg = config_from_dict(cls, {"navigation": NAV_DISTANCE_V1, **d},
+                               ("bev_channels", "conv_channels"))
         if cfg.arch != ARCH or not cfg.bev_channels:
             raise CheckpointError(f"expected a '{ARCH}' config with bev_channels, got arch "
                                   f"{cfg.arch!r} and {len(cfg.bev_channels)} channels")
+        if cfg.navigation not in NAV_WITH_DISTANCES:
+            raise CheckpointError(f"expected a navigation input of {list(NAV_WITH_DISTANCES)}, "
+                                  f"got {cfg.navigation!r}")
         return cfg
 
 
@@ -102,11 +110,14 @@ class _Block(nn.Module):
 class NavPolicy(nn.Module):
     """f (encode) and g (decode) of the paper; see the module docstring."""
 
-    navigation = NAV_WITH_DISTANCE
-
     def __init__(self, config: NavPolicyConfig):
         super().__init__()
         cfg = self.config = config
+        #: the navigation input (lcs_sumo.core.commands) the model reads, as trained
+        self.navigation = cfg.navigation
+        if cfg.navigation not in NAV_WITH_DISTANCES:
+            raise ValueError(f"expected a navigation input of {list(NAV_WITH_DISTANCES)}, got "
+                             f"{cfg.navigation!r}")
         h = cfg.hidden
         if h % cfg.n_heads:
             raise ValueError(f"expected hidden divisible by n_heads, got {h} and {cfg.n_heads}")

@@ -13,12 +13,17 @@ from typing import Any
 
 import torch
 
-NAV_WITH_DISTANCE = "command+distance"
+from lcs_sumo.core.commands import NAV_COMMAND, NAV_DISTANCE, NAV_DISTANCE_V1, NAV_WITH_DISTANCES
+
+#: the name the first navigation models' input had (their roundabout distance: to the entry)
+NAV_WITH_DISTANCE = NAV_DISTANCE_V1
+__all__ = ["NAV_COMMAND", "NAV_DISTANCE", "NAV_DISTANCE_V1", "NAV_WITH_DISTANCE",
+           "NavigationBound", "uses_distance"]
 
 
 def uses_distance(model: Any) -> bool:
     """Whether ``model.encode`` takes the distance (its ``navigation`` says so)."""
-    return getattr(model, "navigation", "command") == NAV_WITH_DISTANCE
+    return getattr(model, "navigation", NAV_COMMAND) in NAV_WITH_DISTANCES
 
 
 class NavigationBound:

@@ -16,18 +16,18 @@ DEFAULT_SEEDS = (0, 1, 2)
 
 def model_observation(model: Any) -> Any:
     """The ObservationSpec a DrivingPolicy-style model reads: the BEV channels recorded in
-    its config (the navigation model, with command + distance), else the 8-channel "v1"
-    raster with the command only (the FiLM model)."""
+    its config (the navigation model, with the command + distance input its config names),
+    else the 8-channel "v1" raster with the command only (the FiLM model)."""
     from lcs_sumo.core.driving import ObservationSpec
     from lcs_sumo.observe.bev import BEV_CHANNELS, BevSpec
-    from lcs_sumo.policy.navigation import NAV_WITH_DISTANCE
 
     cfg = getattr(model, "config", None)
     channels = tuple(getattr(cfg, "bev_channels", ()) or ())
     m_per_px = BevSpec().m_per_px
     if channels:
         size = int(cfg.image_size)
-        return ObservationSpec(channels, (size, size), m_per_px, navigation=NAV_WITH_DISTANCE)
+        return ObservationSpec(channels, (size, size), m_per_px,
+                               navigation=str(model.navigation))
     return ObservationSpec(tuple(BEV_CHANNELS), (96, 96), m_per_px, navigation="command")
 
 

@@ -32,7 +32,12 @@ window start, to its end) and only until the ego is on the target lane
 (:meth:`RoutePlan.navigation_at`): given earlier, a policy starts drifting at the
 announcement. Between events the command is LANEFOLLOW. The navigation input a policy gets is
 the command and the distance to its decision point [m] (``NAV_FAR_M`` when no event is in
-force), what a navigation system says ("in 40 m, turn left").
+force), what a navigation system says ("in 40 m, turn left"). A roundabout has two decision
+points: its entry, then, once on the ring, the end of the ring edge where the commanded exit
+leaves (``exit_s_m``): the distance counts down to the entry, then to that exit ("take the
+exit in 25 m"). Without the second, the input on the ring reads 0 m at every exit and says
+nothing of which one to take (the "command+distance" input of the first navigation models,
+still given to them: ``navigation_at(..., navigation=)``).
 """
 
 from __future__ import annotations
@@ -43,7 +48,8 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.core.commands import NAV_FAR_M, Command, heading_command, movement_command
+from lcs_sumo.core.commands import (NAV_DISTANCE, NAV_FAR_M, Command, heading_command,
+                                    movement_command)
 from lcs_sumo.routes import netinfo
 from lcs_sumo.routes.lanes import change_windows, check_edges, edge_points, plan_lanes
 from lcs_sumo.routes.netinfo import load_net
@@ -80,6 +86,9 @@ class CommandEvent:
     allowed_exits: tuple[str, ...]
     kind: str = "turn"
     ambiguous: bool = False  # another allowed exit maps to the same command
+    #: roundabout: route progress [m] where the ring edge ends from which the commanded exit
+    #: leaves (where the ego turns off); None for other events and for a route ending on it
+    exit_s_m: float | None = None
 
     @property
     def given_s_m(self) -> float:
@@ -203,16 +212,23 @@ class RoutePlan:
         ev = self.event_at(s_m)
         return ev.command if ev is not None else Command.LANEFOLLOW
 
-    def navigation_at(self, s_m: float, lane_id: str = "") -> tuple[Command, float]:
+    def navigation_at(self, s_m: float, lane_id: str = "",
+                      navigation: str = NAV_DISTANCE) -> tuple[Command, float]:
         """(command, distance to its decision point [m]) at progress ``s_m`` [m] with the ego
         on ``lane_id``: a lane change ends for the ego once it is on the target lane (then
-        LANEFOLLOW); no event in force gives (LANEFOLLOW, NAV_FAR_M)."""
+        LANEFOLLOW); no event in force gives (LANEFOLLOW, NAV_FAR_M). ``navigation`` names
+        the input (lcs_sumo.core.commands): past a roundabout's entry, NAV_DISTANCE counts
+        down to the commanded exit (``exit_s_m``); NAV_DISTANCE_V1 stays at 0 m."""
         ev = self.event_at(s_m)
         if ev is None:
             return Command.LANEFOLLOW, NAV_FAR_M
         if ev.kind == "lane_change" and lane_id == f"{ev.to_edge}_{ev.to_lane_index}":
             return Command.LANEFOLLOW, NAV_FAR_M
-        return ev.command, float(min(max(ev.decision_s_m - s_m, 0.0), NAV_FAR_M))
+        target = ev.decision_s_m
+        if (navigation == NAV_DISTANCE and ev.exit_s_m is not None
+                and s_m >= ev.decision_s_m):
+            target = ev.exit_s_m
+        return ev.command, float(min(max(target - s_m, 0.0), NAV_FAR_M))
 
     def next_event(self, s_m: float) -> CommandEvent | None:
         """The first event whose end lies ahead of ``s_m`` [m]."""
@@ -265,11 +281,15 @@ def _raw_events(net: Any, objs: list, steps: list, marks: list, cum: np.ndarray)
                 cmd = heading_command(netinfo.turn_angle_rad(e, objs[k]))
                 exit_edge, end = objs[k].getID(), float(cum[marks[k][0]])
                 lane = steps[k].entry
+                # the ego turns off at the end of the last ring edge before the exit edge
+                exit_s = float(cum[marks[k - 1][1]])  # objs[i + 1] is a ring edge: k > i + 1
             else:  # route ends on the ring: follow it
                 cmd, exit_edge, end, lane = Command.LANEFOLLOW, objs[-1].getID(), float(cum[-1]), 0
+                exit_s = None
             out.append(dict(command=cmd, decision_s_m=decision, end_s_m=end, junction_id=node,
                             from_edge=e.getID(), to_edge=exit_edge, to_lane_index=lane,
-                            allowed_exits=netinfo.roundabout_exits(net, rb), kind="roundabout"))
+                            allowed_exits=netinfo.roundabout_exits(net, rb), kind="roundabout",
+                            exit_s_m=exit_s))
             skip_until = k
             continue
         res = _junction_command(net, e, st.conn)

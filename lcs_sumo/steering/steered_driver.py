@@ -21,7 +21,8 @@ import torch
 
 from lcs_sumo.core.driving import Observation, Waypoints
 from lcs_sumo.core.errors import CheckpointError, ObservationError, PolicyError
-from lcs_sumo.policy.navigation import NAV_WITH_DISTANCE, NavigationBound
+from lcs_sumo.core.commands import NAV_WITH_DISTANCES
+from lcs_sumo.policy.navigation import NavigationBound
 from lcs_sumo.steering.base import SteeringVariant
 from lcs_sumo.steering.checker import EncoderCounter
 
@@ -49,7 +50,7 @@ class PolicyDriver:
         self.observation = observation or model_observation(self.model)
         self.bev_shape = tuple(bev_shape or self.observation.bev_shape)
         self._nav = NavigationBound(self.model)
-        self._uses_distance = self.observation.navigation == NAV_WITH_DISTANCE
+        self._uses_distance = self.observation.navigation in NAV_WITH_DISTANCES
         self._counter = EncoderCounter(self._nav)
         from lcs_sumo.policy.onnx_backend import fuse
 
