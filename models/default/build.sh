@@ -16,7 +16,15 @@
 # seeds on expert + DAgger data, 12 epochs each (the seeds shipped on 2026-12-16 had 5, in
 # DATA/ship; another schedule is a new run: --resume cannot extend a finished one, so give
 # it its own SHIP folder).
-# Centroid tables from the expert data's training split.
+# Navigation input v2 (2026-12-19): those seeds read the first navigation input, which held a
+# roundabout's distance at 0 m all round the ring. A second expert collection (starts at the
+# route base, at stop lines and on rings; lane-change windows at every step; perturbation seed
+# 1) records the current input, and each seed is fine-tuned on it from its 12-epoch weights
+# (NAV2_EPOCHS, a fresh optimiser at --lr 3e-4); a second DAgger round, driven by the
+# fine-tuned seed 0, and DAGGER2_EPOCHS more on both sets (--lr 2e-4) give the shipped seeds,
+# which read "command+distance/v2".
+# Centroid tables, the open-loop table and the latent figure from that collection (the first
+# sets' distances mean something else on the ring).
 # The shipped data/expert was collected before lane-change windows were sampled at every step
 # (its manifest has no lane_change_every: windows at the base 2 Hz, 182 + 139 lane-change
 # samples); a rebuild from scratch samples them at every step, so its data set differs. A
@@ -28,6 +36,8 @@ SEED_EPOCHS=${SEED_EPOCHS:-12}
 # where the seeds train (another schedule needs its own folder, e.g. SEED_EPOCHS=5 SHIP=ship)
 SHIP=${SHIP:-long12}
 DAGGER1_ROUTES=${DAGGER1_ROUTES:-121}
+NAV2_EPOCHS=${NAV2_EPOCHS:-4}
+DAGGER2_EPOCHS=${DAGGER2_EPOCHS:-3}
 OUT=${OUT:-models/default}
 COLLECT="python -m lcs_sumo.collect --routes train --every 10 --workers 2 --no-progress"
 TRAIN="python -m lcs_sumo.train --p-drop 0.3 --resume --quiet"
@@ -43,13 +53,29 @@ for s in 0 1 2; do
   $TRAIN --data "$DATA/expert" "$DATA/dagger1" --out "$DATA/$SHIP/seed$s/model.pt" --seed "$s" \
     --patience 3 --threads 2 --epochs "$SEED_EPOCHS"
 done
+$COLLECT --out "$DATA/nav2_mixed" --starts mixed --seed 1
+for s in 0 1 2; do
+  $TRAIN --data "$DATA/nav2_mixed" --init "$DATA/$SHIP/seed$s/model.pt" \
+    --out "$DATA/nav2_tune/seed$s/model.pt" --seed "$s" --epochs "$NAV2_EPOCHS" --lr 3e-4 \
+    --threads 2
+done
+# DAgger round 2: the fine-tuned seed 0 drives every 2nd training route (the expert steers a
+# decision with chance 0.3) and the expert labels every visited state; each seed then trains
+# DAGGER2_EPOCHS more on both sets
+$COLLECT --out "$DATA/nav2_dagger" --dagger "$DATA/nav2_tune/seed0/model.pt" --beta 0.3 \
+  --route-stride 2 --seed 2
+for s in 0 1 2; do
+  $TRAIN --data "$DATA/nav2_mixed" "$DATA/nav2_dagger" --init "$DATA/nav2_tune/seed$s/model.pt" \
+    --out "$DATA/nav2_tune2/seed$s/model.pt" --seed "$s" --epochs "$DAGGER2_EPOCHS" --lr 2e-4 \
+    --threads 2
+done
 for s in 0 1 2; do
   mkdir -p "$OUT/seed$s"
-  cp "$DATA/$SHIP/seed$s/model.pt" "$DATA/$SHIP/seed$s/model.pt.summary.json" "$OUT/seed$s/"
-  python -m lcs_sumo.centroids --ckpt "$OUT/seed$s/model.pt" --data "$DATA/expert" \
+  cp "$DATA/nav2_tune2/seed$s/model.pt" "$DATA/nav2_tune2/seed$s/model.pt.summary.json" "$OUT/seed$s/"
+  python -m lcs_sumo.centroids --ckpt "$OUT/seed$s/model.pt" --data "$DATA/nav2_mixed" \
     --out "$OUT/seed$s/centroids.pt"
 done
-python -m lcs_sumo.openloop --data "$DATA/expert" --ckpt "$OUT"/seed{0,1,2}/model.pt \
+python -m lcs_sumo.openloop --data "$DATA/nav2_mixed" --ckpt "$OUT"/seed{0,1,2}/model.pt \
   --max-samples 3000 --threads 1 --out reports/openloop
-python -m lcs_sumo.latents --ckpt "$OUT/seed0/model.pt" --data "$DATA/expert" \
+python -m lcs_sumo.latents --ckpt "$OUT/seed0/model.pt" --data "$DATA/nav2_mixed" \
   --out reports/latents/latents_seed0.png
