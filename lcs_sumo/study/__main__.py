@@ -1,6 +1,6 @@
 """The paper's study: ``python -m lcs_sumo.study [--out reports/study] [--resume]``.
 
-    python -m lcs_sumo.study --data data/expert              # everything, from scratch
+    python -m lcs_sumo.study --data data/nav2_mixed          # everything, from scratch
     python -m lcs_sumo.study --resume                        # finish / rebuild from the ledger
     python -m lcs_sumo.study --routes smoke --seeds 0 --limit 2 --out quick_study   # a quick look
 
@@ -42,7 +42,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--w-values", default=",".join(f"{w:g}" for w in W_VALUES))
     p.add_argument("--gamma-values", default=",".join(f"{g:g}" for g in GAMMA_VALUES))
     p.add_argument("--data", default=None, help="expert data set for the offline parts "
-                   "(e.g. data/expert); without it they are kept from an earlier run or skipped")
+                   "(e.g. data/nav2_mixed, which holds the shipped seeds' validation routes); "
+                   "without it they are kept from an earlier run or skipped")
     p.add_argument("--max-samples", type=int, default=3000,
                    help="held-out samples per seed for the offline parts")
     p.add_argument("--workers", type=int, default=None, help="parallel episodes (default: CPUs)")
