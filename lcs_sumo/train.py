@@ -66,18 +66,6 @@ def check_out_path(out: str, flag: str) -> None:
             break
 
 
-def _data_navigation(dirs: list[str]) -> str:
-    """The one navigation input the data sets' distances were recorded with (fine-tuning a
-    checkpoint of another input onto them is allowed: the model then reads theirs)."""
-    from lcs_sumo.policy.data import manifest_navigation, read_manifest
-
-    found = {str(d): manifest_navigation(read_manifest(d)) for d in dirs}
-    if len(set(found.values())) > 1:
-        listed = ", ".join(f"{d}: '{n}'" for d, n in found.items())
-        raise InputFileError(f"expected data sets of one navigation input, got {listed}")
-    return next(iter(found.values()))
-
-
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     import torch
@@ -114,8 +102,6 @@ def main(argv: list[str] | None = None) -> int:
         model_cfg = replace(base, hidden=args.hidden) if args.hidden else base
         if init is not None:
             model_cfg = start.config
-        if hasattr(model_cfg, "navigation"):  # the model reads the input its data recorded
-            model_cfg = replace(model_cfg, navigation=_data_navigation(args.data))
     except ValueError as exc:
         raise InputFileError(str(exc)) from None
     state_path = Path(str(args.out) + ".state.pt")
@@ -128,6 +114,8 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
         return 0
     data = concat_data([load_expert_data(d, verify=not args.no_verify) for d in args.data])
+    if hasattr(model_cfg, "navigation"):  # the model reads the input its data recorded
+        model_cfg = replace(model_cfg, navigation=data.navigation)  # (concat_data: only one)
     print(f"loaded {len(data)} samples from {' + '.join(args.data)} "
           f"({data.bev_store.nbytes / 2**20:.0f} MiB bev{' bit-packed' if data.packed else ''})",
           file=sys.stderr)

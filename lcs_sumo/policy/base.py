@@ -19,12 +19,8 @@ import torch
 
 from lcs_sumo.core.driving import N_PATH, N_SPEED, ObservationSpec
 from lcs_sumo.core.errors import PolicyError
+# the navigation inputs the harness gives (their meanings: lcs_sumo.core.commands)
 from lcs_sumo.core.commands import NAVIGATION_INPUTS  # noqa: F401 - re-exported
-
-#: The navigation inputs the harness gives (lcs_sumo.core.commands): the command id, or the
-#: command and the distance to its decision point [m], a roundabout's measured to the entry
-#: only ("command+distance", the first navigation models) or on the ring to the exit
-#: ("command+distance/v2").
 
 
 def harness_observation() -> ObservationSpec:

@@ -13,12 +13,10 @@ from typing import Any
 
 import torch
 
-from lcs_sumo.core.commands import NAV_COMMAND, NAV_DISTANCE, NAV_DISTANCE_V1, NAV_WITH_DISTANCES
+from lcs_sumo.core.commands import NAV_COMMAND, NAV_DISTANCE_V1, NAV_WITH_DISTANCES
 
-#: the name the first navigation models' input had (their roundabout distance: to the entry)
+#: this module's name for the first navigation input, kept for code that imports it
 NAV_WITH_DISTANCE = NAV_DISTANCE_V1
-__all__ = ["NAV_COMMAND", "NAV_DISTANCE", "NAV_DISTANCE_V1", "NAV_WITH_DISTANCE",
-           "NavigationBound", "uses_distance"]
 
 
 def uses_distance(model: Any) -> bool:
