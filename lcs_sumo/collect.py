@@ -118,10 +118,11 @@ def _config_changes(recorded: dict, now: dict) -> str:
 
 def collect(suite: str, out: str | Path, config: Any = None, limit: int | None = None,
             workers: int = 1, progress: bool = True, log=None, dagger: str | None = None,
-            stride: int = 1, observation: str = "nav") -> dict[str, Any]:
+            stride: int = 1, observation: str = "nav", offset: int = 0) -> dict[str, Any]:
     """Collect (or resume) a data set; returns the final manifest. ``dagger``: a checkpoint
     whose policy drives (mixed with the expert) while the expert labels (DAgger); ``stride``
-    keeps every stride-th route of the suite (a DAgger round over a spread-out subset);
+    keeps every stride-th route of the suite from the ``offset``-th (a DAgger round over a
+    spread-out subset; offsets 0..stride-1 give disjoint subsets, e.g. one per driving seed);
     ``observation``: the raster preset recorded (``route`` for the planned-route ablation,
     ``v1`` for the FiLM model's 8 channels); the manifest names its channels."""
     from lcs_sumo.expert.collector import CollectConfig
@@ -133,7 +134,9 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
     routes = load_suite(suite)
     if stride < 1:
         raise InputFileError(f"expected --route-stride >= 1, got {stride}")
-    routes = routes[::stride]
+    if not 0 <= offset < stride:
+        raise InputFileError(f"expected 0 <= --route-offset < --route-stride {stride}, got {offset}")
+    routes = routes[offset::stride]
     if limit is not None:
         if limit < 1:
             raise InputFileError(f"expected --limit >= 1, got {limit}")
@@ -171,6 +174,7 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
         manifest = {"version": VERSION, "suite": str(suite),
                     "bev_channels": list(spec.channels), "navigation": navigation,
                     "bev_shape": list(spec.shape), "config": cfg, "shards": [],
+                    "route_subset": {"stride": stride, "offset": offset},
                     "done_routes": [], "route_status": {}}
     elif manifest.get("suite") != str(suite):
         raise InputFileError(f"{out / MANIFEST}: expected suite '{manifest.get('suite')}' to "
@@ -265,6 +269,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--workers", type=int, default=1, help="processes (one SUMO each)")
     ap.add_argument("--route-stride", type=int, default=1,
                     help="only every K-th route of the suite (e.g. a DAgger round's subset)")
+    ap.add_argument("--route-offset", type=int, default=0,
+                    help="with --route-stride K: start at the suite's route I (0 <= I < K), so "
+                         "that K collections take disjoint subsets")
     ap.add_argument("--seed", type=int, default=0, help="perturbation seed")
     ap.add_argument("--perturb-prob", type=float, default=PerturbConfig().prob,
                     help="perturbation chance per segment (0 disables)")
@@ -297,7 +304,7 @@ def main(argv: list[str] | None = None) -> int:
         raise InputFileError(str(exc)) from None
     m = collect(a.routes, a.out, cfg, limit=a.limit, workers=a.workers,
                 progress=not a.no_progress, dagger=a.dagger, stride=a.route_stride,
-                observation=a.observation)
+                observation=a.observation, offset=a.route_offset)
     n = sum(s["n"] for s in m["shards"])
     wall = sum(r["wall_time_s"] for r in m["route_status"].values())
     print(f"{a.out}: {len(m['done_routes'])} routes done, {len(m['shards'])} shards, {n} samples"

@@ -172,6 +172,22 @@ def test_bad_suite_is_a_one_line_error(tmp_path, capsys):
     assert rc == 2 and err.count("\n") == 1 and "no_such_suite" in err
 
 
+def test_a_route_offset_takes_the_other_routes_of_a_stride(tmp_path, capsys):
+    from lcs_sumo.routes.suite import load_suite
+
+    ids = [r.route_id for r in load_suite("smoke")]
+    out = tmp_path / "odd"
+    assert main_guard(main, ["--routes", "smoke", "--out", str(out), "--route-stride", "2",
+                             "--route-offset", "1", "--limit", "1", "--no-progress"]) == 0
+    m = json.loads((out / MANIFEST).read_text())
+    assert m["done_routes"] == [ids[1]] and m["route_subset"] == {"stride": 2, "offset": 1}
+    capsys.readouterr()
+    rc = main_guard(main, ["--routes", "smoke", "--out", str(tmp_path / "x"),
+                           "--route-stride", "2", "--route-offset", "2"])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.count("\n") == 1 and "--route-offset" in err
+
+
 def test_route_observation_draws_the_plan_and_resume_keeps_the_raster(tmp_path, capsys):
     """--observation route (the ablation raster) records the planned route as an extra
     channel, the same samples otherwise; resuming with another raster is refused."""
