@@ -21,8 +21,10 @@
 # route base, at stop lines and on rings; lane-change windows at every step; perturbation seed
 # 1) records the current input, and each seed is fine-tuned on it from its 12-epoch weights
 # (NAV2_EPOCHS, a fresh optimiser at --lr 3e-4); a second DAgger round, driven by the
-# fine-tuned seed 0, and DAGGER2_EPOCHS more on both sets (--lr 2e-4) give the shipped seeds,
-# which read "command+distance/v2".
+# fine-tuned seed 0, and DAGGER2_EPOCHS more on both sets (--lr 2e-4) give the round-2 seeds.
+# DAgger round 3: each round-2 seed drives its own third of the training routes (the expert
+# steers a decision with chance 0.2), and DAGGER3_EPOCHS more on all five sets (--lr 1.5e-4)
+# give the shipped seeds, which read "command+distance/v2".
 # Centroid tables, the open-loop table and the latent figure from that collection (the first
 # sets' distances mean something else on the ring).
 # The shipped data/expert was collected before lane-change windows were sampled at every step
@@ -38,6 +40,7 @@ SHIP=${SHIP:-long12}
 DAGGER1_ROUTES=${DAGGER1_ROUTES:-121}
 NAV2_EPOCHS=${NAV2_EPOCHS:-4}
 DAGGER2_EPOCHS=${DAGGER2_EPOCHS:-3}
+DAGGER3_EPOCHS=${DAGGER3_EPOCHS:-3}
 OUT=${OUT:-models/default}
 COLLECT="python -m lcs_sumo.collect --routes train --every 10 --workers 2 --no-progress"
 TRAIN="python -m lcs_sumo.train --p-drop 0.3 --resume --quiet"
@@ -69,9 +72,20 @@ for s in 0 1 2; do
     --out "$DATA/nav2_tune2/seed$s/model.pt" --seed "$s" --epochs "$DAGGER2_EPOCHS" --lr 2e-4 \
     --threads 2
 done
+# DAgger round 3: round-2 seed S drives every 3rd training route from route S (disjoint
+# thirds); each seed then trains DAGGER3_EPOCHS more on all five sets
+for s in 0 1 2; do
+  $COLLECT --out "$DATA/dagger3_s$s" --dagger "$DATA/nav2_tune2/seed$s/model.pt" --beta 0.2 \
+    --route-stride 3 --route-offset "$s" --seed $((3 + s))
+done
+for s in 0 1 2; do
+  $TRAIN --data "$DATA/nav2_mixed" "$DATA/nav2_dagger" "$DATA"/dagger3_s{0,1,2} \
+    --init "$DATA/nav2_tune2/seed$s/model.pt" --out "$DATA/nav2_tune3/seed$s/model.pt" \
+    --seed "$s" --epochs "$DAGGER3_EPOCHS" --lr 1.5e-4 --threads 2
+done
 for s in 0 1 2; do
   mkdir -p "$OUT/seed$s"
-  cp "$DATA/nav2_tune2/seed$s/model.pt" "$DATA/nav2_tune2/seed$s/model.pt.summary.json" "$OUT/seed$s/"
+  cp "$DATA/nav2_tune3/seed$s/model.pt" "$DATA/nav2_tune3/seed$s/model.pt.summary.json" "$OUT/seed$s/"
   python -m lcs_sumo.centroids --ckpt "$OUT/seed$s/model.pt" --data "$DATA/nav2_mixed" \
     --out "$OUT/seed$s/centroids.pt"
 done
