@@ -182,6 +182,12 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
     elif manifest.get("bev_channels") != list(spec.channels):
         raise InputFileError(f"{out / MANIFEST}: expected the raster {manifest.get('bev_channels')}"
                              f" to resume, got --observation {observation} {list(spec.channels)}")
+    elif manifest.get("route_subset", {"stride": stride, "offset": offset}) != {
+            "stride": stride, "offset": offset}:  # a manifest from before the field: any subset
+        sub = manifest["route_subset"]
+        raise InputFileError(f"{out / MANIFEST}: expected --route-stride {sub.get('stride')} "
+                             f"--route-offset {sub.get('offset')} to resume, got --route-stride "
+                             f"{stride} --route-offset {offset} (use another --out)")
     done = set(manifest["done_routes"])
     recorded_nav = manifest_navigation(manifest)
     if recorded_nav != navigation and any(r.route_id not in done for r in routes):

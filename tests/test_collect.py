@@ -182,6 +182,12 @@ def test_a_route_offset_takes_the_other_routes_of_a_stride(tmp_path, capsys):
     m = json.loads((out / MANIFEST).read_text())
     assert m["done_routes"] == [ids[1]] and m["route_subset"] == {"stride": 2, "offset": 1}
     capsys.readouterr()
+    # resuming it with the other offset would mix two subsets in one data set: refused
+    rc = main_guard(main, ["--routes", "smoke", "--out", str(out), "--route-stride", "2",
+                           "--route-offset", "0", "--no-progress"])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.count("\n") == 1 and "--route-offset 1 to resume" in err
+    assert json.loads((out / MANIFEST).read_text())["done_routes"] == [ids[1]]
     rc = main_guard(main, ["--routes", "smoke", "--out", str(tmp_path / "x"),
                            "--route-stride", "2", "--route-offset", "2"])
     err = capsys.readouterr().err

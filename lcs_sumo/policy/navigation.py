@@ -13,10 +13,7 @@ from typing import Any
 
 import torch
 
-from lcs_sumo.core.commands import NAV_COMMAND, NAV_DISTANCE_V1, NAV_WITH_DISTANCES
-
-#: this module's name for the first navigation input, kept for code that imports it
-NAV_WITH_DISTANCE = NAV_DISTANCE_V1
+from lcs_sumo.core.commands import NAV_COMMAND, NAV_WITH_DISTANCES
 
 
 def uses_distance(model: Any) -> bool:
