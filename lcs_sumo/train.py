@@ -39,7 +39,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--arch", choices=("nav", "film"), default="nav",
                    help="nav: the navigation transformer (default); film: the FiLM CNN")
     p.add_argument("--patience", type=int, default=0,
-                   help="stop after this many epochs without a better val loss (0 = never)")
+                   help="stop after this many epochs without a better val loss (0 = never); "
+                        "with --init, the starting checkpoint's val loss counts as the first")
+    p.add_argument("--min-delta", type=float, default=0.0,
+                   help="an epoch is better only when it lowers the best val loss by at least "
+                        "this share of it (e.g. 0.005 = 0.5%%)")
     p.add_argument("--oversample", type=int, default=2,
                    help="times per epoch a braking, starting or lane-change sample is seen "
                         "(1 = once)")
@@ -98,7 +102,7 @@ def main(argv: list[str] | None = None) -> int:
                           weight_decay=args.weight_decay, p_drop=args.p_drop,
                           w_path=args.w_path, w_speed=args.w_speed, val_frac=args.val_frac,
                           seed=args.seed, max_steps=args.max_steps, oversample=args.oversample,
-                          patience=args.patience)
+                          patience=args.patience, min_delta=args.min_delta)
         model_cfg = replace(base, hidden=args.hidden) if args.hidden else base
         if init is not None:
             model_cfg = start.config
@@ -152,7 +156,6 @@ def _finished(out: str, summary: Path, cfg, data_sha256: str,
     """True when OUT is the finished result of this config on this data (its SUMMARY says
     complete and names OUT's own sha256): a rerun with --resume, as build.sh makes, must not
     rewrite it (a new summary would change the checkpoint's sha256 and orphan its results)."""
-    from dataclasses import asdict
 
     from lcs_sumo.policy.checkpoint import checkpoint_hash
 
@@ -163,7 +166,7 @@ def _finished(out: str, summary: Path, cfg, data_sha256: str,
     except (OSError, ValueError):
         return False
     return (isinstance(done, dict) and done.get("complete") is True
-            and done.get("train_config") == json.loads(json.dumps(asdict(cfg)))
+            and done.get("train_config") == json.loads(json.dumps(cfg.to_dict()))
             and done.get("data_sha256") == data_sha256
             and done.get("init_checkpoint_sha256") == init_sha256
             and done.get("checkpoint_sha256") == checkpoint_hash(out))

@@ -93,6 +93,32 @@ def test_navigation_model_resumes_to_the_same_weights_and_stops_on_patience(tiny
     assert s["epochs_run"] < 40
 
 
+def test_min_delta_and_the_starting_checkpoint_decide_when_training_stalls(tiny):
+    """An epoch counts as better only by min_delta of the best so far; a fine-tuning with
+    patience compares its epochs with the checkpoint it started from, and records its loss."""
+    from lcs_sumo.policy.nav_model import NavPolicyConfig
+    from lcs_sumo.policy.train_loop import _stalled
+
+    h = [{"val_loss": v} for v in (1.0, 0.996)]
+    assert not _stalled(h, 1) and _stalled(h, 1, min_delta=0.005)
+    assert not _stalled(h[:1], 1) and _stalled(h[:1], 1, start_val=0.9)
+    assert not _stalled(h[:1], 1, start_val=1.1)
+    with pytest.raises(ValueError, match="min_delta"):
+        TrainConfig(min_delta=1.0)
+    assert "min_delta" not in TrainConfig().to_dict()  # older runs still resume
+    assert TrainConfig(min_delta=0.01).to_dict()["min_delta"] == 0.01
+    data = load_expert_data(tiny)
+    small = NavPolicyConfig(conv_channels=(8, 8, 8), hidden=16, n_heads=2, layers=1)
+    start, s0 = train_policy(data, TrainConfig(epochs=2, batch_size=8, val_frac=0.5, seed=2),
+                             small, progress=False)
+    # a learning rate too small to move: the first epoch does not beat the start by 1%
+    tune = TrainConfig(epochs=10, batch_size=8, lr=1e-9, val_frac=0.5, seed=2, patience=1,
+                       min_delta=0.01)
+    _, s = train_policy(data, tune, small, progress=False, init=(start.state_dict(), "ab" * 32))
+    assert s["epochs_run"] == 1
+    assert s["init_val_loss"] == pytest.approx(min(h["val_loss"] for h in s0["history"]))
+
+
 def test_rare_samples_are_braking_and_starting(tiny):
     from lcs_sumo.policy.train_loop import rare_samples
 

@@ -48,16 +48,27 @@ class TrainConfig:
     max_steps: int = 0  # 0 = no cap (tests use a cap)
     oversample: int = 2  # visits of braking, starting and lane-change samples (1 = once)
     patience: int = 0  # epochs without a better val loss before stopping (0 = never)
+    #: an epoch is better only when its val loss is below the best so far by this share of it
+    min_delta: float = 0.0
 
     def __post_init__(self) -> None:
         checks = [("epochs", self.epochs >= 1), ("batch_size", self.batch_size >= 1),
                   ("lr", self.lr > 0), ("p_drop", 0.0 <= self.p_drop <= 1.0),
                   ("w_path", self.w_path >= 0), ("w_speed", self.w_speed >= 0),
                   ("val_frac", 0.0 <= self.val_frac < 1.0), ("max_steps", self.max_steps >= 0),
-                  ("oversample", self.oversample >= 1), ("patience", self.patience >= 0)]
+                  ("oversample", self.oversample >= 1), ("patience", self.patience >= 0),
+                  ("min_delta", 0.0 <= self.min_delta < 1.0)]
         for name, ok in checks:
             if not ok:
                 raise ValueError(f"expected a valid {name}, got {getattr(self, name)!r}")
+
+    def to_dict(self) -> dict:
+        """The recorded config; ``min_delta`` only when set, so that runs from before it
+        existed still resume and still count as finished."""
+        d = asdict(self)
+        if d["min_delta"] == 0.0:
+            del d["min_delta"]
+        return d
 
 
 def apply_command_dropout(command: torch.Tensor, p_drop: float,
@@ -174,7 +185,7 @@ def _summary(model: torch.nn.Module, cfg: TrainConfig, data: ExpertData, history
              step: int, wall: float, n_seen: int, n_train: int, n_val: int,
              val_routes: list[str], complete: bool) -> dict:
     return {
-        "train_config": asdict(cfg), "model_config": model.config.to_dict(),
+        "train_config": cfg.to_dict(), "model_config": model.config.to_dict(),
         "epochs_run": len(history), "steps": step, "history": list(history),
         "wall_time_s": wall, "samples_per_s": n_seen / wall if wall > 0 else 0.0,
         "n_samples": len(data), "n_train": n_train, "n_val": n_val,
@@ -215,7 +226,7 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
     step, wall0, n_seen = 0, 0.0, 0
     best: tuple[float, dict] | None = None
     if resume is not None:
-        if (resume.get("train_config") != asdict(cfg) or resume.get("data_sha256") != data.sha256
+        if (resume.get("train_config") != cfg.to_dict() or resume.get("data_sha256") != data.sha256
                 or resume.get("init_checkpoint_sha256") != init_sha):
             raise ValueError("expected the same training config and data to resume, got "
                              "another (train to a new --out)")
@@ -228,11 +239,16 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
         wall0, n_seen = float(resume["wall_s"]), int(resume["n_seen"])
         if resume.get("best_state") is not None:
             best = (float(resume["best_val"]), resume["best_state"])
+    # a fine-tuning stops on patience against where it started, not only its own epochs
+    start_val = None
+    if init is not None and cfg.patience > 0:
+        start_val = (resume.get("init_val_loss") if resume is not None
+                     else evaluate_loss(model, data, val_idx, cfg))
     t0 = time.perf_counter() - wall0
     bar = tqdm(total=total, initial=step, disable=not progress, desc="train", unit="step",
                dynamic_ncols=True)
     for epoch in range(len(history), cfg.epochs):
-        if _stalled(history, cfg.patience) or step >= total:
+        if _stalled(history, cfg.patience, cfg.min_delta, start_val) or step >= total:
             break
         model.train()
         perm = epoch_idx[order_rng.permutation(len(epoch_idx))]
@@ -267,17 +283,18 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
         if val is not None and (best is None or val < best[0]):
             best = (val, {k: v.detach().clone() for k, v in model.state_dict().items()})
         if on_epoch is not None:
-            state = {"train_config": asdict(cfg), "data_sha256": data.sha256,
+            state = {"train_config": cfg.to_dict(), "data_sha256": data.sha256,
                      "init_checkpoint_sha256": init_sha,
                      "model": model.state_dict(), "optimizer": opt.state_dict(),
                      "scheduler": sched.state_dict(), "order_rng": order_rng.bit_generator.state,
                      "drop_gen": drop_gen.get_state(), "history": history, "step": step,
                      "wall_s": time.perf_counter() - t0, "n_seen": n_seen,
                      "best_val": None if best is None else best[0],
-                     "best_state": None if best is None else best[1]}
+                     "best_state": None if best is None else best[1],
+                     "init_val_loss": start_val}
             partial = _summary(model, cfg, data, history, step, time.perf_counter() - t0,
                                n_seen, len(train_idx), len(val_idx), val_routes, False)
-            on_epoch(_best_model(model, best), _with_init(partial, init_sha), state)
+            on_epoch(_best_model(model, best), _with_init(partial, init_sha, start_val), state)
             model.train()
         if progress:
             val_txt = "n/a" if val is None else f"{val:.4f}"
@@ -291,21 +308,29 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
     summary = _summary(model, cfg, data, history, step, wall, n_seen, len(train_idx),
                        len(val_idx), val_routes, True)
     summary["n_oversampled"] = int(len(rare))
-    return model, _with_init(summary, init_sha)
+    return model, _with_init(summary, init_sha, start_val)
 
 
-def _with_init(summary: dict, init_sha: str | None) -> dict:
-    """The summary, naming the checkpoint a fine-tuning started from (absent otherwise, so a
-    run from scratch keeps the summary it always had)."""
-    return summary if init_sha is None else {**summary, "init_checkpoint_sha256": init_sha}
+def _with_init(summary: dict, init_sha: str | None, init_val: float | None = None) -> dict:
+    """The summary, naming the checkpoint a fine-tuning started from and, when it stops on
+    patience, that checkpoint's val loss (both absent otherwise, so a run from scratch keeps
+    the summary it always had)."""
+    if init_sha is None:
+        return summary
+    extra = {} if init_val is None else {"init_val_loss": init_val}
+    return {**summary, "init_checkpoint_sha256": init_sha, **extra}
 
 
-def _stalled(history: list[dict], patience: int) -> bool:
-    """True when the last ``patience`` epochs brought no better validation loss."""
-    vals = [h["val_loss"] for h in history if h.get("val_loss") is not None]
+def _stalled(history: list[dict], patience: int, min_delta: float = 0.0,
+             start_val: float | None = None) -> bool:
+    """True when the last ``patience`` epochs brought no validation loss below the best
+    before them (``start_val``, a fine-tuning's starting checkpoint, included) by at least
+    ``min_delta`` of it."""
+    vals = ([] if start_val is None else [start_val]) + [
+        h["val_loss"] for h in history if h.get("val_loss") is not None]
     if patience <= 0 or len(vals) <= patience:
         return False
-    return min(vals[-patience:]) >= min(vals[:-patience])
+    return min(vals[-patience:]) >= min(vals[:-patience]) * (1.0 - min_delta)
 
 
 def _best_model(model: torch.nn.Module, best: tuple[float, dict] | None) -> torch.nn.Module:
