@@ -24,7 +24,8 @@
 # fine-tuned seed 0, and DAGGER2_EPOCHS more on both sets (--lr 2e-4) give the round-2 seeds.
 # DAgger round 3: each round-2 seed drives its own third of the training routes (the expert
 # steers a decision with chance 0.2), and DAGGER3_EPOCHS more on all five sets (--lr 1.5e-4)
-# give the shipped seeds, which read "command+distance/v2".
+# give the round-3 seeds, which read "command+distance/v2"; two plateau stages then train on
+# until the validation loss stops improving, and each seed ships its best-val checkpoint.
 # Centroid tables, the open-loop table and the latent figure from that collection (the first
 # sets' distances mean something else on the ring).
 # The shipped data/expert was collected before lane-change windows were sampled at every step
@@ -41,6 +42,7 @@ DAGGER1_ROUTES=${DAGGER1_ROUTES:-121}
 NAV2_EPOCHS=${NAV2_EPOCHS:-4}
 DAGGER2_EPOCHS=${DAGGER2_EPOCHS:-3}
 DAGGER3_EPOCHS=${DAGGER3_EPOCHS:-3}
+PLATEAU_EPOCHS=${PLATEAU_EPOCHS:-2}
 OUT=${OUT:-models/default}
 COLLECT="python -m lcs_sumo.collect --routes train --every 10 --workers 2 --no-progress"
 TRAIN="python -m lcs_sumo.train --p-drop 0.3 --resume --quiet"
@@ -83,9 +85,32 @@ for s in 0 1 2; do
     --init "$DATA/nav2_tune2/seed$s/model.pt" --out "$DATA/nav2_tune3/seed$s/model.pt" \
     --seed "$s" --epochs "$DAGGER3_EPOCHS" --lr 1.5e-4 --threads 2
 done
+# Train on until the validation loss stops improving (same five sets and per-seed split, so
+# the stages' val losses compare): PLATEAU_EPOCHS more at --lr 1e-4 from round 3 (nav2_tune4),
+# then, from the lower-val checkpoint of the two, a stage at --lr 5e-5 that stops as soon as
+# an epoch does not lower the val loss (its start's included) by 0.5% (nav2_tune5). Each seed
+# ships its lowest-val checkpoint of the three stages.
+best_of() {  # SEED STAGE...: the lowest-val checkpoint of those stages for that seed
+  python - "$DATA" "$@" <<'PY'
+import json, sys
+data, seed, stages = sys.argv[1], sys.argv[2], sys.argv[3:]
+paths = [f"{data}/{st}/seed{seed}/model.pt" for st in stages]
+val = [min(h["val_loss"] for h in json.load(open(p + ".summary.json"))["history"]) for p in paths]
+print(paths[val.index(min(val))])
+PY
+}
+for s in 0 1 2; do
+  $TRAIN --data "$DATA/nav2_mixed" "$DATA/nav2_dagger" "$DATA"/dagger3_s{0,1,2} \
+    --init "$DATA/nav2_tune3/seed$s/model.pt" --out "$DATA/nav2_tune4/seed$s/model.pt" \
+    --seed "$s" --epochs "$PLATEAU_EPOCHS" --lr 1e-4 --threads 2
+  $TRAIN --data "$DATA/nav2_mixed" "$DATA/nav2_dagger" "$DATA"/dagger3_s{0,1,2} \
+    --init "$(best_of "$s" nav2_tune3 nav2_tune4)" --out "$DATA/nav2_tune5/seed$s/model.pt" \
+    --seed "$s" --epochs 4 --lr 5e-5 --patience 1 --min-delta 0.005 --threads 2
+done
 for s in 0 1 2; do
   mkdir -p "$OUT/seed$s"
-  cp "$DATA/nav2_tune3/seed$s/model.pt" "$DATA/nav2_tune3/seed$s/model.pt.summary.json" "$OUT/seed$s/"
+  BEST=$(best_of "$s" nav2_tune3 nav2_tune4 nav2_tune5)
+  cp "$BEST" "$BEST.summary.json" "$OUT/seed$s/"
   python -m lcs_sumo.centroids --ckpt "$OUT/seed$s/model.pt" --data "$DATA/nav2_mixed" \
     --out "$OUT/seed$s/centroids.pt"
 done
