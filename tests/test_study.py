@@ -295,3 +295,42 @@ def test_the_committed_study_rebuilds_from_its_ledger(tmp_path):
     old, new = (json.loads((d / "study.json").read_text()) for d in (src, out))
     old.pop("written"), new.pop("written")
     assert new == old
+
+
+def test_a_seed_with_a_new_checkpoint_is_moved_aside_and_the_rest_kept(tmp_path):
+    """--rerun-changed-seeds: the changed seed's ledger rows and run files (not the expert's,
+    not other seeds') move to the stale folder; without the flag the study is refused."""
+    from lcs_sumo.core.errors import LcsError
+    from lcs_sumo.study.__main__ import check_study_dir
+    from lcs_sumo.study.closed_loop import retire_seed
+
+    out = tmp_path / "study"
+    rows = [("r1__none__s0", "default", 0), ("r1__none__s1", "default", 1),
+            ("r1__expert__none__s0", "expert", 0), ("r2__lcs__gamma0.1__s0", "default", 0)]
+    pd.DataFrame(rows, columns=["task_id", "policy", "seed"]).to_csv(
+        (out.mkdir() or out) / "results.csv", index=False)
+    for sub in ("records", "traces"):
+        (out / "runs" / sub).mkdir(parents=True)
+    # r3 has a record only (not yet in the ledger)
+    for tid, policy, seed in rows + [("r3__none__s0", "default", 0)]:
+        (out / "runs" / "records" / f"{tid}.json").write_text(
+            json.dumps({"task": {"policy": policy, "seed": seed}}))
+        (out / "runs" / "traces" / f"{tid}.npz").write_bytes(b"x")
+    identity = {"design": {"d": 1}, "checkpoints": {"0": "new0", "1": "same1"}}
+    (out / "study.json").write_text(json.dumps({"design": {"d": 1},
+                                                "checkpoints": {"0": "old0", "1": "same1"}}))
+    with pytest.raises(LcsError, match="--rerun-changed-seeds"):
+        check_study_dir(out, True, identity)
+    assert check_study_dir(out, True, identity, rerun_changed=True) == {0: "old0"}
+    with pytest.raises(LcsError, match="another design"):
+        check_study_dir(out, True, {**identity, "design": {"d": 2}}, rerun_changed=True)
+    stale = out / "runs" / "stale" / "seed0_old0"
+    assert retire_seed(out, 0, stale) == (2, 6)
+    left = pd.read_csv(out / "results.csv")
+    assert list(left["task_id"]) == ["r1__none__s1", "r1__expert__none__s0"]
+    assert sorted(pd.read_csv(stale / "results.csv")["task_id"]) == [
+        "r1__none__s0", "r2__lcs__gamma0.1__s0"]
+    assert sorted(p.stem for p in (out / "runs" / "records").glob("*.json")) == [
+        "r1__expert__none__s0", "r1__none__s1"]
+    assert sorted(p.name for p in (stale / "traces").iterdir()) == [
+        "r1__none__s0.npz", "r2__lcs__gamma0.1__s0.npz", "r3__none__s0.npz"]

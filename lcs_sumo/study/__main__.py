@@ -36,6 +36,9 @@ def build_parser() -> argparse.ArgumentParser:
                                 description=__doc__.split("\n")[0])
     p.add_argument("--out", default=None, help="study folder (default reports/study)")
     p.add_argument("--resume", action="store_true", help="continue / rebuild an existing study")
+    p.add_argument("--rerun-changed-seeds", action="store_true",
+                   help="with --resume: a seed whose shipped checkpoint changed has its results "
+                        "moved aside (OUT/runs/stale/) and its tasks run again; the others stay")
     p.add_argument("--routes", default="town_all", help="route suite (default town_all)")
     p.add_argument("--seeds", default="0,1,2", help="shipped training seeds (default 0,1,2)")
     p.add_argument("--limit", type=int, default=None, help="first K routes only (a quick look)")
@@ -83,11 +86,13 @@ def shipped_checkpoints(seeds: tuple[int, ...]) -> list[tuple[int, Path, Path, s
     return out
 
 
-def check_study_dir(out: Path, resume: bool, identity: dict[str, Any]) -> None:
-    """A study folder holds one design on one set of checkpoints."""
+def check_study_dir(out: Path, resume: bool, identity: dict[str, Any],
+                    rerun_changed: bool = False) -> dict[int, str]:
+    """A study folder holds one design on one set of checkpoints. With ``rerun_changed``, a
+    seed whose checkpoint changed is allowed: returns {seed: the sha256 its results have}."""
     meta = out / "study.json"
     if not meta.is_file():
-        return
+        return {}
     if not resume:
         raise LcsError(f"{out} already holds a study; pass --resume to continue it or choose "
                        f"another --out")
@@ -95,9 +100,17 @@ def check_study_dir(out: Path, resume: bool, identity: dict[str, Any]) -> None:
         old = json.loads(meta.read_text())
     except (OSError, json.JSONDecodeError) as exc:
         raise LcsError(f"{meta}: cannot read it ({exc})") from None
-    for key in ("design", "checkpoints"):
-        if old.get(key) != identity[key]:
-            raise LcsError(f"{out} was made with other {key} ({old.get(key)}); use a new --out")
+    if old.get("design") != identity["design"]:
+        raise LcsError(f"{out} was made with another design ({old.get('design')}); use a new "
+                       f"--out")
+    was, now = old.get("checkpoints") or {}, identity["checkpoints"]
+    changed = {int(s): str(was.get(s)) for s in now if was.get(s) != now[s]}
+    if changed and not rerun_changed:
+        seeds = ", ".join(f"seed {s} ({sha[:12]} -> {now[str(s)][:12]})"
+                          for s, sha in sorted(changed.items()))
+        raise LcsError(f"{out} was made with other checkpoints: {seeds}; pass "
+                       f"--rerun-changed-seeds to rerun those seeds' tasks, or use a new --out")
+    return changed
 
 
 def _read_json(path: Path) -> dict[str, Any] | None:
@@ -287,8 +300,8 @@ def design_command(args: argparse.Namespace) -> str:
 def main(argv: list[str] | None = None) -> int:
     from lcs_sumo.paths import reports_dir, repo_relative_paths
     from lcs_sumo.study.claims import build_claims, claims_markdown
-    from lcs_sumo.study.closed_loop import (closed_loop_tables, plot_sweeps, run_settings,
-                                            tables_markdown)
+    from lcs_sumo.study.closed_loop import (closed_loop_tables, plot_sweeps, retire_seed,
+                                            run_settings, tables_markdown)
     from lcs_sumo.study.design import StudyDesign
     from lcs_sumo.sweep import parse_values
 
@@ -305,8 +318,14 @@ def main(argv: list[str] | None = None) -> int:
     ckpts = shipped_checkpoints(design.seeds)
     identity = {"design": design.describe(),
                 "checkpoints": {str(s): sha for s, _, _, sha in ckpts}}
-    check_study_dir(out, args.resume, identity)
+    changed = check_study_dir(out, args.resume, identity, args.rerun_changed_seeds)
     out.mkdir(parents=True, exist_ok=True)
+    for seed, old_sha in sorted(changed.items()):
+        stale = out / "runs" / "stale" / f"seed{seed}_{old_sha[:12]}"
+        rows_moved, files = retire_seed(out, seed, stale)
+        print(f"study: seed {seed} has a new checkpoint; its {rows_moved} ledger rows and "
+              f"{files} run files of checkpoint {old_sha[:12]} moved to {stale}, to run again",
+              file=sys.stderr)
     atomic_write_json(out / "study.json", {**identity, "complete": False})
     rows, tasks, interrupted = run_settings(design, out, args.workers, args.executor,
                                             args.media, not args.no_progress,

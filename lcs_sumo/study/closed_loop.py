@@ -136,6 +136,45 @@ def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
     return rows, tasks, interrupted
 
 
+def retire_seed(out: Path, seed: int, stale_dir: Path) -> tuple[int, int]:
+    """Move the learned policy's ledger rows of training seed ``seed`` (to
+    ``stale_dir/results.csv``) and its run files (records, traces, logs, media: to
+    ``stale_dir/<same subfolder>``) out of the study, so that those tasks run again on the
+    seed's new checkpoint; the expert's and other seeds' results stay. (rows, files) moved."""
+    import json
+    import os
+
+    ledger = read_ledger(out / LEDGER)
+    if {"policy", "seed"} <= set(ledger.columns):
+        gone = (ledger["policy"].astype(str) != EXPERT) & (ledger["seed"].astype(int) == seed)
+    else:  # no ledger yet
+        gone = pd.Series(False, index=ledger.index)
+    ids = set(ledger.loc[gone, "task_id"].astype(str))
+    runs = out / "runs"
+    for rec in sorted((runs / "records").glob("*.json")):
+        try:
+            task = json.loads(rec.read_text())["task"]
+        except (OSError, ValueError, KeyError, TypeError):
+            continue  # unreadable: the runner reruns it anyway
+        if task.get("policy") != EXPERT and int(task.get("seed", -1)) == seed:
+            ids.add(rec.stem)
+    stale_dir.mkdir(parents=True, exist_ok=True)
+    if gone.any():
+        old = read_ledger(stale_dir / LEDGER)
+        kept = pd.concat([old, ledger[gone]], ignore_index=True)
+        atomic_write(stale_dir / LEDGER, lambda f: f.write(kept.to_csv(index=False).encode()))
+    moved = 0
+    for path in sorted(p for p in runs.rglob("*") if p.is_file() and p.stem in ids
+                       and stale_dir not in p.parents):
+        dest = stale_dir / path.relative_to(runs)
+        dest.parent.mkdir(parents=True, exist_ok=True)
+        os.replace(path, dest)
+        moved += 1
+    rest = ledger[~gone]
+    atomic_write(out / LEDGER, lambda f: f.write(rest.to_csv(index=False).encode()))
+    return int(gone.sum()), moved
+
+
 # -- statistics ---------------------------------------------------------------------------------
 def _episodes(frame: pd.DataFrame, setting: str) -> pd.DataFrame:
     return frame[frame["setting"] == setting]
