@@ -324,8 +324,13 @@ def test_a_seed_with_a_new_checkpoint_is_moved_aside_and_the_rest_kept(tmp_path)
     assert check_study_dir(out, True, identity, rerun_changed=True) == {0: "old0"}
     with pytest.raises(LcsError, match="another design"):
         check_study_dir(out, True, {**identity, "design": {"d": 2}}, rerun_changed=True)
+    (out / "runs" / "run.json").write_text(json.dumps(
+        {"weights": {"models/default/seed0/model.pt": "old0", "models/default/seed1/model.pt": "s1"}}))
     stale = out / "runs" / "stale" / "seed0_old0"
-    assert retire_seed(out, 0, stale) == (2, 6)
+    assert retire_seed(out, 0, stale, ("models/default/seed0/model.pt",)) == (2, 6)
+    # the run folder no longer claims results of the old checkpoint (a resume would refuse)
+    assert json.loads((out / "runs" / "run.json").read_text())["weights"] == {
+        "models/default/seed1/model.pt": "s1"}
     left = pd.read_csv(out / "results.csv")
     assert list(left["task_id"]) == ["r1__none__s1", "r1__expert__none__s0"]
     assert sorted(pd.read_csv(stale / "results.csv")["task_id"]) == [

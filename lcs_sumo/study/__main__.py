@@ -322,7 +322,8 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     for seed, old_sha in sorted(changed.items()):
         stale = out / "runs" / "stale" / f"seed{seed}_{old_sha[:12]}"
-        rows_moved, files = retire_seed(out, seed, stale)
+        weights = tuple(str(f) for s, ckpt, table, _ in ckpts if s == seed for f in (ckpt, table))
+        rows_moved, files = retire_seed(out, seed, stale, weights)
         print(f"study: seed {seed} has a new checkpoint; its {rows_moved} ledger rows and "
               f"{files} run files of checkpoint {old_sha[:12]} moved to {stale}, to run again",
               file=sys.stderr)

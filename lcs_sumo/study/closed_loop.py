@@ -136,13 +136,19 @@ def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
     return rows, tasks, interrupted
 
 
-def retire_seed(out: Path, seed: int, stale_dir: Path) -> tuple[int, int]:
+def retire_seed(out: Path, seed: int, stale_dir: Path,
+                weight_files: tuple[str, ...] = ()) -> tuple[int, int]:
     """Move the learned policy's ledger rows of training seed ``seed`` (to
     ``stale_dir/results.csv``) and its run files (records, traces, logs, media: to
     ``stale_dir/<same subfolder>``) out of the study, so that those tasks run again on the
-    seed's new checkpoint; the expert's and other seeds' results stay. (rows, files) moved."""
+    seed's new checkpoint; the expert's and other seeds' results stay. The run folder then
+    forgets the hashes of ``weight_files`` (the seed's checkpoint and table), which it holds
+    no result of any more. (rows, files) moved."""
     import json
     import os
+
+    from lcs_sumo.evaluate.store import atomic_write_json
+    from lcs_sumo.paths import repo_relative_paths
 
     ledger = read_ledger(out / LEDGER)
     if {"policy", "seed"} <= set(ledger.columns):
@@ -165,13 +171,19 @@ def retire_seed(out: Path, seed: int, stale_dir: Path) -> tuple[int, int]:
         atomic_write(stale_dir / LEDGER, lambda f: f.write(kept.to_csv(index=False).encode()))
     moved = 0
     for path in sorted(p for p in runs.rglob("*") if p.is_file() and p.stem in ids
-                       and stale_dir not in p.parents):
+                       and runs / "stale" not in p.parents):  # earlier retirements stay
         dest = stale_dir / path.relative_to(runs)
         dest.parent.mkdir(parents=True, exist_ok=True)
         os.replace(path, dest)
         moved += 1
     rest = ledger[~gone]
     atomic_write(out / LEDGER, lambda f: f.write(rest.to_csv(index=False).encode()))
+    meta_path = runs / "run.json"
+    if weight_files and meta_path.is_file():
+        meta = json.loads(meta_path.read_text())
+        for f in weight_files:
+            (meta.get("weights") or {}).pop(str(repo_relative_paths(str(f))), None)
+        atomic_write_json(meta_path, meta)
     return int(gone.sum()), moved
 
 
