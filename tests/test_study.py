@@ -312,9 +312,12 @@ def test_a_seed_with_a_new_checkpoint_is_moved_aside_and_the_rest_kept(tmp_path)
     for sub in ("records", "traces"):
         (out / "runs" / sub).mkdir(parents=True)
     # r3 has a record only (not yet in the ledger)
+    from lcs_sumo.evaluate.store import RECORD_VERSION
+
     for tid, policy, seed in rows + [("r3__none__s0", "default", 0)]:
-        (out / "runs" / "records" / f"{tid}.json").write_text(
-            json.dumps({"task": {"policy": policy, "seed": seed}}))
+        (out / "runs" / "records" / f"{tid}.json").write_text(json.dumps(
+            {"version": RECORD_VERSION, "task_id": tid, "task": {"policy": policy, "seed": seed},
+             "status": "Completed", "row": {}, "result": {}}))
         (out / "runs" / "traces" / f"{tid}.npz").write_bytes(b"x")
     identity = {"design": {"d": 1}, "checkpoints": {"0": "new0", "1": "same1"}}
     (out / "study.json").write_text(json.dumps({"design": {"d": 1},

@@ -64,6 +64,11 @@ def read_ledger(path: Path) -> pd.DataFrame:
     return pd.read_csv(path, low_memory=False)
 
 
+def write_ledger(path: Path, rows: pd.DataFrame) -> None:
+    """Write ledger rows (atomically: a kill leaves the old file or the new one)."""
+    atomic_write(path, lambda f: f.write(rows.to_csv(index=False).encode()))
+
+
 def stratified_order(tasks: list[Any]) -> list[Any]:
     """The tasks in the order a stopped study is most useful in: route by route (every
     setting and seed of a route together, so partial tables are paired), the routes drawn
@@ -130,7 +135,7 @@ def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
     rows = pd.concat([kept, fresh], ignore_index=True) if len(fresh) else kept.copy()
     rows = rows.drop_duplicates("task_id", keep="last").sort_values("task_id", kind="stable")
     rows = rows.reset_index(drop=True)
-    atomic_write(out / LEDGER, lambda f: f.write(rows.to_csv(index=False).encode()))
+    write_ledger(out / LEDGER, rows)
     by_id = {t.task_id: setting_of(t) for t in tasks}
     rows["setting"] = rows["task_id"].astype(str).map(by_id)
     return rows, tasks, interrupted
@@ -147,7 +152,7 @@ def retire_seed(out: Path, seed: int, stale_dir: Path,
     import json
     import os
 
-    from lcs_sumo.evaluate.store import atomic_write_json
+    from lcs_sumo.evaluate.store import RecordStore, atomic_write_json
     from lcs_sumo.paths import repo_relative_paths
 
     ledger = read_ledger(out / LEDGER)
@@ -157,18 +162,12 @@ def retire_seed(out: Path, seed: int, stale_dir: Path,
         gone = pd.Series(False, index=ledger.index)
     ids = set(ledger.loc[gone, "task_id"].astype(str))
     runs = out / "runs"
-    for rec in sorted((runs / "records").glob("*.json")):
-        try:
-            task = json.loads(rec.read_text())["task"]
-        except (OSError, ValueError, KeyError, TypeError):
-            continue  # unreadable: the runner reruns it anyway
-        if task.get("policy") != EXPERT and int(task.get("seed", -1)) == seed:
-            ids.add(rec.stem)
+    ids |= {r["task_id"] for r in RecordStore(runs).load_records()  # unreadable ones rerun anyway
+            if r["task"].get("policy") != EXPERT and int(r["task"].get("seed", -1)) == seed}
     stale_dir.mkdir(parents=True, exist_ok=True)
     if gone.any():
         old = read_ledger(stale_dir / LEDGER)
-        kept = pd.concat([old, ledger[gone]], ignore_index=True)
-        atomic_write(stale_dir / LEDGER, lambda f: f.write(kept.to_csv(index=False).encode()))
+        write_ledger(stale_dir / LEDGER, pd.concat([old, ledger[gone]], ignore_index=True))
     moved = 0
     for path in sorted(p for p in runs.rglob("*") if p.is_file() and p.stem in ids
                        and runs / "stale" not in p.parents):  # earlier retirements stay
@@ -176,8 +175,7 @@ def retire_seed(out: Path, seed: int, stale_dir: Path,
         dest.parent.mkdir(parents=True, exist_ok=True)
         os.replace(path, dest)
         moved += 1
-    rest = ledger[~gone]
-    atomic_write(out / LEDGER, lambda f: f.write(rest.to_csv(index=False).encode()))
+    write_ledger(out / LEDGER, ledger[~gone])
     meta_path = runs / "run.json"
     if weight_files and meta_path.is_file():
         meta = json.loads(meta_path.read_text())
