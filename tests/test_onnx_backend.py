@@ -194,3 +194,29 @@ def test_one_model_load_per_checkpoint_shared_by_every_variant():
     checked = build_driver("default", str(ck), str(tb), "onnxruntime",
                            SteeringSpec("lcs"), reg, cache={}, check_only=True)
     assert backend_name(checked.model) == "eager" and checked._fused is None
+
+
+def test_sessions_take_the_thread_count_of_when_they_are_built(monkeypatch):
+    """Wrapped while torch had 2 threads, run after the caller set 1 (a worker, the latency
+    benchmark): the session must have 1 intra-op thread, not 2 spinning ones."""
+    model = _trained_like_model()
+    built = []
+    real = onnx_backend._session
+
+    def spy(module, args, names, threads):
+        built.append(threads)
+        return real(module, args, names, threads)
+
+    monkeypatch.setattr(onnx_backend, "_session", spy)
+    old = torch.get_num_threads()
+    try:
+        torch.set_num_threads(2)
+        fast = onnx_backend.OrtPolicy(model)
+        torch.set_num_threads(1)
+        bev, speed, cmd = _inputs(1, 5)
+        with torch.inference_mode():
+            fast.encode(bev, speed, cmd)
+        assert built == [1]
+        assert onnx_backend.OrtPolicy(model, threads=3).threads == 3
+    finally:
+        torch.set_num_threads(old)

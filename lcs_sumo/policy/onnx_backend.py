@@ -74,7 +74,12 @@ class OrtPolicy(TracedPolicy):
 
     def __init__(self, model: torch.nn.Module, threads: int | None = None):
         super().__init__(model)
-        self.threads = int(threads or torch.get_num_threads())
+        #: ONNX Runtime intra-op threads; None: torch's thread count when a session is built
+        #: (built lazily, at the first call): a caller that sets torch's threads before it
+        #: runs the model (a worker, the latency benchmark) gets sessions of that many threads,
+        #: not the count of when the model was wrapped. A session of more threads than the
+        #: caller meant keeps spinning threads that steal the other sessions' cores.
+        self.threads = None if threads is None else int(threads)
         self._ort_enc: dict[Any, Any] = {}
         self._ort_dec: dict[Any, Any] = {}
         self.fallback_reason: str | None = None
@@ -83,7 +88,8 @@ class OrtPolicy(TracedPolicy):
         """A checked runner for these inputs' batch size, or False (keep TorchScript)."""
         args = tuple(feeds.values())
         try:
-            runner = _Runner(_session(module, args, list(feeds), self.threads))
+            threads = self.threads or torch.get_num_threads()
+            runner = _Runner(_session(module, args, list(feeds), threads))
             got = runner(feeds)
         except Exception as exc:  # noqa: BLE001 - an unexportable graph falls back, never crashes
             self.fallback_reason = f"{type(exc).__name__}: {exc}"
