@@ -342,3 +342,63 @@ def test_a_seed_with_a_new_checkpoint_is_moved_aside_and_the_rest_kept(tmp_path)
         "r1__expert__none__s0", "r1__none__s1"]
     assert sorted(p.name for p in (stale / "traces").iterdir()) == [
         "r1__none__s0.npz", "r2__lcs__gamma0.1__s0.npz", "r3__none__s0.npz"]
+
+
+def test_a_runs_records_are_taken_into_the_study_when_made_on_the_same_files(tmp_path):
+    """--reuse-runs: the records of an ordinary run (failure media on, as in the main job) of
+    study tasks on the shipped checkpoint are taken instead of rerunning them; a run that
+    recorded another checkpoint hash is not; a record of a task the study has is compared."""
+    import shutil
+
+    run_dir = tmp_path / "run"
+    cmd = [sys.executable, "-m", "lcs_sumo.run", "--routes", "smoke", "--limit", "1",
+           "--seeds", "0", "--steering", "none", "--policy", "default,expert", "--workers", "2",
+           "--no-progress", "--no-report", "--out", str(run_dir)]
+    ran = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=900)
+    assert ran.returncode == 0, ran.stderr[-2000:]
+    meta = json.loads((run_dir / "run.json").read_text())
+    assert meta["episode"].get("capture_frames") is True  # media on: still the study's tasks
+    ids = sorted(p.stem for p in (run_dir / "records").glob("*.json"))
+    assert len(ids) == 2
+    policy_tid = next(t for t in ids if "__expert__" not in t)
+    # the same run folder claiming another checkpoint: only the expert's record is taken
+    other = tmp_path / "other"
+    shutil.copytree(run_dir, other)
+    ckpt = next(c["ckpt"] for c in meta["checkpoints"] if c["name"] == "default")
+    meta_other = {**meta, "weights": {**meta["weights"], ckpt: "0" * 64}}
+    (other / "run.json").write_text(json.dumps(meta_other))
+    out = tmp_path / "study"
+    first = _study(out, "--no-run", "--reuse-runs", str(other))
+    assert first.returncode == 0, first.stderr[-2000:]
+    assert "1 records taken" in first.stderr and "1 other checkpoints" in first.stderr
+    assert list(pd.read_csv(out / "results.csv")["task_id"]) == [
+        t for t in ids if t != policy_tid]
+    # the true run: its policy record is taken, the expert's is compared with the study's
+    taken = _study(out, "--resume", "--no-run", "--reuse-runs", str(run_dir))
+    assert taken.returncode == 0, taken.stderr[-2000:]
+    assert "1 records taken" in taken.stderr and "1 already in the study" in taken.stderr
+    assert "1 records of tasks the study already has give the same results" in taken.stderr
+    ledger = pd.read_csv(out / "results.csv").set_index("task_id")
+    assert sorted(ledger.index) == ids
+    for tid in ids:
+        row = json.loads((run_dir / "records" / f"{tid}.json").read_text())["row"]
+        assert ledger.at[tid, "ds"] == pytest.approx(row["ds"])
+        assert ledger.at[tid, "steps"] == row["steps"]
+        assert (out / "runs" / "traces" / f"{tid}.npz").read_bytes() == (
+            run_dir / "traces" / f"{tid}.npz").read_bytes()
+    # taken again: compared with what the study has; a changed result is reported
+    again = _study(out, "--resume", "--no-run", "--reuse-runs", str(run_dir))
+    assert "2 records of tasks the study already has give the same results" in again.stderr
+    rec_path = other / "records" / f"{policy_tid}.json"
+    rec = json.loads(rec_path.read_text())
+    rec["row"]["ds"] = float(rec["row"]["ds"]) - 1.0
+    rec_path.write_text(json.dumps(rec))
+    (other / "run.json").write_text(json.dumps(meta))
+    warned = _study(out, "--resume", "--no-run", "--reuse-runs", str(other))
+    assert warned.returncode == 0, warned.stderr[-2000:]
+    assert "warning: 1 of 2 records" in warned.stderr and policy_tid in warned.stderr
+    assert pd.read_csv(out / "results.csv").set_index("task_id").at[policy_tid, "ds"] == \
+        ledger.at[policy_tid, "ds"]  # the study keeps its own
+    missing = _study(out, "--resume", "--no-run", "--reuse-runs", str(tmp_path / "nope"))
+    assert missing.returncode != 0 and "--reuse-runs" in missing.stderr
+    assert "Traceback" not in missing.stderr

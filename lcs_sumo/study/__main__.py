@@ -55,6 +55,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="run no episode: write the tables and claims of the tasks done so far "
                    "(a partial study says so in CLAIMS.md and study.json)")
     p.add_argument("--media", action="store_true", help="videos / plots of failed routes")
+    p.add_argument("--reuse-runs", default=None, metavar="DIR[,DIR]",
+                   help="run folders of `python -m lcs_sumo.run` (e.g. the main job's) whose "
+                        "records of study tasks, made on the same checkpoints, are taken "
+                        "instead of running those tasks again")
     p.add_argument("--no-progress", action="store_true")
     return p
 
@@ -111,6 +115,15 @@ def check_study_dir(out: Path, resume: bool, identity: dict[str, Any],
         raise LcsError(f"{out} was made with other checkpoints: {seeds}; pass "
                        f"--rerun-changed-seeds to rerun those seeds' tasks, or use a new --out")
     return changed
+
+
+def _reuse_dirs(args: argparse.Namespace) -> tuple[Path, ...]:
+    """The --reuse-runs folders, each checked to exist."""
+    dirs = tuple(Path(d) for d in (args.reuse_runs or "").split(",") if d.strip())
+    for d in dirs:
+        if not d.is_dir():
+            raise LcsError(f"expected a run folder in --reuse-runs, got missing '{d}'")
+    return dirs
 
 
 def _read_json(path: Path) -> dict[str, Any] | None:
@@ -314,6 +327,7 @@ def main(argv: list[str] | None = None) -> int:
                          w_values=tuple(parse_values(args.w_values, "--w-values")),
                          gamma_values=tuple(parse_values(args.gamma_values, "--gamma-values")),
                          limit=args.limit)
+    reuse = _reuse_dirs(args)
     out = Path(args.out) if args.out else reports_dir() / "study"
     ckpts = shipped_checkpoints(design.seeds)
     identity = {"design": design.describe(),
@@ -330,7 +344,7 @@ def main(argv: list[str] | None = None) -> int:
     atomic_write_json(out / "study.json", {**identity, "complete": False})
     rows, tasks, interrupted = run_settings(design, out, args.workers, args.executor,
                                             args.media, not args.no_progress,
-                                            run=not args.no_run)
+                                            run=not args.no_run, reuse=reuse)
     if interrupted:
         print("study: interrupted; finished tasks are in the ledger, rerun with --resume",
               file=sys.stderr)

@@ -101,10 +101,12 @@ def run_order(tasks: list[Any]) -> list[Any]:
 
 def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
                  executor: str = "process", media: bool = False, progress: bool = True,
-                 run: bool = True) -> tuple[pd.DataFrame, list[Any], bool]:
+                 run: bool = True, reuse: tuple[Path, ...] = ()
+                 ) -> tuple[pd.DataFrame, list[Any], bool]:
     """Run what the ledger and the records lack (nothing when ``run`` is False: the tables
-    of a partial study); (rows with a ``setting`` column, tasks, interrupted). The ledger is
-    rewritten with every row there is, also when interrupted."""
+    of a partial study), after taking in the matching records of the run folders ``reuse``
+    (lcs_sumo.study.reuse); (rows with a ``setting`` column, tasks, interrupted). The ledger
+    is rewritten with every row there is, also when interrupted."""
     from lcs_sumo.evaluate.runner import results_frame, run_tasks
     from lcs_sumo.evaluate.store import RecordStore
     from lcs_sumo.run import plan
@@ -119,6 +121,8 @@ def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
     known = set(ledger["task_id"].astype(str))
     store = RecordStore(out / "runs")
     recorded = store.valid_ids()
+    if reuse:
+        recorded |= _reuse(reuse, tasks, store, known | recorded, ledger, config.extra["weights"])
     missing = [t for t in tasks if t.task_id not in known and t.task_id not in recorded]
     interrupted = False
     if missing:
@@ -139,6 +143,25 @@ def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
     by_id = {t.task_id: setting_of(t) for t in tasks}
     rows["setting"] = rows["task_id"].astype(str).map(by_id)
     return rows, tasks, interrupted
+
+
+def _reuse(sources: tuple[Path, ...], tasks: list[Any], store: Any, have: set[str],
+           ledger: pd.DataFrame, weights: dict[str, str]) -> set[str]:
+    """Import the study records of ``sources`` and say what was taken; the imported ids."""
+    from lcs_sumo.study.reuse import reuse_records
+
+    got = reuse_records(list(sources), tasks, store, have, ledger, weights)
+    skipped = ", ".join(f"{n} {why}" for why, n in got["skipped"].items()) or "none"
+    print(f"study: {len(got['imported'])} records taken from {', '.join(map(str, sources))} "
+          f"(not taken: {skipped})", file=sys.stderr)
+    if got["differ"]:
+        print(f"study: warning: {len(got['differ'])} of {got['compared']} records of tasks the "
+              f"study already has give other results there, e.g. {got['differ'][:3]}; the "
+              f"study keeps its own", file=sys.stderr)
+    elif got["compared"]:
+        print(f"study: {got['compared']} records of tasks the study already has give the same "
+              f"results", file=sys.stderr)
+    return set(got["imported"])
 
 
 def retire_seed(out: Path, seed: int, stale_dir: Path,
