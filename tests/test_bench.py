@@ -14,8 +14,11 @@ def test_stratified_sample_covers_every_scenario_and_town_of_the_suite():
     assert len(routes) == 230
     assert {r.scenario for r in sample} == {r.scenario for r in routes}
     assert {r.town for r in sample} == {r.town for r in routes}
+    assert {r.density for r in sample} == {r.density for r in routes}
     n_scen, n_town = len({r.scenario for r in routes}), len({r.town for r in routes})
-    assert max(n_scen, n_town) <= len(sample) <= n_scen + n_town
+    assert max(2 * n_scen, n_town) <= len(sample) <= 2 * n_scen + n_town
+    for scenario in {r.scenario for r in routes}:  # two distinct routes of every scenario
+        assert sum(r.scenario == scenario for r in sample) >= 2
     assert len({r.route_id for r in sample}) == len(sample)
     assert [r.route_id for r in stratified_routes("town_all")[0]] == [r.route_id for r in sample]
     assert [r.route_id for r in stratified_routes("town_all", seed=1)[0]] != [
@@ -48,3 +51,44 @@ def test_estimate_refuses_a_sample_without_a_scenario_of_the_suite():
     routes = [SimpleNamespace(scenario="a"), SimpleNamespace(scenario="c")]
     with pytest.raises(ValueError, match="'c'"):
         scale_sample_wall([_row("none", "a", 1.0)], routes, [("none", 1)], 5.0)
+
+
+def test_committed_steps_cost_the_samples_time_per_step_at_their_density():
+    # two routes of scenario a, light and dense traffic
+    routes = [SimpleNamespace(scenario="a", density="light", route_id="r1"),
+              SimpleNamespace(scenario="a", density="dense", route_id="r2")]
+    rows = [{**_row("none", "a", 2.0), "density": "light", "steps": 1000},
+            {**_row("none", "a", 3.0), "density": "dense", "steps": 1000}]
+    # r1's two seeds take 500 + 700 steps at 2 ms; r2 is unknown: 2 seeds x the a mean 2.5 s
+    steps = {("none", "r1"): 1200}
+    expected = 1200 * 0.002 + 2 * 2.5
+    assert scale_sample_wall(rows, routes, [("none", 2)], 10.0, steps) == pytest.approx(
+        10.0 * expected / 5.0)
+    # without committed steps both routes are their scenario's mean
+    assert scale_sample_wall(rows, routes, [("none", 2)], 10.0) == pytest.approx(
+        10.0 * 4 * 2.5 / 5.0)
+
+
+def test_committed_steps_come_from_the_study_ledger_on_the_same_checkpoint(tmp_path):
+    import json
+
+    from lcs_sumo.bench.closed_loop import committed_steps
+    from lcs_sumo.policy.data import sha256_file
+
+    ckpt = tmp_path / "model.pt"
+    ckpt.write_bytes(b"weights")
+    route = SimpleNamespace(route_id="r1")
+    policy = SimpleNamespace(name="default", ckpt=str(ckpt), seed=0)
+    expert = SimpleNamespace(name="expert", ckpt="", seed=0)
+    tasks = [SimpleNamespace(task_id="r1__none__s0", variant="none", route=route, seed=0,
+                             policy=policy),
+             SimpleNamespace(task_id="r1__expert__none__s0", variant="none", route=route,
+                             seed=0, policy=expert)]
+    (tmp_path / "results.csv").write_text(
+        "task_id,steps\nr1__none__s0,900\nr1__expert__none__s0,800\n")
+    (tmp_path / "study.json").write_text(json.dumps({"checkpoints": {"0": sha256_file(ckpt)}}))
+    assert committed_steps(tasks, tmp_path) == {("none", "r1"): 900, ("expert", "r1"): 800}
+    # another checkpoint: its episodes' length is unknown, the expert's is not
+    (tmp_path / "study.json").write_text(json.dumps({"checkpoints": {"0": "0" * 64}}))
+    assert committed_steps(tasks, tmp_path) == {("expert", "r1"): 800}
+    assert committed_steps(tasks, tmp_path / "none") == {}

@@ -159,7 +159,12 @@ def to_markdown(r: dict[str, Any]) -> str:
         lines += ["", f"Default main job (`python -m lcs_sumo.run --routes town_all`, "
                   f"{mj['job_episodes']} episodes), estimated: "
                   f"**{mj['main_job_estimate_s'] / 60:.1f} min** ({mj['basis']}; the sample "
-                  f"ran {mj['sample_episodes']} episodes in {mj['sample_wall_s']:.0f} s).", "",
+                  f"ran {mj['sample_episodes']} episodes in {mj['sample_wall_s']:.0f} s, "
+                  f"{mj.get('sample_tail_idle_worker_s', 0.0):.0f} s of it idle worker time "
+                  f"at its end, left out)."
+                  + (f" Every episode at its scenario's sample time instead: "
+                     f"{mj['main_job_estimate_by_scenario_s'] / 60:.1f} min."
+                     if "main_job_estimate_by_scenario_s" in mj else ""), "",
                   "Sample: " + ", ".join(f"`{x}`" for x in mj["sample_routes"])]
     lines += ["", f"Benchmark wall time: {r['bench_wall_s']:.0f} s", ""]
     return "\n".join(lines)

@@ -4,12 +4,19 @@ The same sample of tasks (routes x variants, training seed 0) runs through the r
 (process pool, real SUMO, the shipped policy) once per worker count, into throw-away folders.
 Per-worker steps/s and real-time factor come from the records.
 
-The main job estimate (:func:`bench_main_job_estimate`) runs a stratified sample instead: one
-route of every scenario, plus one of every town the scenarios left out, with every variant
-and the expert, as the main job runs them (2 workers, failure media written). Each suite
-route's episode time is predicted by the mean of its scenario in the sample; the sample's
-wall time, scaled by (predicted episode time of the whole job) / (episode time of the
-sample), is the estimate, so media writing and start-up scale with it.
+The main job estimate (:func:`bench_main_job_estimate`) runs a stratified sample instead:
+two routes of every scenario, plus one of every town the scenarios left out, with every
+variant and the expert, as the main job runs them (2 workers, failure media written). The
+sample measures this machine's time per step of every row at every traffic density (the
+number of vehicles is what a step's cost depends on most). How many steps each of the job's
+episodes takes is known where the committed study (reports/study/results.csv) holds it on
+the same checkpoints, since the same seeds give the same episodes. An episode without a
+committed length is predicted by the mean of its scenario in the sample (the fallback, also
+reported alone: two routes of a scenario say little of the others' length).
+The sample's wall time, less the idle worker time at its end (a short run's last episodes
+leave workers idle; a long job's hardly do), scaled by (predicted episode time of the whole
+job) / (episode time of the sample), is the estimate, so media writing and the time between
+episodes scale with it.
 """
 
 from __future__ import annotations
@@ -31,9 +38,11 @@ def sample_routes(suite: str, k: int, seed: int = 0) -> list[Any]:
     return [routes[i] for i in sorted(idx)]
 
 
-def stratified_routes(suite: str, seed: int = 0) -> tuple[list[Any], list[Any]]:
-    """(sample, suite routes): one seeded route per scenario, preferring a town the sample
-    lacks, then one per town still missing, so every scenario and every town is in it."""
+def stratified_routes(suite: str, seed: int = 0, per_scenario: int = 2
+                      ) -> tuple[list[Any], list[Any]]:
+    """(sample, suite routes): ``per_scenario`` seeded routes of every scenario, each
+    preferring a town and then a traffic density the sample lacks, then one per town still
+    missing, so every scenario, town and density is in it."""
     from lcs_sumo.routes.suite import load_suite
 
     routes = load_suite(suite)
@@ -41,12 +50,15 @@ def stratified_routes(suite: str, seed: int = 0) -> tuple[list[Any], list[Any]]:
     chosen: list[Any] = []
 
     def pick(pool: list[Any]) -> None:
-        have = {c.town for c in chosen}
-        fresh = [r for r in pool if r.town not in have] or pool
+        pool = [r for r in pool if r not in chosen] or pool
+        towns, densities = {c.town for c in chosen}, {c.density for c in chosen}
+        fresh = [r for r in pool if r.town not in towns] or pool
+        fresh = [r for r in fresh if r.density not in densities] or fresh
         chosen.append(fresh[int(rng.integers(len(fresh)))])
 
     for scenario in sorted({r.scenario for r in routes}):
-        pick([r for r in routes if r.scenario == scenario])
+        for _ in range(per_scenario):
+            pick([r for r in routes if r.scenario == scenario])
     for town in sorted({r.town for r in routes} - {c.town for c in chosen}):
         pick([r for r in routes if r.town == town])
     return sorted(chosen, key=lambda r: r.route_id), routes
@@ -62,13 +74,19 @@ def _run(tasks: list, workers: int, out: Path,
     run_tasks(RunConfig(suite="bench", tasks=tasks, out_dir=out, workers=workers,
                         progress=False, report=False, media=media))
     wall = time.perf_counter() - t0
-    rows = [r["row"] for r in RecordStore(out).load_records()]
+    store = RecordStore(out)
+    rows = [r["row"] for r in store.load_records()]
     steps = sum(int(r["steps"]) for r in rows)
+    done = sorted(store.record_path(r["task_id"]).stat().st_mtime for r in rows)
+    # the pool's last moments, when fewer tasks are left than workers: idle worker time a
+    # long job hardly has (records are written as episodes end, so their times say when)
+    tail_idle = sum(done[-1] - done[-1 - i] for i in range(1, min(workers, len(done))))
     sim = sum(float(r["sim_time_s"]) for r in rows)
     return {"workers": workers, "episodes": len(rows), "wall_s": wall, "steps": steps,
             "sim_time_s": sim, "steps_per_s_per_worker": steps / wall / workers,
             "rtf_per_worker": sim / wall / workers,
             "crashed": sum(str(r["status"]).startswith("Crashed") for r in rows),
+            "tail_idle_worker_s": tail_idle,
             "episode_wall_s": {v: float(np.mean([r["wall_time_s"] for r in rows
                                                  if r["variant"] == v]))
                                for v in sorted({r["variant"] for r in rows})}}, rows
@@ -99,23 +117,98 @@ def bench_closed_loop(suite: str, n_routes: int, variants: list[str], policies: 
 
 
 def scale_sample_wall(rows: list[dict], routes: list[Any], rows_for: list[tuple[str, int]],
-                      wall_s: float) -> float:
+                      wall_s: float, steps: dict[tuple[str, str], int] | None = None) -> float:
     """The job's wall time [s] from a sample run's records and wall time: each of ``routes``
     runs every (row key, times) of ``rows_for`` (a variant name times the seeds, or
-    ``expert`` once), its episode time the mean of its scenario's sample episodes of that
-    key; the sample's wall time is scaled by predicted / sampled episode time."""
+    ``expert`` once). Where ``steps`` gives the steps of a (row key, route id) (all its
+    episodes together, known from committed results on the same checkpoints), that work
+    costs the sample's time per step of the key at the route's traffic density (the
+    strongest factor of a step's cost: more vehicles); elsewhere a route's
+    episode time is the mean of its scenario's sample episodes of that key. The sample's
+    wall time is scaled by predicted / sampled episode time."""
     times: dict[tuple[str, str], list[float]] = {}
+    per_density: dict[tuple[str, str], list[float]] = {}
     for row in rows:
-        key = "expert" if row.get("policy") == "expert" else row["variant"]
+        key = _row_key(row)
         times.setdefault((key, row["scenario"]), []).append(float(row["wall_time_s"]))
+        if steps:
+            acc = per_density.setdefault((key, row["density"]), [0.0, 0.0])
+            acc[0] += float(row["wall_time_s"])
+            acc[1] += float(row["steps"])
     mean = {k: float(np.mean(v)) for k, v in times.items()}
-    missing = sorted({(k, r.scenario) for r in routes for k, _ in rows_for} - set(mean))
+    step_s = {k: w / n for k, (w, n) in per_density.items() if n > 0}
+    def known(key: str, r: Any) -> float | None:
+        """Seconds of the committed steps of (key, route), None where not committed."""
+        if not steps or (key, r.route_id) not in steps or (key, r.density) not in step_s:
+            return None
+        return steps[(key, r.route_id)] * step_s[(key, r.density)]
+
+    plan = [(key, n, r, known(key, r)) for r in routes for key, n in rows_for]
+    missing = sorted({(k, r.scenario) for k, _, r, s in plan if s is None} - set(mean))
     if missing:
         raise ValueError(f"expected a sample episode for every (row, scenario), got none for "
                          f"{missing[:3]}")
-    predicted = sum(mean[(key, r.scenario)] * n for r in routes for key, n in rows_for)
+    predicted = sum(mean[(k, r.scenario)] * n if s is None else s for k, n, r, s in plan)
     sampled = sum(float(row["wall_time_s"]) for row in rows)
     return wall_s * predicted / sampled
+
+
+def _row_key(row: dict) -> str:
+    return "expert" if row.get("policy") == "expert" else str(row["variant"])
+
+
+def committed_steps(tasks: list[Any], study_dir: Path | None = None
+                    ) -> dict[tuple[str, str], int]:
+    """{(row key, route id): steps of all its seeds' episodes} for the job ``tasks`` whose
+    every episode the committed study ledger holds on the same checkpoints. An episode's
+    length is a property of the model and the route (the same seeds give the same results),
+    so with it only the speed per step has to be measured; empty without a study."""
+    import json
+
+    import pandas as pd
+
+    from lcs_sumo.paths import reports_dir
+    from lcs_sumo.policy.data import sha256_file
+
+    study_dir = study_dir or reports_dir() / "study"
+    try:
+        shas = json.loads((study_dir / "study.json").read_text()).get("checkpoints") or {}
+        ledger = pd.read_csv(study_dir / "results.csv", usecols=["task_id", "steps"])
+    except (OSError, ValueError, KeyError):
+        return {}
+    have = dict(zip(ledger["task_id"].astype(str), ledger["steps"]))
+    same = {}
+    totals: dict[tuple[str, str], int] = {}
+    unknown: set[tuple[str, str]] = set()
+    for t in tasks:
+        key = ("expert" if t.policy.name == "expert" else t.variant, t.route.route_id)
+        if t.policy.name != "expert":
+            if t.policy.ckpt not in same:
+                same[t.policy.ckpt] = shas.get(str(t.seed)) == sha256_file(t.policy.ckpt)
+            if not same[t.policy.ckpt]:
+                unknown.add(key)
+                continue
+        n = have.get(t.task_id)
+        if n is None or n != n:  # missing or NaN
+            unknown.add(key)
+            continue
+        totals[key] = totals.get(key, 0) + int(n)
+    return {k: v for k, v in totals.items() if k not in unknown}
+
+
+def job_tasks(routes: list[Any], variants: list[str], policies: list, episode: dict | None,
+              expert: bool = True) -> list[Any]:
+    """The main job's tasks on ``routes``: every variant on every policy, and the expert."""
+    from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
+    from lcs_sumo.steering.registry import SteeringRegistry
+    from lcs_sumo.steering.spec import SteeringSpec, resolve_steering
+
+    specs = resolve_steering(",".join(variants), SteeringRegistry())
+    tasks = make_tasks(routes, specs, policies, episode=episode)
+    if expert:
+        tasks += make_tasks(routes, [SteeringSpec("none")],
+                            [PolicySpec(0, "", "", name="expert")], episode=episode)
+    return sorted(tasks, key=lambda t: t.task_id)
 
 
 def bench_main_job_estimate(suite: str, variants: list[str], policies: list, n_seeds: int,
@@ -123,34 +216,36 @@ def bench_main_job_estimate(suite: str, variants: list[str], policies: list, n_s
                             expert: bool = True, seed: int = 0) -> dict[str, Any]:
     """The default main job's wall time [s] from a stratified sample (module doc): every
     variant on training seed 0 and the expert once per route, media written, ``workers``
-    processes; the suite's episode times predicted per scenario, ``n_seeds`` seeds."""
-    from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
-    from lcs_sumo.steering.registry import SteeringRegistry
-    from lcs_sumo.steering.spec import SteeringSpec, resolve_steering
-
+    processes. The job's episodes cost the sample's time per step of their row and density
+    times their steps where the committed study holds them on the same checkpoints
+    (:func:`committed_steps`), else their scenario's sample episode time; ``n_seeds`` seeds."""
     sample, routes = stratified_routes(suite, seed)
-    specs = resolve_steering(",".join(variants), SteeringRegistry())
-    tasks = make_tasks(sample, specs, policies[:1], episode=episode)
-    rows_for = [(v, n_seeds) for v in variants]
-    if expert:
-        tasks += make_tasks(sample, [SteeringSpec("none")],
-                            [PolicySpec(0, "", "", name="expert")], episode=episode)
-        rows_for.append(("expert", 1))
+    tasks = job_tasks(sample, variants, policies[:1], episode, expert)
+    rows_for = [(v, n_seeds) for v in variants] + ([("expert", 1)] if expert else [])
+    steps = committed_steps(job_tasks(routes, variants, policies[:n_seeds], episode, expert))
     with tempfile.TemporaryDirectory(prefix="lcs_bench_") as tmp:
-        run, rows = _run(sorted(tasks, key=lambda t: t.task_id), workers,
-                         Path(tmp) / "sample", media=True)
-    estimate = scale_sample_wall(rows, routes, rows_for, run["wall_s"])
+        run, rows = _run(tasks, workers, Path(tmp) / "sample", media=True)
+    # a job of thousands of episodes has no idle tail to speak of: leave the sample's out
+    busy_wall = run["wall_s"] - run["tail_idle_worker_s"] / workers
+    estimate = scale_sample_wall(rows, routes, rows_for, busy_wall, steps)
+    by_scenario = scale_sample_wall(rows, routes, rows_for, busy_wall)
     n_episodes = len(routes) * sum(seeds for _, seeds in rows_for)
+    n_known = len(steps)
     return {"sample_routes": [r.route_id for r in sample],
             "sample_scenarios": sorted({r.scenario for r in sample}),
             "sample_towns": sorted({r.town for r in sample}),
             "sample_episodes": run["episodes"], "sample_wall_s": run["wall_s"],
+            "sample_tail_idle_worker_s": run["tail_idle_worker_s"],
             "workers": workers, "job_episodes": n_episodes,
             "main_job_estimate_s": estimate,
+            "main_job_estimate_by_scenario_s": by_scenario,
+            "routes_rows_with_committed_steps": n_known,
             "basis": (f"{len(sample)} of {len(routes)} {suite} routes (every scenario and "
                       f"town) x {len(variants)} variants{' + expert' if expert else ''}, "
-                      f"{workers} workers, media written; episode times per scenario, x "
-                      f"{n_seeds} seeds")}
+                      f"{workers} workers, media written; {n_known} of "
+                      f"{len(routes) * len(rows_for)} (route, row) pairs at their committed "
+                      f"steps (reports/study) x the sample's time per step at their density, the "
+                      f"rest at their scenario's sample episode time, x {n_seeds} seeds")}
 
 
 def bench_step_breakdown(suite: str, n_routes: int, policy: Any, episode: dict | None = None,
