@@ -129,7 +129,7 @@ def scale_sample_wall(rows: list[dict], routes: list[Any], rows_for: list[tuple[
     times: dict[tuple[str, str], list[float]] = {}
     per_density: dict[tuple[str, str], list[float]] = {}
     for row in rows:
-        key = _row_key(row)
+        key = _row_key(row.get("policy"), row["variant"])
         times.setdefault((key, row["scenario"]), []).append(float(row["wall_time_s"]))
         if steps:
             acc = per_density.setdefault((key, row["density"]), [0.0, 0.0])
@@ -137,6 +137,7 @@ def scale_sample_wall(rows: list[dict], routes: list[Any], rows_for: list[tuple[
             acc[1] += float(row["steps"])
     mean = {k: float(np.mean(v)) for k, v in times.items()}
     step_s = {k: w / n for k, (w, n) in per_density.items() if n > 0}
+
     def known(key: str, r: Any) -> float | None:
         """Seconds of the committed steps of (key, route), None where not committed."""
         if not steps or (key, r.route_id) not in steps or (key, r.density) not in step_s:
@@ -153,8 +154,9 @@ def scale_sample_wall(rows: list[dict], routes: list[Any], rows_for: list[tuple[
     return wall_s * predicted / sampled
 
 
-def _row_key(row: dict) -> str:
-    return "expert" if row.get("policy") == "expert" else str(row["variant"])
+def _row_key(policy: str | None, variant: str) -> str:
+    """The job row an episode belongs to: its variant, or ``expert``."""
+    return "expert" if policy == "expert" else str(variant)
 
 
 def committed_steps(tasks: list[Any], study_dir: Path | None = None
@@ -177,11 +179,11 @@ def committed_steps(tasks: list[Any], study_dir: Path | None = None
     except (OSError, ValueError, KeyError):
         return {}
     have = dict(zip(ledger["task_id"].astype(str), ledger["steps"]))
-    same = {}
+    same: dict[str, bool] = {}
     totals: dict[tuple[str, str], int] = {}
     unknown: set[tuple[str, str]] = set()
     for t in tasks:
-        key = ("expert" if t.policy.name == "expert" else t.variant, t.route.route_id)
+        key = (_row_key(t.policy.name, t.variant), t.route.route_id)
         if t.policy.name != "expert":
             if t.policy.ckpt not in same:
                 same[t.policy.ckpt] = shas.get(str(t.seed)) == sha256_file(t.policy.ckpt)
