@@ -239,7 +239,9 @@ sys.exit(130 if outcome.interrupted else 0)
 """
 
 
-def test_ctrl_c_keeps_records_and_writes_partial_results_flagged_incomplete(tmp_path):
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["ctrl_c", "sigterm"])
+def test_an_interrupt_keeps_records_and_writes_partial_results_flagged_incomplete(tmp_path,
+                                                                                   signum):
     out = tmp_path / "run"
     env = dict(os.environ, LCS_TEST_SLEEP_S="0.2", LCS_TEST_GATE_DIR=str(out / "records"))
     code = _INTERRUPTED_RUN.format(tests=str(Path(__file__).parent), out=str(out))
@@ -251,7 +253,7 @@ def test_ctrl_c_keeps_records_and_writes_partial_results_flagged_incomplete(tmp_
     deadline = time.monotonic() + 60
     while len(RecordStore(out).valid_ids()) < 4 and time.monotonic() < deadline:
         time.sleep(0.05)
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(signum)
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 130, err
     assert "INCOMPLETE" in err and "--resume" in err

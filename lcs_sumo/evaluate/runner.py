@@ -5,17 +5,20 @@ Order (every step resumable from the folder alone):
    resuming; with ``resume`` only tasks without a valid record run (a corrupt or partial
    record counts as missing; ``retry_crashed`` also reruns Crashed ones);
 2. run: the pool maps :class:`EpisodeWorker` over the tasks; each writes its own record as it
-   ends; a worker that dies gets a Crashed record written here; Ctrl-C stops the pool and
-   keeps every finished record;
+   ends; a worker that dies gets a Crashed record written here; Ctrl-C or SIGTERM (a
+   scheduler's or ``kill``'s stop) stops the pool and keeps every finished record;
 3. finalize: results.csv / results.parquet (sorted by task id), summary.json (complete flag,
    counts), then the report (tables/, plots/). Partial runs are finalized too, flagged.
 """
 
 from __future__ import annotations
 
+import signal
 import sys
+import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -104,6 +107,24 @@ def _progress(total: int, initial: int, enabled: bool) -> Any:
                 disable=not enabled, dynamic_ncols=True, smoothing=0.1)
 
 
+@contextmanager
+def _sigterm_interrupts() -> Iterator[None]:
+    """While the pool runs, SIGTERM stops it like Ctrl-C, so the finalize step (results,
+    summary, the study's ledger) still runs; outside, and off the main thread, it is left be."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def interrupt(signum: int, frame: Any) -> None:
+        raise KeyboardInterrupt(f"signal {signal.Signals(signum).name}")
+
+    previous = signal.signal(signal.SIGTERM, interrupt)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def run_tasks(config: RunConfig) -> RunOutcome:
     """Steps 1-3 of the module docstring; returns the summary and whether it was cut short."""
     out = Path(config.out_dir)
@@ -143,7 +164,8 @@ def run_tasks(config: RunConfig) -> RunOutcome:
     interrupted = False
     t0 = time.perf_counter()
     try:
-        with make_pool(config.executor, config.workers, config.ray_address) as pool:
+        with _sigterm_interrupts(), make_pool(config.executor, config.workers,
+                                              config.ray_address) as pool:
             pool.map(Task(worker, num_cpus=1), todo, on_outcome)
     except KeyboardInterrupt:
         interrupted = True

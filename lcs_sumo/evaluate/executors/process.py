@@ -34,6 +34,7 @@ _JOIN_TIMEOUT_S = 5.0
 def _worker_main(conn: Connection, fn: Any) -> None:
     """Worker loop: receive (index, item), send the outcome; None or EOF ends it."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # not the parent's "stop the pool" handler
     while True:
         try:
             msg = conn.recv()
