@@ -159,3 +159,27 @@ def test_collector_believes_a_sumo_collision_report_only_where_the_boxes_touch()
     standing = replace(ego, speed_mps=0.0)
     assert ego_collision(replace(snapshot(standing, overlap),
                                  sumo_collisions=(("v0", "ego", "lane"),)), rtc) == ""
+
+
+class _ExpertThatAsksForTheBev(ExpertDriver):
+    reads_bev = True
+
+
+def test_the_expert_drives_the_same_without_a_rendered_bev_and_frames_keep_the_real_one():
+    """It plans from the snapshot alone, so the episode skips its BEV: the same episode,
+    step for step, with no BEV time unless frames are kept, and frames still show the world."""
+    from lcs_sumo.core.records import TRACE_COLUMNS
+    from lcs_sumo.evaluate.episode import EpisodeConfig, run_episode
+
+    route = _smoke_routes()[0]
+    cfg = EpisodeConfig(decision_every=2, time_cap_s=20.0)
+    skipped = run_episode(route, ExpertDriver(), cfg)
+    rendered = run_episode(route, _ExpertThatAsksForTheBev(), cfg)
+    assert skipped.steps == rendered.steps > 100
+    for k in TRACE_COLUMNS:
+        np.testing.assert_array_equal(skipped.trace[k], rendered.trace[k], err_msg=k)
+    assert skipped.meta["phase_ms_per_step"]["bev"] == 0.0
+    assert rendered.meta["phase_ms_per_step"]["bev"] > 0.0
+    framed = run_episode(route, ExpertDriver(), EpisodeConfig(
+        decision_every=2, time_cap_s=5.0, capture_frames=True, frame_every=10))
+    assert framed.meta["frames"] and all(f["bev"].any() for f in framed.meta["frames"])

@@ -83,6 +83,9 @@ class Waypoints:
 
 @runtime_checkable
 class Driver(Protocol):
+    """What an episode drives with. Optional attribute: ``reads_bev = False`` says the
+    driver plans from ``obs.privileged`` only, and the episode then skips rendering its BEV."""
+
     def reset(self, route: Any) -> None:
         """Called once before an episode with its RouteSpec."""
 

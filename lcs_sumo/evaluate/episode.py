@@ -41,7 +41,8 @@ class EpisodeConfig:
     the last frame_window_s [s] of them when set (a 500 s route would hold ~180 MB otherwise);
     density overrides the route's traffic density ('none' = no background traffic);
     driver_bev False hands the driver a blank BEV (a privileged driver that never reads it
-    then costs no rendering; callbacks still get the real one from Episode.bev())."""
+    then costs no rendering; callbacks still get the real one from Episode.bev()); a driver
+    whose ``reads_bev`` is False gets the blank one whatever driver_bev says."""
 
     dt_s: float = 0.05
     decision_every: int = 1
@@ -273,7 +274,7 @@ class Episode:
         self._begun = True
         self.observation = None
         if self.step_index % c.decision_every == 0 or self._decided is None:
-            if c.driver_bev:
+            if c.driver_bev and getattr(self.driver, "reads_bev", True):
                 bev = self.bev()
             else:  # a privileged driver never reads it: callbacks render on demand
                 if self._blank is None:

@@ -66,6 +66,8 @@ class ExpertDriver:
     name = "expert"
     #: A privileged driver of the policy registry (``--policy expert``): no steering.
     learned = False
+    #: It plans from ``obs.privileged`` only: the episode skips rendering a BEV for it.
+    reads_bev = False
     observation_description = "privileged: world snapshot + route plan"
 
     def __init__(self, config: ExpertConfig | None = None):
