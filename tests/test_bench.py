@@ -92,3 +92,38 @@ def test_committed_steps_come_from_the_study_ledger_on_the_same_checkpoint(tmp_p
     (tmp_path / "study.json").write_text(json.dumps({"checkpoints": {"0": "0" * 64}}))
     assert committed_steps(tasks, tmp_path) == {("expert", "r1"): 800}
     assert committed_steps(tasks, tmp_path / "none") == {}
+
+
+def _record(policy, variant, steps, wall, **ms):
+    phases = dict.fromkeys(("bev", "driver", "control", "sumo_step", "world", "monitors",
+                            "records", "callbacks"), 0.0)
+    phases.update(ms)
+    return {"row": {"policy": policy, "variant": variant},
+            "result": {"steps": steps, "wall_time_s": wall,
+                       "meta": {"phase_ms_per_step": phases}}}
+
+
+def test_phase_breakdown_weighs_episodes_by_steps_and_floors_the_job_on_sumo_and_driver():
+    from lcs_sumo.bench.breakdown import breakdown_markdown, phase_breakdown
+    from lcs_sumo.core.errors import LcsError
+
+    recs = [_record("default", "none", 1000, 2.0, sumo_step=0.4, driver=0.6, bev=0.3, world=0.2),
+            _record("default", "none", 3000, 6.0, sumo_step=0.8, driver=0.6, bev=0.1, world=0.2),
+            _record("expert", "none", 2000, 3.0, sumo_step=0.5, driver=0.5, world=0.5),
+            {"row": {"policy": "default", "variant": "lcs"},
+             "result": {"steps": 0, "wall_time_s": 0.1, "meta": {}}}]  # crashed: no phases
+    b = phase_breakdown(recs, workers=2)
+    assert sorted(b["by_row"]) == ["expert", "none"] and b["skipped_records"] == 1
+    none = b["by_row"]["none"]
+    assert none["steps"] == 4000 and none["ms_per_step"]["sumo_step"] == pytest.approx(0.7)
+    assert none["ms_per_step"]["bev"] == pytest.approx(0.15)
+    assert none["harness_ms"] == pytest.approx(0.15 + 0.2)  # all but SUMO and the driver
+    assert b["steps"] == 6000 and b["ms_per_step"]["world"] == pytest.approx(0.3)
+    busy = (1000 * 1.0 + 3000 * 1.4 + 2000 * 1.0) / 1e3
+    assert b["floor_s"] == pytest.approx(busy / 2)
+    assert b["episodes_over_workers_s"] == pytest.approx(11.0 / 2)
+    md = breakdown_markdown(b, "t")
+    assert "| expert |" in md and "| all |" in md and "1 records without phase times" in md
+    assert "floor_s" not in phase_breakdown(recs[:1])
+    with pytest.raises(LcsError, match="per-phase"):
+        phase_breakdown(recs[3:])

@@ -125,6 +125,17 @@ def test_spec_carried_through_a_real_smoke_run(tmp_path):
     run = json.loads((out / "run.json").read_text())
     assert sorted(run["steering"]) == [
         "cfg_action:w=2", "lcs:gamma=0.2"]
+    # where its time went, from the records alone
+    proc = subprocess.run([sys.executable, "-m", "lcs_sumo.bench", "--breakdown", str(out),
+                           "--json"], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    b = json.loads(proc.stdout)
+    recs = [json.loads(f.read_text())["result"] for f in (out / "records").glob("*.json")]
+    busy = sum(r["meta"]["phase_ms_per_step"][k] * r["steps"] / 1e3 for r in recs
+               for k in ("sumo_step", "driver"))
+    assert b["episodes"] == 2 and b["workers"] == 2 and sorted(b["by_row"]) == ["cfg_action", "lcs"]
+    assert b["floor_s"] == pytest.approx(busy / 2) and 0 < b["floor_s"] < b["episodes_over_workers_s"]
+    assert b["by_row"]["cfg_action"]["ms_per_step"]["driver"] > b["by_row"]["lcs"]["ms_per_step"]["driver"]
 
 
 def test_resume_refuses_records_of_another_checkpoint(tmp_path):

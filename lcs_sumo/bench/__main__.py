@@ -1,6 +1,7 @@
 """``python -m lcs_sumo.bench [--quick] [--json] [--out reports/bench]``: measure, print a table.
 
-Writes OUT/bench.json and OUT/bench.md. ``--quick`` shrinks every sample so the whole run
+Writes OUT/bench.json and OUT/bench.md. ``--breakdown RUN_DIR`` instead reads a finished
+run's records and prints where its time went (lcs_sumo.bench.breakdown). ``--quick`` shrinks every sample so the whole run
 stays under about 2 minutes; ``--json`` prints one JSON object instead of the table.
 """
 
@@ -86,15 +87,7 @@ def run_bench(quick: bool) -> dict[str, Any]:
     res["bev"] = bench_bev(bev_net, n_vehicles=100, frames=200 if quick else 500)
     res["sim_step"] = bench_sim_step(town_net_path("highway_town"), counts=(50, 100, 200),
                                      steps=150 if quick else 400)
-    from lcs_sumo.bench.closed_loop import bench_step_breakdown
     from lcs_sumo.run import DEFAULT_DECISION_EVERY, episode_kwargs
-
-    res["step_breakdown"] = bench_step_breakdown(
-        "town_all", 2 if quick else 6, policies[0],
-        episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
-    at50 = next((s["step_ms_mean"] for s in res["sim_step"] if s["vehicles_target"] == 50), None)
-    if at50:
-        res["step_breakdown"]["harness_over_sumo_50"] = res["step_breakdown"]["harness_ms"] / at50
 
     res["closed_loop"] = bench_closed_loop(
         "town_all", n_routes=3 if quick else 8, variants=list(VARIANTS), policies=policies,
@@ -104,6 +97,16 @@ def run_bench(quick: bool) -> dict[str, Any]:
     res["main_job"] = bench_main_job_estimate(
         "town_all", list(VARIANTS), policies, n_seeds=len(policies),
         episode=episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
+    # where a step's time goes: the sample's records (every row, 2 workers, media), the job's mix
+    res["step_breakdown"] = breakdown = res["main_job"].pop("phases")
+    breakdown["routes"] = res["main_job"]["sample_routes"]
+    at50 = next((s["step_ms_mean"] for s in res["sim_step"] if s["vehicles_target"] == 50), None)
+    if at50:
+        breakdown["sumo_step_ms_at_50_vehicles"] = at50
+        breakdown["harness_over_sumo_50"] = breakdown["harness_ms"] / at50
+    if "floor_s" in breakdown:  # the sample's floor share, applied to the estimate
+        share = breakdown["floor_s"] / breakdown["episodes_over_workers_s"]
+        res["main_job"]["main_job_floor_s"] = share * res["main_job"]["main_job_estimate_s"]
     res["bench_wall_s"] = time.perf_counter() - t0
     return res
 
@@ -136,14 +139,15 @@ def to_markdown(r: dict[str, Any]) -> str:
                      f"{s['step_ms_p50']:.3f} | {s['step_ms_mean']:.3f} |")
     sb = r.get("step_breakdown")
     if sb:
-        lines += ["", f"## One closed-loop step [ms, mean over {sb['steps']} steps of "
-                  f"{len(sb['routes'])} routes, `none`, frames captured]", "",
-                  "| " + " | ".join(sb["ms_per_step"]) + " | total | harness (all but SUMO "
-                  "and model) |", "|---" * (len(sb["ms_per_step"]) + 2) + "|",
-                  "| " + " | ".join(f"{v:.3f}" for v in sb["ms_per_step"].values())
-                  + f" | {sb['total_ms']:.3f} | {sb['harness_ms']:.3f} |"]
+        from lcs_sumo.bench.breakdown import breakdown_markdown
+
+        lines += ["", breakdown_markdown(
+            {k: v for k, v in sb.items() if k != "floor_s"},
+            f"One closed-loop step, by phase (the main-job sample: {len(sb['routes'])} "
+            f"routes, every row, {sb.get('workers', 2)} workers, media written)").rstrip()]
         if "harness_over_sumo_50" in sb:
-            lines += ["", f"Harness Python per step / SUMO step at 50 vehicles: "
+            lines += ["", f"Harness Python per step / SUMO step at 50 vehicles "
+                      f"({sb['sumo_step_ms_at_50_vehicles']:.3f} ms): "
                       f"{sb['harness_over_sumo_50']:.2f}"]
     c = r["closed_loop"]
     lines += ["", "## Closed loop (real SUMO + shipped policy, all four variants)", "",
@@ -166,6 +170,9 @@ def to_markdown(r: dict[str, Any]) -> str:
                      f"{mj['main_job_estimate_by_scenario_s'] / 60:.1f} min."
                      if "main_job_estimate_by_scenario_s" in mj else ""), "",
                   "Sample: " + ", ".join(f"`{x}`" for x in mj["sample_routes"])]
+        if "main_job_floor_s" in mj:
+            lines += ["", f"Of it, SUMO's steps and the drivers alone (the job's floor were the "
+                      f"harness's Python free): {mj['main_job_floor_s'] / 60:.1f} min."]
     lines += ["", f"Benchmark wall time: {r['bench_wall_s']:.0f} s", ""]
     return "\n".join(lines)
 
@@ -176,8 +183,19 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--out", default=None, help="folder for bench.json/bench.md "
                    "(default reports/bench)")
+    p.add_argument("--breakdown", metavar="RUN_DIR", default=None,
+                   help="no benchmark: where a finished run's time went, by phase and row, "
+                   "from its records (e.g. reports/runs/town_all); prints it, writes nothing")
     a = p.parse_args(argv)
     from lcs_sumo.paths import reports_dir, repo_relative_paths
+
+    if a.breakdown:
+        from lcs_sumo.bench.breakdown import breakdown_markdown, run_breakdown
+
+        b = run_breakdown(a.breakdown)
+        print(json.dumps(b, sort_keys=True) if a.json
+              else breakdown_markdown(b, f"Where the time of run `{b['run']}` went"))
+        return 0
 
     res = repo_relative_paths(run_bench(a.quick))  # no machine paths in committed outputs
     out = Path(a.out) if a.out else reports_dir() / "bench"

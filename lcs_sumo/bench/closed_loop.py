@@ -28,6 +28,8 @@ from typing import Any
 
 import numpy as np
 
+from lcs_sumo.bench.breakdown import row_key, phase_breakdown
+
 
 def sample_routes(suite: str, k: int, seed: int = 0) -> list[Any]:
     """k routes drawn without replacement by a seeded generator."""
@@ -75,7 +77,8 @@ def _run(tasks: list, workers: int, out: Path,
                         progress=False, report=False, media=media))
     wall = time.perf_counter() - t0
     store = RecordStore(out)
-    rows = [r["row"] for r in store.load_records()]
+    records = store.load_records()
+    rows = [r["row"] for r in records]
     steps = sum(int(r["steps"]) for r in rows)
     done = sorted(store.record_path(r["task_id"]).stat().st_mtime for r in rows)
     # the pool's last moments, when fewer tasks are left than workers: idle worker time a
@@ -87,6 +90,7 @@ def _run(tasks: list, workers: int, out: Path,
             "rtf_per_worker": sim / wall / workers,
             "crashed": sum(str(r["status"]).startswith("Crashed") for r in rows),
             "tail_idle_worker_s": tail_idle,
+            "phases": phase_breakdown(records, workers),
             "episode_wall_s": {v: float(np.mean([r["wall_time_s"] for r in rows
                                                  if r["variant"] == v]))
                                for v in sorted({r["variant"] for r in rows})}}, rows
@@ -129,7 +133,7 @@ def scale_sample_wall(rows: list[dict], routes: list[Any], rows_for: list[tuple[
     times: dict[tuple[str, str], list[float]] = {}
     per_density: dict[tuple[str, str], list[float]] = {}
     for row in rows:
-        key = _row_key(row.get("policy"), row["variant"])
+        key = row_key(row.get("policy"), row["variant"])
         times.setdefault((key, row["scenario"]), []).append(float(row["wall_time_s"]))
         if steps:
             acc = per_density.setdefault((key, row["density"]), [0.0, 0.0])
@@ -152,11 +156,6 @@ def scale_sample_wall(rows: list[dict], routes: list[Any], rows_for: list[tuple[
     predicted = sum(mean[(k, r.scenario)] * n if s is None else s for k, n, r, s in plan)
     sampled = sum(float(row["wall_time_s"]) for row in rows)
     return wall_s * predicted / sampled
-
-
-def _row_key(policy: str | None, variant: str) -> str:
-    """The job row an episode belongs to: its variant, or ``expert``."""
-    return "expert" if policy == "expert" else str(variant)
 
 
 def committed_steps(tasks: list[Any], study_dir: Path | None = None
@@ -183,7 +182,7 @@ def committed_steps(tasks: list[Any], study_dir: Path | None = None
     totals: dict[tuple[str, str], int] = {}
     unknown: set[tuple[str, str]] = set()
     for t in tasks:
-        key = (_row_key(t.policy.name, t.variant), t.route.route_id)
+        key = (row_key(t.policy.name, t.variant), t.route.route_id)
         if t.policy.name != "expert":
             if t.policy.ckpt not in same:
                 same[t.policy.ckpt] = shas.get(str(t.seed)) == sha256_file(t.policy.ckpt)
@@ -233,7 +232,7 @@ def bench_main_job_estimate(suite: str, variants: list[str], policies: list, n_s
     by_scenario = scale_sample_wall(rows, routes, rows_for, busy_wall)
     n_episodes = len(routes) * sum(seeds for _, seeds in rows_for)
     n_known = len(steps)
-    return {"sample_routes": [r.route_id for r in sample],
+    return {"sample_routes": [r.route_id for r in sample], "phases": run["phases"],
             "sample_scenarios": sorted({r.scenario for r in sample}),
             "sample_towns": sorted({r.town for r in sample}),
             "sample_episodes": run["episodes"], "sample_wall_s": run["wall_s"],
@@ -248,31 +247,3 @@ def bench_main_job_estimate(suite: str, variants: list[str], policies: list, n_s
                       f"{len(routes) * len(rows_for)} (route, row) pairs at their committed "
                       f"steps (reports/study) x the sample's time per step at their density, the "
                       f"rest at their scenario's sample episode time, x {n_seeds} seeds")}
-
-
-def bench_step_breakdown(suite: str, n_routes: int, policy: Any, episode: dict | None = None,
-                         seed: int = 1) -> dict[str, Any]:
-    """Where a closed-loop step's time goes: ``n_routes`` sampled routes driven in this
-    process by ``policy`` (a PolicySpec) with no steering, each phase's mean wall time [ms]
-    per step (lcs_sumo.evaluate.episode.PHASES), over all steps of the sample. ``harness_ms``
-    is the loop's own work: every phase but SUMO's simulationStep and the driver's model."""
-    from lcs_sumo.evaluate.episode import PHASES, EpisodeConfig, run_episode
-    from lcs_sumo.steering.registry import SteeringRegistry
-    from lcs_sumo.steering.spec import SteeringSpec
-    from lcs_sumo.steering.steered_driver import build_driver
-
-    routes = sample_routes(suite, n_routes, seed=seed)
-    reg = SteeringRegistry()
-    driver = build_driver(policy.name, policy.ckpt or None, policy.table or None,
-                          policy.backend, SteeringSpec("none"), reg)
-    totals, steps = dict.fromkeys(PHASES, 0.0), 0
-    for route in routes:
-        res = run_episode(route, driver, EpisodeConfig(**dict(episode or {})))
-        n = int(res.steps)
-        for k, ms in res.meta["phase_ms_per_step"].items():
-            totals[k] += ms * n
-        steps += n
-    per = {k: v / max(steps, 1) for k, v in totals.items()}
-    return {"routes": [r.route_id for r in routes], "steps": steps, "ms_per_step": per,
-            "harness_ms": sum(v for k, v in per.items() if k not in ("sumo_step", "driver")),
-            "total_ms": sum(per.values())}
