@@ -181,5 +181,8 @@ def test_the_expert_drives_the_same_without_a_rendered_bev_and_frames_keep_the_r
     assert skipped.meta["phase_ms_per_step"]["bev"] == 0.0
     assert rendered.meta["phase_ms_per_step"]["bev"] > 0.0
     framed = run_episode(route, ExpertDriver(), EpisodeConfig(
-        decision_every=2, time_cap_s=5.0, capture_frames=True, frame_every=10))
-    assert framed.meta["frames"] and all(f["bev"].any() for f in framed.meta["frames"])
+        decision_every=2, time_cap_s=5.0, capture_frames=True, frame_every=1))
+    assert len(framed.meta["frames"]) == framed.steps
+    assert all(f["bev"].any() for f in framed.meta["frames"])
+    ms = framed.meta["phase_ms_per_step"]  # the frames' BEVs are charged once, to "bev"
+    assert 0.0 < ms["callbacks"] < ms["bev"]

@@ -250,6 +250,11 @@ class Episode:
             self.phase_s["bev"] += time.perf_counter() - t0
         return self._bev[1]
 
+    def _charge_callbacks(self, elapsed_s: float, bev_before_s: float) -> None:
+        """Callback time, less the BEV they had rendered (Episode.bev() already charged it
+        to "bev"; counted twice, a BEV-free driver's frames looked like costly callbacks)."""
+        self.phase_s["callbacks"] += elapsed_s - (self.phase_s["bev"] - bev_before_s)
+
     def phase_ms_per_step(self) -> dict[str, float]:
         """Mean wall time [ms] per step of each phase (PHASES) so far."""
         n = max(self.step_index, 1)
@@ -267,10 +272,10 @@ class Episode:
         command, self.nav_distance_m = self.plan.navigation_at(self.route_s_m, snap.ego_lane_id,
                                                                 self.navigation)
         self.command = Command(command)
-        t0 = time.perf_counter()
+        t0, bev0 = time.perf_counter(), self.phase_s["bev"]
         for cb in self.callbacks:
             cb.on_step_start(self)
-        self.phase_s["callbacks"] += time.perf_counter() - t0
+        self._charge_callbacks(time.perf_counter() - t0, bev0)
         self._begun = True
         self.observation = None
         if self.step_index % c.decision_every == 0 or self._decided is None:
@@ -313,11 +318,11 @@ class Episode:
                     t0 = time.perf_counter()
                     waypoints = self.driver.act(obs)
                     self.phase_s["driver"] += time.perf_counter() - t0
-                t0 = time.perf_counter()
+                t0, bev0 = time.perf_counter(), self.phase_s["bev"]
                 for cb in self.callbacks:
                     other = cb.on_decision(self, obs, waypoints)
                     waypoints = waypoints if other is None else other
-                self.phase_s["callbacks"] += time.perf_counter() - t0
+                self._charge_callbacks(time.perf_counter() - t0, bev0)
                 self._decided, self._decided_at = waypoints, (ego.x_m, ego.y_m, ego.yaw_rad)
             elif waypoints is not None:
                 raise ValueError(f"expected no waypoints between decisions (step "
@@ -333,11 +338,12 @@ class Episode:
     def _finish_step(self, ego: EgoState, new_ego: EgoState, accel: float) -> Snapshot:
         """Steps 2 (``on_control``) to 5 of :meth:`step` for the controlled state ``new_ego``."""
         ph, clock = self.phase_s, time.perf_counter
-        t0 = clock()
+        t0, bev0 = clock(), ph["bev"]
         for cb in self.callbacks:
             other = cb.on_control(self, new_ego)
             new_ego = new_ego if other is None else other
         t1 = clock()
+        self._charge_callbacks(t1 - t0, bev0)
         with _sumo_errors():
             sumo0 = self.world.sumo_step_s
             snap = self.world.step(new_ego)  # 3. simulate and observe
@@ -346,12 +352,11 @@ class Episode:
             reason = self.monitor.update(snap)  # 4. score
             t3 = clock()
             self._record(ego, new_ego, accel, snap)
-            t4 = clock()
+            t4, bev0 = clock(), ph["bev"]
             self.snapshot, self.step_index, self._begun = snap, self.step_index + 1, False
             for cb in self.callbacks:  # 5. check termination
                 cb.on_step_end(self, snap, reason)
-            t5 = clock()
-            ph["callbacks"] += (t1 - t0) + (t5 - t4)
+            self._charge_callbacks(clock() - t4, bev0)
             ph["sumo_step"] += sumo
             ph["world"] += (t2 - t1) - sumo
             ph["monitors"] += t3 - t2
