@@ -40,7 +40,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="nav: the navigation transformer (default); film: the FiLM CNN")
     p.add_argument("--patience", type=int, default=0,
                    help="stop after this many epochs without a better val loss (0 = never); "
-                        "with --init, the starting checkpoint's val loss counts as the first")
+                        "with --init, the starting checkpoint's val loss counts as the first, "
+                        "and its weights are kept when no epoch beats it")
     p.add_argument("--min-delta", type=float, default=0.0,
                    help="an epoch is better only when it lowers the best val loss by at least "
                         "this share of it (e.g. 0.005 = 0.5%%)")
@@ -148,6 +149,9 @@ def main(argv: list[str] | None = None) -> int:
           f"{summary['samples_per_s']:.0f} samples/s, best epoch {summary['best_epoch']}, "
           f"last train loss {last.get('train_loss', float('nan')):.4f}, "
           f"val loss {last.get('val_loss')}")
+    if summary.get("kept_init"):
+        print(f"no epoch beat the start checkpoint (val loss {summary['init_val_loss']:.4f}): "
+              f"{args.out} has its weights", file=sys.stderr)
     return 0
 
 

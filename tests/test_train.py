@@ -119,6 +119,32 @@ def test_min_delta_and_the_starting_checkpoint_decide_when_training_stalls(tiny)
     assert s["init_val_loss"] == pytest.approx(min(h["val_loss"] for h in s0["history"]))
 
 
+def test_a_fine_tuning_that_no_epoch_improves_returns_the_start_weights(tiny):
+    """With patience (early stopping), every epoch worse than the start checkpoint: the
+    start's weights come back, and the summary says so; an epoch that improves on it
+    replaces it."""
+    from lcs_sumo.policy.nav_model import NavPolicyConfig
+
+    data = load_expert_data(tiny)
+    small = NavPolicyConfig(conv_channels=(8, 8, 8), hidden=16, n_heads=2, layers=1)
+    start, _ = train_policy(data, TrainConfig(epochs=1, batch_size=8, lr=1e-6, val_frac=0.5,
+                                              seed=2), small, progress=False)  # barely trained
+    wild = TrainConfig(epochs=2, batch_size=8, lr=0.5, val_frac=0.5, seed=2,
+                       patience=2)  # diverges
+    tuned, s = train_policy(data, wild, small, progress=False,
+                            init=(start.state_dict(), "ab" * 32))
+    assert all(h["val_loss"] > s["init_val_loss"] for h in s["history"])
+    assert s["kept_init"] is True
+    for k, v in start.state_dict().items():
+        assert torch.equal(tuned.state_dict()[k], v), k
+    gentle = TrainConfig(epochs=3, batch_size=8, lr=3e-3, val_frac=0.5, seed=2, patience=3)
+    better, s2 = train_policy(data, gentle, small, progress=False,
+                              init=(start.state_dict(), "ab" * 32))
+    assert min(h["val_loss"] for h in s2["history"]) < s2["init_val_loss"]
+    assert s2["kept_init"] is False
+    assert any(not torch.equal(better.state_dict()[k], v) for k, v in start.state_dict().items())
+
+
 def test_rare_samples_are_braking_and_starting(tiny):
     from lcs_sumo.policy.train_loop import rare_samples
 

@@ -239,11 +239,15 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
         wall0, n_seen = float(resume["wall_s"]), int(resume["n_seen"])
         if resume.get("best_state") is not None:
             best = (float(resume["best_val"]), resume["best_state"])
-    # a fine-tuning stops on patience against where it started, not only its own epochs
+    # a fine-tuning with early stopping competes with where it started: patience counts
+    # against the start checkpoint, and an epoch must beat it to replace it (without
+    # patience a fine-tuning returns its own best epoch, as the shipped model's stages did)
     start_val = None
     if init is not None and cfg.patience > 0:
         start_val = (resume.get("init_val_loss") if resume is not None
                      else evaluate_loss(model, data, val_idx, cfg))
+        if resume is None and start_val is not None:
+            best = (start_val, {k: v.detach().clone() for k, v in model.state_dict().items()})
     t0 = time.perf_counter() - wall0
     bar = tqdm(total=total, initial=step, disable=not progress, desc="train", unit="step",
                dynamic_ncols=True)
@@ -313,12 +317,17 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
 
 def _with_init(summary: dict, init_sha: str | None, init_val: float | None = None) -> dict:
     """The summary, naming the checkpoint a fine-tuning started from and, when it stops on
-    patience, that checkpoint's val loss (both absent otherwise, so a run from scratch keeps
-    the summary it always had)."""
+    patience, that checkpoint's val loss and whether no epoch beat it (``kept_init``: the
+    weights returned are the start's); all absent for a run from scratch, which keeps the
+    summary it always had."""
     if init_sha is None:
         return summary
-    extra = {} if init_val is None else {"init_val_loss": init_val}
-    return {**summary, "init_checkpoint_sha256": init_sha, **extra}
+    if init_val is None:
+        return {**summary, "init_checkpoint_sha256": init_sha}
+    kept = all(h["val_loss"] >= init_val for h in summary["history"]
+               if h.get("val_loss") is not None)
+    return {**summary, "init_checkpoint_sha256": init_sha, "init_val_loss": init_val,
+            "kept_init": kept}
 
 
 def _stalled(history: list[dict], patience: int, min_delta: float = 0.0,
