@@ -1,8 +1,9 @@
 """``python -m lcs_sumo.bench [--quick] [--json] [--out reports/bench]``: measure, print a table.
 
 Writes OUT/bench.json and OUT/bench.md. ``--breakdown RUN_DIR`` instead reads a finished
-run's records and prints where its time went (lcs_sumo.bench.breakdown). ``--quick`` shrinks every sample so the whole run
-stays under about 2 minutes; ``--json`` prints one JSON object instead of the table.
+run's records and prints where its time went (lcs_sumo.bench.breakdown). ``--quick``
+shrinks every sample so the whole run stays under about 2 minutes; ``--json`` prints one
+JSON object instead of the table.
 """
 
 from __future__ import annotations
