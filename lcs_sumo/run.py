@@ -268,18 +268,24 @@ def weight_hashes(policies: list[PolicySpec]) -> dict[str, str]:
     return {str(repo_relative_paths(f)): sha256_file(f) for f in files}
 
 
+def old_run_meta(out: Path) -> dict[str, Any]:
+    """A folder's earlier run.json, {} when there is none or it cannot be read (the records
+    themselves are still checked one by one)."""
+    import json
+
+    try:
+        meta = json.loads((out / "run.json").read_text())
+    except (OSError, ValueError):
+        return {}
+    return meta if isinstance(meta, dict) else {}
+
+
 def check_same_weights(out: Path, weights: dict[str, str]) -> None:
     """A resumed folder's records must come from the same files: a retrained checkpoint (or
     recomputed table) at the same path would otherwise mix two models in one table."""
-    import json
-
-    meta = out / "run.json"
-    if not meta.is_file():
+    old = old_run_meta(out).get("weights") or {}
+    if not isinstance(old, dict):
         return
-    try:
-        old = json.loads(meta.read_text()).get("weights") or {}
-    except (OSError, ValueError, AttributeError):
-        return  # unreadable metadata: the records themselves are still checked one by one
     for path, sha in weights.items():
         if path in old and old[path] != sha:
             raise LcsError(f"expected {out} to hold results of {path} sha256 {sha[:12]}, got "
@@ -313,6 +319,12 @@ def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
     check_out_dir(out, args.resume)
     weights = weight_hashes(policies)
     check_same_weights(out, weights)
+    from lcs_sumo.evaluate.machine import machine_change_note, machine_info, machines_of
+
+    machine, old_meta = machine_info(), (old_run_meta(out) if args.resume else {})
+    note = machine_change_note(old_meta, machine)
+    if note:
+        print(note, file=sys.stderr)
     validate_policies(policies, variants, registry, policy_registry)
     tasks = make_policy_tasks(routes, variants, policies, episode, policy_registry)
     return RunConfig(
@@ -324,7 +336,7 @@ def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
                "steering": [str(v) for v in variants], "policies": [s.name for s in policies],
                "seeds": sorted({s.seed for s in policies if s.name == "default"}),
                "checkpoints": [dataclasses.asdict(s) for s in policies], "weights": weights,
-               "episode": episode,
+               "machines": machines_of(old_meta, machine), "episode": episode,
                "limit": args.limit, **extra},
     )
 

@@ -138,6 +138,35 @@ def test_spec_carried_through_a_real_smoke_run(tmp_path):
     assert b["by_row"]["cfg_action"]["ms_per_step"]["driver"] > b["by_row"]["lcs"]["ms_per_step"]["driver"]
 
 
+def test_run_json_names_the_machines_and_a_resume_on_another_cpu_says_so(tmp_path):
+    """Learned policies' per-route results differ between CPU kinds (their kernels round
+    differently), so each folder lists the machines its records came from."""
+    import json
+
+    from lcs_sumo.evaluate.machine import machine_info
+
+    out = tmp_path / "o"
+    args = ("--routes", "smoke", "--limit", "1", "--steering", "none", "--policy", "expert",
+            "--no-media", "--no-report", "--workers", "1", "--no-progress", "--out", str(out))
+    first = _run(*args)
+    assert first.returncode == 0, first.stderr[-1500:]
+    assert "note:" not in first.stderr
+    here = machine_info()
+    meta = json.loads((out / "run.json").read_text())
+    assert meta["machines"] == [here] and here["cpu"] and here["packages"]["onnxruntime"]
+    same = _run(*args, "--resume")
+    assert same.returncode == 0 and "note:" not in same.stderr, same.stderr[-1500:]
+    assert json.loads((out / "run.json").read_text())["machines"] == [here]
+    other = dict(here, cpu="Some Other CPU", isa="avx2" if here["isa"] != "avx2" else "avx")
+    meta["machines"] = [other]
+    (out / "run.json").write_text(json.dumps(meta))
+    moved = _run(*args, "--resume")
+    assert moved.returncode == 0, moved.stderr[-1500:]
+    notes = [ln for ln in moved.stderr.splitlines() if ln.startswith("note: records")]
+    assert len(notes) == 1 and "Some Other CPU" in notes[0] and here["cpu"] in notes[0]
+    assert json.loads((out / "run.json").read_text())["machines"] == [other, here]
+
+
 def test_resume_refuses_records_of_another_checkpoint(tmp_path):
     """A retrained checkpoint at the same path must not mix into the old records."""
     import shutil
