@@ -6,8 +6,13 @@
 The suite is every ``smoke`` route plus the ``town_all`` routes pinned in the golden file,
 evaluated for ``none`` and ``lcs`` with shipped training seed 0. Figures per task: status,
 RC, DS, infraction counts and per-command event counts/adherence. Status and counts must
-match exactly; RC and DS within :data:`TOLERANCE` (same seeds give identical numbers on one
-machine; the tolerance only absorbs float differences between platforms).
+match exactly; RC and DS within :data:`TOLERANCE`.
+
+The goldens hold one set of figures per kind of CPU they were made on: the model's kernels
+round differently on, say, AVX-512 and AVX2 machines, and the closed loop turns that into
+other episodes on a few routes (3 of 26 tasks between the two kinds recorded so far). A run
+passes when it matches one set; ``--update`` replaces the set of this machine's kind, or adds
+one, and keeps the others.
 """
 
 from __future__ import annotations
@@ -110,15 +115,47 @@ def compare(golden: dict[str, dict[str, Any]], current: dict[str, dict[str, Any]
     return diffs
 
 
+def _kind_label(machine: dict[str, Any]) -> str:
+    return (f"{machine.get('cpu') or 'unrecorded CPU'} ({machine.get('isa') or '?'})"
+            f"{', ' + machine['made'] if machine.get('made') else ''}")
+
+
+def match_golden(golden: dict[str, Any], current: dict[str, dict[str, Any]]) -> list[str]:
+    """Empty when ``current`` matches one of the golden sets; otherwise the differences from
+    the closest set, after a line naming the sets tried."""
+    sets = golden["sets"]
+    tried = [(compare(s["figures"], current), s) for s in sets]
+    for diffs, _ in tried:
+        if not diffs:
+            return []
+    diffs, closest = min(tried, key=lambda t: len(t[0]))
+    kinds = "; ".join(_kind_label(s.get("machine") or {}) for s in sets)
+    return [f"matches none of the {len(sets)} golden set(s) ({kinds}); differences from the "
+            f"closest, made on {_kind_label(closest.get('machine') or {})}:", *diffs]
+
+
+def with_set(golden: dict[str, Any], current: dict[str, dict[str, Any]],
+             machine: dict[str, Any]) -> dict[str, Any]:
+    """The goldens with this machine kind's set replaced by (or extended with) ``current``."""
+    from lcs_sumo.evaluate.machine import same_kind
+
+    sets = [s for s in golden.get("sets", []) if not same_kind(s.get("machine") or {}, machine)]
+    return {"routes": golden["routes"], "variants": list(VARIANTS), "seed": SEED,
+            "tolerance": TOLERANCE, "sets": [*sets, {"machine": machine, "figures": current}]}
+
+
 def load_golden(path: Path | None = None) -> dict[str, Any]:
     path = path or golden_path()
     try:
-        return json.loads(path.read_text())
+        golden = json.loads(path.read_text())
+        if not golden.get("sets"):
+            raise ValueError("no golden sets")
+        return golden
     except FileNotFoundError:
         raise LcsError(f"expected golden figures at {path}, got none; create them with "
                        "`python -m lcs_sumo.regression --update`") from None
-    except json.JSONDecodeError as exc:
-        raise LcsError(f"expected JSON golden figures in {path}, got a parse error: {exc}") from None
+    except (json.JSONDecodeError, ValueError, AttributeError, TypeError) as exc:
+        raise LcsError(f"expected JSON golden figures with 'sets' in {path}, got: {exc}") from None
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -127,19 +164,21 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--workers", type=int, default=2)
     a = p.parse_args(argv)
     path = golden_path()
+    from lcs_sumo.evaluate.machine import machine_info
+
     if a.update and not path.exists():
-        golden: dict[str, Any] = {"routes": default_pinned_routes(), "figures": {}}
+        golden: dict[str, Any] = {"routes": default_pinned_routes(),
+                                  "sets": [{"machine": {}, "figures": {}}]}
     else:
         golden = load_golden(path)
     with tempfile.TemporaryDirectory(prefix="lcs_regression_") as tmp:
         current = run_suite(golden["routes"], Path(tmp) / "run", workers=a.workers)
-    diffs = compare(golden["figures"], current)
+    diffs = match_golden(golden, current)
     for d in diffs:
         print(d)
     if a.update:
         path.parent.mkdir(parents=True, exist_ok=True)
-        golden = {"routes": golden["routes"], "variants": list(VARIANTS), "seed": SEED,
-                  "tolerance": TOLERANCE, "figures": current}
+        golden = with_set(golden, current, machine_info())
         path.write_text(json.dumps(golden, indent=1, sort_keys=True) + "\n")
         print(f"{len(diffs)} difference(s); goldens written to {path}")
         return 0
