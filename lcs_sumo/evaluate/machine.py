@@ -57,7 +57,8 @@ def machine_info() -> dict[str, Any]:
 
 def _kind(m: dict[str, Any]) -> tuple:
     """What decides the float results: the CPU kind and the numeric packages."""
-    return m.get("cpu"), m.get("arch"), m.get("isa"), tuple(sorted((m.get("packages") or {}).items()))
+    packages = tuple(sorted((m.get("packages") or {}).items()))
+    return m.get("cpu"), m.get("arch"), m.get("isa"), packages
 
 
 def same_kind(a: dict[str, Any], b: dict[str, Any]) -> bool:
