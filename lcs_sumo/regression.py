@@ -124,6 +124,8 @@ def match_golden(golden: dict[str, Any], current: dict[str, dict[str, Any]]) -> 
     """Empty when ``current`` matches one of the golden sets; otherwise the differences from
     the closest set, after a line naming the sets tried."""
     sets = golden["sets"]
+    if not sets:
+        return [f"no golden sets yet: {len(current)} new task(s)"]
     tried = [(compare(s["figures"], current), s) for s in sets]
     for diffs, _ in tried:
         if not diffs:
@@ -167,8 +169,7 @@ def main(argv: list[str] | None = None) -> int:
     from lcs_sumo.evaluate.machine import machine_info
 
     if a.update and not path.exists():
-        golden: dict[str, Any] = {"routes": default_pinned_routes(),
-                                  "sets": [{"machine": {}, "figures": {}}]}
+        golden: dict[str, Any] = {"routes": default_pinned_routes(), "sets": []}
     else:
         golden = load_golden(path)
     with tempfile.TemporaryDirectory(prefix="lcs_regression_") as tmp:

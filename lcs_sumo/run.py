@@ -280,10 +280,11 @@ def old_run_meta(out: Path) -> dict[str, Any]:
     return meta if isinstance(meta, dict) else {}
 
 
-def check_same_weights(out: Path, weights: dict[str, str]) -> None:
+def check_same_weights(out: Path, old_meta: dict[str, Any], weights: dict[str, str]) -> None:
     """A resumed folder's records must come from the same files: a retrained checkpoint (or
-    recomputed table) at the same path would otherwise mix two models in one table."""
-    old = old_run_meta(out).get("weights") or {}
+    recomputed table) at the same path would otherwise mix two models in one table.
+    ``old_meta`` is the folder's earlier run.json (:func:`old_run_meta`)."""
+    old = old_meta.get("weights") or {}
     if not isinstance(old, dict):
         return
     for path, sha in weights.items():
@@ -317,11 +318,13 @@ def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
     check_routes(routes, args.routes)  # bad edges/town: one line now, not Crashed records later
     out = Path(args.out) if args.out else default_root / suite_label(args.routes)
     check_out_dir(out, args.resume)
-    weights = weight_hashes(policies)
-    check_same_weights(out, weights)
+    weights, old_meta = weight_hashes(policies), old_run_meta(out)
+    check_same_weights(out, old_meta, weights)
     from lcs_sumo.evaluate.machine import machine_change_note, machine_info, machines_of
 
-    machine, old_meta = machine_info(), (old_run_meta(out) if args.resume else {})
+    machine = machine_info()
+    if not args.resume:  # a fresh folder: no earlier machines to carry or to warn about
+        old_meta = {}
     note = machine_change_note(old_meta, machine)
     if note:
         print(note, file=sys.stderr)

@@ -48,6 +48,9 @@ def test_goldens_pass_on_any_recorded_machine_kind_and_update_replaces_only_its_
     assert "t1: n_red_light 0 -> 1" in regression.match_golden(golden, worse)
     golden = regression.with_set(golden, a, here)  # this kind again: replaced, not appended
     assert golden["sets"] == [{"machine": other, "figures": a}, {"machine": here, "figures": a}]
+    fresh = {"routes": ["r"], "sets": []}  # --update on a new file: no placeholder set kept
+    assert regression.match_golden(fresh, a) == ["no golden sets yet: 1 new task(s)"]
+    assert regression.with_set(fresh, a, here)["sets"] == [{"machine": here, "figures": a}]
 
 
 @pytest.mark.slow
