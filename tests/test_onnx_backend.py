@@ -170,6 +170,19 @@ def test_fused_decision_is_one_call_with_the_unfused_numbers(spec):
     assert fused.encoder_calls == plain.encoder_calls == 2 * fused.variant.num_passes
     if fused._fused is not None:
         assert len(fused._fused.runners) == 1 and all(fused._fused.runners.values())
+        # the first decision built the session through torch; later ones go numpy-direct
+        # into it (run_arrays) with the same numbers, bit for bit, as the torch path
+        served = []
+        direct = fused._fused.run_arrays
+        fused._fused.run_arrays = lambda *a: served.append(a) or direct(*a)
+        again = fused.act(Observation(bev, 6.0, Command.LEFT, distance_m=35.0))
+        assert len(served) == 1 and served[0][1:] == (6.0, int(Command.LEFT), 35.0)
+        assert again.path_m.dtype == again.speed_m.dtype == np.float32
+        np.testing.assert_array_equal(again.path_m, calls[0])
+        with torch.inference_mode():
+            path_t, _ = fused._fused(torch.from_numpy(bev)[None], torch.tensor([6.0]),
+                                     torch.tensor([int(Command.LEFT)]), torch.tensor([35.0]))
+        np.testing.assert_array_equal(path_t[0].numpy(), again.path_m)
 
 
 def test_one_model_load_per_checkpoint_shared_by_every_variant():

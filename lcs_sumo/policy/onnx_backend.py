@@ -18,6 +18,7 @@ import io
 import warnings
 from typing import Any
 
+import numpy as np
 import torch
 
 from lcs_sumo.policy.traced import TracedPolicy
@@ -188,6 +189,22 @@ class FusedDecision:
         if run is False:
             return None
         path, spd = run(feeds)
+        return path, spd
+
+    def run_arrays(self, bev: np.ndarray, speed: float, command: int,
+                   distance: float | None = None) -> tuple[np.ndarray, np.ndarray] | None:
+        """The same decision for one observation, numpy in and out, straight into the
+        session built by an earlier ``__call__`` (None until then, or when it fell back):
+        no torch tensors, no inference-mode switch and no input conversions per decision,
+        which at batch 1 cost about a quarter of the runtime call itself."""
+        run = self.runners.get((1, 3 if distance is None else 4))
+        if not run:
+            return None
+        feeds = {"bev": bev[None], "speed": np.array([speed], np.float32),
+                 "command": np.array([command], np.int64)}
+        if distance is not None:
+            feeds["distance"] = np.array([distance], np.float32)
+        path, spd = run.session.run(None, {k: feeds[k] for k in run.names})
         return path, spd
 
 
