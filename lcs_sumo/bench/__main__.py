@@ -70,10 +70,13 @@ def run_bench(quick: bool) -> dict[str, Any]:
 
     t0 = time.perf_counter()
     policies, model, table = _default_policy()
+    from lcs_sumo.evaluate.machine import machine_info
+
+    info = machine_info()  # the record run.json keeps: timings, like results, depend on it
     res: dict[str, Any] = {
         "date": time.strftime("%Y-%m-%d %H:%M:%S %Z"), "quick": quick,
-        "machine": f"{platform.node()} {platform.machine()} {platform.processor() or ''}".strip(),
-        "python": platform.python_version(),
+        "machine": ", ".join(x for x in (info["cpu"], info["arch"], info["isa"]) if x),
+        "machine_info": info, "python": platform.python_version(),
     }
     import os
 

@@ -139,7 +139,10 @@ class OrtPolicy(TracedPolicy):
 
 
 def _c(t: torch.Tensor, dtype: torch.dtype) -> torch.Tensor:
-    """Contiguous CPU tensor of ``dtype`` (what .numpy() hands to ORT without a copy)."""
+    """Contiguous CPU tensor of ``dtype`` (what .numpy() hands to ORT without a copy); one
+    that already is one passes through untouched (three tensor ops fewer per input)."""
+    if t.dtype == dtype and not t.requires_grad and t.device.type == "cpu" and t.is_contiguous():
+        return t
     return t.detach().to(dtype=dtype, device="cpu").contiguous()
 
 
