@@ -127,3 +127,25 @@ def test_phase_breakdown_weighs_episodes_by_steps_and_floors_the_job_on_sumo_and
     assert "floor_s" not in phase_breakdown(recs[:1])
     with pytest.raises(LcsError, match="per-phase"):
         phase_breakdown(recs[3:])
+
+
+def test_breakdown_gives_the_closed_loop_decision_latency_and_ratios_without_the_expert():
+    from lcs_sumo.bench.breakdown import breakdown_markdown, phase_breakdown
+
+    def rec(policy, variant, latency):
+        r = _record(policy, variant, 100, 1.0, sumo_step=0.2, driver=0.3)
+        r["result"]["latency_ms"] = latency
+        return r
+
+    recs = [rec("default", "none", [1.0, 1.2, 5.0]), rec("default", "none", [0.8, 1.1]),
+            rec("default", "lcs", [1.0, 1.05, 1.1]), rec("default", "cfg_action", [2.0, 2.2]),
+            rec("expert", "none", [50.0] * 9)]  # the expert plans, it decides nothing here
+    lat = phase_breakdown(recs)["decision_latency"]
+    # pooled over every decision of the row's episodes: none = median(0.8, 1, 1.1, 1.2, 5)
+    assert lat["latency_ms"] == {"cfg_action": 2.1, "lcs": 1.05, "none": 1.1}
+    assert lat["decisions"] == {"cfg_action": 2, "lcs": 3, "none": 5}
+    assert lat["ratios"]["lcs/none"] == pytest.approx(1.05 / 1.1)
+    assert lat["ratios"]["lcs/cfg_action"] == pytest.approx(0.5)
+    assert "cfg_latent/none" not in lat["ratios"]
+    assert "lcs/cfg_action 0.500" in breakdown_markdown(phase_breakdown(recs), "t")
+    assert "decision_latency" not in phase_breakdown([rec("expert", "none", [1.0])])

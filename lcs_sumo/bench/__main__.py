@@ -104,6 +104,8 @@ def run_bench(quick: bool) -> dict[str, Any]:
     # where a step's time goes: the sample's records (every row, 2 workers, media), the job's mix
     res["step_breakdown"] = breakdown = res["main_job"].pop("phases")
     breakdown["routes"] = res["main_job"]["sample_routes"]
+    # the same ratios as the sample's episodes paid them (beside `ratios`, the isolated loop)
+    res["ratios_closed_loop"] = breakdown.get("decision_latency", {}).get("ratios", {})
     at50 = next((s["step_ms_mean"] for s in res["sim_step"] if s["vehicles_target"] == 50), None)
     if at50:
         breakdown["sumo_step_ms_at_50_vehicles"] = at50
@@ -132,6 +134,11 @@ def to_markdown(r: dict[str, Any]) -> str:
                          + " | " + " | ".join(f"{ra.get(k, float('nan')):.2f}" for k in (
                              "lcs/none", "cfg_action/none", "cfg_latent/none", "lcs/cfg_action"))
                          + " |")
+    cl = r.get("ratios_closed_loop")
+    if cl:
+        lines += ["", "Inside the closed loop (every decision of the main-job sample's episodes, "
+                  "2 workers, `onnxruntime`, CFG sequential): " + ", ".join(
+                      f"{k} {v:.2f}" for k, v in cl.items()) + "."]
     b = r["bev"]
     lines += ["", "## BEV render [ms per frame, 100 vehicles]", "",
               f"mean {b['ms_per_frame_mean']:.3f}, p50 {b['ms_per_frame_p50']:.3f}, "

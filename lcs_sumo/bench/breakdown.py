@@ -46,15 +46,18 @@ def phase_breakdown(records: list[dict[str, Any]], workers: int | None = None
     rows: dict[str, dict[str, Any]] = {}
     steps = episodes = skipped = 0
     wall = 0.0
+    latency: dict[str, list[float]] = {}
     for rec in records:
         result = rec.get("result") or {}
+        key = row_key(rec["row"].get("policy"), rec["row"]["variant"])
+        if key != "expert" and result.get("latency_ms"):
+            latency.setdefault(key, []).extend(result["latency_ms"])
         phases = (result.get("meta") or {}).get("phase_ms_per_step")
         n = int(result.get("steps") or 0)
         if not phases or n <= 0:
             skipped += 1
             continue
-        row = rows.setdefault(row_key(rec["row"].get("policy"), rec["row"]["variant"]),
-                              {"phase_s": {}, "steps": 0, "episodes": 0, "wall_s": 0.0})
+        row = rows.setdefault(key, {"phase_s": {}, "steps": 0, "episodes": 0, "wall_s": 0.0})
         for k, ms in phases.items():
             totals[k] = totals.get(k, 0.0) + ms * n / 1e3
             row["phase_s"][k] = row["phase_s"].get(k, 0.0) + ms * n / 1e3
@@ -69,11 +72,26 @@ def phase_breakdown(records: list[dict[str, Any]], workers: int | None = None
     out["skipped_records"] = skipped
     out["by_row"] = {k: _summary(r["phase_s"], r["steps"], r["episodes"], r["wall_s"])
                      for k, r in sorted(rows.items())}
+    if latency:
+        out["decision_latency"] = decision_latency(latency)
     if workers:
         out["workers"] = workers
         out["floor_s"] = sum(totals.get(k, 0.0) for k in NOT_HARNESS) / workers
         out["episodes_over_workers_s"] = wall / workers
     return out
+
+
+def decision_latency(latency_ms: dict[str, list[float]]) -> dict[str, Any]:
+    """Median ms per decision of each learned row over all its episodes' decisions, and the
+    steering ratios (lcs/none, lcs/cfg_action, ...): the cost as the closed loop pays it,
+    with SUMO, the BEV and the other worker running between two decisions."""
+    import numpy as np
+
+    from lcs_sumo.steering.latency import latency_ratios
+
+    ms = {k: float(np.median(v)) for k, v in sorted(latency_ms.items())}
+    return {"latency_ms": ms, "ratios": latency_ratios(ms),
+            "decisions": {k: len(v) for k, v in sorted(latency_ms.items())}}
 
 
 def run_breakdown(run_dir: str | Path) -> dict[str, Any]:
@@ -110,6 +128,12 @@ def breakdown_markdown(b: dict[str, Any], title: str) -> str:
                   f"{b['episodes_over_workers_s'] / 60:.1f} min. SUMO's steps and the drivers "
                   f"alone over {b['workers']} workers (the floor, with the harness's Python at "
                   f"zero): **{b['floor_s'] / 60:.1f} min**."]
+    lat = b.get("decision_latency")
+    if lat:
+        lines += ["", "Decision latency inside the closed loop [ms, median over every decision "
+                  "of the row]: " + ", ".join(f"{k} {v:.3f}" for k, v in lat["latency_ms"].items())
+                  + ("; " + ", ".join(f"{k} {v:.3f}" for k, v in lat["ratios"].items())
+                     if lat["ratios"] else "") + "."]
     if b.get("skipped_records"):
         lines += ["", f"{b['skipped_records']} records without phase times were left out."]
     return "\n".join(lines) + "\n"
