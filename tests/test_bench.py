@@ -149,3 +149,14 @@ def test_breakdown_gives_the_closed_loop_decision_latency_and_ratios_without_the
     assert "cfg_latent/none" not in lat["ratios"]
     assert "lcs/cfg_action 0.500" in breakdown_markdown(phase_breakdown(recs), "t")
     assert "decision_latency" not in phase_breakdown([rec("expert", "none", [1.0])])
+
+
+def test_scaling_separates_the_episodes_own_slowdown_from_start_up_and_tail():
+    from lcs_sumo.bench.closed_loop import scaling_figures
+
+    runs = [{"workers": 1, "steps": 1000, "wall_s": 20.0, "phases": {"episode_wall_s": 18.0}},
+            {"workers": 2, "steps": 1000, "wall_s": 12.0, "phases": {"episode_wall_s": 19.8}}]
+    fig = scaling_figures(runs)
+    assert fig["scaling_2_over_1"] == pytest.approx(20.0 / 12.0)
+    assert fig["episode_time_2_over_1"] == pytest.approx(1.1)
+    assert scaling_figures(runs[:1]) == {}

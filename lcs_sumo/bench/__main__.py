@@ -169,6 +169,10 @@ def to_markdown(r: dict[str, Any]) -> str:
                      f"{run['steps_per_s_per_worker']:.0f} | {run['rtf_per_worker']:.1f} |")
     if "scaling_2_over_1" in c:
         lines += ["", f"Scaling 2 workers / 1 worker: {c['scaling_2_over_1']:.2f}"]
+        if "episode_time_2_over_1" in c:
+            lines[-1] += (f" (the same episodes took {c['episode_time_2_over_1']:.2f}x their "
+                          "wall time with two at once: the rest is the workers' start-up and "
+                          "the run's idle tail)")
     mj = r.get("main_job")
     if mj:
         lines += ["", f"Default main job (`python -m lcs_sumo.run --routes town_all`, "

@@ -111,12 +111,23 @@ def bench_closed_loop(suite: str, n_routes: int, variants: list[str], policies: 
     tasks = make_tasks(routes, var_params, policies[:1], episode=episode)
     with tempfile.TemporaryDirectory(prefix="lcs_bench_") as tmp:
         runs = [_run(tasks, w, Path(tmp) / f"w{w}")[0] for w in workers]
+    return {"sample_routes": [r.route_id for r in routes], "runs": runs,
+            "episode": dict(episode or {}), **scaling_figures(runs)}
+
+
+def scaling_figures(runs: list[dict[str, Any]]) -> dict[str, float]:
+    """``scaling_2_over_1``: steps per second of wall time with 2 workers over 1 (the same
+    tasks); ``episode_time_2_over_1``: the summed wall time of those episodes themselves with
+    two at once over one at a time, the part of the loss that is the two cores slowing each
+    other, apart from the workers' start-up (model exports) and a short run's idle tail."""
     by_w = {r["workers"]: r for r in runs}
-    out: dict[str, Any] = {"sample_routes": [r.route_id for r in routes], "runs": runs,
-                           "episode": dict(episode or {})}
-    if 1 in by_w and 2 in by_w:
-        out["scaling_2_over_1"] = (by_w[2]["steps"] / by_w[2]["wall_s"]) / (
-            by_w[1]["steps"] / by_w[1]["wall_s"])
+    if 1 not in by_w or 2 not in by_w:
+        return {}
+    out = {"scaling_2_over_1": (by_w[2]["steps"] / by_w[2]["wall_s"]) / (
+        by_w[1]["steps"] / by_w[1]["wall_s"])}
+    one, two = (by_w[w]["phases"]["episode_wall_s"] for w in (1, 2))
+    if one > 0:
+        out["episode_time_2_over_1"] = two / one
     return out
 
 
