@@ -64,8 +64,11 @@ class _Runner:
         self.names = [i.name for i in session.get_inputs()]  # unused inputs are pruned
 
     def __call__(self, feeds: dict[str, torch.Tensor]) -> list[torch.Tensor]:
-        arrays = {k: feeds[k].numpy() for k in self.names}
-        return [torch.from_numpy(a) for a in self.session.run(None, arrays)]
+        return [torch.from_numpy(a) for a in self.arrays({k: feeds[k].numpy() for k in self.names})]
+
+    def arrays(self, feeds: dict[str, np.ndarray]) -> list[np.ndarray]:
+        """The same call, numpy in and out (inputs the graph pruned are left out)."""
+        return self.session.run(None, {k: feeds[k] for k in self.names})
 
 
 class OrtPolicy(TracedPolicy):
@@ -196,20 +199,23 @@ class FusedDecision:
 
     def run_arrays(self, bev: np.ndarray, speed: float, command: int,
                    distance: float | None = None) -> tuple[np.ndarray, np.ndarray] | None:
-        """The same decision for one observation, numpy in and out, straight into the
-        session built by an earlier ``__call__`` (None until then, or when it fell back):
-        no torch tensors, no inference-mode switch and no input conversions per decision,
-        which at batch 1 cost about a quarter of the runtime call itself."""
-        run = self.runners.get((1, 3 if distance is None else 4))
-        if not run:
-            return None
+        """The same decision for one (C, H, W) observation, numpy in and out: once the
+        session is built, straight into it, with no torch tensors, no inference-mode switch
+        and no input conversions (at batch 1 they cost about a quarter of the runtime call
+        itself). The first call builds and checks the session through :meth:`__call__`;
+        None means "use the unfused path", as there."""
         feeds = {"bev": bev[None], "speed": np.array([speed], np.float32),
                  "command": np.array([command], np.int64)}
         if distance is not None:
             feeds["distance"] = np.array([distance], np.float32)
-        path, spd = run.session.run(None, {k: feeds[k] for k in run.names})
+        run = self.runners.get((1, len(feeds)))  # the key _runner gives these feeds
+        if run is None:
+            out = self(*(torch.from_numpy(a) for a in feeds.values()))
+            return None if out is None else (out[0].numpy(), out[1].numpy())
+        if run is False:
+            return None
+        path, spd = run.arrays(feeds)
         return path, spd
-
 
 def fuse(model: Any, variant: Any, table: Any) -> FusedDecision | None:
     """The one-call decision for ``variant`` on an ONNX Runtime model, or None (another

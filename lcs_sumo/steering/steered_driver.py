@@ -5,7 +5,7 @@ It sits above both the policy and the steering layer: it composes them.
 Each ``act`` converts the observation to tensors, runs ``variant.predict`` under
 ``torch.inference_mode`` (on ONNX Runtime with a ``traceable`` variant: the whole decision as
 one runtime call, lcs_sumo.policy.onnx_backend.FusedDecision, fed numpy arrays straight from
-the observation once its session is built) and returns ego-frame Waypoints (float32) [m].
+the observation) and returns ego-frame Waypoints (float32) [m].
 It appends the decision latency [ms] (observation in to waypoints out, perf_counter) to
 ``latency_ms`` and counts encoder passes in ``encoder_calls`` (encoded rows; batch 1, so
 passes per decision sum up; a batched two-pass CFG counts 2). ``reset`` clears both and
@@ -77,15 +77,15 @@ class PolicyDriver:
             raise ObservationError(f"expected bev uint8 {self.bev_shape}, got "
                                    f"{getattr(bev, 'dtype', type(bev).__name__)} "
                                    f"{getattr(bev, 'shape', '')}")
-        if self._fused is not None:  # the built one-call graph, numpy in and out
+        if self._fused is not None:  # the one-call graph, numpy in and out
             dist = float(obs.distance_m) if self._uses_distance else None
-            arrays = self._fused.run_arrays(np.ascontiguousarray(bev), float(obs.speed_mps),
-                                            int(obs.command), dist)
-            if arrays is not None:
+            out = self._fused.run_arrays(np.ascontiguousarray(bev), float(obs.speed_mps),
+                                         int(obs.command), dist)
+            if out is not None:
                 passes = self.variant.num_passes
                 self._counter.count(passes, passes)
                 # fresh runtime outputs, owned by nobody else: no copy needed
-                wp = Waypoints(path_m=arrays[0][0], speed_m=arrays[1][0])
+                wp = Waypoints(path_m=out[0][0], speed_m=out[1][0])
                 self.latency_ms.append((time.perf_counter() - t0) * 1e3)
                 return wp
         with torch.inference_mode():
@@ -95,15 +95,7 @@ class PolicyDriver:
             dist_t = (torch.tensor([float(obs.distance_m)], dtype=torch.float32)
                       if self._uses_distance else None)
             self._nav.bind(dist_t)
-            out = None
-            if self._fused is not None:
-                out = self._fused(bev_t, speed_t, cmd_t, dist_t)
-                if out is not None:
-                    passes = self.variant.num_passes
-                    self._counter.count(passes, passes)
-            if out is None:
-                out = self.variant.predict(self._counter, bev_t, speed_t, cmd_t, self.table)
-            path, spd = out
+            path, spd = self.variant.predict(self._counter, bev_t, speed_t, cmd_t, self.table)
             wp = Waypoints(path_m=path[0].numpy().astype(np.float32, copy=True),
                            speed_m=spd[0].numpy().astype(np.float32, copy=True))
         self.latency_ms.append((time.perf_counter() - t0) * 1e3)
