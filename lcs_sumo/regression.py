@@ -116,8 +116,9 @@ def compare(golden: dict[str, dict[str, Any]], current: dict[str, dict[str, Any]
 
 
 def _kind_label(machine: dict[str, Any]) -> str:
-    return (f"{machine.get('cpu') or 'unrecorded CPU'} ({machine.get('isa') or '?'})"
-            f"{', ' + machine['made'] if machine.get('made') else ''}")
+    from lcs_sumo.evaluate.machine import machine_label
+
+    return machine_label(machine) + (f", {machine['made']}" if machine.get("made") else "")
 
 
 def match_golden(golden: dict[str, Any], current: dict[str, dict[str, Any]]) -> list[str]:

@@ -323,9 +323,8 @@ def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
     from lcs_sumo.evaluate.machine import machine_change_note, machine_info, machines_of
 
     machine = machine_info()
-    if not args.resume:  # a fresh folder: no earlier machines to carry or to warn about
-        old_meta = {}
-    note = machine_change_note(old_meta, machine)
+    earlier = old_meta if args.resume else {}  # a fresh folder: no machines to carry or warn of
+    note = machine_change_note(earlier, machine)
     if note:
         print(note, file=sys.stderr)
     validate_policies(policies, variants, registry, policy_registry)
@@ -339,7 +338,7 @@ def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
                "steering": [str(v) for v in variants], "policies": [s.name for s in policies],
                "seeds": sorted({s.seed for s in policies if s.name == "default"}),
                "checkpoints": [dataclasses.asdict(s) for s in policies], "weights": weights,
-               "machines": machines_of(old_meta, machine), "episode": episode,
+               "machines": machines_of(earlier, machine), "episode": episode,
                "limit": args.limit, **extra},
     )
 

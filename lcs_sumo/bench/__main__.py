@@ -76,11 +76,8 @@ def run_bench(quick: bool) -> dict[str, Any]:
     res: dict[str, Any] = {
         "date": time.strftime("%Y-%m-%d %H:%M:%S %Z"), "quick": quick,
         "machine": ", ".join(x for x in (info["cpu"], info["arch"], info["isa"]) if x),
-        "machine_info": info, "python": platform.python_version(),
+        "machine_info": info, "python": platform.python_version(), "cpus": info["cpus"],
     }
-    import os
-
-    res["cpus"] = os.cpu_count()
     by_backend = {b: _latency(model, table, 100 if quick else 300, b) for b in _backends()}
     res["backend"], lat = next(iter(by_backend.items()))
     res["latency_ms"] = lat["sequential"]["latency_ms"]

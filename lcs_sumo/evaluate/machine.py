@@ -55,6 +55,11 @@ def machine_info() -> dict[str, Any]:
     }
 
 
+def machine_label(m: dict[str, Any]) -> str:
+    """``CPU (best vector instructions)`` of a machine record, for one-line messages."""
+    return f"{m.get('cpu') or 'unrecorded CPU'} ({m.get('isa') or '?'})"
+
+
 def _kind(m: dict[str, Any]) -> tuple:
     """What decides the float results: the CPU kind and the numeric packages."""
     packages = tuple(sorted((m.get("packages") or {}).items()))
@@ -82,8 +87,6 @@ def machine_change_note(old_meta: dict[str, Any], current: dict[str, Any]) -> st
               if isinstance(m, dict) and not same_kind(m, current)]
     if not others:
         return None
-    o = others[-1]
-    return (f"note: records in this folder were made on {o.get('cpu') or '?'} "
-            f"({o.get('isa') or '?'}), this machine is {current['cpu']} ({current['isa'] or '?'}); "
-            f"per-route results of learned policies can differ between CPU kinds (run.json "
-            f"'machines' lists both)")
+    return (f"note: records in this folder were made on {machine_label(others[-1])}, this "
+            f"machine is {machine_label(current)}; per-route results of learned policies can "
+            f"differ between CPU kinds (run.json 'machines' lists both)")
