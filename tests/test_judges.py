@@ -61,13 +61,21 @@ def test_reverse_twins_follow_roads_through_split_nodes():
 
 # -- A: red lights -----------------------------------------------------------------------------
 def test_movement_state_prefers_the_exact_link_then_the_entry_lane_then_any_green():
-    links = {"in_0": (("out_0", "G"), ("left_0", "r")), "in_1": (("out_1", "r"), ("out_0", "G"))}
+    links = {"in_0": (("out_0", "G", ":J_0_0"), ("left_0", "r", ":J_1_0")),
+             "in_1": (("out_1", "r", ":J_2_0"), ("out_0", "G", ":J_3_0"))}
     out = frozenset({"out_0", "out_1"})
     assert movement_state("in_1", "out_1", out, links) == ("r", True)  # exact pair: its signal
     assert movement_state("in_0", "out_1", out, links) == ("G", True)  # own link into the edge
     # in_0 has no link into the left exit's other lane; in_1 none at all: any lane's link
     assert movement_state("in_1", "left_1", frozenset({"left_0", "left_1"}), links) == ("r", False)
     assert movement_state("in_0", "x_0", frozenset({"x_0"}), links) == (None, False)
+    # the link the ego crossed its stop line on decides, wherever it went after: in_0 entered
+    # on its green straight link and cut across to the left exit, whose link is red
+    left = frozenset({"left_0", "left_1"})
+    assert movement_state("in_0", "left_1", left, links, ":J_0_0") == ("G", True)
+    assert movement_state("in_0", "left_1", left, links, ":J_1_0") == ("r", True)
+    # an internal lane that is no link of the ego's lane: the tiers as before
+    assert movement_state("in_1", "left_1", left, links, ":J_0_0") == ("r", False)
 
 
 def test_green_movement_through_unconnected_lane_pair_is_no_red_light(net):
@@ -81,13 +89,14 @@ def test_green_movement_through_unconnected_lane_pair_is_no_red_light(net):
     assert is_success(res)  # information only
 
 
-def test_unconnected_movement_on_red_is_one_red_light(net):
-    # same movement while the scenario holds the route's link A0A1_0 -> A1B1_0 red
+def test_red_light_is_judged_on_the_link_the_ego_crossed_its_stop_line_on(net):
+    # same movement while the scenario holds the route's link A0A1_0 -> A1B1_0 red: the ego
+    # crossed the stop line of A0A1_1 onto that lane's straight link, green, then cut across
+    # the junction to the right exit. CARLA judges the stop line crossed: no red light.
     route = fixture_route(net, ("A0A1", "A1B1"), scenario="red_light", params={"trigger_s": 0.0})
     res = run_episode(route, RouteFollowDriver(8.0, offset_m=1.8))
-    assert sorted(_kinds(res)) == ["red_light", "unconnected_movement"]
-    red = next(i.other for i in res.infractions if i.kind == "red_light")
-    assert "A0A1_1 -> A1B1 was 'r'" in red
+    assert _last_before(_lanes(res), ":A1") == "A0A1_1"
+    assert _kinds(res) == ["unconnected_movement"]
 
 
 def test_genuine_red_light_is_exactly_one(net):

@@ -120,8 +120,10 @@ def test_wrong_exit_is_route_deviation_and_failed_command(net):
     assert "wrong exit A1B1" in res.infractions[-1].other
     ev = res.events[0]
     assert (ev.command, ev.executed, ev.success) == (int(Command.STRAIGHT), int(Command.RIGHT), False)
-    assert res.distance_outside_lanes_m > 1.0
-    assert res.trace["on_route_lanes"][-1] == 0
+    # the wrong exit is judged from SUMO's lane match of the front bumper; the box centre is
+    # still in the route's junction A1 when the route ends, so nothing counts as outside yet
+    assert res.distance_outside_lanes_m == 0.0
+    assert res.trace["on_route_lanes"][-1] == 1
 
 
 def test_leaving_the_road_is_layout_collision(net):

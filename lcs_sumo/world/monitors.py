@@ -20,6 +20,7 @@ import numpy as np
 
 from lcs_sumo.core.records import Infraction
 from lcs_sumo.world.collision import corner_points, overlaps
+from lcs_sumo.world.lane_match import CentreLane, centre_lane, heading_diff_deg
 from lcs_sumo.world.outcomes import CommandTracker
 from lcs_sumo.core.snapshot import Snapshot
 from lcs_sumo.world.signals import RED, Links, entry_links, movement_exit, movement_state
@@ -27,12 +28,25 @@ from lcs_sumo.world.static import StaticNet, is_internal, junction_of_lane
 
 EGO_ID = "ego"
 
-#: Growth of both boxes [m] before a SUMO collision report is believed (every report type:
-#: SUMO's ego box is mirrored when it matches the ego to a lane facing the other way).
+#: Growth of both boxes [m] in the data collector's contact check (lcs_sumo.expert.collector),
+#: which ends a collection route early and generously.
 REPORT_MARGIN_M = 0.3
+#: Growth of both boxes [m] when a SUMO collision report is checked against them: the report is
+#: only a trigger (SUMO's ego box is mirrored when it matches the ego to a lane facing the other
+#: way); a collision counts where the two boxes come within 2 x this of each other at some frame
+#: of the report's window.
+COLLISION_TOLERANCE_M = 0.15
+#: How long after a SUMO report [s] the boxes may still close in for it to count.
+REPORT_WINDOW_S = 3.0
+#: Link states that hold an approaching ego (red, red-yellow, yellow): standing before one is
+#: waiting, not being blocked.
+HOLDING_STATES = frozenset("rRuyY")
 #: Angle between the ego's heading and its lane's direction above which it drives the wrong
 #: way [deg] (CARLA's OutsideRouteLanesTest.MAX_VEHICLE_ANGLE).
 WRONG_WAY_DEG = 120.0
+#: A lane match whose lane runs across the ego's heading by more than this [deg] never moves the
+#: route index (a car crossing the oncoming lanes of its planned road in a turn is not on it).
+ALONG_DEG = 90.0
 #: Without an internal lane seen, the ego crossed a junction only if its front is this close
 #: to the junction on the new lane [m].
 JUNCTION_REACH_M = 10.0
@@ -55,6 +69,12 @@ class MonitorConfig:
     no_lane_frames: int = 20
     wrong_exit_frames: int = 5
     wrong_way_frames: int = 5
+    #: frames in a row outside route lanes before the stretch's distance counts (0.25 s)
+    outside_frames: int = 5
+    #: a stopped background vehicle this close ahead of the ego's front [m] excuses standing
+    queue_gap_m: float = 8.0
+    #: a holding signal on the ego's lane this close to its front [m] excuses standing
+    stop_line_m: float = 15.0
     progress_max_dist_m: float = 10.0
     progress_max_jump_m: float = 20.0
 
@@ -123,6 +143,10 @@ class EpisodeMonitor:
         self._hold_via = False  # keep _via_junction while on the twin of the road just driven
         self._seen_junctions: set[str] = set()  # of the internal lanes since the last normal one
         self._off_frames = 0
+        self._out_frames = 0  # consecutive frames outside route lanes, their distance
+        self._out_pending_m = 0.0
+        self._centre: tuple[int, CentreLane] | None = None  # (step, lane under the box centre)
+        self._reports: dict[str, float] = {}  # SUMO-reported actor -> time of the report
         self._no_lane = 0
         self._on_frames = 0
         self._offroad = False
@@ -132,6 +156,7 @@ class EpisodeMonitor:
         self._last_normal_lane = ""
         self._via_junction = False
         self._entry: tuple[str, Links | None] | None = None  # (entry lane, its edge's links)
+        self._entry_via = ""  # the first internal lane after the entry lane ('' if none seen)
         self._wrong: tuple[str, int] | None = None
 
     # -- helpers ----------------------------------------------------------------------------
@@ -140,7 +165,10 @@ class EpisodeMonitor:
                                            float(snap.ego.y_m), other))
 
     def end(self, kind: str, snap: Snapshot, other: str = "") -> str:
-        """End the episode with the terminal infraction ``kind`` (recorded); returns kind."""
+        """End the episode with the terminal infraction ``kind`` (recorded); returns kind. An
+        outside stretch still shorter than the hold counts: the episode ended inside it."""
+        self.outside_m += self._out_pending_m
+        self._out_pending_m = 0.0
         self._add(kind, snap, other)
         self.terminal = kind
         return kind
@@ -163,9 +191,10 @@ class EpisodeMonitor:
             on = junction_of_lane(lane) in self.junctions
         else:
             on = self.static.lane_edge.get(lane) in self.edge_set and not against
+        if not on and lane and not against:  # SUMO's bumper match says outside: ask the box
+            on = self._centre_on_route(snap)
         self.on_route = on
-        if not on:
-            self.outside_m += ds
+        self._outside(on, ds)
         self.commands.on_step(prog.s_m, lane, on, snap.time_s, ego.x_m, ego.y_m)
         if t:
             return t
@@ -177,12 +206,71 @@ class EpisodeMonitor:
             self.far_m += ds
             if self.far_m > self.c.far_share * self.length_m:
                 return self.end("route_deviation", snap, "driven far from route")
-        self.blocked_s = self.blocked_s + self.dt if speed < self.c.blocked_speed_mps else 0.0
+        if speed >= self.c.blocked_speed_mps:
+            self.blocked_s = 0.0
+        elif not self._waiting(snap):  # standing at a red or in a queue pauses the count
+            self.blocked_s += self.dt
         if self.blocked_s >= self.c.blocked_s:
             return self.end("agent_blocked", snap)
         if snap.time_s - self.t0_s >= self.time_cap_s - 1e-9:
             return self.end("route_timeout", snap, f"cap {self.time_cap_s:.0f} s")
         return None
+
+    def _centre_lane(self, snap: Snapshot) -> CentreLane:
+        """The lane under the box centre this frame (looked up once per frame, on demand)."""
+        if self._centre is None or self._centre[0] != snap.step:
+            cx, cy = snap.ego_box_xy_m or (snap.ego.x_m, snap.ego.y_m)
+            self._centre = (snap.step, centre_lane(self.ls, cx, cy))
+        return self._centre[1]
+
+    def _centre_on_route(self, snap: Snapshot) -> bool:
+        """The box centre is on the route: in a route junction, in a route lane with the
+        heading along it, or in the gap between a route road's two directions (nearest lane an
+        oncoming one of the route's road, centre outside its width)."""
+        c = self._centre_lane(snap)
+        if not c.lane_id:
+            return False
+        if is_internal(c.lane_id):
+            return junction_of_lane(c.lane_id) in self.junctions
+        edge = self.static.lane_edge.get(c.lane_id, "")
+        if edge in self.edge_set:
+            return heading_diff_deg(snap.ego.yaw_rad, c.lane_deg) <= WRONG_WAY_DEG
+        twins = self.static.edge_twins
+        return not c.inside and any(edge in twins.get(e, ()) for e in self.edges)
+
+    def _outside(self, on: bool, ds: float) -> None:
+        """Distance outside route lanes: a stretch counts, whole, once it lasts
+        outside_frames frames (one- or two-frame lane matches are noise)."""
+        if on:
+            self._out_frames, self._out_pending_m = 0, 0.0
+            return
+        self._out_frames += 1
+        self._out_pending_m += ds
+        if self._out_frames >= self.c.outside_frames:
+            self.outside_m += self._out_pending_m
+            self._out_pending_m = 0.0
+
+    def _waiting(self, snap: Snapshot) -> bool:
+        """Standing that is not the ego's doing: a holding signal on its own lane within
+        stop_line_m of its front, or a stopped background vehicle right ahead (a queue)."""
+        lane = snap.ego_lane_id
+        fx, fy = snap.ego_front_xy_m or (snap.ego.x_m, snap.ego.y_m)
+        for line in snap.stop_lines:
+            if line.lane_id == lane and line.state in HOLDING_STATES:
+                mx, my = line.xy_m.mean(axis=0)
+                if math.hypot(float(mx) - fx, float(my) - fy) <= self.c.stop_line_m:
+                    return True
+        veh = snap.vehicles
+        if not len(veh):
+            return False
+        c, s = math.cos(snap.ego.yaw_rad), math.sin(snap.ego.yaw_rad)
+        dx, dy = veh.xy_m[:, 0] - fx, veh.xy_m[:, 1] - fy
+        ahead = dx * c + dy * s - 0.5 * veh.length_m  # gap from the ego's front to its rear
+        side = np.abs(-dx * s + dy * c)
+        near = ((ahead > -0.5) & (ahead <= self.c.queue_gap_m)
+                & (side <= 0.5 * (snap.ego_width_m + veh.width_m))
+                & (veh.speed_mps < self.c.blocked_speed_mps))
+        return any(veh.ids[k].startswith("bg") for k in np.flatnonzero(near))
 
     def _progress(self, s: float, dist: float) -> None:
         if dist <= self.c.progress_max_dist_m and s <= self.progress_m + self.c.progress_max_jump_m:
@@ -202,14 +290,16 @@ class EpisodeMonitor:
                                actors.xy_m, actors.yaw_rad, actors.length_m, actors.width_m)
                 for k in np.nonzero(hit)[0]:
                     contacts[actors.ids[k]] = kind
-        reported = [victim if collider == EGO_ID else collider
-                    for collider, victim, _ in snap.sumo_collisions]
-        unseen = [o for o in reported if o not in contacts]
+        t = float(snap.time_s)
+        for collider, victim, _ in snap.sumo_collisions:
+            self._reports[victim if collider == EGO_ID else collider] = t
+        self._reports = {o: t0 for o, t0 in self._reports.items() if t - t0 <= REPORT_WINDOW_S}
+        unseen = [o for o in self._reports if o not in contacts]
         if unseen:
             # SUMO's report alone is not believed (mirrored ego box, junction checks of a
-            # moved ego): it counts only where the harness's boxes, grown by
-            # REPORT_MARGIN_M, touch.
-            near = self.near_boxes(snap, cx, cy)
+            # moved ego): it is a trigger, and counts only at a frame of its window where the
+            # harness's boxes, grown by COLLISION_TOLERANCE_M, touch.
+            near = self.near_boxes(snap, cx, cy, COLLISION_TOLERANCE_M)
             for other in unseen:
                 if other in near:
                     contacts[other] = near[other]
@@ -238,10 +328,11 @@ class EpisodeMonitor:
             self._add(kind, snap, other)
 
     @staticmethod
-    def near_boxes(snap: Snapshot, cx: float, cy: float) -> dict[str, str]:
-        """Vehicles and persons whose boxes touch the ego's when both grow by REPORT_MARGIN_M
+    def near_boxes(snap: Snapshot, cx: float, cy: float,
+                   margin_m: float = REPORT_MARGIN_M) -> dict[str, str]:
+        """Vehicles and persons whose boxes touch the ego's when both grow by ``margin_m``
         -> their collision kind."""
-        m, out = 2.0 * REPORT_MARGIN_M, {}
+        m, out = 2.0 * margin_m, {}
         for actors, kind in ((snap.vehicles, "collision_vehicle"),
                              (snap.persons, "collision_pedestrian")):
             if not len(actors):
@@ -293,6 +384,14 @@ class EpisodeMonitor:
         self._lane_diff_deg = diff
         against = diff > WRONG_WAY_DEG
         if against:
+            # SUMO's bumper match alone is not believed: the box centre must lie inside a
+            # lane that the ego heads against. A centre in a junction or between lanes (the
+            # gap between a road's directions) holds the stretch, as a junction lane does.
+            c = self._centre_lane(snap)
+            if not c.inside or is_internal(c.lane_id):
+                return False
+            against = heading_diff_deg(snap.ego.yaw_rad, c.lane_deg) > WRONG_WAY_DEG
+        if against:
             self._ww_frames, self._rw_frames = self._ww_frames + 1, 0
         else:
             self._ww_frames, self._rw_frames = 0, self._rw_frames + 1
@@ -309,6 +408,7 @@ class EpisodeMonitor:
         if not lane or is_internal(lane):
             if self._entry is None and self._last_normal_lane:
                 self._entry = self._entry_links(self._last_normal_lane)
+                self._entry_via = lane  # '' when the lane was lost at the stop line
             if lane:
                 self._seen_junctions.add(junction_of_lane(lane))
             self._via_junction = True
@@ -318,6 +418,7 @@ class EpisodeMonitor:
         if edge != prev_edge:
             if self._entry is None and self._last_normal_lane:  # lane to lane, no internal lane
                 self._entry = self._entry_links(self._last_normal_lane)
+                self._entry_via = ""
             self._junction_exit(snap, lane, edge)
             self.commands.on_edge_change(prev_edge, edge, self._last_normal_yaw, ego.yaw_rad,
                                          snap.time_s, ego.x_m, ego.y_m)
@@ -334,8 +435,9 @@ class EpisodeMonitor:
 
     def _junction_exit(self, snap: Snapshot, lane: str, edge: str) -> None:
         """Red light: judged only at the junction that ends the entry lane, with the signal of
-        the movement from the entry lane to the exit edge taken (a mid-block split node or an
-        unsignalised junction has none). A movement the entry lane has no link for is an
+        the ego's own lane's link it crossed the stop line on (the internal lane it entered),
+        else of the movement from the entry lane to the exit edge taken (a mid-block split
+        node or an unsignalised junction has none). A movement the entry lane has no link for is an
         ``unconnected_movement`` (information); red only if the entry edge's link is red."""
         if self._entry is None:
             return
@@ -350,7 +452,7 @@ class EpisodeMonitor:
                 self._add("unconnected_movement", snap, f"{prev} -> {lane}: no such road")
             return
         state, connected = movement_state(prev, lane, frozenset(st.edge_lanes.get(exit_edge, ())),
-                                          links)
+                                          links, self._entry_via)
         if not connected:
             self._add("unconnected_movement", snap, f"{prev} -> {exit_edge} has no link")
         if state is not None and state in RED:
@@ -379,9 +481,11 @@ class EpisodeMonitor:
             self._wrong = None
             return None
         window = range(i + 1, min(i + 4, len(edges)))
+        along = self._lane_diff_deg <= ALONG_DEG  # heading along the matched lane
         for j in window:
             if edges[j] == edge:
-                self._ei, self._wrong = j, None
+                if along:  # a match across the heading never moves the index
+                    self._ei, self._wrong = j, None
                 return None
         j_end = st.edge_to.get(edges[i])  # the junction at the end of the last route edge
         # the opposite direction of a route road in reach: the right road in its oncoming
@@ -389,10 +493,15 @@ class EpisodeMonitor:
         # onto the road just driven: the heading against that lane tells them apart.
         twin_of = [k for k in range(i, window.stop) if edge in st.edge_twins.get(edges[k], ())]
         if twin_of:
-            behind = twin_of[-1] == i and st.edge_from.get(edge) == j_end
-            if not behind or self._lane_diff_deg > 90.0:
+            # driving the route road in its oncoming lanes heads against them; a match with
+            # the heading across them (a turn crossing the planned road's oncoming lanes)
+            # moves nothing, and a U-turn onto the road just driven heads along them
+            if not along:
+                behind = twin_of[-1] == i and st.edge_from.get(edge) == j_end
                 self._ei, self._wrong = twin_of[-1], None
                 self._hold_via = behind
+                return None
+            if not (twin_of[-1] == i and st.edge_from.get(edge) == j_end):
                 return None
         at_junction = j_end in (st.edge_from.get(edge), st.edge_to.get(edge))
         if self._wrong is None:
