@@ -118,7 +118,8 @@ def _config_changes(recorded: dict, now: dict) -> str:
 
 def collect(suite: str, out: str | Path, config: Any = None, limit: int | None = None,
             workers: int = 1, progress: bool = True, log=None, dagger: str | None = None,
-            stride: int = 1, observation: str = "nav", offset: int = 0) -> dict[str, Any]:
+            stride: int = 1, observation: str = "nav", offset: int = 0,
+            retry_crashed: bool = False) -> dict[str, Any]:
     """Collect (or resume) a data set; returns the final manifest. ``dagger``: a checkpoint
     whose policy drives (mixed with the expert) while the expert labels (DAgger); ``stride``
     keeps every stride-th route of the suite from the ``offset``-th (a DAgger round over a
@@ -188,6 +189,10 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
         raise InputFileError(f"{out / MANIFEST}: expected --route-stride {sub.get('stride')} "
                              f"--route-offset {sub.get('offset')} to resume, got --route-stride "
                              f"{stride} --route-offset {offset} (use another --out)")
+    if retry_crashed:  # a crash is the harness's failure, not a verdict on the route
+        crashed = {rid for rid, st in manifest["route_status"].items()
+                   if str(st.get("status", "")).startswith("Crashed")}
+        manifest["done_routes"] = [r for r in manifest["done_routes"] if r not in crashed]
     done = set(manifest["done_routes"])
     recorded_nav = manifest_navigation(manifest)
     if recorded_nav != navigation and any(r.route_id not in done for r in routes):
@@ -293,7 +298,9 @@ def main(argv: list[str] | None = None) -> int:
                     help="base: every route starts at its base (as evaluation); mixed: each "
                          "route at its base, standing at its first stop line or on its first "
                          "roundabout ring (drawn per route)")
-    ap.add_argument("--no-progress", action="store_true")
+    ap.add_argument("--retry-crashed", action="store_true",
+                    help="on resume, collect again the routes recorded as Crashed")
+    ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     a = ap.parse_args(argv)
     if a.every < 1:
         raise InputFileError(f"expected --every >= 1, got {a.every}")
@@ -310,7 +317,8 @@ def main(argv: list[str] | None = None) -> int:
         raise InputFileError(str(exc)) from None
     m = collect(a.routes, a.out, cfg, limit=a.limit, workers=a.workers,
                 progress=not a.no_progress, dagger=a.dagger, stride=a.route_stride,
-                observation=a.observation, offset=a.route_offset)
+                observation=a.observation, offset=a.route_offset,
+                retry_crashed=a.retry_crashed)
     n = sum(s["n"] for s in m["shards"])
     wall = sum(r["wall_time_s"] for r in m["route_status"].values())
     print(f"{a.out}: {len(m['done_routes'])} routes done, {len(m['shards'])} shards, {n} samples"

@@ -163,7 +163,7 @@ class SampleRecorder(EpisodeCallback):
     taken on decision steps only.
     """
 
-    KEYS = ("bev", "speed", "command", "distance", "path", "speed_wps")
+    KEYS = ("bev", "speed", "command", "distance", "path", "speed_wps", "route_s")
 
     def __init__(self, config: CollectConfig, labeller: Any = None):
         self.config, self.labeller = config, labeller
@@ -194,6 +194,8 @@ class SampleRecorder(EpisodeCallback):
             b["distance"].append(float(obs.distance_m))
             b["path"].append(labels.path_m)
             b["speed_wps"].append(labels.speed_m)
+            # route progress: maps the sample to its decision event (lcs_sumo.gap.imbalance)
+            b["route_s"].append(float(ep.snapshot.progress.s_m))
 
     def arrays(self, route: Any, bev_shape: tuple[int, ...], source: str = "expert"
                ) -> dict[str, np.ndarray]:
@@ -206,6 +208,7 @@ class SampleRecorder(EpisodeCallback):
             "distance": np.asarray(b["distance"], dtype=np.float32).reshape(n),
             "path": np.asarray(b["path"], dtype=np.float32).reshape(n, N_PATH, 2),
             "speed_wps": np.asarray(b["speed_wps"], dtype=np.float32).reshape(n, N_SPEED, 2),
+            "route_s": np.asarray(b["route_s"], dtype=np.float32).reshape(n),
             "route_id": np.asarray([route.route_id] * n, dtype=str).reshape(n),
             "town": np.asarray([route.town] * n, dtype=str).reshape(n),
             "source": np.asarray([source] * n, dtype=str).reshape(n),
