@@ -63,7 +63,9 @@ class CommandOutcome:
     executed: Command id of the maneuver performed, equal to ``command`` exactly when
     ``success`` (see :func:`lcs_sumo.core.commands.executed_command`); 0 for a movement of
     the commanded name that is not the planned one; -1 when the ego never got there (route
-    ended before). success is None when not reached.
+    ended before). success is None when not reached. conflict: True for a conflict event,
+    False for a control event, None for an event that is neither (not a junction or ramp
+    decision; lcs_sumo.routes.priors) or a record from before the tag.
     """
 
     index: int
@@ -74,6 +76,7 @@ class CommandOutcome:
     time_s: float = float("nan")
     x_m: float = float("nan")
     y_m: float = float("nan")
+    conflict: bool | None = None
 
 
 @dataclass

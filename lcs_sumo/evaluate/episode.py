@@ -25,6 +25,7 @@ from lcs_sumo.core.driving import Observation, Waypoints
 from lcs_sumo.core.records import TRACE_COLUMNS, EpisodeResult
 from lcs_sumo.core.snapshot import EgoState, Snapshot
 from lcs_sumo.evaluate.callbacks import EpisodeCallback, FrameCapture
+from lcs_sumo.routes.priors import tag_events
 
 
 #: The phases of one step, timed: the BEV raster, the driver's decision (the model), the
@@ -397,7 +398,7 @@ class Episode:
             distance_driven_m=float(monitor.distance_m),
             distance_outside_lanes_m=float(monitor.outside_m),
             infractions=list(monitor.infractions),
-            events=monitor.outcomes(),
+            events=tag_events(monitor.outcomes(), self.plan, route.town),
             latency_ms=[float(x) for x in getattr(self.driver, "latency_ms", []) or []],
             sim_time_s=float(steps * config.dt_s), wall_time_s=time.perf_counter() - self.wall0,
             steps=steps, meta=meta, trace=trace)

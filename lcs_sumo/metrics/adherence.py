@@ -47,6 +47,27 @@ def adherence_counts(events: Iterable[CommandOutcome]) -> dict[str, tuple[int, i
     return {k: (n, ok) for k, (n, ok) in counts.items()}
 
 
+#: Commands of the decision events that are split into conflict and control events.
+DECISION_NAMES = (Command.LEFT.name, Command.RIGHT.name, Command.STRAIGHT.name)
+
+
+def conflict_counts(events: Iterable[CommandOutcome]) -> dict[str, tuple[int, int]]:
+    """(reached, executed as commanded) of conflict and control events (lcs_sumo.routes.priors):
+    keys ``conflict``, ``control`` and per command ``conflict_LEFT``, ``control_LEFT``, ...;
+    every key present, events with no tag left out."""
+    counts = {k: [0, 0] for k in ("conflict", "control")}
+    counts.update({f"{k}_{c}": [0, 0] for k in ("conflict", "control") for c in DECISION_NAMES})
+    for ev in events:
+        if ev.conflict is None or not is_reached(ev):
+            continue
+        kind = "conflict" if ev.conflict else "control"
+        for key in (kind, f"{kind}_{_command(ev).name}"):
+            if key in counts:
+                counts[key][0] += 1
+                counts[key][1] += int(bool(ev.success))
+    return {k: (n, ok) for k, (n, ok) in counts.items()}
+
+
 def confusion_matrix(events: Iterable[CommandOutcome]) -> np.ndarray:
     """Counts (6, 8): rows commanded 1..6, columns :data:`CONFUSION_COLUMNS`."""
     m = np.zeros((len(CONFUSION_ROWS), len(CONFUSION_COLUMNS)), dtype=np.int64)

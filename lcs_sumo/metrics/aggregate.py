@@ -77,6 +77,8 @@ def row_from_result(result: EpisodeResult, variant: str, seed: int, params: dict
         row[f"n_{kind}"] = n
     for name, (n, ok) in adherence.adherence_counts(result.events).items():
         row[f"ev_{name}_n"], row[f"ev_{name}_ok"] = n, ok
+    for key, (n, ok) in adherence.conflict_counts(result.events).items():
+        row[f"{key}_n"], row[f"{key}_ok"] = n, ok
     row["confusion"] = json.dumps(adherence.confusion_matrix(result.events).tolist())
     for key, value in sorted((params or {}).items()):
         row[PARAM_PREFIX + str(key)] = value

@@ -29,8 +29,12 @@ def _parser() -> argparse.ArgumentParser:
     s = sub.add_parser("summary", help="statistics of a suite")
     s.add_argument("--routes", required=True, help="suite name or .rou.xml path")
     s.add_argument("--json", action="store_true", help="print JSON")
-    b = sub.add_parser("build-suites", help="rebuild routes/{smoke,town_all,train}.rou.xml")
+    b = sub.add_parser("build-suites", help="rebuild routes/{smoke,town_all,train,"
+                       "town_conflict}.rou.xml and networks/priors.json")
     b.add_argument("--out", default=None, help="output folder (default: routes/)")
+    b.add_argument("--only", default=None, choices=("priors", "town_conflict"),
+                   help="rebuild only the manoeuvre priors (from routes/train.rou.xml) or only "
+                        "the conflict suite (from the shipped priors and the other suites)")
     return ap
 
 
@@ -69,9 +73,18 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(s, indent=2) if args.json else format_summary(s))
     else:
         from lcs_sumo.paths import routes_dir
-        from lcs_sumo.routes.build_suites import build_all
+        from lcs_sumo.routes.build_suites import build_all, build_priors_file, build_town_conflict
+        from lcs_sumo.routes.suite import load_suite
 
-        for p in build_all(Path(args.out) if args.out else routes_dir()):
+        out = Path(args.out) if args.out else routes_dir()
+        if args.only == "priors":
+            paths = [build_priors_file(load_suite("train"))]
+        elif args.only == "town_conflict":
+            paths = [build_town_conflict(out, [r for s in ("smoke", "town_all", "train")
+                                               for r in load_suite(s)])]
+        else:
+            paths = build_all(out)
+        for p in paths:
             print(f"wrote {p}")
     return 0
 

@@ -22,6 +22,8 @@ COMMAND_LINE = "python -m lcs_sumo.routes build-suites"
 MIN_PER_COMMAND = 45
 EVAL_ROUTES = 230
 TRAIN_ROUTES = 720
+CONFLICT_ROUTES = 120
+CONFLICT_POOL_PER_TOWN = 300
 TARGET_MEDIAN_M = 220.0
 MIN_PER_SCENARIO = 10
 #: scenario draw weights for the big suites: rare maneuver tags first
@@ -169,6 +171,57 @@ def build_train(out_dir: Path, eval_routes: list[RouteSpec], n: int = TRAIN_ROUT
         "with any eval suite (town_all, smoke)"))
 
 
+def _conflicts(route: RouteSpec, plan: object, table: dict) -> int:
+    from lcs_sumo.routes.priors import event_kind
+
+    return sum(event_kind(table, route.town, ev) == "conflict" for ev in plan.events)
+
+
+def build_town_conflict(out_dir: Path, exclude_routes: list[RouteSpec], n: int = CONFLICT_ROUTES,
+                        seed: int = 13) -> Path:
+    """Evaluation routes that each hold at least one conflict event (a command against the
+    approach's manoeuvre prior, lcs_sumo.routes.priors), on every town (the held-out one
+    included), drawn like town_all's (same scenario and density draws) and sharing no edge
+    list with ``exclude_routes`` (train, town_all, smoke). Towns take turns, each giving its
+    next conflict route, so no town dominates."""
+    from lcs_sumo.routes.priors import load_priors
+    from lcs_sumo.towns import list_towns
+
+    table = load_priors()
+    towns = list_towns()
+    exclude = {tuple(r.edges) for r in exclude_routes}
+    pools = _pool(towns, CONFLICT_POOL_PER_TOWN, "eval", seed, exclude, partial=True)
+    cands = {t: [r for r, p in pool if _conflicts(r, p, table)] for t, pool in pools.items()}
+    chosen: list[RouteSpec] = []
+    while len(chosen) < n and any(cands.values()):
+        for t in towns:
+            if cands[t] and len(chosen) < n:
+                chosen.append(cands[t].pop(0))
+    if len(chosen) < n:
+        raise NetworkError(f"expected {n} conflict routes, found {len(chosen)} in pools of "
+                           f"{CONFLICT_POOL_PER_TOWN} routes per town")
+    routes = [RouteSpec(r.route_id.replace("_eval_", "_conflict_"), r.town, r.edges, r.scenario,
+                        r.density, r.seed, r.split, r.params, depart_lane=r.depart_lane)
+              for r in sorted(chosen, key=lambda r: r.route_id)]
+    return write_suite(routes, out_dir / "town_conflict.rou.xml", _header(
+        "town_conflict", "every route holds a conflict event (docs/METRICS.md); no edge list is "
+        "shared with train, town_all or smoke"))
+
+
+def build_priors_file(train_routes: list[RouteSpec], path: Path | None = None) -> Path:
+    """networks/priors.json: the manoeuvre priors of every town from the train routes and
+    the background traffic's rule (lcs_sumo.routes.priors)."""
+    import json
+
+    from lcs_sumo.routes.priors import build_priors, priors_path
+    from lcs_sumo.towns import list_towns
+
+    path = path or priors_path()
+    table = build_priors(train_routes, list_towns())
+    path.write_text(json.dumps(table, indent=1, sort_keys=True) + "\n")
+    return path
+
+
 def build_all(out_dir: Path) -> list[Path]:
     from lcs_sumo.routes.suite import load_suite
 
@@ -176,4 +229,7 @@ def build_all(out_dir: Path) -> list[Path]:
     smoke = build_smoke(out_dir)
     town_all = build_town_all(out_dir)
     evals = load_suite(smoke) + load_suite(town_all)
-    return [smoke, town_all, build_train(out_dir, evals)]
+    train = build_train(out_dir, evals)
+    priors = build_priors_file(load_suite(train))
+    return [smoke, town_all, train, priors,
+            build_town_conflict(out_dir, evals + load_suite(train))]
