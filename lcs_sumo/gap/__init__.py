@@ -1,0 +1,1 @@
+"""The command-following gap: log-like training data and the collapse meters."""

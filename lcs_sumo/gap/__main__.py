@@ -1,0 +1,64 @@
+"""``python -m lcs_sumo.gap imbalance|flip``: make log-like data, measure a policy's collapse.
+
+- ``imbalance --data DIR --rho R --out DIR``: the data set in which each approach's dominant
+  manoeuvre has share rho (lcs_sumo.gap.imbalance).
+- ``flip --policy NAME[:CKPT] --data DIR``: the open-loop collapse meters of a policy on a
+  data set's decision samples (lcs_sumo.gap.flip): flip rate per command on conflict and
+  control samples, and the command sensitivity against the expert's separation.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from lcs_sumo.cli import main_guard
+from lcs_sumo.core.errors import UsageError
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str):  # one line, exit 2, through main_guard
+        raise UsageError(f"{self.prog}: {message}")
+
+
+def _parser() -> argparse.ArgumentParser:
+    ap = _Parser(prog="python -m lcs_sumo.gap", description=__doc__,
+                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    i = sub.add_parser("imbalance", help="subsample minority manoeuvres to a dominant share rho")
+    i.add_argument("--data", required=True, help="collected data set (with route_s)")
+    i.add_argument("--rho", type=float, required=True, help="dominant share per approach")
+    i.add_argument("--out", required=True, help="output data set folder")
+    i.add_argument("--seed", type=int, default=0, help="seed of the events dropped")
+    f = sub.add_parser("flip", help="open-loop flip test and command sensitivity")
+    f.add_argument("--policy", default="default",
+                   help="NAME or NAME:CHECKPOINT of a learned policy (default: the shipped "
+                        "model, seed 0)")
+    f.add_argument("--data", required=True, help="data set whose decision samples are probed")
+    f.add_argument("--max-samples", type=int, default=3000,
+                   help="decision samples probed at most (evenly spread)")
+    f.add_argument("--json", action="store_true", help="print JSON")
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    if args.cmd == "imbalance":
+        from lcs_sumo.gap.imbalance import subsample
+
+        m = subsample(args.data, args.out, args.rho, args.seed)
+        info = m["imbalance"]
+        print(f"{args.out}: rho {info['rho']}: {info['samples']} samples, dropped "
+              f"{info['dropped_events']} of {info['decision_events']} decision events; "
+              f"dominant share {info['dominant_share']}")
+    else:
+        from lcs_sumo.gap.flip import flip_report, format_flip
+
+        rep = flip_report(args.policy, args.data, args.max_samples)
+        print(json.dumps(rep, indent=1) if args.json else format_flip(rep))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main_guard(main))

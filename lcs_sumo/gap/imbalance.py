@@ -1,0 +1,167 @@
+"""Training data like driving logs: one manoeuvre per approach dominates (issue: the gap).
+
+In real driving logs most passages of an approach road take its dominant manoeuvre (the
+one the manoeuvre prior of lcs_sumo.routes.priors names); our balanced collections do not.
+``subsample`` makes a data set in which, at every approach, the dominant manoeuvre's events
+have the share ``rho`` of that approach's decision events, by dropping the samples of
+randomly chosen minority events (seeded); everything else (lane following, lane changes,
+roundabouts, the dominant events) is kept. Same towns, routes and recipe otherwise, so a
+model trained on it differs from the shipped one only in how often it saw each manoeuvre.
+
+Each sample is mapped to its event through its route progress (``route_s``, recorded by the
+collector): the event in force there, when its command is the sample's.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import random
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from lcs_sumo.core.commands import Command
+from lcs_sumo.core.errors import InputFileError
+from lcs_sumo.routes.priors import DECISIONS, approach_key, is_decision, load_priors
+
+VERSION = 1
+
+
+@dataclass(frozen=True)
+class EventRef:
+    """One decision event of one collected route."""
+
+    route_id: str
+    index: int
+    approach: str
+    command: str
+
+
+def dominant(table: dict[str, Any], town: str, approach: str) -> str | None:
+    """The manoeuvre with the highest prior from the approach (None: no prior there)."""
+    share = table.get("towns", {}).get(town, {}).get("approaches", {}).get(approach)
+    if not share:
+        return None
+    return max((d.name for d in DECISIONS), key=lambda name: (share[name], name))
+
+
+def _events_of(route: Any) -> tuple[Any, dict[int, EventRef]]:
+    plan = route.plan()
+    refs = {ev.index: EventRef(route.route_id, ev.index,
+                               approach_key(ev.junction_id, ev.from_edge),
+                               Command(int(ev.command)).name)
+            for ev in plan.events if is_decision(ev)}
+    return plan, refs
+
+
+def sample_events(plan: Any, refs: dict[int, EventRef], route_s: np.ndarray,
+                  command: np.ndarray) -> list[EventRef | None]:
+    """The decision event of each sample (None: not in a decision event's window)."""
+    out: list[EventRef | None] = []
+    for s, c in zip(route_s.tolist(), command.tolist()):
+        ev = plan.event_at(float(s))
+        ref = refs.get(ev.index) if ev is not None else None
+        out.append(ref if ref is not None and Command[ref.command] == Command(int(c)) else None)
+    return out
+
+
+def choose_dropped(events: list[EventRef], towns: dict[str, str], table: dict[str, Any],
+                   rho: float, seed: int) -> set[EventRef]:
+    """Minority events to drop so that each approach's dominant manoeuvre has share rho:
+    keep x = D (1 - rho) / rho of its M minority events (D dominant ones), x rounded up with
+    chance frac(x) (most approaches see only a few events: a plain floor would drop every
+    minority event there), drawn with a seeded shuffle per approach."""
+    by_approach: dict[tuple[str, str], list[EventRef]] = {}
+    for ev in events:
+        by_approach.setdefault((towns[ev.route_id], ev.approach), []).append(ev)
+    dropped: set[EventRef] = set()
+    for (town, approach), evs in sorted(by_approach.items()):
+        dom = dominant(table, town, approach)
+        if dom is None:
+            continue
+        minority = sorted((e for e in evs if e.command != dom),
+                          key=lambda e: (e.route_id, e.index))
+        n_dom = len(evs) - len(minority)
+        rng = random.Random(f"{seed}:{town}:{approach}")
+        x = n_dom * (1.0 - rho) / rho
+        keep = math.floor(x) + int(rng.random() < x - math.floor(x))
+        if len(minority) <= keep:
+            continue
+        rng.shuffle(minority)
+        dropped.update(minority[keep:])
+    return dropped
+
+
+def subsample(data_dir: str | Path, out_dir: str | Path, rho: float, seed: int = 0,
+              suite: str = "train") -> dict[str, Any]:
+    """Write the rho data set of ``data_dir`` to ``out_dir`` (shards + manifest); returns the
+    manifest. Deterministic by seed."""
+    from lcs_sumo.collect import write_manifest, write_shard
+    from lcs_sumo.policy.data import read_manifest
+    from lcs_sumo.routes.suite import load_suite
+
+    if not 0.5 <= rho < 1.0:
+        raise InputFileError(f"expected rho in [0.5, 1), got {rho}")
+    data_dir, out_dir = Path(data_dir), Path(out_dir)
+    manifest = read_manifest(data_dir)
+    routes = {r.route_id: r for r in load_suite(manifest.get("suite", suite))}
+    table = load_priors()
+    shards = []
+    for entry in manifest["shards"]:
+        with np.load(data_dir / entry["file"], allow_pickle=False) as npz:
+            arrays = {k: npz[k] for k in npz.files}
+        if "route_s" not in arrays:
+            raise InputFileError(f"{data_dir / entry['file']}: expected the route_s array "
+                                 "(collected before samples recorded their route progress)")
+        rid = str(arrays["route_id"][0]) if len(arrays["route_id"]) else ""
+        if rid not in routes:
+            raise InputFileError(f"{data_dir / entry['file']}: route {rid!r} is not in the suite")
+        plan, refs = _events_of(routes[rid])
+        shards.append((entry, arrays, sample_events(plan, refs, arrays["route_s"],
+                                                    arrays["command"])))
+    events = sorted({e for _, _, evs in shards for e in evs if e is not None},
+                    key=lambda e: (e.route_id, e.index))
+    towns = {rid: r.town for rid, r in routes.items()}
+    dropped = choose_dropped(events, towns, table, rho, seed)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    new = {k: v for k, v in manifest.items() if k != "shards"}
+    new["shards"], kept_n = [], 0
+    for entry, arrays, evs in shards:
+        keep = np.array([e not in dropped for e in evs], dtype=bool)
+        if not keep.any():
+            continue
+        part = {k: v[keep] for k, v in arrays.items()}
+        sha = write_shard(out_dir / entry["file"], part)
+        new["shards"].append({**entry, "n": int(keep.sum()), "sha256": sha})
+        kept_n += int(keep.sum())
+    new["imbalance"] = {"version": VERSION, "rho": rho, "seed": seed,
+                        "source": str(data_dir.name),
+                        "source_manifest_sha256": _sha(data_dir / "manifest.json"),
+                        "decision_events": len(events), "dropped_events": len(dropped),
+                        "samples": kept_n,
+                        "natural_dominant_share": dominant_share(events, set(), towns, table),
+                        "dominant_share": dominant_share(events, dropped, towns, table)}
+    write_manifest(out_dir, new)
+    return new
+
+
+def dominant_share(events: list[EventRef], dropped: set[EventRef], towns: dict[str, str],
+                   table: dict[str, Any]) -> float:
+    """Share of the kept decision events that take their approach's dominant manoeuvre."""
+    kept = [e for e in events if e not in dropped]
+    dom = [dominant(table, towns[e.route_id], e.approach) == e.command for e in kept]
+    return round(float(np.mean(dom)), 4) if dom else float("nan")
+
+
+def _sha(path: Path) -> str:
+    from lcs_sumo.policy.data import sha256_file
+
+    return sha256_file(path)
+
+
+def describe(manifest: dict[str, Any]) -> str:
+    info = manifest.get("imbalance", {})
+    return json.dumps(info, sort_keys=True)

@@ -1,0 +1,161 @@
+"""The command-following gap: manoeuvre priors and the conflict rule on real networks, the
+tag every record event carries, the conflict suite, log-like subsampling and the open-loop
+collapse meters on a real collection with the shipped model."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from lcs_sumo.core.commands import Command
+from lcs_sumo.core.records import CommandOutcome
+from lcs_sumo.gap.flip import flip_report, legal_commands, path_command
+from lcs_sumo.gap.imbalance import EventRef, choose_dropped, dominant, subsample
+from lcs_sumo.metrics.adherence import conflict_counts
+from lcs_sumo.routes.plan import RoutePlan, load_net
+from lcs_sumo.routes.priors import (approach_key, background_passages, combine, event_kind,
+                                    load_priors, shares, tag_events)
+from lcs_sumo.testing.fixtures import build_grid_net
+
+
+@pytest.fixture(scope="module")
+def grid(tmp_path_factory):
+    return load_net(build_grid_net(tmp_path_factory.mktemp("net")))
+
+
+def test_shares_and_their_mean_over_the_two_drivers():
+    exp = shares([("J|a", "LEFT"), ("J|a", "LEFT"), ("J|a", "RIGHT"), ("J|a", "STRAIGHT")])
+    assert exp == {"J|a": {"LEFT": 0.5, "RIGHT": 0.25, "STRAIGHT": 0.25}}
+    bg = shares([("J|a", "STRAIGHT")] * 3 + [("K|b", "RIGHT")])
+    both = combine(exp, bg)
+    assert both["J|a"] == {"LEFT": 0.25, "RIGHT": 0.125, "STRAIGHT": 0.625}
+    assert both["K|b"] == {"LEFT": 0.0, "RIGHT": 1.0, "STRAIGHT": 0.0}  # only one driver passes
+
+
+def test_background_passages_follow_the_network(grid):
+    passages = background_passages(grid, 300, seed=0)
+    assert passages == background_passages(grid, 300, seed=0)  # deterministic by seed
+    assert len(passages) > 300
+    # at A1 on the grid's west side a car from A0 (heading north) goes straight or right
+    side = {cmd for key, cmd in passages if key == approach_key("A1", "A0A1")}
+    assert side == {"RIGHT", "STRAIGHT"}
+    assert not any(key.startswith("A0|") for key, _ in passages)  # corners: no decision
+    assert legal_commands(grid, "A0A1") == ("RIGHT", "STRAIGHT")
+
+
+def test_the_conflict_rule_on_a_real_plan(grid):
+    plan = RoutePlan.build(grid, ["A0A1", "A1B1", "B1C1"])  # right at A1, straight at B1
+    turns = [ev for ev in plan.events if ev.kind == "turn"]
+    assert [ev.command for ev in turns] == [Command.RIGHT, Command.STRAIGHT]
+    a1, b1 = (approach_key(ev.junction_id, ev.from_edge) for ev in turns)
+    table = {"towns": {"grid": {"approaches": {
+        a1: {"LEFT": 0.0, "RIGHT": 0.19, "STRAIGHT": 0.81},  # RIGHT against the prior
+        b1: {"LEFT": 0.3, "RIGHT": 0.2, "STRAIGHT": 0.5}}}}}
+    assert [event_kind(table, "grid", ev) for ev in turns] == ["conflict", "control"]
+    assert event_kind(table, "other_town", turns[0]) == "control"  # no prior: control
+    others = [ev for ev in plan.events if ev.kind != "turn"]
+    assert all(event_kind(table, "grid", ev) is None for ev in others)
+    outcomes = [CommandOutcome(ev.index, int(ev.command), int(ev.command), True,
+                               ev.decision_s_m) for ev in plan.events]
+    outcomes[0] = CommandOutcome(turns[0].index, int(Command.RIGHT), int(Command.STRAIGHT),
+                                 False, turns[0].decision_s_m)
+    tagged = tag_events(outcomes, plan, "grid", table)
+    by_index = {o.index: o for o in tagged}
+    assert by_index[turns[0].index].conflict is True
+    assert by_index[turns[1].index].conflict is False
+    counts = conflict_counts(tagged)
+    assert counts["conflict"] == (1, 0) and counts["conflict_RIGHT"] == (1, 0)
+    assert counts["control"] == (1, 1) and counts["control_STRAIGHT"] == (1, 1)
+
+
+def test_the_shipped_priors_and_the_conflict_suite():
+    from lcs_sumo.routes.suite import load_suite
+    from lcs_sumo.routes.summary import summarize
+
+    table = load_priors()
+    assert table["conflict_prior"] == 0.2
+    assert set(table["towns"]) >= {"grid_tls", "old_town", "highway_town"}
+    assert table["towns"]["old_town"]["expert_passages"] == 0  # held out: background only
+    for town in table["towns"].values():
+        for share in town["approaches"].values():
+            assert sum(share.values()) == pytest.approx(1.0, abs=1e-3)
+    routes = load_suite("town_conflict")
+    s = summarize(routes)
+    assert s["routes"] >= 100 and s["routes_with_conflict"] == s["routes"]
+    assert sum(s["conflict_events"].values()) >= s["routes"]
+    train = {tuple(r.edges) for r in load_suite("train")}
+    town_all = {tuple(r.edges) for r in load_suite("town_all")}
+    assert not any(tuple(r.edges) in train | town_all for r in routes)
+    assert "old_town" in s["towns"]
+
+
+def _refs(town_events: list[tuple[str, str]]) -> list[EventRef]:
+    return [EventRef(f"r{k}", 0, approach, cmd) for k, (approach, cmd) in enumerate(town_events)]
+
+
+def test_subsampling_keeps_the_dominant_events_and_reaches_rho_on_average():
+    table = {"towns": {"t": {"approaches": {
+        f"J{k}|e": {"LEFT": 0.1, "RIGHT": 0.2, "STRAIGHT": 0.7} for k in range(40)}}}}
+    events = _refs([(f"J{k}|e", cmd) for k in range(40)
+                    for cmd in ["STRAIGHT"] * 9 + ["LEFT"] * 3 + ["RIGHT"] * 3])
+    towns = {e.route_id: "t" for e in events}
+    assert dominant(table, "t", "J0|e") == "STRAIGHT"
+    dropped = choose_dropped(events, towns, table, rho=0.9, seed=0)
+    assert dropped == choose_dropped(events, towns, table, rho=0.9, seed=0)
+    assert all(e.command != "STRAIGHT" for e in dropped)
+    kept = [e for e in events if e not in dropped]
+    share = np.mean([e.command == "STRAIGHT" for e in kept])
+    assert share == pytest.approx(0.9, abs=0.03)  # 9 dominant: one minority kept per approach
+    assert choose_dropped(events, towns, table, rho=0.6, seed=0) == set()  # 0.6 already
+
+
+@pytest.fixture(scope="module")
+def collected(tmp_path_factory):
+    from lcs_sumo.collect import collect
+
+    out = tmp_path_factory.mktemp("ds")
+    collect("town_conflict", out, limit=4, progress=False, log=lambda s: None)
+    return out
+
+
+def test_subsample_writes_a_trainable_data_set(collected, tmp_path):
+    from lcs_sumo.policy.data import load_expert_data
+
+    m = subsample(collected, tmp_path / "rho", rho=0.95, seed=0, suite="town_conflict")
+    info = m["imbalance"]
+    assert info["rho"] == 0.95 and info["decision_events"] > 0
+    src = load_expert_data(collected)
+    out = load_expert_data(tmp_path / "rho")
+    assert len(out) == info["samples"] <= len(src)
+    assert info["dominant_share"] >= info["natural_dominant_share"]
+    again = subsample(collected, tmp_path / "rho2", rho=0.95, seed=0, suite="town_conflict")
+    assert [s["sha256"] for s in again["shards"]] == [s["sha256"] for s in m["shards"]]
+
+
+def test_path_command_reads_the_heading_change():
+    straight = np.stack([np.arange(1, 21), np.zeros(20)], axis=1).astype(float)
+    a = np.linspace(0, math.pi / 2, 20)
+    left = np.stack([10 * np.sin(a), 10 - 10 * np.cos(a)], axis=1)
+    right = left * np.array([1.0, -1.0])
+    assert [path_command(p) for p in (straight, left, right)] == [
+        Command.STRAIGHT, Command.LEFT, Command.RIGHT]
+
+
+def test_flip_report_of_the_shipped_model_on_a_real_collection(collected):
+    rep = flip_report("default", collected, max_samples=200)
+    assert rep["samples"] > 0
+    n = 0
+    for per in rep["flip"].values():
+        for v in per.values():
+            n += v["n"]
+            assert v["rate"] is None or 0.0 <= v["rate"] <= 1.0
+    assert n >= rep["samples"]  # every probe asks at least its own command
+    # the shipped model follows its commands: its own command's flips mostly succeed
+    total = sum(v["n"] * v["rate"] for per in rep["flip"].values() for v in per.values()
+                if v["rate"] is not None)
+    assert total / n > 0.5
+    assert rep["sensitivity_m"] > 0.0 and math.isfinite(rep["sensitivity_m"])
+    json.dumps(rep)  # JSON-able
