@@ -49,6 +49,10 @@ class WorldConfig:
     stop_line_radius_m: float = 60.0
     match_threshold_m: float = 5.0
     time_to_teleport_s: float = 200.0
+    #: SUMO's --time-to-impatience [s]: a car waiting at a yield entry this long takes gaps
+    #: by force (SUMO's default 180 s lets a yield entry deadlock a queue past the 60 s
+    #: blocked limit; docs/DESIGN.md)
+    time_to_impatience_s: float = 30.0
     density: str | None = None
     pedestrians: bool = True
     scenarios: bool = True
@@ -133,6 +137,7 @@ class WorldSession:
                "--collision.action", "warn", "--collision.mingap-factor", "0",
                "--collision.check-junctions", "--no-step-log", "--no-warnings",
                "--duration-log.disable", "--time-to-teleport", str(c.time_to_teleport_s),
+               "--time-to-impatience", str(c.time_to_impatience_s),
                "--default.speeddev", "0.1"]
         libsumo.start(cmd)
         self._ls = libsumo
