@@ -39,6 +39,8 @@ def fake_episode(task) -> EpisodeResult:
         Path(calls, f"{task.task_id}.{os.getpid()}.{os.urandom(4).hex()}").touch()
     if rid == os.environ.get("LCS_TEST_RAISE_ROUTE"):
         raise SimulationError(f"libsumo died on {rid}")
+    if rid == os.environ.get("LCS_TEST_OOM_ROUTE"):
+        raise MemoryError()
     if task.task_id == os.environ.get("LCS_TEST_KILL_TASK"):
         os.kill(os.getpid(), signal.SIGKILL)
     if os.environ.get("LCS_TEST_SLEEP_S"):
@@ -159,24 +161,68 @@ def test_resume_skips_valid_and_reruns_corrupt_and_missing(tmp_path, calls_dir):
     pd.testing.assert_frame_equal(_results(out), first)
 
 
-def test_killed_worker_is_crashed_and_retry_gives_uninterrupted_results(tmp_path, monkeypatch):
+def test_killed_worker_leaves_no_result_and_resume_gives_uninterrupted_results(tmp_path,
+                                                                              monkeypatch,
+                                                                              capfd):
     ref = tmp_path / "ref"
     run_tasks(_config(ref, executor="process", workers=2))
     monkeypatch.setenv("LCS_TEST_KILL_TASK", "r1__none__s1")
     out = tmp_path / "run"
-    run_tasks(_config(out, executor="process", workers=2))
+    outcome = run_tasks(_config(out, executor="process", workers=2))
+    assert "1 tasks lost to the machine" in capfd.readouterr().err
     df = pd.read_csv(out / "results.csv").set_index("task_id")
-    assert df.loc["r1__none__s1", "status"].startswith("Crashed: WorkerDied: killed by signal SIGKILL")
-    assert len(df) == 20 and (df.drop(index="r1__none__s1")["status"].str.startswith(
-        ("Completed", "Failed"))).all()
+    assert "r1__none__s1" not in df.index and len(df) == 19
+    assert df["status"].str.startswith(("Completed", "Failed")).all()
+    assert not outcome.complete and outcome.summary["missing"] == 1
+    assert outcome.summary["missing_tasks"][0]["route_id"] == "r1"
     assert "SIGKILL" in (out / "logs" / "r1__none__s1.log").read_text()
     monkeypatch.delenv("LCS_TEST_KILL_TASK")
-    outcome = run_tasks(_config(out, executor="process", workers=2, resume=True))  # keeps it
-    assert outcome.ran == 0
-    outcome = run_tasks(_config(out, executor="process", workers=2, resume=True,
-                                retry_crashed=True))
-    assert outcome.ran == 1
+    outcome = run_tasks(_config(out, executor="process", workers=2, resume=True))
+    assert outcome.ran == 1 and outcome.complete
     pd.testing.assert_frame_equal(_results(out), _results(ref))
+
+
+def test_out_of_memory_is_the_machines_and_an_exit_code_the_tasks(tmp_path, monkeypatch):
+    from lcs_sumo.evaluate.executors.base import TaskOutcome, died_outcome
+
+    assert died_outcome(0, "killed by signal SIGKILL").machine_failure
+    assert died_outcome(0, "RayActorError: The actor died unexpectedly").machine_failure
+    assert not died_outcome(0, "exited with code 3").machine_failure
+    assert TaskOutcome(0, ok=False, error_type="MemoryError").machine_failure
+    assert not TaskOutcome(0, ok=False, error_type="SimulationError").machine_failure
+    monkeypatch.setenv("LCS_TEST_OOM_ROUTE", "r3")
+    out = tmp_path / "run"
+    outcome = run_tasks(_config(out))
+    assert outcome.summary["missing"] == 4 and not outcome.complete
+    assert not any(RecordStore(out).record_path(t).exists() for t in
+                   ("r3__none__s0", "r3__none__s1", "r3__lcs__gamma0.1__s0"))
+    assert "MemoryError" in (out / "logs" / "r3__none__s0.log").read_text()
+    monkeypatch.delenv("LCS_TEST_OOM_ROUTE")
+    assert run_tasks(_config(out, resume=True)).ran == 4
+
+
+def test_resume_reruns_a_killed_workers_crashed_record_of_earlier_versions(tmp_path):
+    ref = tmp_path / "ref"
+    run_tasks(_config(ref))
+    out = tmp_path / "run"
+    run_tasks(_config(out))
+    store = RecordStore(out)
+    record = store.read_record("r1__none__s1")
+    record["status"] = record["row"]["status"] = "Crashed: WorkerDied: killed by signal SIGKILL"
+    store.write_record("r1__none__s1", record)
+    raised = store.read_record("r2__none__s0")
+    raised["status"] = raised["row"]["status"] = "Crashed: SimulationError: libsumo died"
+    store.write_record("r2__none__s0", raised)
+    from lcs_sumo.evaluate.runner import finalize
+
+    summary = finalize(out, _config(out).tasks, report=False)
+    assert not summary["complete"] and summary["missing"] == 1 and summary["crashed"] == 1
+    outcome = run_tasks(_config(out, resume=True))
+    assert outcome.ran == 1 and outcome.complete  # the policy's crash stays a result
+    df = _results(out).set_index("task_id")
+    assert df.loc["r2__none__s0", "status"] == "Crashed: SimulationError: libsumo died"
+    pd.testing.assert_frame_equal(df.drop(index="r2__none__s0"),
+                                  _results(ref).set_index("task_id").drop(index="r2__none__s0"))
 
 
 _KILLED_RUN = """

@@ -9,6 +9,7 @@ unaffected. Recording the CPU lets a user tell such a difference from a change o
 
 from __future__ import annotations
 
+import functools
 import os
 import platform
 from importlib import metadata
@@ -53,6 +54,12 @@ def machine_info() -> dict[str, Any]:
         "os": platform.system(), "python": platform.python_version(),
         "packages": {p: _version(p) for p in _PACKAGES},
     }
+
+
+@functools.lru_cache(maxsize=1)
+def this_machine_label() -> str:
+    """:func:`machine_label` of this machine, read once per process (every record carries it)."""
+    return machine_label(machine_info())
 
 
 def machine_label(m: dict[str, Any]) -> str:

@@ -5,8 +5,10 @@ Order (every step resumable from the folder alone):
    resuming; with ``resume`` only tasks without a valid record run (a corrupt or partial
    record counts as missing; ``retry_crashed`` also reruns Crashed ones);
 2. run: the pool maps :class:`EpisodeWorker` over the tasks; each writes its own record as it
-   ends; a worker that dies gets a Crashed record written here; Ctrl-C or SIGTERM (a
-   scheduler's or ``kill``'s stop) stops the pool and keeps every finished record;
+   ends; a worker that exits with a code gets a Crashed record written here, one killed by a
+   signal or out of memory (the machine's failure) gets none: the task stays without a result,
+   the run incomplete, and ``resume`` reruns it; Ctrl-C or SIGTERM (a scheduler's or
+   ``kill``'s stop) stops the pool and keeps every finished record;
 3. finalize: results.csv / results.parquet (sorted by task id), summary.json (complete flag,
    counts), then the report (tables/, plots/). Partial runs are finalized too, flagged.
 """
@@ -28,7 +30,7 @@ import pandas as pd
 from lcs_sumo.core.errors import LcsError
 from lcs_sumo.evaluate.executors import Task, TaskOutcome, make_pool
 from lcs_sumo.evaluate.store import RecordStore, atomic_write, atomic_write_json
-from lcs_sumo.evaluate.tasks import EpisodeWorker, EvalTask, crash_record
+from lcs_sumo.evaluate.tasks import EpisodeWorker, EvalTask, crash_record, is_machine_failure
 
 #: Columns that measure time and legitimately differ between two identical runs.
 TIMING_COLUMNS: tuple[str, ...] = (
@@ -91,11 +93,13 @@ def check_out_dir(out_dir: Path, resume: bool) -> None:
 
 
 def tasks_to_run(store: RecordStore, tasks: list[EvalTask], retry_crashed: bool) -> list[EvalTask]:
-    """Tasks without a valid record (or with a Crashed one, when retrying crashes)."""
+    """Tasks without a result: no valid record, or one that says the machine failed (written
+    by earlier versions); with ``retry_crashed`` also those recorded as Crashed."""
     todo = []
     for t in tasks:
         rec = store.read_record(t.task_id)
-        if rec is None or (retry_crashed and rec["status"].startswith("Crashed")):
+        if rec is None or is_machine_failure(rec["status"]) or (
+                retry_crashed and rec["status"].startswith("Crashed")):
             todo.append(t)
     return todo
 
@@ -144,6 +148,7 @@ def run_tasks(config: RunConfig) -> RunOutcome:
     bar = _progress(len(config.tasks), skipped, config.progress)
     bar.set_postfix(crashed=crashed)
     ran = 0
+    lost: list[str] = []  # tasks the machine lost (killed worker, out of memory): no record
 
     def on_outcome(outcome: TaskOutcome) -> None:
         nonlocal crashed, ran
@@ -152,6 +157,10 @@ def run_tasks(config: RunConfig) -> RunOutcome:
         if not outcome.ok:  # the worker died or the record could not be written there
             store.write_log(task.task_id, f"task {task.task_id}\n{outcome.traceback}")
             record = store.read_record(task.task_id)  # died after its record: keep that
+            if record is None and outcome.machine_failure:
+                lost.append(f"{task.task_id} ({outcome.status.removeprefix('Crashed: ')})")
+                bar.update(1)
+                return
             if record is None:
                 record = crash_record(task, outcome.error_type, outcome.error)
                 store.write_record(task.task_id, record)
@@ -177,6 +186,9 @@ def run_tasks(config: RunConfig) -> RunOutcome:
     if ran and elapsed_s > 0:
         summary_note += f" ({ran / elapsed_s * 60.0:.1f} episodes/min)"
     print(f"{summary_note}; results in {out}", file=sys.stderr)
+    if lost:
+        print(f"warning: {len(lost)} tasks lost to the machine, not the policy (no result; "
+              f"--resume reruns them): {', '.join(lost)}", file=sys.stderr)
     if not summary.get("complete"):
         print(
             f"warning: INCOMPLETE suite: {summary.get('missing')} of "
@@ -190,7 +202,8 @@ def run_tasks(config: RunConfig) -> RunOutcome:
 
 def results_frame(store: RecordStore, tasks: list[EvalTask]) -> pd.DataFrame:
     """One row per task that has a valid record, sorted by task id, stable column order."""
-    rows = [rec["row"] for rec in store.load_records([t.task_id for t in tasks])]
+    rows = [rec["row"] for rec in store.load_records([t.task_id for t in tasks])
+            if not is_machine_failure(rec["status"])]
     df = pd.DataFrame(rows)
     if df.empty:
         return pd.DataFrame(columns=list(_FIRST_COLUMNS))

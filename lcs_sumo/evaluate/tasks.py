@@ -181,7 +181,21 @@ def build_record(task: EvalTask, result: Any, extra: dict[str, Any] | None = Non
     )
     result_dict = result.to_dict()
     result_dict["meta"] = {k: v for k, v in result_dict["meta"].items() if k != "frames"}
-    return {"task": task.describe(), "status": result.status, "row": row, "result": result_dict}
+    from lcs_sumo.evaluate.machine import this_machine_label
+
+    return {"task": task.describe(), "status": result.status, "row": row, "result": result_dict,
+            "machine": this_machine_label()}
+
+
+#: Statuses earlier versions wrote for a task lost to the machine (a worker killed by a signal,
+#: out of memory): no result of the task, so resume reruns them.
+_MACHINE_FAILURE = re.compile(r"^Crashed: (MemoryError\b|WorkerDied: (?!exited with code))")
+
+
+def is_machine_failure(status: str) -> bool:
+    """Whether a record's status says the machine, not the task, failed (see
+    ``TaskOutcome.machine_failure``); such a record counts as no result."""
+    return bool(_MACHINE_FAILURE.match(status))
 
 
 def crash_record(task: EvalTask, error_type: str, message: str) -> dict:
@@ -266,6 +280,9 @@ class EpisodeWorker:
         try:
             self._setup()
             result = self.run(task)
+        except MemoryError:  # the machine's failure: no record, the runner says it was lost
+            store.write_log(tid, f"task {tid}\n{traceback.format_exc()}")
+            raise
         except Exception as exc:  # noqa: BLE001 - a failed task becomes a Crashed row
             message = (str(exc).strip().splitlines() or [""])[0]
             store.write_log(tid, f"task {tid}\n{traceback.format_exc()}")

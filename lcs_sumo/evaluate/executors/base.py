@@ -61,6 +61,17 @@ class TaskOutcome:
     def status(self) -> str:
         return "ok" if self.ok else f"Crashed: {self.error_type}: {self.error}"
 
+    @property
+    def machine_failure(self) -> bool:
+        """Lost to the machine, not to the task: its worker was killed by a signal (the OOM
+        killer's SIGKILL, a scheduler's stop) or lost (a Ray actor), or it ran out of memory.
+        A worker that exited with a code, or a task that raised, is the task's own result."""
+        if self.ok:
+            return False
+        if self.error_type == "MemoryError":
+            return True
+        return self.worker_died and not self.error.startswith("exited with code")
+
 
 def run_item(fn: Callable[[Any], Any], index: int, item: Any) -> TaskOutcome:
     """Call ``fn(item)`` and capture any exception as a failed outcome (used by all pools)."""
