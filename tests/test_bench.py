@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from types import SimpleNamespace
 
 import pytest
@@ -47,10 +48,27 @@ def test_estimate_predicts_each_route_by_its_scenario_and_scales_the_sample_wall
         10.0 * (predicted + 12) / (sampled + 4))
 
 
-def test_estimate_refuses_a_sample_without_a_scenario_of_the_suite():
-    routes = [SimpleNamespace(scenario="a"), SimpleNamespace(scenario="c")]
-    with pytest.raises(ValueError, match="'c'"):
-        scale_sample_wall([_row("none", "a", 1.0)], routes, [("none", 1)], 5.0)
+def test_estimate_falls_back_to_what_the_sample_has_and_says_so():
+    # the sample lost every lcs episode of scenario b and every expert episode
+    routes = [SimpleNamespace(scenario=s) for s in ("a", "b", "c")]
+    rows = [_row("none", "a", 2.0), _row("lcs", "a", 4.0), _row("none", "b", 6.0)]
+    rows_for = [("none", 2), ("lcs", 2), ("expert", 1)]
+    notes: list[str] = []
+    got = scale_sample_wall(rows, routes, rows_for, 10.0, notes=notes)
+    # none/c: none's mean 4; lcs/b, lcs/c: lcs's 4; expert a/b/c: every episode's mean 4
+    predicted = 2 * (2 + 6 + 4) + 2 * (4 + 4 + 4) + 1 * (3 * 4.0)
+    assert got == pytest.approx(10.0 * predicted / 12.0)
+    assert len(notes) == 1 and "no sample episode for 6 (row, scenario) pairs" in notes[0]
+    assert "row's sample mean (3)" in notes[0] and "every sample episode's mean (3)" in notes[0]
+    # a complete sample needs no fallback and says nothing
+    full = [_row(v, sc, 1.0, p) for sc in "abc" for v, p in
+            (("none", "default"), ("lcs", "default"), ("none", "expert"))]
+    quiet: list[str] = []
+    assert scale_sample_wall(full, routes, rows_for, 10.0, notes=quiet) == pytest.approx(
+        10.0 * 15 / 9) and quiet == []
+    nothing: list[str] = []
+    assert math.isnan(scale_sample_wall([], routes, rows_for, 10.0, notes=nothing))
+    assert nothing == ["main-job estimate: no sample episode finished, no estimate"]
 
 
 def test_committed_steps_cost_the_samples_time_per_step_at_their_density():

@@ -182,6 +182,7 @@ def to_markdown(r: dict[str, Any]) -> str:
                      f"{mj['main_job_estimate_by_scenario_s'] / 60:.1f} min."
                      if "main_job_estimate_by_scenario_s" in mj else ""), "",
                   "Sample: " + ", ".join(f"`{x}`" for x in mj["sample_routes"])]
+        lines += [f"Note: {n}" for n in mj.get("estimate_notes") or []]
         if "main_job_floor_s" in mj:
             lines += ["", f"Of it, SUMO's steps and the drivers alone (the job's floor were the "
                       f"harness's Python free): {mj['main_job_floor_s'] / 60:.1f} min."]

@@ -21,6 +21,7 @@ episodes scale with it.
 
 from __future__ import annotations
 
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -132,7 +133,8 @@ def scaling_figures(runs: list[dict[str, Any]]) -> dict[str, float]:
 
 
 def scale_sample_wall(rows: list[dict], routes: list[Any], rows_for: list[tuple[str, int]],
-                      wall_s: float, steps: dict[tuple[str, str], int] | None = None) -> float:
+                      wall_s: float, steps: dict[tuple[str, str], int] | None = None,
+                      notes: list[str] | None = None) -> float:
     """The job's wall time [s] from a sample run's records and wall time: each of ``routes``
     runs every (row key, times) of ``rows_for`` (a variant name times the seeds, or
     ``expert`` once). Where ``steps`` gives the steps of a (row key, route id) (all its
@@ -140,7 +142,10 @@ def scale_sample_wall(rows: list[dict], routes: list[Any], rows_for: list[tuple[
     costs the sample's time per step of the key at the route's traffic density (the
     strongest factor of a step's cost: more vehicles); elsewhere a route's
     episode time is the mean of its scenario's sample episodes of that key. The sample's
-    wall time is scaled by predicted / sampled episode time."""
+    wall time is scaled by predicted / sampled episode time. A (key, scenario) the sample
+    lacks (its episodes lost on a loaded machine) falls back to the key's mean over the
+    sample, then to every sample episode's mean (:func:`_fallback_means`), and one line
+    saying so goes to ``notes``; no sample episode at all gives nan."""
     times: dict[tuple[str, str], list[float]] = {}
     per_density: dict[tuple[str, str], list[float]] = {}
     for row in rows:
@@ -162,11 +167,34 @@ def scale_sample_wall(rows: list[dict], routes: list[Any], rows_for: list[tuple[
     plan = [(key, n, r, known(key, r)) for r in routes for key, n in rows_for]
     missing = sorted({(k, r.scenario) for k, _, r, s in plan if s is None} - set(mean))
     if missing:
-        raise ValueError(f"expected a sample episode for every (row, scenario), got none for "
-                         f"{missing[:3]}")
+        if not rows:
+            if notes is not None:
+                notes.append("main-job estimate: no sample episode finished, no estimate")
+            return float("nan")
+        mean.update(_fallback_means(rows, missing, notes))
     predicted = sum(mean[(k, r.scenario)] * n if s is None else s for k, n, r, s in plan)
     sampled = sum(float(row["wall_time_s"]) for row in rows)
     return wall_s * predicted / sampled
+
+
+def _fallback_means(rows: list[dict], missing: list[tuple[str, str]],
+                    notes: list[str] | None) -> dict[tuple[str, str], float]:
+    """Episode times for the (row key, scenario) pairs the sample lacks: the key's mean over
+    its sample episodes, else the mean of every sample episode; one line in ``notes``."""
+    by_key: dict[str, list[float]] = {}
+    for row in rows:
+        by_key.setdefault(row_key(row.get("policy"), row["variant"]), []).append(
+            float(row["wall_time_s"]))
+    overall = float(np.mean([w for ws in by_key.values() for w in ws]))
+    out = {(k, sc): float(np.mean(by_key[k])) if k in by_key else overall for k, sc in missing}
+    if notes is not None:
+        shown = ", ".join(f"{k}/{sc}" for k, sc in missing[:3])
+        more = f" and {len(missing) - 3} more" if len(missing) > 3 else ""
+        notes.append(f"main-job estimate: no sample episode for {len(missing)} (row, scenario) "
+                     f"pairs ({shown}{more}); they take their row's sample mean "
+                     f"({sum(k in by_key for k, _ in missing)}) or every sample episode's "
+                     f"mean ({sum(k not in by_key for k, _ in missing)})")
+    return out
 
 
 def committed_steps(tasks: list[Any], study_dir: Path | None = None
@@ -239,8 +267,11 @@ def bench_main_job_estimate(suite: str, variants: list[str], policies: list, n_s
         run, rows = _run(tasks, workers, Path(tmp) / "sample", media=True)
     # a job of thousands of episodes has no idle tail to speak of: leave the sample's out
     busy_wall = run["wall_s"] - run["tail_idle_worker_s"] / workers
-    estimate = scale_sample_wall(rows, routes, rows_for, busy_wall, steps)
+    notes: list[str] = []
+    estimate = scale_sample_wall(rows, routes, rows_for, busy_wall, steps, notes)
     by_scenario = scale_sample_wall(rows, routes, rows_for, busy_wall)
+    for note in notes:
+        print(f"warning: {note}", file=sys.stderr)
     n_episodes = len(routes) * sum(seeds for _, seeds in rows_for)
     n_known = len(steps)
     return {"sample_routes": [r.route_id for r in sample], "phases": run["phases"],
@@ -252,6 +283,7 @@ def bench_main_job_estimate(suite: str, variants: list[str], policies: list, n_s
             "main_job_estimate_s": estimate,
             "main_job_estimate_by_scenario_s": by_scenario,
             "routes_rows_with_committed_steps": n_known,
+            "estimate_notes": notes,
             "basis": (f"{len(sample)} of {len(routes)} {suite} routes (every scenario and "
                       f"town) x {len(variants)} variants{' + expert' if expert else ''}, "
                       f"{workers} workers, media written; {n_known} of "
