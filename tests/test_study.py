@@ -235,6 +235,15 @@ def test_study_end_to_end_on_one_smoke_route_and_resume_rebuilds_it(tmp_path):
     # 11 settings of the shipped seed 0 + the expert, on one route, all through real SUMO
     assert len(ledger) == 12 and ledger["status"].notna().all()
     assert not ledger["status"].astype(str).str.startswith("Crashed").any()
+    # every row says which checkpoint and which kind of machine made it
+    from lcs_sumo.evaluate.machine import this_machine_label
+    from lcs_sumo.policy.data import sha256_file
+
+    assert ledger["machine"].eq(this_machine_label()).all()
+    learned = ledger["policy"].ne("expert")
+    shipped = sha256_file(REPO / "models" / "default" / "seed0" / "model.pt")
+    assert ledger.loc[learned, "ckpt_sha256"].eq(shipped).all() and learned.sum() == 11
+    assert ledger.loc[~learned, "ckpt_sha256"].isna().all()  # the expert reads no checkpoint
     claims = json.loads((out / "claims.json").read_text())
     assert all(set(c) == {"claim", "paper", "ours", "ci95", "verdict", "reason"}
                for c in claims)

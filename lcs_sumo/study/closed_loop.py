@@ -133,7 +133,10 @@ def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
                                                 resume=True,
                                                 report=False))
         interrupted = outcome.interrupted
-    fresh = results_frame(store, [t for t in tasks if t.task_id not in known])
+    from lcs_sumo.study.provenance import stamp_rows
+
+    fresh = stamp_rows(results_frame(store, [t for t in tasks if t.task_id not in known]),
+                       tasks, store, config.extra["weights"])
     ids = {t.task_id for t in tasks}
     kept = ledger[ledger["task_id"].astype(str).isin(ids)]
     rows = pd.concat([kept, fresh], ignore_index=True) if len(fresh) else kept.copy()
