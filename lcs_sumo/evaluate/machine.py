@@ -16,6 +16,8 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
+from lcs_sumo.core.machine_kind import machine_label, same_kind  # noqa: F401 - re-exported
+
 #: Vector-instruction levels that change which kernels ONNX Runtime and torch run, best first.
 _ISA_LEVELS = ("amx_tile", "avx512_bf16", "avx512_vnni", "avx512f", "avx_vnni", "avx2", "avx",
                "sse4_2", "sve", "asimd")
@@ -60,23 +62,6 @@ def machine_info() -> dict[str, Any]:
 def this_machine_label() -> str:
     """:func:`machine_label` of this machine, read once per process (every record carries it)."""
     return machine_label(machine_info())
-
-
-def machine_label(m: dict[str, Any]) -> str:
-    """``CPU (best vector instructions)`` of a machine record, for one-line messages."""
-    return f"{m.get('cpu') or 'unrecorded CPU'} ({m.get('isa') or '?'})"
-
-
-def _kind(m: dict[str, Any]) -> tuple:
-    """What decides the float results: the CPU kind and the numeric packages."""
-    packages = tuple(sorted((m.get("packages") or {}).items()))
-    return m.get("cpu"), m.get("arch"), m.get("isa"), packages
-
-
-def same_kind(a: dict[str, Any], b: dict[str, Any]) -> bool:
-    """Whether two machine records would give the same float results (CPU, instructions and
-    numeric packages alike)."""
-    return _kind(a) == _kind(b)
 
 
 def machines_of(old_meta: dict[str, Any], current: dict[str, Any]) -> list[dict[str, Any]]:

@@ -102,7 +102,7 @@ def paired_rows(a: pd.DataFrame, b: pd.DataFrame) -> list[dict[str, Any]]:
 
 def compare_runs(run_a: str | Path, run_b: str | Path) -> dict[str, Any]:
     """Everything ``report --compare`` prints, JSON-able."""
-    from lcs_sumo.evaluate.machine import same_kind
+    from lcs_sumo.core.machine_kind import same_kind
 
     (a, meta_a), (b, meta_b) = load_run(run_a), load_run(run_b)
     machines = [[m for m in meta.get("machines") or [] if isinstance(m, dict)]
@@ -121,7 +121,7 @@ def compare_runs(run_a: str | Path, run_b: str | Path) -> dict[str, Any]:
 
 
 def _machine_line(m: dict[str, Any]) -> str:
-    from lcs_sumo.evaluate.machine import machine_label
+    from lcs_sumo.core.machine_kind import machine_label
 
     packages = ", ".join(f"{k} {v or '-'}" for k, v in sorted((m.get("packages") or {}).items()))
     return f"{machine_label(m)}, {m.get('cpus', '?')} CPUs, Python {m.get('python', '?')}; {packages}"
