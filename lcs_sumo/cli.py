@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Callable
+from pathlib import Path
 
-from lcs_sumo.core.errors import LcsError
+from lcs_sumo.core.errors import LcsError, UsageError
 
 
 def main_guard(main: Callable[[list[str] | None], int], argv: list[str] | None = None) -> int:
@@ -20,6 +21,27 @@ def main_guard(main: Callable[[list[str] | None], int], argv: list[str] | None =
         print(f"{prog}: interrupted; finished results are kept", file=sys.stderr)
         return 130
     except (FileNotFoundError, PermissionError, IsADirectoryError, FileExistsError,
-            NotADirectoryError) as exc:  # e.g. --out naming an existing file
-        print(f"error: {exc}", file=sys.stderr)
+            NotADirectoryError) as exc:  # e.g. a folder path running through a file
+        print(f"error: {os_error_text(exc)}", file=sys.stderr)
         return 2
+
+
+def os_error_text(exc: OSError) -> str:
+    """``'PATH': reason`` without the ``[Errno N]`` prefix a user cannot act on."""
+    reason = (exc.strerror or str(exc)).lower()
+    return f"'{exc.filename}': {reason}" if exc.filename else reason
+
+
+def check_out_folder(path: str | Path, flag: str = "--out") -> Path:
+    """Refuse, before any work, an output folder that is an existing file or lies under one
+    (which would otherwise surface as a raw ``[Errno 17]`` once the run tries to write)."""
+    out = Path(path)
+    for p in (out, *out.parents):
+        if p.exists():
+            if p.is_dir():
+                break
+            if p == out:
+                raise UsageError(f"expected {flag} to be a folder, got the existing file '{out}'")
+            raise UsageError(f"expected {flag} to be a folder, got '{out}' under the existing "
+                             f"file '{p}'")
+    return out

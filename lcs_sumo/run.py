@@ -27,7 +27,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from lcs_sumo.cli import main_guard
+from lcs_sumo.cli import check_out_folder, main_guard
 from lcs_sumo.core.errors import CheckpointError, LcsError, UsageError
 from lcs_sumo.evaluate.executors import EXECUTORS, check_executor
 from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
@@ -55,8 +55,9 @@ def int_list(text: str, what: str) -> list[int]:
         raise LcsError(f"expected comma-separated integers for {what}, got '{text}'") from None
 
 
-def add_run_arguments(p: argparse.ArgumentParser) -> None:
-    """Options shared by run and sweep."""
+def add_run_arguments(p: argparse.ArgumentParser,
+                      out_default: str = "reports/runs/<suite>") -> None:
+    """Options shared by run and sweep (``out_default``: the --out default the help names)."""
     p.add_argument("--routes", default="town_all", help="suite name (routes/<name>.rou.xml) "
                    "or path (default: town_all, the full evaluation suite)")
     p.add_argument("--seeds", default=None, help="training seeds of the shipped models "
@@ -74,7 +75,7 @@ def add_run_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--ray-address", default=None, metavar="HOST:PORT",
                    help="with --executor ray: join this running cluster (`ray start --head` "
                         "prints it) instead of starting a local instance")
-    p.add_argument("--out", default=None, help="run folder (default: reports/runs/<suite>)")
+    p.add_argument("--out", default=None, help=f"run folder (default: {out_default})")
     p.add_argument("--resume", action="store_true", help="run only tasks without a valid record")
     p.add_argument("--retry-crashed", action="store_true", help="with --resume, also rerun "
                    "tasks recorded as Crashed")
@@ -90,14 +91,18 @@ def add_run_arguments(p: argparse.ArgumentParser) -> None:
                    "failed routes (and no frame capture)")
     p.add_argument("--no-report", action="store_true", help="skip tables/ and plots/")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--dry-run", action="store_true", help="check everything, print the task "
+                   "list, its count and the estimated time, run nothing")
 
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m lcs_sumo.run", description=__doc__.split("\n")[0])
     add_run_arguments(p)
-    p.add_argument("--steering", default=DEFAULT_STEERING, help="comma-separated variants, "
-                   "each a name or module:attr with optional parameters, e.g. "
-                   f"lcs:gamma=0.2,cfg_action:w=2,batched=true,none (default: {DEFAULT_STEERING})")
+    p.add_argument("--steering", default=None, metavar="NAME[:KEY=VALUE,...]",
+                   help="comma-separated variants, each a name or module:attr with optional "
+                   "parameters NAME:KEY=VALUE (a bare KEY=VALUE adds to the variant before it), "
+                   f"e.g. lcs:gamma=0.2,cfg_action:w=2,batched=true,none (default: "
+                   f"{DEFAULT_STEERING}; a privileged driver alone: none)")
     p.add_argument("--gamma", type=float, default=None, help="shorthand: gamma of every variant "
                    "that declares it (LCS strength)")
     p.add_argument("--w", type=float, default=None, help="shorthand: w of every variant that "
@@ -193,7 +198,8 @@ def resolve_variants(args: argparse.Namespace, registry: Any) -> list[SteeringSp
     every variant that declares them (a key set in the spec itself wins)."""
     from lcs_sumo.steering.spec import resolve_steering
 
-    return resolve_steering(args.steering, registry, {"gamma": args.gamma, "w": args.w})
+    return resolve_steering(args.steering or DEFAULT_STEERING, registry,
+                            {"gamma": args.gamma, "w": args.w})
 
 
 def episode_kwargs(decision_every: int | None, media: bool, time_cap_s: float | None = None
@@ -245,6 +251,24 @@ def validate_policies(policies: list[PolicySpec], variants: list[SteeringSpec],
                          steering, registry, policy_registry, cache=cache, check_only=True)
 
 
+def privileged_steering(policies: list[PolicySpec], variants: list[SteeringSpec],
+                        policy_registry: Any, steering_given: bool) -> list[SteeringSpec]:
+    """The variants to run when only privileged drivers drive: they take no steering, so a
+    variant named for them alone is an error naming the one they accept (``none``), and the
+    run's default list shrinks to it. With a learned policy the variants stay as they are."""
+    from lcs_sumo.policy.base import Policy
+
+    if any(issubclass(policy_registry.get(s.name), Policy) for s in policies):
+        return variants
+    steered = [str(v) for v in variants if v.name != "none"]
+    if steered and steering_given:
+        names = ", ".join(sorted({s.name for s in policies}))
+        raise UsageError(f"expected --steering none with --policy {names} (a privileged driver "
+                         f"accepts only the variant none), got {', '.join(steered)}; add a "
+                         f"learned policy to steer, e.g. --policy default,{names}")
+    return [SteeringSpec("none")]
+
+
 def make_policy_tasks(routes: list[Any], variants: list[SteeringSpec],
                       policies: list[PolicySpec], episode: dict[str, Any],
                       policy_registry: Any) -> list[Any]:
@@ -294,8 +318,10 @@ def check_same_weights(out: Path, old_meta: dict[str, Any], weights: dict[str, s
 
 
 def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
-         default_root: Path, extra: dict[str, Any], default_policies: str = "default"):
-    """Validate everything the command names; the RunConfig to execute."""
+         default_root: Path, extra: dict[str, Any], default_policies: str = "default",
+         steering_given: bool = True):
+    """Validate everything the command names; the RunConfig to execute. ``steering_given``:
+    the variants were named on the command line (not the run's default list)."""
     from lcs_sumo.policy.registry import PolicyRegistry
 
     from lcs_sumo.evaluate.runner import RunConfig, check_out_dir
@@ -312,11 +338,12 @@ def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
     routes = load_routes(args)
     policy_registry = PolicyRegistry()
     policies = resolve_policies(args, policy_registry, default_policies)
+    variants = privileged_steering(policies, variants, policy_registry, steering_given)
     episode = episode_kwargs(args.decision_every, not args.no_media, args.time_cap_s)
     from lcs_sumo.routes.suite import check_routes
 
     check_routes(routes, args.routes)  # bad edges/town: one line now, not Crashed records later
-    out = Path(args.out) if args.out else default_root / suite_label(args.routes)
+    out = check_out_folder(args.out or default_root / suite_label(args.routes))
     check_out_dir(out, args.resume)
     weights, old_meta = weight_hashes(policies), old_run_meta(out)
     check_same_weights(out, old_meta, weights)
@@ -343,6 +370,26 @@ def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
     )
 
 
+def print_dry_run(config: Any) -> None:
+    """The tasks a run would execute (what a --resume still has to run), their count and the
+    estimated time, on stdout; nothing is written."""
+    from lcs_sumo.evaluate.estimate import estimate_run
+    from lcs_sumo.evaluate.runner import tasks_to_run
+    from lcs_sumo.evaluate.store import RecordStore
+
+    todo = config.tasks
+    if config.resume:
+        todo = tasks_to_run(RecordStore(config.out_dir), todo, config.retry_crashed)
+    for t in todo:
+        print(t.task_id)
+    done = len(config.tasks) - len(todo)
+    routes = len({t.route.route_id for t in todo})
+    print(f"{len(todo)} tasks on {routes} routes into {config.out_dir}"
+          + (f" ({done} already recorded)" if done else ""))
+    estimate = estimate_run(todo, config.workers) if todo else None
+    print(estimate.line() if estimate else "no time estimate (no reference run to base it on)")
+
+
 def main(argv: list[str] | None = None) -> int:
     from lcs_sumo.paths import reports_dir
     from lcs_sumo.steering.registry import SteeringRegistry, format_steering_list
@@ -359,7 +406,10 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     variants = resolve_variants(args, registry)
     config = plan(args, variants, registry, reports_dir() / "runs", {"command": sys.argv[1:]},
-                  DEFAULT_POLICIES)
+                  DEFAULT_POLICIES, steering_given=args.steering is not None)
+    if args.dry_run:
+        print_dry_run(config)
+        return 0
     from lcs_sumo.evaluate.runner import run_tasks
 
     outcome = run_tasks(config)

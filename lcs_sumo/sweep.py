@@ -35,10 +35,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--param", required=True, help="a parameter the variants declare, e.g. "
                    "gamma or w (python -m lcs_sumo.run --list-steering)")
     p.add_argument("--values", required=True, help="comma-separated values, e.g. 0.05,0.1,0.3")
-    p.add_argument("--steering", default=None, help="variant specs to sweep, e.g. "
+    p.add_argument("--steering", default=None, metavar="NAME[:KEY=VALUE,...]",
+                   help="variant specs to sweep, as in run (NAME:KEY=VALUE), e.g. "
                    "cfg_action:batched=true (default: the default run's variants that declare "
                    "--param)")
-    add_run_arguments(p)
+    add_run_arguments(p, out_default="reports/sweeps/<suite>_<param>")
     return p
 
 
@@ -137,7 +138,7 @@ def main(argv: list[str] | None = None) -> int:
     from lcs_sumo.evaluate.runner import results_frame, run_tasks
     from lcs_sumo.evaluate.store import RecordStore
     from lcs_sumo.paths import reports_dir
-    from lcs_sumo.run import plan, suite_label
+    from lcs_sumo.run import plan, print_dry_run, suite_label
     from lcs_sumo.steering.registry import SteeringRegistry
 
     args = build_parser().parse_args(argv)
@@ -148,6 +149,9 @@ def main(argv: list[str] | None = None) -> int:
         args.out = str(reports_dir() / "sweeps" / f"{suite_label(args.routes or '')}_{args.param}")
     config = plan(args, variants, registry, reports_dir() / "sweeps",
                   {"sweep": {"param": args.param, "values": values}, "command": sys.argv[1:]})
+    if args.dry_run:
+        print_dry_run(config)
+        return 0
     outcome = run_tasks(config)
     df = results_frame(RecordStore(config.out_dir), config.tasks)
     table = sweep_table(df, config.tasks, args.param)

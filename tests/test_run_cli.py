@@ -189,3 +189,71 @@ def test_resume_refuses_records_of_another_checkpoint(tmp_path):
     _one_line_error(_run(*args, "--resume", cwd=repo), "to hold results of", "sha256",
                     "use a new --out")
     assert len(list((out / "records").glob("*.json"))) == 1
+
+
+def test_dry_run_lists_the_tasks_with_count_and_estimate_and_runs_nothing(tmp_path):
+    out = tmp_path / "o"
+    proc = _run("--routes", "smoke", "--steering", "none,lcs", "--seeds", "0", "--workers", "2",
+                "--dry-run", "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stdout.strip().splitlines()
+    ids, count, estimate = lines[:-2], lines[-2], lines[-1]
+    assert len(ids) == 6 * 2 + 6  # 6 routes x {none, lcs} on seed 0, and the expert once each
+    assert sum("__expert__none__s0" in i for i in ids) == 6
+    assert sum(i.endswith("__lcs__gamma0.1__s0") for i in ids) == 6
+    assert count.startswith("18 tasks on 6 routes into ")
+    minutes = float(estimate.split()[1])
+    assert estimate.startswith("estimated ") and " min on 2 worker(s)" in estimate
+    assert 0 < minutes < 10 and "reports/reference/results.csv" in estimate
+    assert not out.exists()
+
+
+def test_dry_run_of_a_resume_lists_only_what_is_missing(tmp_path):
+    """A reference task id costs its own recorded time; a --resume lists only the tasks
+    without a valid record."""
+    import json
+
+    out = tmp_path / "o"
+    argv = ["--routes", "town_all", "--limit", "1", "--steering", "none,lcs", "--seeds", "0",
+            "--policy", "default", "--dry-run", "--out", str(out)]
+    proc = _run(*argv)
+    assert proc.returncode == 0, proc.stderr
+    ids = proc.stdout.strip().splitlines()[:-2]
+    assert len(ids) == 2 and "(2 of 2 tasks at their own time there" in proc.stdout
+    (out / "records").mkdir(parents=True)
+    done, todo = ids
+    (out / "records" / f"{done}.json").write_text(json.dumps(
+        {"version": 1, "task_id": done, "status": "Completed", "task": {}, "row": {}}))
+    (out / "records" / f"{todo}.json").write_text("{")  # a partial record: still to run
+    proc = _run(*argv, "--resume")
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stdout.strip().splitlines()
+    assert lines[0] == todo and lines[1].startswith("1 tasks on 1 routes into ")
+    assert lines[1].endswith("(1 already recorded)")
+
+
+def test_expert_with_a_steering_variant_is_an_error_naming_what_it_accepts(tmp_path):
+    out = tmp_path / "o"
+    line = _one_line_error(_run("--routes", "smoke", "--policy", "expert", "--steering", "lcs",
+                                "--out", str(out)), "--policy expert", "only the variant none",
+                           "got lcs:gamma=0.1")
+    assert "--policy default,expert" in line
+    _one_line_error(_run("--routes", "smoke", "--policy", "expert", "--steering", "none,cfg_action",
+                         "--out", str(out)), "got cfg_action:w=3")
+    assert not out.exists()
+    # the default steering list on the expert alone: its one unsteered run per route
+    proc = _run("--routes", "smoke", "--policy", "expert", "--dry-run", "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    ids = proc.stdout.strip().splitlines()[:-2]
+    assert len(ids) == 6 and all(i.endswith("__expert__none__s0") for i in ids)
+
+
+def test_out_that_is_a_file_is_one_line_error(tmp_path):
+    f = tmp_path / "afile"
+    f.write_text("x")
+    line = _one_line_error(_run("--routes", "smoke", "--steering", "none", "--out", str(f)),
+                           "--out to be a folder", "existing file")
+    assert "Errno" not in line
+    _one_line_error(_run("--routes", "smoke", "--steering", "none", "--out", str(f / "sub")),
+                    f"under the existing file '{f}'")
+    assert f.read_text() == "x"
