@@ -20,8 +20,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--ckpt", required=True, help="checkpoint from python -m lcs_sumo.train")
     p.add_argument("--data", required=True, help="the dataset directory it was trained on")
     p.add_argument("--out", required=True, help="table path to write (e.g. .../centroids.pt)")
-    p.add_argument("--batch-size", type=int, default=256)
-    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--batch-size", type=int, default=256, help="samples per model pass "
+                   "(default 256)")
+    p.add_argument("--threads", type=int, default=2, help="torch CPU threads (default 2)")
     p.add_argument("--no-verify", action="store_true", help="skip shard sha256 checks")
     return p
 

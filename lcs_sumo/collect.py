@@ -263,8 +263,7 @@ def _store(out: Path, manifest: dict[str, Any], res: dict[str, Any], log) -> Non
     write_manifest(out, manifest)
 
 
-def main(argv: list[str] | None = None) -> int:
-    from lcs_sumo.expert.collector import CollectConfig
+def build_parser() -> argparse.ArgumentParser:
     from lcs_sumo.expert.perturb import PerturbConfig
 
     ap = argparse.ArgumentParser(prog="python -m lcs_sumo.collect", description=__doc__.split("\n")[0])
@@ -293,8 +292,15 @@ def main(argv: list[str] | None = None) -> int:
                     help="base: every route starts at its base (as evaluation); mixed: each "
                          "route at its base, standing at its first stop line or on its first "
                          "roundabout ring (drawn per route)")
-    ap.add_argument("--no-progress", action="store_true")
-    a = ap.parse_args(argv)
+    ap.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    from lcs_sumo.expert.collector import CollectConfig
+    from lcs_sumo.expert.perturb import PerturbConfig
+
+    a = build_parser().parse_args(argv)
     if a.every < 1:
         raise InputFileError(f"expected --every >= 1, got {a.every}")
     if a.workers < 1:

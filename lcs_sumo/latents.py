@@ -1,4 +1,4 @@
-"""Latent geometry plot (paper Fig. 2): ``python -m lcs_sumo.latents --ckpt C --data D --out PNG``.
+"""Latent geometry plot (paper Fig. 3): ``python -m lcs_sumo.latents --ckpt C --data D --out PNG``.
 
 Left: 2-D PCA (numpy SVD of the centred, flattened latents z = f(I, c) [30*H]) of held-out
 samples, coloured by their command; the command centroids are marked. Right: the command
@@ -20,12 +20,16 @@ from lcs_sumo.core.errors import InputFileError
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m lcs_sumo.latents", description=__doc__.split("\n")[0])
-    p.add_argument("--ckpt", required=True)
-    p.add_argument("--data", required=True)
+    p.add_argument("--ckpt", required=True, help="checkpoint whose latents are plotted "
+                   "(e.g. models/default/seed0/model.pt)")
+    p.add_argument("--data", required=True, help="expert data set holding its validation "
+                   "routes (e.g. data/nav2_mixed)")
     p.add_argument("--out", required=True, help="PNG path")
-    p.add_argument("--split", choices=("val", "train"), default="val")
-    p.add_argument("--max-samples", type=int, default=4000)
-    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--split", choices=("val", "train"), default="val",
+                   help="which routes of the checkpoint's split: val (held out, default) or train")
+    p.add_argument("--max-samples", type=int, default=4000, help="samples plotted, evenly "
+                   "spaced over the split (0 = all; default 4000)")
+    p.add_argument("--threads", type=int, default=2, help="torch CPU threads (default 2)")
     return p
 
 

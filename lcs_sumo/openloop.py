@@ -1,5 +1,6 @@
 """Open-loop evaluation: ``python -m lcs_sumo.openloop --data DIR [--ckpt CKPT ...]``.
 
+Variants and their parameters are named as in run: ``--steering none,cfg_action:w=2,lcs``.
 Scores each steering variant on the held-out (validation-route) expert samples of every
 checkpoint; metric definitions in lcs_sumo.policy.openloop_metrics. Prints a table (mean
 +- std over checkpoints) and writes OUT/openloop.json and OUT/openloop.md.
@@ -11,9 +12,10 @@ import argparse
 import json
 import sys
 from pathlib import Path
+from typing import Any
 
-from lcs_sumo.cli import main_guard
-from lcs_sumo.core.errors import InputFileError
+from lcs_sumo.cli import check_out_folder, main_guard
+from lcs_sumo.core.errors import InputFileError, SteeringError
 
 COLUMNS = ("l2_1s", "l2_2s", "l2_2.5s", "l2_avg", "path_ade", "collision_rate")
 
@@ -25,30 +27,59 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--ckpt", nargs="+", default=None,
                    help="checkpoint(s); default: models/default/seed*/model.pt")
     p.add_argument("--steering", default="none,cfg_action,cfg_latent,lcs",
-                   help="comma-separated variant names or module:attr strings")
+                   metavar="NAME[:KEY=VALUE,...]",
+                   help="comma-separated variants, each once, as in run: a name or module:attr "
+                   "with optional parameters NAME:KEY=VALUE, e.g. none,cfg_action:w=2,lcs:gamma=0.2 "
+                   "(default: none,cfg_action,cfg_latent,lcs)")
     p.add_argument("--set", action="append", default=[], metavar="VARIANT.KEY=VALUE",
-                   help="variant parameter, e.g. --set cfg_action.w=2 (repeatable)")
+                   help="deprecated: use --steering NAME:KEY=VALUE (still read, with a warning)")
     p.add_argument("--out", default=None, help="output directory (default reports/openloop)")
-    p.add_argument("--batch-size", type=int, default=256)
-    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--batch-size", type=int, default=256, help="samples per model pass "
+                   "(default 256)")
+    p.add_argument("--threads", type=int, default=2, help="torch CPU threads (default 2)")
     p.add_argument("--max-samples", type=int, default=0, help="cap held-out samples (0 = all)")
     return p
 
 
-def parse_sets(items: list[str]) -> dict[str, dict]:
-    """["cfg_action.w=2", ...] -> {"cfg_action": {"w": 2.0}} (JSON values, else strings)."""
-    out: dict[str, dict] = {}
+def parse_sets(items: list[str]) -> list[tuple[str, str, str]]:
+    """The deprecated ``--set VARIANT.KEY=VALUE`` items -> [(variant, key, value text)]."""
+    out = []
     for item in items:
         key, sep, raw = item.partition("=")
         name, dot, param = key.rpartition(".")
         if not sep or not dot or not name or not param:
-            raise InputFileError(f"expected --set VARIANT.KEY=VALUE, got {item!r}")
-        try:
-            value = json.loads(raw)
-        except json.JSONDecodeError:
-            value = raw
-        out.setdefault(name, {})[param] = value
+            raise InputFileError(f"expected --steering NAME:KEY=VALUE (or the deprecated --set "
+                                 f"VARIANT.KEY=VALUE), got --set {item!r}")
+        out.append((name, param, raw))
     return out
+
+
+def openloop_variants(steering: str, sets: list[str], registry: Any) -> dict[str, Any]:
+    """{variant name: built variant} from the run's spec syntax (plus deprecated --set items);
+    each variant once, since the tables are keyed by its name."""
+    from lcs_sumo.steering.spec import parse_steering, variant_class
+
+    items = parse_steering(steering)
+    texts = {}
+    for name, params in items:
+        if name in texts:
+            raise SteeringError(f"expected each variant once in --steering, got '{name}' twice")
+        texts[name] = params
+    deprecated = parse_sets(sets)
+    for name, key, raw in deprecated:
+        if name not in texts:
+            raise SteeringError(f"expected --set for a variant in --steering "
+                                f"({', '.join(texts)}), got '{name}'")
+        if key in texts[name]:
+            raise SteeringError(f"expected {key} once for '{name}', got it twice")
+        texts[name][key] = raw
+    variants = {name: (cls := variant_class(registry, name))(**cls.parse_params(params))
+                for name, params in texts.items()}
+    if deprecated:  # after the checks, so a bad input stays one line
+        name, key, raw = deprecated[0]
+        print(f"warning: --set VARIANT.KEY=VALUE is deprecated; use --steering "
+              f"{name}:{key}={raw}", file=sys.stderr)
+    return variants
 
 
 def _table_for(ckpt: Path) -> Path:
@@ -78,9 +109,9 @@ def main(argv: list[str] | None = None) -> int:
     if not ckpts:
         raise InputFileError("expected --ckpt or trained models under models/default/, got none")
     registry = SteeringRegistry()
-    params = parse_sets(args.set)
-    names = [n.strip() for n in args.steering.split(",") if n.strip()]
-    variants = {n: registry.create(n, **params.get(n, {})) for n in names}
+    variants = openloop_variants(args.steering, args.set, registry)
+    out = check_out_folder(args.out or reports_dir() / "openloop")
+    names = list(variants)
     data = load_expert_data(args.data)
     per_ckpt: dict[str, dict[str, dict]] = {}
     for ck_path in ckpts:
@@ -114,7 +145,6 @@ def main(argv: list[str] | None = None) -> int:
             f"{s[k]['mean']:.3f} ± {s[k]['std']:.3f}" for k in COLUMNS) + " |")
     table_md = "\n".join(lines)
     print(table_md)
-    out = Path(args.out) if args.out else reports_dir() / "openloop"
     out.mkdir(parents=True, exist_ok=True)
     (out / "openloop.json").write_text(json.dumps(repo_relative_paths(
         {"data": str(args.data), "data_sha256": data.sha256, "checkpoints": per_ckpt,

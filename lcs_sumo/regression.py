@@ -161,11 +161,16 @@ def load_golden(path: Path | None = None) -> dict[str, Any]:
         raise LcsError(f"expected JSON golden figures with 'sets' in {path}, got: {exc}") from None
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m lcs_sumo.regression", description=__doc__.split("\n")[0])
-    p.add_argument("--update", action="store_true", help="rewrite the goldens (shows the diff)")
-    p.add_argument("--workers", type=int, default=2)
-    a = p.parse_args(argv)
+    p.add_argument("--update", action="store_true", help="replace or add this CPU kind's set of "
+                   "goldens (shows the diff)")
+    p.add_argument("--workers", type=int, default=2, help="parallel episodes (default 2)")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    a = build_parser().parse_args(argv)
     path = golden_path()
     from lcs_sumo.evaluate.machine import machine_info
 

@@ -150,7 +150,7 @@ def check_all(towns: list[str] | None = None) -> dict[str, bool]:
     return result
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m lcs_sumo.towns", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="cmd", required=True)
     p_build = sub.add_parser("build", help="(re)build towns into networks/ or --out")
@@ -158,7 +158,11 @@ def main(argv: list[str] | None = None) -> int:
     p_build.add_argument("--check", action="store_true", help="rebuild in a temp dir, compare with committed")
     p_build.add_argument("--out", type=Path, default=None, help="output folder (default: networks/)")
     sub.add_parser("list", help="list towns with features")
-    args = parser.parse_args(argv)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
     if args.cmd == "list":
         for town in list_towns():
             info = town_info(town)

@@ -24,13 +24,20 @@ def build_parser() -> argparse.ArgumentParser:
                    help="dataset directories (manifest.json + shards), trained on together")
     p.add_argument("--out", required=True, help="checkpoint path to write (e.g. .../model.pt)")
     p.add_argument("--p-drop", type=float, default=0.3, help="command dropout probability")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--epochs", type=int, default=20)
-    p.add_argument("--batch-size", type=int, default=64)
-    p.add_argument("--lr", type=float, default=1e-3)
-    p.add_argument("--weight-decay", type=float, default=1e-4)
-    p.add_argument("--w-path", type=float, default=1.0)
-    p.add_argument("--w-speed", type=float, default=1.0)
+    p.add_argument("--seed", type=int, default=0, help="training seed: initial weights, the "
+                   "train/val route split, sample order and command dropout (default 0)")
+    p.add_argument("--epochs", type=int, default=20, help="passes over the training samples "
+                   "(default 20; --patience may stop earlier)")
+    p.add_argument("--batch-size", type=int, default=64, help="samples per optimiser step "
+                   "(default 64)")
+    p.add_argument("--lr", type=float, default=1e-3, help="peak AdamW learning rate of the "
+                   "linear warm-up then cosine decay schedule (default 1e-3)")
+    p.add_argument("--weight-decay", type=float, default=1e-4, help="AdamW weight decay "
+                   "(default 1e-4)")
+    p.add_argument("--w-path", type=float, default=1.0, help="weight of the path waypoints' "
+                   "smooth L1 loss (default 1)")
+    p.add_argument("--w-speed", type=float, default=1.0, help="weight of the speed waypoints' "
+                   "smooth L1 loss (default 1)")
     p.add_argument("--val-frac", type=float, default=0.1, help="share of routes held out")
     p.add_argument("--threads", type=int, default=2, help="torch CPU threads")
     p.add_argument("--max-steps", type=int, default=0, help="cap on optimiser steps (0 = none)")

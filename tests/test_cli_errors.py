@@ -209,7 +209,7 @@ CASES = [  # (module, argv with {g} for the fixture folder, substring of the mes
     ("lcs_sumo.routes", "summary --routes {g}/badtag.rou.xml",
      "unknown scenario 'lead_brak' (did you mean 'lead_brake'?)"),
     ("lcs_sumo.run", "--routes smoke --ckpt {g}/a/model.pt --out {g}/straight.net.xml",
-     "File exists"),
+     "expected --out to be a folder, got the existing file"),
     ("lcs_sumo.sweep", "--param bogus --values 1", "unknown sweep parameter"),
     ("lcs_sumo.sweep", "--param gamma --values a,b", "comma-separated numbers"),
     ("lcs_sumo.sweep", "--param gamma --values 0.1 --steering cfg_action --ckpt {g}/a/model.pt",
@@ -270,3 +270,31 @@ def test_entry_points_in_subprocess(g, argv, expect):
     assert proc.returncode == 2, proc.stderr
     assert "Traceback" not in proc.stderr
     assert len(lines) == 1 and lines[0].startswith("error: ") and expect in lines[0]
+
+
+def test_openloop_parameter_syntax_errors_are_one_line(g, capsys):
+    """openloop reads run's NAME:KEY=VALUE; a bad key, a twice-named variant and a malformed
+    deprecated --set are one line each, before any data is read."""
+    base = ["--data", str(g / "noshards"), "--ckpt", str(g / "a" / "model.pt")]
+    line = _one_error("lcs_sumo.openloop", base + ["--steering", "cfg_action:ww=2"], capsys)
+    assert "unknown parameter 'ww' for steering variant 'cfg_action'" in line
+    line = _one_error("lcs_sumo.openloop", base + ["--steering", "lcs,lcs:gamma=0.2"], capsys)
+    assert "each variant once" in line
+    line = _one_error("lcs_sumo.openloop", base + ["--set", "w=2"], capsys)
+    assert "--steering NAME:KEY=VALUE" in line
+    line = _one_error("lcs_sumo.openloop", base + ["--steering", "none", "--set", "lcs.gamma=1"],
+                      capsys)
+    assert "expected --set for a variant in --steering (none), got 'lcs'" in line
+    (g / "afile").write_text("x")
+    line = _one_error("lcs_sumo.openloop", base + ["--out", str(g / "afile")], capsys)
+    assert "expected --out to be a folder, got the existing file" in line
+
+
+@pytest.mark.parametrize("mod,argv", [("lcs_sumo.study", ["--no-run"]),
+                                      ("lcs_sumo.bench", ["--quick"]),
+                                      ("lcs_sumo.sweep", ["--param", "gamma", "--values", "0.1"])])
+def test_out_that_is_a_file_is_one_line_before_any_work(g, capsys, mod, argv):
+    (g / "outfile").write_text("x")
+    line = _one_error(mod, argv + ["--out", str(g / "outfile")], capsys)
+    assert line == f"error: expected --out to be a folder, got the existing file '{g / 'outfile'}'"
+    assert (g / "outfile").read_text() == "x"

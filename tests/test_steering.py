@@ -333,7 +333,7 @@ def test_openloop_collisions_read_the_vehicles_channel_by_name():
         vehicle_channel(SimpleNamespace(bev_channels=("drivable", "ego")))
 
 
-def test_openloop_and_latents_cli(tmp_path):
+def test_openloop_and_latents_cli(tmp_path, capsys):
     from lcs_sumo.centroids import main as centroids_main
     from lcs_sumo.latents import main as latents_main
     from lcs_sumo.openloop import main as openloop_main
@@ -357,8 +357,15 @@ def test_openloop_and_latents_cli(tmp_path):
                            "--out", str(ck.with_name("centroids.pt"))]) == 0
     out = tmp_path / "ol"
     assert openloop_main(["--data", str(data_dir), "--ckpt", str(ck), "--out", str(out),
-                          "--steering", "none,cfg_action,lcs", "--set", "cfg_action.w=1"]) == 0
+                          "--steering", "none,cfg_action:w=1,lcs"]) == 0
     res = json.loads((out / "openloop.json").read_text())
+    old = tmp_path / "ol_set"  # the deprecated --set VARIANT.KEY=VALUE still gives the same
+    capsys.readouterr()
+    assert openloop_main(["--data", str(data_dir), "--ckpt", str(ck), "--out", str(old),
+                          "--steering", "none,cfg_action,lcs", "--set", "cfg_action.w=1"]) == 0
+    assert "warning: --set VARIANT.KEY=VALUE is deprecated; use --steering cfg_action:w=1" \
+        in capsys.readouterr().err
+    assert json.loads((old / "openloop.json").read_text())["summary"] == res["summary"]
     rows = res["checkpoints"][str(ck)]
     assert set(rows) == {"none", "cfg_action", "lcs"} and rows["none"]["n_samples"] == 10
     assert rows["cfg_action"]["steering"] == {"name": "cfg_action", "w": 1.0, "batched": False}

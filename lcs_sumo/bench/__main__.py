@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from lcs_sumo.cli import main_guard
+from lcs_sumo.cli import check_out_folder, main_guard
 from lcs_sumo.core.errors import CheckpointError
 
 VARIANTS = ("none", "cfg_action", "cfg_latent", "lcs")
@@ -189,7 +189,7 @@ def to_markdown(r: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m lcs_sumo.bench", description=__doc__)
     p.add_argument("--quick", action="store_true", help="small samples, under ~2 minutes")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -198,7 +198,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--breakdown", metavar="RUN_DIR", default=None,
                    help="no benchmark: where a finished run's time went, by phase and row, "
                    "from its records (e.g. reports/runs/town_all); prints it, writes nothing")
-    a = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    a = build_parser().parse_args(argv)
     from lcs_sumo.paths import reports_dir, repo_relative_paths
 
     if a.breakdown:
@@ -209,8 +213,8 @@ def main(argv: list[str] | None = None) -> int:
               else breakdown_markdown(b, f"Where the time of run `{b['run']}` went"))
         return 0
 
+    out = check_out_folder(a.out or reports_dir() / "bench")
     res = repo_relative_paths(run_bench(a.quick))  # no machine paths in committed outputs
-    out = Path(a.out) if a.out else reports_dir() / "bench"
     out.mkdir(parents=True, exist_ok=True)
     (out / "bench.json").write_text(json.dumps(res, indent=1, sort_keys=True) + "\n")
     md = to_markdown(res)

@@ -97,8 +97,9 @@ def running_penalty(monitor: Any) -> float:
 class CommandDriveEnv(gymnasium.Env):
     """Closed-loop command-conditioned driving on a route suite, one decision per step.
 
-    Observation (the harness's policy observation): ``bev`` (8, 96, 96) uint8, ``speed``
-    (1,) float32 [m/s], ``command`` the command id (0 = null). Action (``action_type``):
+    Observation (the harness's policy observation): ``bev`` (10, 96, 96) uint8 (the ``nav``
+    raster), ``speed`` (1,) float32 [m/s], ``command`` the command id (0 = null),
+    ``distance`` (1,) float32 to the command's decision point [m]. Action (``action_type``):
     ``"waypoints"`` {"path": (20, 2), "speed": (10, 2)} [m] in the ego frame, driven through
     the harness's controller exactly as a policy's waypoints; ``"waypoints_flat"`` the same
     as one (60,) vector; ``"control"`` [steer [rad], accel [m/s^2]] applied through the

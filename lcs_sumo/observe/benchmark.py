@@ -117,16 +117,21 @@ def _default_net(tmp: str) -> str:
     return out
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="python -m lcs_sumo.observe.benchmark",
                                  description=__doc__.splitlines()[0])
     ap.add_argument("--net", help="a .net.xml (default: first networks/*.net.xml, else a grid)")
-    ap.add_argument("--vehicles", type=int, default=100)
-    ap.add_argument("--frames", type=int, default=500)
+    ap.add_argument("--vehicles", type=int, default=100, help="vehicles in view (default 100)")
+    ap.add_argument("--frames", type=int, default=500, help="frames rendered per preset "
+                    "(default 500)")
     ap.add_argument("--preset", action="append", metavar="NAME",
                     help=f"a BEV preset to time, repeatable (default: v1 and {DEFAULT_PRESET}; "
                          f"known: {', '.join(OBSERVATION_PRESETS)})")
-    args = ap.parse_args(argv)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
     presets = tuple(dict.fromkeys(args.preset or ("v1", DEFAULT_PRESET)))
     with tempfile.TemporaryDirectory() as tmp:
         net = args.net or _default_net(tmp)

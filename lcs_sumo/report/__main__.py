@@ -9,10 +9,14 @@ import sys
 from lcs_sumo.cli import main_guard
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m lcs_sumo.report", description=__doc__)
     p.add_argument("--run", required=True, help="run folder with results.csv and summary.json")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
     from lcs_sumo.report.build import build_report
 
     out = build_report(args.run)

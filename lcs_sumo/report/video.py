@@ -1,6 +1,6 @@
 """BEV videos of an episode: coloured channels, predicted waypoints, command phrase and speed.
 
-Frames are dicts ``{"bev": (8, 96, 96) uint8, "command": int, "speed": float [m/s],
+Frames are dicts ``{"bev": (C, 96, 96) uint8 (C = 10 for ``nav``), "command": int, "speed": float [m/s],
 "path": (20, 2) ego-frame waypoints [m] or None, "t": float [s]}``. Ego frame -> pixel:
 row = 84 - x / 0.5, col = 48 - y / 0.5 (rows up = forward), then scaled with the image.
 Written as WebM (VP8, cv2 ``VP80``), which browsers play in the HTML report's ``<video>``

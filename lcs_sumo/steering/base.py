@@ -202,8 +202,8 @@ class SteeringVariant(ABC):
     @abstractmethod
     def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
                 table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
-        """bev uint8 [B, 8, 96, 96], speed [B] [m/s], command [B] long ->
-        (path [B, 20, 2], speed_wps [B, 10, 2]) [m], ego frame."""
+        """bev uint8 [B, C, 96, 96] (C = 10 for the shipped model's ``nav`` raster), speed [B]
+        [m/s], command [B] long -> (path [B, 20, 2], speed_wps [B, 10, 2]) [m], ego frame."""
 
     def reset(self) -> None:
         """Clear per-episode state (the built-in variants are stateless)."""

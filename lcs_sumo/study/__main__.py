@@ -24,7 +24,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from lcs_sumo.cli import main_guard
+from lcs_sumo.cli import check_out_folder, main_guard
 from lcs_sumo.core.errors import CheckpointError, LcsError
 from lcs_sumo.evaluate.store import atomic_write_json
 
@@ -42,8 +42,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--routes", default="town_all", help="route suite (default town_all)")
     p.add_argument("--seeds", default="0,1,2", help="shipped training seeds (default 0,1,2)")
     p.add_argument("--limit", type=int, default=None, help="first K routes only (a quick look)")
-    p.add_argument("--w-values", default=",".join(f"{w:g}" for w in W_VALUES))
-    p.add_argument("--gamma-values", default=",".join(f"{g:g}" for g in GAMMA_VALUES))
+    p.add_argument("--w-values", default=",".join(f"{w:g}" for w in W_VALUES),
+                   help="comma-separated w of the cfg_action and cfg_latent sweeps (Fig. 2; "
+                   f"default {','.join(f'{w:g}' for w in W_VALUES)})")
+    p.add_argument("--gamma-values", default=",".join(f"{g:g}" for g in GAMMA_VALUES),
+                   help="comma-separated gamma of the lcs sweep (Fig. 4; default "
+                   f"{','.join(f'{g:g}' for g in GAMMA_VALUES)})")
     p.add_argument("--data", default=None, help="expert data set for the offline parts "
                    "(e.g. data/nav2_mixed, which holds the shipped seeds' validation routes); "
                    "without it they are kept from an earlier run or skipped")
@@ -59,7 +63,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="run folders of `python -m lcs_sumo.run` (e.g. the main job's) whose "
                         "records of study tasks, made on the same checkpoints, are taken "
                         "instead of running those tasks again")
-    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
     return p
 
 
@@ -328,7 +332,7 @@ def main(argv: list[str] | None = None) -> int:
                          gamma_values=tuple(parse_values(args.gamma_values, "--gamma-values")),
                          limit=args.limit)
     reuse = _reuse_dirs(args)
-    out = Path(args.out) if args.out else reports_dir() / "study"
+    out = check_out_folder(args.out or reports_dir() / "study")
     ckpts = shipped_checkpoints(design.seeds)
     identity = {"design": design.describe(),
                 "checkpoints": {str(s): sha for s, _, _, sha in ckpts}}
