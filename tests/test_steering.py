@@ -175,7 +175,9 @@ def test_driver_refuses_bad_inputs(reg):
 
 
 def test_registry_names_lookup_and_errors(reg):
-    assert reg.names() == BUILTIN
+    """The built-ins are there (a third-party plugin installed beside them may add more)."""
+    names = reg.names()
+    assert set(BUILTIN) <= set(names) and names == sorted(names)
     assert reg.get("lcs").__name__ == "LatentCentroidSteering"
     assert reg.get("lcs_sumo.steering.cfg_latent:CfgLatent") is reg.get("cfg_latent")
     with pytest.raises(UnknownNameError, match="did you mean 'lcs'"):
@@ -190,14 +192,14 @@ def test_registry_names_lookup_and_errors(reg):
         reg.get("lcs_sumo.core.commands:Command")
     with pytest.raises(SteeringError, match="cannot import"):
         reg.get("no_such_pkg_xyz.mod:Thing")
-    rows = reg.describe()
-    assert [r[0] for r in rows] == BUILTIN and all(r[1] == "lcs_sumo" for r in rows)
-    lines = format_steering_list(reg).splitlines()
-    assert len(lines) == 5
-    assert lines[2].split() == ["lcs", "lcs_sumo", rows[2][2], "gamma:", "float", "=", "0.1,",
-                                "centroids:", "str", "=", "all"]
-    assert lines[0].split()[3:] == ["w:", "float", "=", "3,", "batched:", "bool", "=", "false"]
-    assert lines[4].split()[3:] == ["-"]
+    rows = {r[0]: r for r in reg.describe()}
+    assert list(rows) == names and all(rows[n][1] == "lcs_sumo" for n in BUILTIN)
+    lines = {line.split()[0]: line.split() for line in format_steering_list(reg).splitlines()}
+    assert list(lines) == names
+    assert lines["lcs"] == ["lcs", "lcs_sumo", rows["lcs"][2], "gamma:", "float", "=", "0.1,",
+                            "centroids:", "str", "=", "all"]
+    assert lines["cfg_action"][3:] == ["w:", "float", "=", "3,", "batched:", "bool", "=", "false"]
+    assert lines["none"][3:] == ["-"]
 
 
 def test_registry_imports_variant_modules_lazily():
