@@ -83,5 +83,5 @@ def test_docs_name_the_bev_channels_and_observation_keys():
     design = (ROOT / "docs" / "DESIGN.md").read_text()
     assert f"BEV raster ({n} x 96 x 96)" in design and "8 x 96 x 96" not in design
     assert all(f"`{c}`" in design for c in DEFAULT_CHANNELS)
-    readme = (ROOT / "README.md").read_text()
+    readme = " ".join((ROOT / "README.md").read_text().split())
     assert f"`bev` ({n}, 96, 96)" in readme and all(f"`{k}`" in readme for k in keys)
