@@ -241,3 +241,98 @@ def test_video_paints_channels_in_order_for_every_preset():
     assert tuple(img[50, 50]) == video.NAME_RGB["lanes_ego_dir"]
     with pytest.raises(Exception, match="channels are known"):
         video.compose_frame({"bev": np.zeros((9, 96, 96), np.uint8)})
+
+
+def test_trajectory_labels_do_not_overlap_and_the_legend_names_what_is_drawn(tmp_path):
+    import cv2
+
+    from lcs_sumo.paths import networks_dir
+    from lcs_sumo.report import trajectory
+
+    sizes = [(80, 12)] * 5
+    spots = trajectory.place_labels([(100, 100)] * 5, sizes, (0, 0, 400, 400))
+    boxes = [(x, y - h, x + w, y) for (x, y), (w, h) in zip(spots, sizes)]
+    assert all(not (a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3])
+               for i, a in enumerate(boxes) for b in boxes[i + 1:])
+    assert all(0 <= b[0] and b[2] <= 400 and 0 <= b[1] and b[3] <= 400 for b in boxes)
+
+    events = [CommandOutcome(0, 1, 1, True, 5.0, x_m=3.0, y_m=0.0),
+              CommandOutcome(1, 2, -1, None, 9.0, x_m=6.0, y_m=0.0)]
+    infr = [Infraction("collision_vehicle", 1.0, 2.0, 0.0), Infraction("red_light", 2.0, 2.5, 0.0),
+            Infraction("collision_vehicle", 3.0, 2.2, 0.0)]
+    assert trajectory.label_groups(infr) == [("collision_vehicle", (2.0, 0.0), 2),
+                                             ("red_light", (2.5, 0.0), 1)]
+    entries = trajectory.legend_entries(infr, events)
+    assert [e[0] for e in entries] == ["planned route", "driven (start yellow, end red)",
+                                       "command followed", "command not reached",
+                                       "collision_vehicle", "red_light"]
+    net = sorted(networks_dir().glob("*.net.xml"))[0]
+    lane = next(e for e in trajectory._read_net(net).getEdges(withInternal=False)).getLanes()[0]
+    poly = np.asarray(lane.getShape())[:, :2]
+    xy = np.linspace(poly[0], poly[-1], 40)
+    infr = [Infraction(k, 1.0, float(xy[20, 0]), float(xy[20, 1])) for k in ("collision_vehicle",
+                                                                            "red_light")]
+    bare = trajectory.plot_trajectory(net, poly, {"x": xy[:, 0], "y": xy[:, 1]}, [], tmp_path / "a.png")
+    full = trajectory.plot_trajectory(net, poly, {"x": xy[:, 0], "y": xy[:, 1]}, infr, tmp_path / "b.png")
+    a, b = cv2.imread(str(bare)), cv2.imread(str(full))
+    assert b.shape[0] >= a.shape[0] and a.shape[1] == b.shape[1]
+    band = b[-trajectory._LEGEND_ROW_PX * 2:]  # the legend band draws each infraction's colour
+    for kind in ("collision_vehicle", "red_light"):
+        assert (band == np.array(trajectory._colour(kind), np.uint8)).all(axis=2).any(), kind
+
+
+def test_adherence_points_carry_n_cis_and_not_reached():
+    frame = aggregate.complete_frame(results_df())
+    pts = plots.adherence_points(frame).set_index(["label", "command"])
+    left = pts.loc[("lcs", "LEFT")]
+    assert left["adherence"] == 100.0 and left["n"] == 9 and left["routes"] == 3
+    assert left["ci_lo"] == pytest.approx(100.0) and left["ci_hi"] == pytest.approx(100.0)
+    assert np.isnan(pts.loc[("lcs", "CHANGELANELEFT"), "adherence"])  # never reached: no 0%
+    assert pts.loc[("none", "LEFT"), "adherence"] == 0.0 and pts.loc[("none", "LEFT"), "n"] == 9
+
+
+def test_paired_routes_broke_and_fixed_and_the_small_sample_caveat(tmp_path):
+    df = results_df()
+    flip = (df["variant"] == "lcs") & (df["route_id"] == "r1")
+    df.loc[flip, ["success", "ds"]] = [0, 10.0]  # steering broke r1 ...
+    df.loc[(df["variant"] == "none") & (df["route_id"] == "r1"), ["success", "ds"]] = [1, 100.0]
+    frame = aggregate.complete_frame(df)
+    from lcs_sumo.report import paired
+
+    out = paired.route_outcomes(frame).set_index(["label", "route_id"])
+    assert out.loc[("lcs", "r1"), "change"] == "broke"  # ... and fixed r2 and r3
+    assert out.loc[("lcs", "r2"), "change"] == "fixed" and out.loc[("lcs", "r3"), "change"] == "fixed"
+    t = tables.paired_routes_table(frame)
+    md = tables.to_markdown(t)
+    assert "| LCS | r1 | broke | 100.0 | 10.0 |" in md and "| LCS | r2 | fixed |" in md
+    assert paired.plot_paired_ds(paired.route_outcomes(frame), tmp_path / "p.png").stat().st_size > 5000
+    note = tables.paired_table(aggregate.summarize(df)).notes
+    assert note == ["Caution: CIs over 3 route(s), fewer than 20; a bootstrap over so few routes "
+                    "understates the uncertainty."]
+
+
+def test_plot_labels_are_the_tables_labels_and_count_ticks_are_integers(tmp_path):
+    import matplotlib.figure
+
+    df = results_df()
+
+    captured: dict = {}
+    orig = plots._save
+
+    def keep(fig: matplotlib.figure.Figure, out):
+        captured["fig"] = fig
+        return orig(fig, out)
+
+    plots._save = keep
+    try:
+        plots.plot_adherence(df, tmp_path / "a.png")
+        ax = captured["fig"].axes[0]
+        assert [t.get_text() for t in ax.get_xticklabels()] == list(aggregate.CMD_NAMES)
+        assert [t.get_text() for t in ax.get_legend().get_texts()] == [
+            tables.display_name(lab) for lab in ("none", "lcs", "lcs_uncond")]
+        assert any(t.get_text() == "not reached" for t in ax.texts)
+        plots.plot_confusion(np.ones((6, 8), int) * 3, "t", tmp_path / "c.png")
+        bar = captured["fig"].axes[1]
+        assert all(float(t).is_integer() for t in bar.get_yticks())
+    finally:
+        plots._save = orig

@@ -53,7 +53,12 @@ class Dom(HTMLParser):
         self.imgs: list[dict] = []
         self.tables: dict[str, list[str]] = {}
         self.count: dict = {}
+        self.headings: dict[str, str] = {}
+        self.captions: list[str] = []
         self._table: str | None = None
+        self._heading: str | None = None
+        self._caption = False
+        self._captioned = False
         self._th = False
         self.feed(text)
 
@@ -61,10 +66,18 @@ class Dom(HTMLParser):
         a = dict(attrs)
         if tag == "article" and "card" in (a.get("class") or "").split():
             self.cards.append(a)
+        elif tag == "figure":
+            self._captioned = False
+        elif tag == "figcaption":
+            self._captioned = self._caption = True
+            self.captions.append("")
         elif tag == "video":
-            self.videos.append(a)
+            self.videos.append({**a, "captioned_above": self._captioned})
         elif tag == "img":
-            self.imgs.append(a)
+            self.imgs.append({**a, "captioned_above": self._captioned})
+        elif tag in ("h2", "h3") and a.get("id"):
+            self._heading = a["id"]
+            self.headings[self._heading] = ""
         elif tag == "table":
             self._table = a.get("id", "")
             self.tables[self._table] = []
@@ -75,8 +88,14 @@ class Dom(HTMLParser):
 
     def handle_endtag(self, tag: str) -> None:
         self._th = self._th and tag != "th"
+        self._caption = self._caption and tag != "figcaption"
+        self._heading = None if tag in ("h2", "h3") else self._heading
 
     def handle_data(self, data: str) -> None:
+        if self._caption:
+            self.captions[-1] += data
+        if self._heading is not None:
+            self.headings[self._heading] += data
         if self._th and self._table is not None:
             self.tables[self._table].append(data.strip())
 
@@ -114,14 +133,31 @@ def test_report_in_headless_chromium(run_dir, tmp_path):
         assert f"table-{name}" in dom.tables, sorted(dom.tables)
     assert "DS ↑" in dom.tables["table-main"] and "ΔDS" in dom.tables["table-paired"]
     assert dom.tables["table-adherence"][1:] == list(aggregate.CMD_NAMES)
-    plots = [i for i in dom.imgs if i.get("alt") in {"adherence", "confusion_none", "confusion_lcs"}]
-    assert len(plots) == 3 and all(i["src"].startswith("data:image/png;base64,") for i in plots)
+    plots = [i for i in dom.imgs if i.get("alt") in {"adherence", "confusion_none", "confusion_lcs",
+                                                      "paired_ds"}]
+    assert len(plots) == 4 and all(i["src"].startswith("data:image/png;base64,") for i in plots)
+    assert all(i["captioned_above"] for i in plots)  # what each plot shows, above it
+    assert any(c.startswith("DS per route of each method against no steering") for c in dom.captions)
+    # failed routes and completed routes with an infraction, apart
+    completed = failed["status"].str.startswith("Completed")
+    groups = {c["data-task"]: c["data-group"] for c in dom.cards}
+    assert all(groups[t] == ("infraction" if done else "failed")
+               for t, done in zip(failed["task_id"], completed))
+    assert dom.headings["failed-routes"] == f"Failed routes ({int((~completed).sum())})"
+    assert dom.headings["infraction-routes"] == f"Routes with infractions ({int(completed.sum())})"
+    # the scatter's flipped routes are listed when there are any
+    from lcs_sumo.report import paired
+
+    flipped = paired.route_outcomes(aggregate.complete_frame(df))
+    assert ("table-paired_routes" in dom.tables) == bool((flipped["change"] != "same outcome").any())
     trajectories = [i for i in dom.imgs if i.get("alt", "").startswith("trajectory of ")]
     assert len(trajectories) == len(failed)
-    assert all((run_dir / unquote(i["src"])).is_file() for i in trajectories)
+    assert all((run_dir / unquote(i["src"])).is_file() and i["captioned_above"] for i in trajectories)
+    _assert_trajectory_legends(run_dir, trajectories)
     assert len(dom.videos) == len(failed)
     for v in dom.videos:
         assert "controls" in v and (run_dir / unquote(v["src"])).is_file(), v
+        assert v["captioned_above"], v  # the caption sits above the player's controls
         # Chromium decoded the container and codec the run wrote (metadata loaded, no error)
         assert "data-video-error" not in v and v.get("data-video-width") == "288", v
 
@@ -144,6 +180,33 @@ def test_report_in_headless_chromium(run_dir, tmp_path):
 
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and shot.stat().st_size > 20_000
     assert Image.open(shot).size == (1280, 2000)
+
+
+def _assert_trajectory_legends(run_dir: Path, imgs: list[dict]) -> None:
+    """Each trajectory figure's legend band (below the map) holds a swatch in the colour of
+    every infraction kind its record has."""
+    from types import SimpleNamespace
+
+    import cv2
+    import numpy as np
+
+    from lcs_sumo.core.records import Infraction
+    from lcs_sumo.report import trajectory
+
+    kinds_seen = 0
+    for img in imgs:
+        tid = Path(unquote(img["src"])).stem
+        record = json.loads((run_dir / "records" / f"{tid}.json").read_text())
+        infractions = record["result"]["infractions"]
+        events = [SimpleNamespace(**e) for e in record["result"]["events"]]
+        infr = [Infraction(i["kind"], i["time_s"], i["x_m"], i["y_m"]) for i in infractions]
+        rows = len(trajectory._legend_rows(trajectory.legend_entries(infr, events),
+                                           cv2.imread(str(run_dir / unquote(img["src"]))).shape[1]))
+        band = cv2.imread(str(run_dir / unquote(img["src"])))[-(10 + trajectory._LEGEND_ROW_PX * rows):]
+        for kind in {i.kind for i in infr}:
+            assert (band == np.array(trajectory._colour(kind), np.uint8)).all(axis=2).any(), (tid, kind)
+            kinds_seen += 1
+    assert kinds_seen > 0  # the run this test needs has infractions to show
 
 
 def test_incomplete_run_and_escaped_text_through_the_cli(run_dir, tmp_path, capsys):

@@ -58,7 +58,9 @@ tbody tr:nth-child(even) { background: #f8f8f8; }
 .card dl { display: grid; grid-template-columns: auto 1fr; gap: .1rem .6rem; margin: 0 0 .5rem;
            font-size: .85rem; }
 .card dt { font-weight: bold; } .card dd { margin: 0; }
-.card video, .card img { width: 100%; height: auto; display: block; margin-top: .4rem; }
+.card video, .card img { width: 100%; height: auto; display: block; margin-top: .2rem; }
+.card figure.media { margin: .5rem 0 0; }
+.card figcaption { font-size: .8rem; color: #444; }
 .card img { max-height: 420px; object-fit: contain; }
 .missing, .video-note { font-size: .8rem; color: #8e1b10; }
 """
@@ -81,7 +83,7 @@ _JS = """
       if (ok) { shown += 1; }
     });
     count.setAttribute("data-shown", String(shown));
-    count.textContent = shown + " of " + cards.length + " failed tasks shown";
+    count.textContent = shown + " of " + cards.length + " tasks shown";
   }
   function fromHash() {
     var params = new URLSearchParams(window.location.hash.slice(1));
@@ -157,10 +159,26 @@ def data_uri_png(path: Path) -> str:
     return "data:image/png;base64," + base64.b64encode(Path(path).read_bytes()).decode("ascii")
 
 
+#: What each plot shows, by file stem prefix (the caption above it).
+PLOT_CAPTIONS: dict[str, str] = {
+    "adherence": "Command adherence per command and method, with 95% bootstrap CIs over routes "
+                 "and each bar's reached events (n); hatched: never reached",
+    "confusion": "Commanded (rows) against executed (columns) manoeuvres, in events",
+    "paired_ds": "DS per route of each method against no steering (mean over seeds); the "
+                 "routes steering broke or fixed are listed in the table above",
+    "sweep": "DS and SR against the swept parameter (mean ± std over seeds)",
+}
+
+
+def plot_caption(stem: str) -> str:
+    return next((f"{text} ({stem})" for key, text in PLOT_CAPTIONS.items()
+                 if stem.startswith(key)), stem)
+
+
 def plots_html(plot_paths: Iterable[Path]) -> str:
-    """The run's plots as embedded figures, captioned with their file stem."""
-    figs = [f'<figure><img alt="{_e(p.stem)}" src="{data_uri_png(p)}"><figcaption>{_e(p.stem)}'
-            "</figcaption></figure>" for p in plot_paths if Path(p).suffix.lower() == ".png"]
+    """The run's plots as embedded figures, each captioned above with what it shows."""
+    figs = [f'<figure><figcaption>{_e(plot_caption(p.stem))}</figcaption><img alt="{_e(p.stem)}" '
+            f'src="{data_uri_png(p)}"></figure>' for p in plot_paths if Path(p).suffix.lower() == ".png"]
     return '<div class="plots">' + "\n".join(figs) + "</div>" if figs else "<p>No plots.</p>"
 
 
@@ -172,6 +190,19 @@ def failed_rows(df: pd.DataFrame) -> pd.DataFrame:
     out = df.assign(variant=aggregate.variant_labels(df))
     out = out[pd.to_numeric(out["success"], errors="coerce") == 0]
     return out.sort_values("task_id") if "task_id" in out else out
+
+
+#: The two galleries: routes that did not complete, and completed ones with an infraction.
+GROUPS: tuple[tuple[str, str, str], ...] = (
+    ("failed", "Failed routes", "the route did not complete (an infraction that ends it, a "
+     "deviation, blocked, the time cap, or a crash)"),
+    ("infraction", "Routes with infractions", "the route completed, but with an infraction, so "
+     "it is not a success"))
+
+
+def group_of(row: pd.Series) -> str:
+    """``infraction`` for a completed route that is no success, else ``failed``."""
+    return "infraction" if str(row.get("status", "")).startswith("Completed") else "failed"
 
 
 def task_media(run: Path, task_id: str) -> tuple[str | None, str | None]:
@@ -194,45 +225,60 @@ def card_html(row: pd.Series, run: Path) -> str:
     """One failed task: its fields, failure video and trajectory figure."""
     tid = str(row.get("task_id", ""))
     attrs = " ".join(f'data-{k}="{_e(row.get(k, ""))}"' for k in FILTERS)
+    attrs += f' data-group="{group_of(row)}"'
     fields = [("route", row.get("route_id", "")), ("variant", row.get("variant", "")),
               ("seed", row.get("seed", "")), ("town", row.get("town", "")),
               ("scenario", row.get("scenario", "")), ("status", row.get("status", "")),
               ("DS", _fmt_ds(row.get("ds")))]
     out = [f'<article class="card" data-task="{_e(tid)}" {attrs}>', f"<h3>{_e(tid)}</h3>", "<dl>"]
-    out += [f"<dt>{_e(k)}</dt><dd>{_e(v)}</dd>" for k, v in fields]
+    out += [f"<dt>{_e(k)}</dt><dd>{_e(tables.display_name(str(v)) if k == 'variant' else v)}</dd>"
+            for k, v in fields]
     out.append("</dl>")
     video, traj = task_media(run, tid)
+    caption = ("<figcaption>BEV video of the last seconds: the command, the speed and the "
+               "predicted waypoints</figcaption>")
     if video is None:
         out.append('<p class="missing">no failure video</p>')
     elif video.endswith(".gif"):
-        out.append(f'<img class="video" alt="BEV video of {_e(tid)}" src="{_href(video)}" loading="lazy">')
+        out.append(f'<figure class="media">{caption}<img class="video" alt="BEV video of '
+                   f'{_e(tid)}" src="{_href(video)}" loading="lazy"></figure>')
     else:
-        out.append(f'<video controls preload="metadata" src="{_href(video)}"></video>')
-        out.append(f'<p class="video-note" hidden>This browser cannot play this video; open '
-                   f'<a href="{_href(video)}">{_e(video)}</a> in a video player.</p>')
-    out.append(f'<img alt="trajectory of {_e(tid)}" src="{_href(traj)}" loading="lazy">' if traj
-               else '<p class="missing">no trajectory figure</p>')
+        out.append(f'<figure class="media">{caption}'
+                   f'<video controls preload="metadata" src="{_href(video)}"></video>'
+                   f'<p class="video-note" hidden>This browser cannot play this video; open '
+                   f'<a href="{_href(video)}">{_e(video)}</a> in a video player.</p></figure>')
+    out.append(f'<figure class="media"><figcaption>Trajectory over the town map (legend in the '
+               f'figure)</figcaption><img alt="trajectory of {_e(tid)}" src="{_href(traj)}" '
+               f'loading="lazy"></figure>' if traj else '<p class="missing">no trajectory figure</p>')
     out.append("</article>")
     return "\n".join(out)
 
 
 def _filter_select(key: str, values: Sequence[str]) -> str:
     """A ``<select>`` whose option values equal the cards' ``data-<key>`` values."""
-    opts = ['<option value="">all</option>'] + [f'<option value="{_e(v)}">{_e(v)}</option>' for v in values]
+    shown = tables.display_name if key == "variant" else str
+    opts = ['<option value="">all</option>'] + [f'<option value="{_e(v)}">{_e(shown(v))}</option>'
+                                                for v in values]
     return f'<label>{_e(key)} <select id="filter-{_e(key)}">' + "".join(opts) + "</select></label>"
 
 
 def gallery_html(df: pd.DataFrame, run: Path) -> str:
-    """Filter controls, the shown-card count and one card per failed task."""
+    """Filter controls, the shown-card count and one card per unsuccessful task, in two
+    galleries: failed routes, and completed routes with an infraction."""
     failed = failed_rows(df)
     if failed.empty:
-        return "<p>No failed routes.</p>"
+        return "<p>No failed routes and no routes with infractions.</p>"
     selects = [_filter_select(k, sorted({str(v) for v in failed[k]}) if k in failed else []) for k in FILTERS]
-    cards = [card_html(r, run) for _, r in failed.iterrows()]
-    return "\n".join(['<div class="filters">', *selects,
-                      f'<span id="shown-count" data-shown="{len(cards)}" data-total="{len(cards)}">'
-                      f"{len(cards)} of {len(cards)} failed tasks shown</span>", "</div>",
-                      '<div class="gallery">', *cards, "</div>"])
+    groups = failed.apply(group_of, axis=1) if len(failed) else pd.Series(dtype=str)
+    out = ['<div class="filters">', *selects,
+           f'<span id="shown-count" data-shown="{len(failed)}" data-total="{len(failed)}">'
+           f"{len(failed)} of {len(failed)} tasks shown</span>", "</div>"]
+    for key, title, what in GROUPS:
+        rows = failed[groups == key]
+        out += [f'<h3 id="{key}-routes">{_e(title)} ({len(rows)})</h3>', f'<p class="note">{_e(what)}.</p>',
+                f'<div class="gallery" id="gallery-{key}">', *[card_html(r, run) for _, r in rows.iterrows()],
+                "</div>"]
+    return "\n".join(out)
 
 
 def render_report(run_dir: str | Path, df: pd.DataFrame, summary: dict, plot_paths: Iterable[Path]) -> str:
@@ -245,15 +291,18 @@ def render_report(run_dir: str | Path, df: pd.DataFrame, summary: dict, plot_pat
     built = tables.build_tables(df, summary) if len(df) or summary.get("missing") else []
     body = "\n".join(table_html(t, head) for t in built) or "<p>No tables (no results).</p>"
     js = _JS % {"keys": json.dumps(list(FILTERS))}
+    unsuccessful = failed_rows(df)
+    n_groups = unsuccessful.apply(group_of, axis=1).value_counts().to_dict() if len(unsuccessful) else {}
     return "\n".join([
         "<!DOCTYPE html>", '<html lang="en">', "<head>", '<meta charset="utf-8">',
         '<meta name="viewport" content="width=device-width, initial-scale=1">',
         f"<title>Report: {_e(run.name)}</title>", f"<style>{_CSS}</style>", "</head>", "<body>",
         f"<h1>Report: {_e(run.name)}</h1>", status,
-        '<nav><a href="#tables">Tables</a> · <a href="#plots">Plots</a> · <a href="#failed">Failed routes'
-        f" ({len(failed_rows(df))})</a></nav>",
+        '<nav><a href="#tables">Tables</a> · <a href="#plots">Plots</a> · '
+        f'<a href="#failed-routes">Failed routes ({n_groups.get("failed", 0)})</a> · '
+        f'<a href="#infraction-routes">Routes with infractions ({n_groups.get("infraction", 0)})</a></nav>',
         '<h2 id="tables">Tables</h2>', body, '<h2 id="plots">Plots</h2>', plots_html(plot_paths),
-        '<h2 id="failed">Failed routes</h2>', gallery_html(df, run), f"<script>{js}</script>",
+        '<h2 id="failed">Failed routes and routes with infractions</h2>', gallery_html(df, run), f"<script>{js}</script>",
         "</body>", "</html>", ""])
 
 

@@ -31,35 +31,79 @@ def _frame(df: pd.DataFrame) -> pd.DataFrame:
     return df if "label" in df.columns else aggregate.complete_frame(df)
 
 
+def adherence_points(frame: pd.DataFrame) -> pd.DataFrame:
+    """Per label and command: adherence [%] pooled over routes and seeds, its 95% bootstrap
+    CI over routes, the reached events ``n`` and the routes; nan where none was reached."""
+    from lcs_sumo.metrics import stats
+
+    rows = []
+    for lab in aggregate.order_labels(frame["label"]):
+        sub = frame[frame["label"] == lab]
+        for c in CMD_NAMES:
+            cols = [f"ev_{c}_n", f"ev_{c}_ok"]
+            per = (sub.groupby("route_id")[cols].sum() if all(k in sub for k in cols)
+                   else pd.DataFrame(columns=cols, dtype=float))
+            n, ok = float(per[cols[0]].sum()), float(per[cols[1]].sum())
+            lo, hi = stats.bootstrap_ratio_ci(per[cols[1]], per[cols[0]]) if n else (np.nan, np.nan)
+            rows.append({"label": lab, "command": c, "adherence": ok / n * 100.0 if n else np.nan,
+                         "ci_lo": lo * 100.0, "ci_hi": hi * 100.0, "n": int(n),
+                         "routes": int((per[cols[0]] > 0).sum())})
+    return pd.DataFrame(rows)
+
+
 def plot_adherence(df: pd.DataFrame, out_path) -> Path:
-    """Grouped bars: adherence [%] per command, one bar per variant."""
-    t = aggregate.command_adherence_table(_frame(df))
-    fig = Figure(figsize=(9, 4))
+    """Grouped bars: adherence [%] per command, one bar per variant (the tables' names), with
+    95% CIs over routes and each bar's reached events n; a command a variant never reached
+    is a hatched "not reached" bar, not a 0%."""
+    from lcs_sumo.report.tables import display_name, few_routes_note
+
+    pts = adherence_points(_frame(df))
+    labels = list(dict.fromkeys(pts["label"])) if len(pts) else []
+    fig = Figure(figsize=(12, 4.8))
     ax = fig.add_subplot(1, 1, 1)
-    n = max(len(t), 1)
+    n = max(len(labels), 1)
     width = 0.8 / n
     x = np.arange(len(CMD_NAMES))
-    for i, (_, r) in enumerate(t.iterrows()):
-        vals = np.array([r[c] for c in CMD_NAMES], dtype=float)
-        ax.bar(x + (i - (n - 1) / 2) * width, np.nan_to_num(vals), width, label=str(r["label"]))
-    ax.set_xticks(x, [c.replace("CHANGELANE", "CL_") for c in CMD_NAMES])
+    colours = [f"C{i}" for i in range(10)]
+    for i, lab in enumerate(labels):
+        sub = pts[pts["label"] == lab].set_index("command").loc[list(CMD_NAMES)]
+        pos = x + (i - (n - 1) / 2) * width
+        vals = sub["adherence"].to_numpy(dtype=float)
+        reached = np.isfinite(vals)
+        err = np.vstack([vals - sub["ci_lo"].to_numpy(float), sub["ci_hi"].to_numpy(float) - vals])
+        ax.bar(pos[reached], vals[reached], width, color=colours[i % 10], label=display_name(lab),
+               yerr=err[:, reached], capsize=2, error_kw={"lw": 0.8})
+        for px_, v, k in zip(pos[reached], vals[reached], sub["n"].to_numpy()[reached]):
+            ax.text(px_, 2, f"n={k}", rotation=90, ha="center", va="bottom", fontsize=6,
+                    color="white")
+        for px_ in pos[~reached]:
+            ax.bar(px_, 100, width, fill=False, hatch="//", edgecolor=colours[i % 10], lw=0.5)
+            ax.text(px_, 50, "not reached", rotation=90, ha="center", va="center", fontsize=6)
+    ax.set_xticks(x, list(CMD_NAMES), fontsize=8)
     ax.set_ylabel("adherence [%]")
     ax.set_ylim(0, 105)
-    ax.set_title("Command adherence per command")
-    if len(t):
-        ax.legend(fontsize=8)
+    routes = int(pts["routes"][pts["n"] > 0].min()) if (pts["n"] > 0).any() else 0
+    note = few_routes_note(routes)
+    ax.set_title("Command adherence per command (95% bootstrap CI over routes; n = reached "
+                 "events)" + (f"\n{note}" if note else ""), fontsize=9)
+    if labels:
+        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.08), ncol=min(n, 5))
     return _save(fig, out_path)
 
 
 def plot_confusion(matrix: np.ndarray, title: str, out_path) -> Path:
-    """Commanded (rows) vs executed (columns) counts, annotated."""
+    """Commanded (rows) vs executed (columns) counts, annotated; the colour bar ticks are
+    whole counts."""
+    from matplotlib.ticker import MaxNLocator
+
     m = np.asarray(matrix)
     if m.shape != (len(CONFUSION_ROWS), len(CONFUSION_COLUMNS)):
         raise MetricInputError(f"expected a {(len(CONFUSION_ROWS), len(CONFUSION_COLUMNS))} matrix, got {m.shape}")
     fig = Figure(figsize=(7, 5))
     ax = fig.add_subplot(1, 1, 1)
-    im = ax.imshow(m, cmap="Blues")
-    fig.colorbar(im, ax=ax)
+    im = ax.imshow(m, cmap="Blues", vmin=0, vmax=max(int(m.max()) if m.size else 0, 1))
+    bar = fig.colorbar(im, ax=ax, ticks=MaxNLocator(integer=True))
+    bar.set_label("events")
     ax.set_xticks(range(m.shape[1]), CONFUSION_COLUMNS, rotation=45, ha="right", fontsize=8)
     ax.set_yticks(range(m.shape[0]), CONFUSION_ROWS, fontsize=8)
     ax.set_xlabel("executed")
@@ -78,7 +122,10 @@ def _slug(s: str) -> str:
 
 def plot_confusions(df: pd.DataFrame, out_dir) -> list[Path]:
     """One ``confusion_<variant>.png`` per variant label."""
-    return [plot_confusion(m, f"Commanded vs executed: {lab}", Path(out_dir) / f"confusion_{_slug(lab)}.png")
+    from lcs_sumo.report.tables import display_name
+
+    return [plot_confusion(m, f"Commanded vs executed: {display_name(lab)}",
+                           Path(out_dir) / f"confusion_{_slug(lab)}.png")
             for lab, m in aggregate.confusion_by_label(_frame(df)).items()]
 
 
@@ -111,13 +158,15 @@ def sweep_points(df: pd.DataFrame, param: str) -> pd.DataFrame:
 
 def plot_sweep(df: pd.DataFrame, param: str, out_path) -> Path:
     """DS and SR against ``param`` (column ``param`` or ``param_<param>``), error bars = std over seeds."""
+    from lcs_sumo.report.tables import display_name
+
     pts = sweep_points(df, param)
     fig = Figure(figsize=(9, 3.6))
     for k, (metric, name) in enumerate((("ds", "DS"), ("sr", "SR [%]"))):
         ax = fig.add_subplot(1, 2, k + 1)
         for variant, g in pts.groupby("variant", sort=False):
             g = g.sort_values(param)
-            ax.errorbar(g[param], g[metric], yerr=g[metric + "_std"], marker="o", capsize=3, label=str(variant))
+            ax.errorbar(g[param], g[metric], yerr=g[metric + "_std"], marker="o", capsize=3, label=display_name(str(variant)))
         ax.set_xlabel(param)
         ax.set_ylabel(name)
         ax.grid(alpha=0.3)
@@ -131,8 +180,13 @@ def write_plots(df: pd.DataFrame, out_dir) -> list[Path]:
     out = Path(out_dir) / "plots"
     if df.empty:
         return []
+    from lcs_sumo.report.paired import plot_paired_ds, route_outcomes
+    from lcs_sumo.report.tables import display_name
+
     frame = aggregate.complete_frame(df)
     written = [plot_adherence(frame, out / "adherence.png"), *plot_confusions(frame, out)]
+    paired = plot_paired_ds(route_outcomes(frame), out / "paired_ds.png", display_name)
+    written += [paired] if paired else []
     for c in (c for c in df.columns if c.startswith(PARAM_PREFIX)):
         values = pd.to_numeric(df[c], errors="coerce").dropna().unique()
         if len(values) > 1:

@@ -284,8 +284,41 @@ def paired_table(summary: dict) -> Table | None:
         raw.append({"variant": p["variant"], "reference": p["reference"], "n_routes": p.get("n_routes"),
                     "ds_diff": p.get("ds_diff"), "ds_ci_lo": ds_ci[0], "ds_ci_hi": ds_ci[1],
                     "sr_diff": p.get("sr_diff"), "sr_ci_lo": sr_ci[0], "sr_ci_hi": sr_ci[1]})
+    notes = [few_routes_note(min(int(p.get("n_routes") or 0) for p in pairs))]
     return Table("paired", "Paired differences over the same routes (95% bootstrap CI over routes)",
-                 ["Method", "Reference", "Routes", "ΔDS", "ΔSR"], rows, pd.DataFrame(raw))
+                 ["Method", "Reference", "Routes", "ΔDS", "ΔSR"], rows, pd.DataFrame(raw),
+                 [n for n in notes if n])
+
+
+#: Below this many routes a bootstrap CI is flagged: it understates the uncertainty.
+MIN_CI_ROUTES = 20
+
+
+def few_routes_note(n_routes: int) -> str:
+    """The caveat for a CI over fewer than MIN_CI_ROUTES routes ("" otherwise)."""
+    if n_routes >= MIN_CI_ROUTES:
+        return ""
+    return (f"Caution: CIs over {n_routes} route(s), fewer than {MIN_CI_ROUTES}; a bootstrap "
+            f"over so few routes understates the uncertainty.")
+
+
+def paired_routes_table(frame: pd.DataFrame) -> Table | None:
+    """The routes steering broke or fixed (lcs_sumo.report.paired); None when there are none."""
+    from lcs_sumo.report.paired import REFERENCE, route_outcomes
+
+    out = route_outcomes(frame)
+    out = out[out["change"] != "same outcome"]
+    if out.empty:
+        return None
+    rank = {lab: i for i, lab in enumerate(order_labels(out["label"]))}
+    out = out.sort_values(["label", "change", "route_id"], key=lambda c: c.map(rank)
+                          if c.name == "label" else c)
+    rows = [[display_name(r.label), r.route_id, r.change, MeanStd(r.ds_ref, digits=1),
+             MeanStd(r.ds, digits=1)] for r in out.itertuples()]
+    return Table("paired_routes", "Routes steering broke or fixed (success on most seeds with "
+                 f"{display_name(REFERENCE)} and not with the method: broke; the reverse: fixed)",
+                 ["Method", "Route", "Change", f"DS {display_name(REFERENCE)}", "DS method"], rows,
+                 out.rename(columns={"label": "variant"}))
 
 
 def build_tables(df: pd.DataFrame, summary: dict) -> list[Table]:
@@ -293,7 +326,8 @@ def build_tables(df: pd.DataFrame, summary: dict) -> list[Table]:
     df = aggregate.fold_policy(df)
     frame = aggregate.complete_frame(df, _expected(df, summary))
     tables = [main_table(summary), latency_table(summary), adherence_table(frame), abilities_table(frame),
-              town_split_table(frame), scenario_table(frame), ablation_table(frame), paired_table(summary)]
+              town_split_table(frame), scenario_table(frame), ablation_table(frame), paired_table(summary),
+              paired_routes_table(frame)]
     return [t for t in tables if t is not None]
 
 
