@@ -69,7 +69,7 @@ def test_parameter_syntax_is_name_key_value(module):
 
 
 def test_docs_name_the_bev_channels_and_observation_keys():
-    """The env's docstring, DESIGN.md and the README give the raster's real channel count and
+    """The env's docstring, docs/DESIGN.md and the README give the raster's real channel count and
     every observation key (the env's space is the truth)."""
     from lcs_sumo.gym.env import CommandDriveEnv, observation_space
     from lcs_sumo.observe.bev_spec import DEFAULT_CHANNELS
@@ -80,7 +80,7 @@ def test_docs_name_the_bev_channels_and_observation_keys():
     doc = " ".join(CommandDriveEnv.__doc__.split())
     assert f"``bev`` ({n}, 96, 96) uint8" in doc
     assert all(f"``{k}``" in doc for k in keys), keys
-    design = (ROOT / "docs" / "DESIGN.md").read_text()
+    design = ROOT.joinpath("docs/DESIGN.md").read_text()
     assert f"BEV raster ({n} x 96 x 96)" in design and "8 x 96 x 96" not in design
     assert all(f"`{c}`" in design for c in DEFAULT_CHANNELS)
     readme = " ".join((ROOT / "README.md").read_text().split())

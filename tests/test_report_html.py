@@ -137,6 +137,7 @@ def test_report_in_headless_chromium(run_dir, tmp_path):
                                                       "paired_ds"}]
     assert len(plots) == 4 and all(i["src"].startswith("data:image/png;base64,") for i in plots)
     assert all(i["captioned_above"] for i in plots)  # what each plot shows, above it
+    assert "Caution: CIs over 2 route(s), fewer than 20" in source  # the paired table's caveat
     assert any(c.startswith("DS per route of each method against no steering") for c in dom.captions)
     # failed routes and completed routes with an infraction, apart
     completed = failed["status"].str.startswith("Completed")
