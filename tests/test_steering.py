@@ -175,7 +175,9 @@ def test_driver_refuses_bad_inputs(reg):
 
 
 def test_registry_names_lookup_and_errors(reg):
-    assert reg.names() == BUILTIN
+    """The built-ins are there (a third-party plugin installed beside them may add more)."""
+    names = reg.names()
+    assert set(BUILTIN) <= set(names) and names == sorted(names)
     assert reg.get("lcs").__name__ == "LatentCentroidSteering"
     assert reg.get("lcs_sumo.steering.cfg_latent:CfgLatent") is reg.get("cfg_latent")
     with pytest.raises(UnknownNameError, match="did you mean 'lcs'"):
@@ -190,14 +192,14 @@ def test_registry_names_lookup_and_errors(reg):
         reg.get("lcs_sumo.core.commands:Command")
     with pytest.raises(SteeringError, match="cannot import"):
         reg.get("no_such_pkg_xyz.mod:Thing")
-    rows = reg.describe()
-    assert [r[0] for r in rows] == BUILTIN and all(r[1] == "lcs_sumo" for r in rows)
-    lines = format_steering_list(reg).splitlines()
-    assert len(lines) == 5
-    assert lines[2].split() == ["lcs", "lcs_sumo", rows[2][2], "gamma:", "float", "=", "0.1,",
-                                "centroids:", "str", "=", "all"]
-    assert lines[0].split()[3:] == ["w:", "float", "=", "3,", "batched:", "bool", "=", "false"]
-    assert lines[4].split()[3:] == ["-"]
+    rows = {r[0]: r for r in reg.describe()}
+    assert list(rows) == names and all(rows[n][1] == "lcs_sumo" for n in BUILTIN)
+    lines = {line.split()[0]: line.split() for line in format_steering_list(reg).splitlines()}
+    assert list(lines) == names
+    assert lines["lcs"] == ["lcs", "lcs_sumo", rows["lcs"][2], "gamma:", "float", "=", "0.1,",
+                            "centroids:", "str", "=", "all"]
+    assert lines["cfg_action"][3:] == ["w:", "float", "=", "3,", "batched:", "bool", "=", "false"]
+    assert lines["none"][3:] == ["-"]
 
 
 def test_registry_imports_variant_modules_lazily():
@@ -333,7 +335,7 @@ def test_openloop_collisions_read_the_vehicles_channel_by_name():
         vehicle_channel(SimpleNamespace(bev_channels=("drivable", "ego")))
 
 
-def test_openloop_and_latents_cli(tmp_path):
+def test_openloop_and_latents_cli(tmp_path, capsys):
     from lcs_sumo.centroids import main as centroids_main
     from lcs_sumo.latents import main as latents_main
     from lcs_sumo.openloop import main as openloop_main
@@ -357,8 +359,15 @@ def test_openloop_and_latents_cli(tmp_path):
                            "--out", str(ck.with_name("centroids.pt"))]) == 0
     out = tmp_path / "ol"
     assert openloop_main(["--data", str(data_dir), "--ckpt", str(ck), "--out", str(out),
-                          "--steering", "none,cfg_action,lcs", "--set", "cfg_action.w=1"]) == 0
+                          "--steering", "none,cfg_action:w=1,lcs"]) == 0
     res = json.loads((out / "openloop.json").read_text())
+    old = tmp_path / "ol_set"  # the deprecated --set VARIANT.KEY=VALUE still gives the same
+    capsys.readouterr()
+    assert openloop_main(["--data", str(data_dir), "--ckpt", str(ck), "--out", str(old),
+                          "--steering", "none,cfg_action,lcs", "--set", "cfg_action.w=1"]) == 0
+    assert "warning: --set VARIANT.KEY=VALUE is deprecated; use --steering cfg_action:w=1" \
+        in capsys.readouterr().err
+    assert json.loads((old / "openloop.json").read_text())["summary"] == res["summary"]
     rows = res["checkpoints"][str(ck)]
     assert set(rows) == {"none", "cfg_action", "lcs"} and rows["none"]["n_samples"] == 10
     assert rows["cfg_action"]["steering"] == {"name": "cfg_action", "w": 1.0, "batched": False}

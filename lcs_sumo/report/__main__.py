@@ -12,14 +12,18 @@ import sys
 from lcs_sumo.cli import main_guard
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m lcs_sumo.report", description=__doc__)
     what = p.add_mutually_exclusive_group(required=True)
     what.add_argument("--run", help="run folder with results.csv and summary.json")
     what.add_argument("--compare", nargs=2, metavar=("RUN_A", "RUN_B"),
                       help="compare two run folders (differences are B - A)")
     p.add_argument("--json", action="store_true", help="with --compare: print JSON")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
     if args.compare:
         from lcs_sumo.report.compare import compare_runs, format_comparison
 
