@@ -11,9 +11,9 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-#: Each tool's module and the function building its parser. lcs_sumo.routes is checked by its
-#: own tests (tests/test_routes*.py).
-TOOLS = [("lcs_sumo.run", "build_parser"), ("lcs_sumo.sweep", "build_parser"),
+#: Each tool's module and the function building its parser.
+TOOLS = [("lcs_sumo.routes.__main__", "build_parser"), ("lcs_sumo.gap.__main__", "build_parser"),
+         ("lcs_sumo.run", "build_parser"), ("lcs_sumo.sweep", "build_parser"),
          ("lcs_sumo.study.__main__", "build_parser"), ("lcs_sumo.openloop", "build_parser"),
          ("lcs_sumo.train", "build_parser"), ("lcs_sumo.centroids", "build_parser"),
          ("lcs_sumo.latents", "build_parser"), ("lcs_sumo.collect", "build_parser"),
@@ -47,7 +47,7 @@ def test_every_tool_with_a_main_is_covered():
     """A new tool (a module with ``if __name__ == "__main__"``) joins TOOLS."""
     mains = {str(p.relative_to(ROOT).with_suffix("")).replace("/", ".")
              for p in (ROOT / "lcs_sumo").rglob("*.py") if '__name__ == "__main__"' in p.read_text()}
-    covered = {m for m, _ in TOOLS} | {"lcs_sumo.routes.__main__"}
+    covered = {m for m, _ in TOOLS}
     assert mains <= covered, sorted(mains - covered)
 
 

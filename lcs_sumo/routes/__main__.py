@@ -16,16 +16,18 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(f"{self.prog}: {message}")
 
 
-def _parser() -> argparse.ArgumentParser:
+def build_parser() -> argparse.ArgumentParser:
     ap = _Parser(prog="python -m lcs_sumo.routes", description=__doc__)
     sub = ap.add_subparsers(dest="cmd", required=True)
     g = sub.add_parser("generate", help="random routes on any SUMO network")
     g.add_argument("--net", required=True, help="SUMO .net.xml")
     g.add_argument("--n", type=int, required=True, help="number of routes")
-    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--seed", type=int, default=0, help="generator seed (deterministic)")
     g.add_argument("--out", required=True, help="output .rou.xml")
     g.add_argument("--town", default=None, help="town name (default: net file stem)")
-    g.add_argument("--split", default="eval", choices=("train", "eval"))
+    g.add_argument("--split", default="eval", choices=("train", "eval"),
+                   help="the split recorded on each route (train suites never share an edge "
+                        "list with eval suites)")
     s = sub.add_parser("summary", help="statistics of a suite")
     s.add_argument("--routes", required=True, help="suite name or .rou.xml path")
     s.add_argument("--json", action="store_true", help="print JSON")
@@ -39,7 +41,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
+    args = build_parser().parse_args(argv)
     if args.cmd == "generate":
         from lcs_sumo.routes.generate import generate_routes
         from lcs_sumo.routes.suite import write_suite
