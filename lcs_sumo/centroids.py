@@ -24,6 +24,9 @@ def build_parser() -> argparse.ArgumentParser:
                    "(default 256)")
     p.add_argument("--threads", type=int, default=2, help="torch CPU threads (default 2)")
     p.add_argument("--no-verify", action="store_true", help="skip shard sha256 checks")
+    p.add_argument("--add-speed-set", action="store_true",
+                   help="keep the table already at --out and only add (or replace) its "
+                        "speed-matched centroids, computed from --data")
     return p
 
 
@@ -59,6 +62,15 @@ def main(argv: list[str] | None = None) -> int:
     for w in caught:
         print(f"warning: {w.message}", file=sys.stderr)
     table.meta.update({"data_sha256": data.sha256, "checkpoint": str(args.ckpt)})
+    if args.add_speed_set:
+        import dataclasses
+
+        from lcs_sumo.policy.centroid_table import CentroidTable
+
+        old = CentroidTable.load(args.out, expected_ckpt_hash=ck.sha256)
+        meta = dict(old.meta or {}, speed_data_sha256=data.sha256,
+                    speed_n_samples=int(len(train_idx)))
+        table = dataclasses.replace(old, delta_speed=table.delta_speed, meta=meta)
     table.save(args.out)
     counts = ", ".join(f"{Command(i).name}={n}" for i, n in enumerate(table.counts) if i)
     norms = ", ".join(f"{Command(i).name}={float(table.delta[i].norm()):.3f}"

@@ -159,3 +159,57 @@ def test_flip_report_of_the_shipped_model_on_a_real_collection(collected):
     assert total / n > 0.5
     assert rep["sensitivity_m"] > 0.0 and math.isfinite(rep["sensitivity_m"])
     json.dumps(rep)  # JSON-able
+
+
+def test_speed_matched_shifts_remove_the_speed_signal():
+    import torch
+
+    from lcs_sumo.policy.centroid_table import _shift_table, speed_matched_shifts
+
+    n_cmd, n_bins = 7, 3
+    speed_part = torch.tensor([-3.0, 0.0, 4.0])  # the latent's speed signal per bin
+    cmd_part = torch.zeros(n_cmd)
+    cmd_part[Command.LEFT], cmd_part[Command.STRAIGHT] = 1.0, -1.0
+    counts = torch.zeros(n_cmd, n_bins, dtype=torch.float64)
+    counts[Command.LEFT] = torch.tensor([80.0, 15.0, 5.0])  # turns happen slowly
+    counts[Command.STRAIGHT] = torch.tensor([10.0, 40.0, 50.0])
+    z = (speed_part[None, :] + cmd_part[:, None]).double()  # [7, B]
+    bin_sums = (z * counts)[:, :, None, None]  # latent shape [1, 1]
+    sums = bin_sums.sum(1)
+    _, mu_g, delta, _ = _shift_table(sums, counts.sum(1))
+    matched = speed_matched_shifts(bin_sums, counts, mu_g)
+    # the paper's shift of LEFT carries "slow down"; the matched one is the command's own
+    assert float(delta[Command.LEFT]) < float(matched[Command.LEFT])
+    assert float(matched[Command.LEFT] - matched[Command.STRAIGHT]) == pytest.approx(2.0)
+    assert float(matched[Command.NULL]) == 0.0 and float(matched[Command.RIGHT]) == 0.0
+
+
+def test_path_only_lcs_passes_the_variant_checks_and_moves_only_the_path():
+    import torch
+
+    from lcs_sumo.steering.checker import check_variant
+    from lcs_sumo.steering.registry import SteeringRegistry
+
+    reg = SteeringRegistry()
+    check_variant(reg.get("lcs_path"))
+    from lcs_sumo.policy.centroid_table import CentroidTable
+    from lcs_sumo.policy.checkpoint import load_checkpoint
+    from lcs_sumo.policy.shipped import default_checkpoints
+
+    _, ck_path, tb_path = default_checkpoints(existing_only=True)[0]
+    ck = load_checkpoint(ck_path)
+    table = CentroidTable.load(tb_path, expected_ckpt_hash=ck.sha256)
+    model = ck.model.eval()
+    g = torch.Generator().manual_seed(0)
+    shape = (2, len(model.config.bev_channels), model.config.image_size, model.config.image_size)
+    bev = (torch.rand(shape, generator=g) > 0.9).to(torch.uint8) * 255
+    speed, cmd = torch.tensor([3.0, 6.0]), torch.tensor([int(Command.LEFT), int(Command.RIGHT)])
+    with torch.inference_mode():
+        z = model.encode(bev, speed, cmd)
+        _, speed_plain = model.decode(z)
+        path_lcs, speed_lcs = reg.create("lcs", gamma=0.5).predict(model, bev, speed, cmd, table)
+        path_only, speed_only = reg.create("lcs_path", gamma=0.5).predict(model, bev, speed, cmd,
+                                                                          table)
+    assert torch.allclose(speed_only, speed_plain)  # the speed queries were not shifted
+    assert not torch.allclose(speed_lcs, speed_plain)
+    assert not torch.allclose(path_only, model.decode(z)[0])

@@ -11,6 +11,13 @@ A second shift table, ``delta_decision``, is taken over decision-window samples 
 any lane-change command, every lane-follow sample): the paper's centroids average over all
 samples, most of them far from where the command acts, so their shift is diluted by
 straight driving; ``lcs:centroids=decision`` steers with the other one.
+
+A third, ``delta_speed``, is matched on speed: turn commands occur at low speed in the data
+(many routes start at a stop line), so the paper's delta_c also carries "slow down". Here each
+command's centroid is the mean over SPEED_BINS of its per-bin mean latent, weighted by the
+global share of samples in each bin (the command's samples reweighted to the global speed
+distribution; bins it has no sample in are left out and the weights renormalised), minus the
+global mean: the manoeuvre without the speed signal (``lcs:centroids=speed``).
 """
 
 from __future__ import annotations
@@ -32,7 +39,9 @@ FORMAT = "lcs_sumo.centroids"
 #: the decision point (the announcement starts at 40 m).
 DECISION_WINDOW_M = 20.0
 #: Which centroids a shift reads: every training sample (the paper) or decision windows only.
-CENTROID_SETS = ("all", "decision")
+CENTROID_SETS = ("all", "decision", "speed")
+#: Speed bin edges [m/s] of the speed-matched centroids.
+SPEED_BINS = (1.0, 3.0, 5.0, 7.0, 9.0, 11.0, 14.0)
 
 
 def decision_mask(command: np.ndarray, distance: np.ndarray,
@@ -58,6 +67,8 @@ class CentroidTable:
     meta: dict | None = None
     #: The decision-window shift table (module docstring); None in tables made before it.
     delta_decision: torch.Tensor | None = None
+    #: The speed-matched shift table (module docstring); None in tables made before it.
+    delta_speed: torch.Tensor | None = None
 
     @property
     def latent_shape(self) -> tuple[int, int]:
@@ -72,13 +83,14 @@ class CentroidTable:
         """The whole shift table [7, 30, H] of one centroid set."""
         if centroids == "all":
             return self.delta
-        if centroids != "decision":
+        if centroids not in CENTROID_SETS:
             raise CheckpointError(f"expected centroids in {CENTROID_SETS}, got {centroids!r}")
-        if self.delta_decision is None:
-            raise CheckpointError("expected a centroid table with decision-window centroids "
+        table = self.delta_decision if centroids == "decision" else self.delta_speed
+        if table is None:
+            raise CheckpointError(f"expected a centroid table with {centroids} centroids "
                                   "(recompute it with python -m lcs_sumo.centroids), got one "
                                   "without")
-        return self.delta_decision
+        return table
 
     def save(self, path: str | Path) -> None:
         atomic_torch_save({
@@ -89,6 +101,8 @@ class CentroidTable:
             "ckpt_sha256": self.ckpt_sha256, "meta": dict(self.meta or {}),
             **({} if self.delta_decision is None
                else {"delta_decision": self.delta_decision.contiguous()}),
+            **({} if self.delta_speed is None
+               else {"delta_speed": self.delta_speed.contiguous()}),
         }, path)
 
     @classmethod
@@ -103,16 +117,19 @@ class CentroidTable:
                         counts=tuple(int(c) for c in obj["counts"]),
                         ckpt_sha256=str(obj["ckpt_sha256"]), meta=dict(obj.get("meta") or {}),
                         delta_decision=(None if obj.get("delta_decision") is None
-                                        else obj["delta_decision"].float()))
+                                        else obj["delta_decision"].float()),
+                        delta_speed=(None if obj.get("delta_speed") is None
+                                     else obj["delta_speed"].float()))
         except (KeyError, AttributeError, TypeError, ValueError) as exc:
             raise CheckpointError(f"{path}: malformed centroid table ({exc})") from None
         if table.delta.ndim != 3 or table.delta.shape[0] != NUM_COMMAND_TOKENS:
             raise CheckpointError(f"{path}: expected delta [{NUM_COMMAND_TOKENS}, 30, H], got "
                                   f"{list(table.delta.shape)}")
-        if table.delta_decision is not None and table.delta_decision.shape != table.delta.shape:
-            raise CheckpointError(f"{path}: expected delta_decision of delta's shape "
-                                  f"{list(table.delta.shape)}, got "
-                                  f"{list(table.delta_decision.shape)}")
+        for name in ("delta_decision", "delta_speed"):
+            other = getattr(table, name)
+            if other is not None and other.shape != table.delta.shape:
+                raise CheckpointError(f"{path}: expected {name} of delta's shape "
+                                      f"{list(table.delta.shape)}, got {list(other.shape)}")
         if expected_ckpt_hash is not None and table.ckpt_sha256 != expected_ckpt_hash:
             raise CheckpointError(f"centroid table {path} was computed for checkpoint "
                                   f"{table.ckpt_sha256}, not {expected_ckpt_hash}")
@@ -141,6 +158,10 @@ def compute_centroids(model: torch.nn.Module, data, idx: np.ndarray, ckpt_sha256
     counts = torch.zeros(NUM_COMMAND_TOKENS, dtype=torch.float64)
     dcounts = torch.zeros(NUM_COMMAND_TOKENS, dtype=torch.float64)
     window = torch.from_numpy(decision_mask(data.command[idx], data.distances[idx]))
+    bins = torch.from_numpy(np.digitize(data.speed[idx], SPEED_BINS)).long()
+    n_bins = len(SPEED_BINS) + 1
+    bsums: torch.Tensor | None = None
+    bcounts = torch.zeros((NUM_COMMAND_TOKENS, n_bins), dtype=torch.float64)
     for start in tqdm(range(0, len(idx), batch_size), disable=not progress, desc="centroids"):
         b = data.batch(idx[start:start + batch_size])
         cmd = b["command"].long()
@@ -151,7 +172,11 @@ def compute_centroids(model: torch.nn.Module, data, idx: np.ndarray, ckpt_sha256
         if sums is None:
             sums = torch.zeros((NUM_COMMAND_TOKENS, *z.shape[1:]), dtype=torch.float64)
             dsums = torch.zeros_like(sums)
+            bsums = torch.zeros((NUM_COMMAND_TOKENS * n_bins, *z.shape[1:]), dtype=torch.float64)
         sums.index_add_(0, cmd, z)
+        cell = cmd * n_bins + bins[start:start + batch_size]
+        bsums.index_add_(0, cell, z)
+        bcounts.view(-1).index_add_(0, cell, torch.ones(len(cell), dtype=torch.float64))
         counts += torch.bincount(cmd, minlength=NUM_COMMAND_TOKENS).double()
         keep = window[start:start + batch_size]
         dsums.index_add_(0, cmd[keep], z[keep])
@@ -164,12 +189,31 @@ def compute_centroids(model: torch.nn.Module, data, idx: np.ndarray, ckpt_sha256
     delta_decision = None
     if dcounts[1:].sum() > 0:  # else no decision-window sample at all: no second table
         delta_decision = _shift_table(dsums, dcounts)[2].float()
+    delta_speed = speed_matched_shifts(bsums.view(NUM_COMMAND_TOKENS, n_bins, *z.shape[1:]),
+                                       bcounts, mu_g)
     return CentroidTable(delta=delta.float(), mu=mu.float(), mu_g=mu_g.float(),
                          counts=tuple(int(c) for c in counts), ckpt_sha256=ckpt_sha256,
                          meta={"n_samples": int(len(idx)), "missing_commands": missing,
                                "decision_counts": [int(c) for c in dcounts],
                                "decision_window_m": DECISION_WINDOW_M},
-                         delta_decision=delta_decision)
+                         delta_decision=delta_decision, delta_speed=delta_speed.float())
+
+
+def speed_matched_shifts(bin_sums: torch.Tensor, bin_counts: torch.Tensor,
+                         mu_g: torch.Tensor) -> torch.Tensor:
+    """delta_speed [7, 30, H] from per-(command, speed bin) latent sums [7, B, 30, H] and
+    counts [7, B]: each command's per-bin means weighted by the global bin shares (over the
+    bins it has samples in, renormalised), minus ``mu_g``; 0 for NULL and absent commands."""
+    real = bin_counts.clone()
+    real[int(Command.NULL)] = 0
+    share = real.sum(0) / real.sum().clamp(min=1)  # global speed distribution [B]
+    means = bin_sums / bin_counts.clamp(min=1)[:, :, None, None]
+    w = share[None, :] * (bin_counts > 0)  # [7, B]
+    w = w / w.sum(1, keepdim=True).clamp(min=1e-12)
+    out = (means * w[:, :, None, None]).sum(1) - mu_g
+    out[int(Command.NULL)] = 0
+    out[real.sum(1) == 0] = 0
+    return out
 
 
 def _shift_table(sums: torch.Tensor, counts: torch.Tensor

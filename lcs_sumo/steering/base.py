@@ -225,7 +225,8 @@ class SteeringVariant(ABC):
 CENTROID_SHIFT_PARAMETERS = {
     "gamma": finite(0.1, "centroid shift strength"),
     "centroids": Param(str, "all", "centroid set: all (every training sample, the paper) or "
-                       "decision (decision-window samples only)",
+                       "decision (decision-window samples only) or speed (matched on speed: the "
+                       "manoeuvre without the slow-down)",
                        check=lambda v: v in CENTROID_SETS, expect=" or ".join(CENTROID_SETS),
                        recorded=False),
 }

@@ -1,0 +1,33 @@
+"""``lcs_path``: LCS with the shift on the 20 path queries only (beyond the paper).
+
+z = f(I, c) + gamma * delta_c with delta_c's 10 speed-query rows set to 0; Y = g(z). The
+paper's delta_c moves both the path and the speed tokens, and in this data its speed part is
+mostly "slow down" (turn commands occur at low speed); shifting the path queries alone keeps
+the manoeuvre and leaves the speed to the conditional latent. One encoder pass.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import torch
+
+from lcs_sumo.policy.model import N_PATH_TOKENS
+from lcs_sumo.steering.base import CENTROID_SHIFT_PARAMETERS, SteeringVariant
+
+
+class PathOnlyCentroidSteering(SteeringVariant):
+    """Single-pass centroid shift of the path queries; the speed queries stay as encoded."""
+
+    name = "lcs_path"
+    traceable = True
+    parameters = CENTROID_SHIFT_PARAMETERS
+    needs_table = True
+
+    def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
+                table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
+        delta = self._require_table(table).delta_for(command, self._params["centroids"])
+        mask = torch.zeros(delta.shape[1], 1, dtype=delta.dtype)
+        mask[:N_PATH_TOKENS] = 1.0
+        return model.decode(model.encode(bev, speed, command)
+                            + self._params["gamma"] * delta * mask)
