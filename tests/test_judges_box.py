@@ -152,9 +152,43 @@ def _stopped_car(vid: str):
     return setup
 
 
-def test_queued_behind_stopped_traffic_is_waiting_behind_an_obstacle_is_blocked(net):
-    """A stopped background car 3 m ahead makes the ego's standing waiting (a queue); the
-    same stopped car as a scenario's obstacle (not background traffic) does not."""
-    queued = _stand(net, _stopped_car("bg7"), front_y=75.0)
+@pytest.mark.parametrize("vid", ["bg7", "scn_lead"])
+def test_queued_behind_a_stopped_car_is_waiting_in_it_is_blocked(net, vid):
+    """A stopped car 3 m ahead (background or a scenario's lead) makes the ego's standing
+    waiting (a queue); standing with the box 2 m into that car (the ego ran into it, and
+    SUMO keeps it standing) is being blocked."""
+    queued = _stand(net, _stopped_car(vid), front_y=75.0)
     assert _kinds(queued) == [] and queued.blocked_s == 0.0
-    assert _kinds(_stand(net, _stopped_car("obstacle"), front_y=75.0)) == ["agent_blocked"]
+    assert _kinds(_stand(net, _stopped_car(vid), front_y=80.0)) == ["agent_blocked"]
+
+
+def test_a_sliver_between_lane_shapes_is_road_a_metre_beyond_the_edge_is_not():
+    """highway_town's ramp at E3_ES leaves a sliver off the drivable raster between the lane
+    shapes (the expert's box centre crossed it on two town_all routes); 1.5 m beyond the
+    outer lane's edge is off the road."""
+    from lcs_sumo.routes.suite import load_suite
+
+    route = next(r for r in load_suite("town_all") if r.route_id == "highway_town_eval_7_003")
+
+    def layout(point: str) -> list[str]:
+        with WorldSession(route) as world:
+            world.reset()
+            ls = world.libsumo
+            mon = EpisodeMonitor(world.plan, world.static, ls, 0.05)
+            nav = ls.lane.getAngle("E3_ES_2", 94.7)
+            yaw = math.radians(90.0 - nav)
+            if point == "sliver":
+                cx, cy = 795.55, 187.0  # 0.18 m beyond E3_ES_2, off the raster
+            else:  # 1.5 m beyond the right edge of the outer lane
+                x0, y0 = ls.simulation.convert2D("E3_ES", 94.7, 0)
+                out = 0.5 * ls.lane.getWidth("E3_ES_0") + 1.5
+                cx, cy = x0 + out * math.sin(yaw), y0 - out * math.cos(yaw)
+            assert not world.static.drivable.contains(cx, cy)
+            back = world.config.vehicle.rear_to_centre_m
+            for _ in range(8):
+                mon.update(world.step(EgoState(cx - back * math.cos(yaw), cy - back * math.sin(yaw),
+                                               yaw, 5.0)))
+            return _kinds(mon)
+
+    assert "collision_layout" not in layout("sliver")
+    assert "collision_layout" in layout("beyond")

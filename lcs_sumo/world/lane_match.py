@@ -30,6 +30,8 @@ class CentreLane:
     lane_id: str
     inside: bool
     lane_deg: float
+    offset_m: float = math.inf  # distance of the centre from the lane's centreline [m]
+    half_width_m: float = 0.0
 
 
 def centre_lane(libsumo: Any, x_m: float, y_m: float) -> CentreLane:
@@ -43,10 +45,10 @@ def centre_lane(libsumo: Any, x_m: float, y_m: float) -> CentreLane:
     lane = f"{edge}_{index}"
     px, py = libsumo.simulation.convert2D(edge, pos, index)
     half = 0.5 * float(libsumo.lane.getWidth(lane))
-    inside = math.hypot(x_m - px, y_m - py) <= half + INSIDE_TOLERANCE_M
+    offset = math.hypot(x_m - px, y_m - py)
     length = float(libsumo.lane.getLength(lane))
     lane_deg = float(libsumo.lane.getAngle(lane, min(max(float(pos), 0.0), length)))
-    return CentreLane(lane, inside, lane_deg)
+    return CentreLane(lane, offset <= half + INSIDE_TOLERANCE_M, lane_deg, offset, half)
 
 
 def heading_diff_deg(ego_yaw_rad: float, lane_nav_deg: float) -> float:

@@ -50,6 +50,10 @@ ALONG_DEG = 90.0
 #: Without an internal lane seen, the ego crossed a junction only if its front is this close
 #: to the junction on the new lane [m].
 JUNCTION_REACH_M = 10.0
+#: A box centre off the drivable raster but this close beyond a lane's edge [m] is on the road
+#: (CARLA's off-road margin: half a lane width + 0.5 m): the raster leaves slivers between the
+#: lane shapes where a ramp leaves or joins a road.
+OFFROAD_MARGIN_M = 0.5
 
 
 @dataclass(frozen=True)
@@ -252,7 +256,9 @@ class EpisodeMonitor:
 
     def _waiting(self, snap: Snapshot) -> bool:
         """Standing that is not the ego's doing: a holding signal on its own lane within
-        stop_line_m of its front, or a stopped background vehicle right ahead (a queue)."""
+        stop_line_m of its front, or a stopped vehicle right ahead (a queue). A vehicle the
+        ego's box overlaps (one it ran into, which SUMO then keeps standing) excuses
+        nothing."""
         lane = snap.ego_lane_id
         fx, fy = snap.ego_front_xy_m or (snap.ego.x_m, snap.ego.y_m)
         for line in snap.stop_lines:
@@ -270,7 +276,7 @@ class EpisodeMonitor:
         near = ((ahead > -0.5) & (ahead <= self.c.queue_gap_m)
                 & (side <= 0.5 * (snap.ego_width_m + veh.width_m))
                 & (veh.speed_mps < self.c.blocked_speed_mps))
-        return any(veh.ids[k].startswith("bg") for k in np.flatnonzero(near))
+        return bool(near.any())
 
     def _progress(self, s: float, dist: float) -> None:
         if dist <= self.c.progress_max_dist_m and s <= self.progress_m + self.c.progress_max_jump_m:
@@ -349,6 +355,9 @@ class EpisodeMonitor:
         corners = corner_points(cx, cy, ego.yaw_rad, snap.ego_length_m, snap.ego_width_m)
         out_c = sum(not dr.contains(x, y, dilated=True) for x, y in corners)
         centre_ok = dr.contains(cx, cy)
+        if not centre_ok and lane and lane not in self.static.sidewalk_lanes:
+            c = self._centre_lane(snap)  # a sliver between lane shapes is still the road
+            centre_ok = bool(c.lane_id) and c.offset_m <= c.half_width_m + OFFROAD_MARGIN_M
         # moveToXY loses the lane for a few frames at some junction exits: '' alone counts
         # only when it lasts (then the ego is > match threshold from every lane)
         self._no_lane = self._no_lane + 1 if not lane else 0

@@ -49,10 +49,10 @@ class WorldConfig:
     stop_line_radius_m: float = 60.0
     match_threshold_m: float = 5.0
     time_to_teleport_s: float = 200.0
-    #: SUMO's --time-to-impatience [s]: a car waiting at a yield entry this long takes gaps
-    #: by force (SUMO's default 180 s lets a yield entry deadlock a queue past the 60 s
-    #: blocked limit; docs/DESIGN.md)
-    time_to_impatience_s: float = 30.0
+    #: SUMO's --time-to-impatience [s]: how long a car waits at a yield entry before it takes
+    #: gaps by force. SUMO's default; 30 s ended one expert queue sooner but made another
+    #: episode's background car force into the ego (docs/DESIGN.md)
+    time_to_impatience_s: float = 180.0
     density: str | None = None
     pedestrians: bool = True
     scenarios: bool = True
