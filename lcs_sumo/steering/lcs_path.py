@@ -13,16 +13,13 @@ from typing import Any
 import torch
 
 from lcs_sumo.policy.model import N_PATH_TOKENS
-from lcs_sumo.steering.base import CENTROID_SHIFT_PARAMETERS, SteeringVariant
+from lcs_sumo.steering.lcs import LatentCentroidSteering
 
 
-class PathOnlyCentroidSteering(SteeringVariant):
-    """Single-pass centroid shift of the path queries; the speed queries stay as encoded."""
+class PathOnlyCentroidSteering(LatentCentroidSteering):
+    """LCS whose shift leaves the speed queries as encoded (same parameters and table)."""
 
     name = "lcs_path"
-    traceable = True
-    parameters = CENTROID_SHIFT_PARAMETERS
-    needs_table = True
 
     def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
                 table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
