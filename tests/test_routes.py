@@ -143,7 +143,12 @@ def test_cli_generate_and_summary(grid_net, tmp_path):
     import json
 
     s = json.loads(r.stdout)
-    assert set(s) == {"routes", "towns", "commands", "length_m", "scenarios", "splits"}
+    assert set(s) == {"routes", "towns", "commands", "length_m", "scenarios", "splits",
+                      "routes_with_conflict", "conflict_events", "control_events"}
     assert s["routes"] == 5 and set(s["commands"]) == {c.name for c in COMMANDS}
+    # a network with no manoeuvre prior: every decision event is a control event
+    assert s["routes_with_conflict"] == 0 and sum(s["conflict_events"].values()) == 0
+    # (the grid has no roundabout, whose exits would be neither)
+    assert s["control_events"] == {k: s["commands"][k] for k in ("LEFT", "RIGHT", "STRAIGHT")}
     assert _cli("generate", "--net", str(tmp_path / "none.net.xml"), "--n", "2", "--out",
                 str(out)).returncode == 2

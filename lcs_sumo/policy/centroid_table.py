@@ -87,7 +87,8 @@ class CentroidTable:
             raise CheckpointError(f"expected centroids in {CENTROID_SETS}, got {centroids!r}")
         table = self.delta_decision if centroids == "decision" else self.delta_speed
         if table is None:
-            raise CheckpointError(f"expected a centroid table with {centroids} centroids "
+            what = "decision-window" if centroids == "decision" else "speed-matched"
+            raise CheckpointError(f"expected a centroid table with {what} centroids "
                                   "(recompute it with python -m lcs_sumo.centroids), got one "
                                   "without")
         return table
