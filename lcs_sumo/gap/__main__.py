@@ -13,17 +13,11 @@ import argparse
 import json
 import sys
 
-from lcs_sumo.cli import main_guard
-from lcs_sumo.core.errors import UsageError
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str):  # one line, exit 2, through main_guard
-        raise UsageError(f"{self.prog}: {message}")
+from lcs_sumo.cli import OneLineParser, main_guard
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = _Parser(prog="python -m lcs_sumo.gap", description=__doc__,
+    ap = OneLineParser(prog="python -m lcs_sumo.gap", description=__doc__,
                  formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
     i = sub.add_parser("imbalance", help="subsample minority manoeuvres to a dominant share rho")

@@ -62,33 +62,18 @@ def resolve_checkpoint(policy: str) -> Path:
 
 def probe_samples(data_dir: str | Path, max_samples: int) -> list[dict[str, Any]]:
     """The probed decision samples: arrays and their event's town/approach/prior."""
-    from lcs_sumo.gap.imbalance import _events_of, sample_events
-    from lcs_sumo.policy.data import read_manifest
-    from lcs_sumo.routes.priors import load_priors
-    from lcs_sumo.routes.suite import load_suite
+    from lcs_sumo.gap.imbalance import shard_events
+    from lcs_sumo.routes.priors import approach_share, load_priors
 
-    data_dir = Path(data_dir)
-    manifest = read_manifest(data_dir)
-    routes = {r.route_id: r for r in load_suite(manifest.get("suite", "train"))}
     table = load_priors()
     out: list[dict[str, Any]] = []
-    for entry in manifest["shards"]:
-        with np.load(data_dir / entry["file"], allow_pickle=False) as npz:
-            if "route_s" not in npz.files:
-                raise InputFileError(f"{data_dir / entry['file']}: expected route_s")
-            a = {k: npz[k] for k in ("bev", "speed", "command", "distance", "path", "route_s",
-                                     "route_id")}
-        rid = str(a["route_id"][0])
-        route = routes.get(rid)
-        if route is None:
-            continue
-        plan, refs = _events_of(route)
-        for k, ref in enumerate(sample_events(plan, refs, a["route_s"], a["command"])):
+    for _, a, route, events in shard_events(data_dir):
+        for k, ref in enumerate(events):
             if ref is None or a["distance"][k] > PROBE_M:
                 continue
             if path_command(a["path"][k]).name != ref.command:
                 continue  # the rule does not recognise the expert's own manoeuvre here
-            share = table["towns"].get(route.town, {}).get("approaches", {}).get(ref.approach)
+            share = approach_share(table, route.town, ref.approach)
             out.append({"bev": a["bev"][k], "speed": float(a["speed"][k]),
                         "distance": float(a["distance"][k]), "command": ref.command,
                         "path": a["path"][k], "town": route.town, "approach": ref.approach,

@@ -14,18 +14,18 @@ collector): the event in force there, when its command is the sample's.
 
 from __future__ import annotations
 
-import json
 import math
 import random
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
 import numpy as np
 
 from lcs_sumo.core.commands import Command
 from lcs_sumo.core.errors import InputFileError
-from lcs_sumo.routes.priors import DECISIONS, approach_key, is_decision, load_priors
+from lcs_sumo.routes.priors import (DECISIONS, approach_key, approach_share, is_decision,
+                                    load_priors)
 
 VERSION = 1
 
@@ -42,7 +42,7 @@ class EventRef:
 
 def dominant(table: dict[str, Any], town: str, approach: str) -> str | None:
     """The manoeuvre with the highest prior from the approach (None: no prior there)."""
-    share = table.get("towns", {}).get(town, {}).get("approaches", {}).get(approach)
+    share = approach_share(table, town, approach)
     if not share:
         return None
     return max((d.name for d in DECISIONS), key=lambda name: (share[name], name))
@@ -66,6 +66,31 @@ def sample_events(plan: Any, refs: dict[int, EventRef], route_s: np.ndarray,
         ref = refs.get(ev.index) if ev is not None else None
         out.append(ref if ref is not None and Command[ref.command] == Command(int(c)) else None)
     return out
+
+
+def shard_events(data_dir: str | Path, suite: str = "train") -> Iterator[
+        tuple[dict[str, Any], dict[str, np.ndarray], Any, list[EventRef | None]]]:
+    """(manifest entry, arrays, route, decision event of each sample) of every shard of a data
+    set, in manifest order; one shard in memory at a time."""
+    from lcs_sumo.policy.data import read_manifest
+    from lcs_sumo.routes.suite import load_suite
+
+    data_dir = Path(data_dir)
+    manifest = read_manifest(data_dir)
+    routes = {r.route_id: r for r in load_suite(manifest.get("suite", suite))}
+    for entry in manifest["shards"]:
+        path = data_dir / entry["file"]
+        with np.load(path, allow_pickle=False) as npz:
+            arrays = {k: npz[k] for k in npz.files}
+        if "route_s" not in arrays:
+            raise InputFileError(f"{path}: expected the route_s array "
+                                 "(collected before samples recorded their route progress)")
+        rid = str(arrays["route_id"][0]) if len(arrays["route_id"]) else ""
+        if rid not in routes:
+            raise InputFileError(f"{path}: route {rid!r} is not in the suite")
+        plan, refs = _events_of(routes[rid])
+        yield entry, arrays, routes[rid], sample_events(plan, refs, arrays["route_s"],
+                                                        arrays["command"])
 
 
 def choose_dropped(events: list[EventRef], towns: dict[str, str], table: dict[str, Any],
@@ -100,31 +125,19 @@ def subsample(data_dir: str | Path, out_dir: str | Path, rho: float, seed: int =
     """Write the rho data set of ``data_dir`` to ``out_dir`` (shards + manifest); returns the
     manifest. Deterministic by seed."""
     from lcs_sumo.collect import write_manifest, write_shard
-    from lcs_sumo.policy.data import read_manifest
-    from lcs_sumo.routes.suite import load_suite
+    from lcs_sumo.policy.data import read_manifest, sha256_file
 
     if not 0.5 <= rho < 1.0:
         raise InputFileError(f"expected rho in [0.5, 1), got {rho}")
     data_dir, out_dir = Path(data_dir), Path(out_dir)
     manifest = read_manifest(data_dir)
-    routes = {r.route_id: r for r in load_suite(manifest.get("suite", suite))}
     table = load_priors()
-    shards = []
-    for entry in manifest["shards"]:
-        with np.load(data_dir / entry["file"], allow_pickle=False) as npz:
-            arrays = {k: npz[k] for k in npz.files}
-        if "route_s" not in arrays:
-            raise InputFileError(f"{data_dir / entry['file']}: expected the route_s array "
-                                 "(collected before samples recorded their route progress)")
-        rid = str(arrays["route_id"][0]) if len(arrays["route_id"]) else ""
-        if rid not in routes:
-            raise InputFileError(f"{data_dir / entry['file']}: route {rid!r} is not in the suite")
-        plan, refs = _events_of(routes[rid])
-        shards.append((entry, arrays, sample_events(plan, refs, arrays["route_s"],
-                                                    arrays["command"])))
+    shards, towns = [], {}
+    for entry, arrays, route, evs in shard_events(data_dir, suite):
+        shards.append((entry, arrays, evs))
+        towns[route.route_id] = route.town
     events = sorted({e for _, _, evs in shards for e in evs if e is not None},
                     key=lambda e: (e.route_id, e.index))
-    towns = {rid: r.town for rid, r in routes.items()}
     dropped = choose_dropped(events, towns, table, rho, seed)
     out_dir.mkdir(parents=True, exist_ok=True)
     new = {k: v for k, v in manifest.items() if k != "shards"}
@@ -139,7 +152,7 @@ def subsample(data_dir: str | Path, out_dir: str | Path, rho: float, seed: int =
         kept_n += int(keep.sum())
     new["imbalance"] = {"version": VERSION, "rho": rho, "seed": seed,
                         "source": str(data_dir.name),
-                        "source_manifest_sha256": _sha(data_dir / "manifest.json"),
+                        "source_manifest_sha256": sha256_file(data_dir / "manifest.json"),
                         "decision_events": len(events), "dropped_events": len(dropped),
                         "samples": kept_n,
                         "natural_dominant_share": dominant_share(events, set(), towns, table),
@@ -154,14 +167,3 @@ def dominant_share(events: list[EventRef], dropped: set[EventRef], towns: dict[s
     kept = [e for e in events if e not in dropped]
     dom = [dominant(table, towns[e.route_id], e.approach) == e.command for e in kept]
     return round(float(np.mean(dom)), 4) if dom else float("nan")
-
-
-def _sha(path: Path) -> str:
-    from lcs_sumo.policy.data import sha256_file
-
-    return sha256_file(path)
-
-
-def describe(manifest: dict[str, Any]) -> str:
-    info = manifest.get("imbalance", {})
-    return json.dumps(info, sort_keys=True)

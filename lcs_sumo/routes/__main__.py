@@ -7,17 +7,12 @@ import json
 import sys
 from pathlib import Path
 
-from lcs_sumo.cli import main_guard
+from lcs_sumo.cli import OneLineParser, main_guard
 from lcs_sumo.core.errors import LcsError, UsageError
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str):  # one line, exit 2, through main_guard
-        raise UsageError(f"{self.prog}: {message}")
-
-
 def build_parser() -> argparse.ArgumentParser:
-    ap = _Parser(prog="python -m lcs_sumo.routes", description=__doc__)
+    ap = OneLineParser(prog="python -m lcs_sumo.routes", description=__doc__)
     sub = ap.add_subparsers(dest="cmd", required=True)
     g = sub.add_parser("generate", help="random routes on any SUMO network")
     g.add_argument("--net", required=True, help="SUMO .net.xml")

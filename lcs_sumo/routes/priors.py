@@ -146,10 +146,14 @@ def load_priors(path: str | Path | None = None) -> dict[str, Any]:
     return _load(str(p), p.stat().st_mtime)
 
 
+def approach_share(table: dict[str, Any], town: str, approach: str) -> dict[str, float] | None:
+    """The manoeuvre shares of one approach (``junction|edge``) of a town; None without any."""
+    return table.get("towns", {}).get(town, {}).get("approaches", {}).get(approach)
+
+
 def prior_of(table: dict[str, Any], town: str, event: Any) -> float | None:
     """The prior of the event's command from its approach; None without one."""
-    approaches = table.get("towns", {}).get(town, {}).get("approaches", {})
-    share = approaches.get(approach_key(event.junction_id, event.from_edge))
+    share = approach_share(table, town, approach_key(event.junction_id, event.from_edge))
     return None if share is None else float(share[Command(int(event.command)).name])
 
 

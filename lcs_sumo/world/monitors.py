@@ -75,7 +75,7 @@ class MonitorConfig:
     wrong_way_frames: int = 5
     #: frames in a row outside route lanes before the stretch's distance counts (0.25 s)
     outside_frames: int = 5
-    #: a stopped background vehicle this close ahead of the ego's front [m] excuses standing
+    #: a stopped vehicle whose rear is this close ahead of the ego's front [m] excuses standing
     queue_gap_m: float = 8.0
     #: a holding signal on the ego's lane this close to its front [m] excuses standing
     stop_line_m: float = 15.0
@@ -123,6 +123,8 @@ class EpisodeMonitor:
         self.edges = list(plan.edges)
         self.edge_set = frozenset(self.edges)
         self.junctions = route_junctions(plan, static)
+        #: the opposite-direction edges of the route's roads (the median between them is on it)
+        self.route_twins = frozenset(t for e in self.edges for t in static.edge_twins.get(e, ()))
         self.length_m = float(plan.length_m)
         self.time_cap_s = self.c.time_cap_s or default_time_cap_s(plan, static)
         self.commands = CommandTracker(plan, static, libsumo)
@@ -239,8 +241,7 @@ class EpisodeMonitor:
         edge = self.static.lane_edge.get(c.lane_id, "")
         if edge in self.edge_set:
             return heading_diff_deg(snap.ego.yaw_rad, c.lane_deg) <= WRONG_WAY_DEG
-        twins = self.static.edge_twins
-        return not c.inside and any(edge in twins.get(e, ()) for e in self.edges)
+        return not c.inside and edge in self.route_twins
 
     def _outside(self, on: bool, ds: float) -> None:
         """Distance outside route lanes: a stretch counts, whole, once it lasts
@@ -387,9 +388,7 @@ class EpisodeMonitor:
             return False
         length = self.static.lane_length_m.get(lane, 0.0)
         pos = min(max(float(snap.ego_lane_pos_m), 0.0), length)
-        lane_nav = self.ls.lane.getAngle(lane, pos)  # navigational degrees
-        ego_nav = 90.0 - math.degrees(snap.ego.yaw_rad)
-        diff = abs((ego_nav - lane_nav + 180.0) % 360.0 - 180.0)
+        diff = heading_diff_deg(snap.ego.yaw_rad, self.ls.lane.getAngle(lane, pos))
         self._lane_diff_deg = diff
         against = diff > WRONG_WAY_DEG
         if against:
@@ -505,12 +504,12 @@ class EpisodeMonitor:
             # driving the route road in its oncoming lanes heads against them; a match with
             # the heading across them (a turn crossing the planned road's oncoming lanes)
             # moves nothing, and a U-turn onto the road just driven heads along them
+            behind = twin_of[-1] == i and st.edge_from.get(edge) == j_end
             if not along:
-                behind = twin_of[-1] == i and st.edge_from.get(edge) == j_end
                 self._ei, self._wrong = twin_of[-1], None
                 self._hold_via = behind
                 return None
-            if not (twin_of[-1] == i and st.edge_from.get(edge) == j_end):
+            if not behind:
                 return None
         at_junction = j_end in (st.edge_from.get(edge), st.edge_to.get(edge))
         if self._wrong is None:
