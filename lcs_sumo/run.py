@@ -141,18 +141,21 @@ def resolve_policies(args: argparse.Namespace, policy_registry: Any,
                      default: str = "default") -> list[PolicySpec]:
     """Who drives: ``--policy`` (or ``default``) resolved to PolicySpecs; files must exist.
 
-    The shipped model gives one spec per training seed (or ``--ckpt`` / ``default:PATH``, seed
-    label 0); any other policy one spec, seed label 0.
+    A shipped family (``default``, ``imbalanced``) gives one spec per training seed (or, with
+    ``NAME:PATH`` or --ckpt for the default, that checkpoint, seed label 0); any other
+    policy one spec, seed label 0.
     """
     from lcs_sumo.policy.backends import BACKENDS
+    from lcs_sumo.policy.shipped import ShippedPolicy
 
     backend = BACKENDS.check(args.backend)
     specs: list[PolicySpec] = []
     for text in _csv(args.policy or default):
         name, ckpt = policy_registry.parse(text)
-        policy_registry.get(name)  # importable and a policy: checked now
-        if name == "default":
-            specs += _shipped_specs(args, ckpt or args.ckpt)
+        cls = policy_registry.get(name)  # importable and a policy: checked now
+        if isinstance(cls, type) and issubclass(cls, ShippedPolicy):
+            given = ckpt or (args.ckpt if name == "default" else None)
+            specs += [dataclasses.replace(s, name=name) for s in _shipped_specs(args, given, cls)]
         else:
             if ckpt and not Path(ckpt).exists():
                 raise CheckpointError(f"expected a checkpoint for policy '{name}', got missing "
@@ -163,8 +166,13 @@ def resolve_policies(args: argparse.Namespace, policy_registry: Any,
     return [dataclasses.replace(s, backend=backend) for s in specs]
 
 
-def _shipped_specs(args: argparse.Namespace, ckpt_arg: str | None) -> list[PolicySpec]:
-    """The default policy's (seed, checkpoint, table) triples."""
+def _shipped_specs(args: argparse.Namespace, ckpt_arg: str | None,
+                   cls: Any = None) -> list[PolicySpec]:
+    """A shipped family's (seed, checkpoint, table) triples (``cls``: its ShippedPolicy
+    class; the default family when None)."""
+    from lcs_sumo.policy.shipped import ShippedPolicy, family_checkpoints
+
+    family = (cls or ShippedPolicy).family
     if ckpt_arg:
         ckpt = Path(ckpt_arg)
         table = Path(args.table) if args.table else ckpt.with_name("centroids.pt")
@@ -175,11 +183,10 @@ def _shipped_specs(args: argparse.Namespace, ckpt_arg: str | None) -> list[Polic
         if args.table:
             raise LcsError("expected --table only together with --ckpt")
         wanted = None if args.seeds is None else int_list(args.seeds, "--seeds")
-        from lcs_sumo.policy.shipped import default_checkpoints
-
-        shipped = {int(s): PolicySpec(int(s), str(c), str(t)) for s, c, t in default_checkpoints()}
-        if not shipped:
-            raise CheckpointError("expected shipped checkpoints in models/default, got none; "
+        shipped = {int(s): PolicySpec(int(s), str(c), str(t))
+                   for s, c, t in family_checkpoints(family)}
+        if not any(Path(s.ckpt).is_file() for s in shipped.values()):
+            raise CheckpointError(f"expected shipped checkpoints in models/{family}, got none; "
                                   "train them or pass --ckpt PATH")
         wanted = sorted(shipped) if wanted is None else wanted
         unknown = [s for s in wanted if s not in shipped]
@@ -363,7 +370,7 @@ def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
         report=not args.no_report, media=not args.no_media,
         extra={"variants": [[v.name, v.params_dict] for v in variants],
                "steering": [str(v) for v in variants], "policies": [s.name for s in policies],
-               "seeds": sorted({s.seed for s in policies if s.name == "default"}),
+               "seeds": sorted({s.seed for s in policies if s.table}),
                "checkpoints": [dataclasses.asdict(s) for s in policies], "weights": weights,
                "machines": machines_of(earlier, machine), "episode": episode,
                "limit": args.limit, **extra},

@@ -18,17 +18,17 @@ from lcs_sumo.core.driving import ObservationSpec
 from lcs_sumo.core.errors import PolicyCheckError, PolicyError, UnknownNameError
 from lcs_sumo.policy.base import ActionPolicy, Policy
 from lcs_sumo.policy.checker import check_policy
-from lcs_sumo.policy.shipped import default_checkpoints
+from lcs_sumo.policy.shipped import ShippedPolicy, family_checkpoints
 from lcs_sumo.policy.registry import PolicyRegistry, check_compatible
 from lcs_sumo.steering.registry import SteeringRegistry
 
 EXAMPLE = "example_lane_keeper"
 
 
-def _shipped_checkpoint() -> str:
-    rows = default_checkpoints(existing_only=True)
+def _shipped_checkpoint(family: str = "default") -> str:
+    rows = family_checkpoints(family, existing_only=True)
     if not rows:
-        pytest.skip("no shipped checkpoints")
+        pytest.skip(f"no shipped checkpoints in models/{family}")
     return str(rows[0][1])
 
 
@@ -40,7 +40,8 @@ def _learned_policies() -> list[str]:
 @pytest.mark.parametrize("name", _learned_policies())
 def test_every_installed_learned_policy_passes_the_contract(name):
     cls = PolicyRegistry().get(name)
-    checkpoint = _shipped_checkpoint() if name == "default" else None
+    shipped = issubclass(cls, ShippedPolicy)  # a family of checkpoints under models/
+    checkpoint = _shipped_checkpoint(cls.family) if shipped else None
     policy = check_policy(cls, checkpoint)
     assert isinstance(policy, Policy)
 

@@ -1,5 +1,10 @@
-"""The harness's own trained model (``--policy default``): a checkpoint, its centroid table
-and the runtime that executes it, behind the :class:`~lcs_sumo.policy.base.Policy` interface."""
+"""The harness's own trained models: a checkpoint, its centroid table and the runtime that
+executes it, behind the :class:`~lcs_sumo.policy.base.Policy` interface.
+
+Two families ship, each as three training seeds under ``models/<family>/seed{0,1,2}``:
+``default`` (``--policy default``, the balanced model) and ``imbalanced`` (``--policy
+imbalanced``, the same architecture trained on data in which one manoeuvre dominates each
+approach: a policy with a command-following gap, see ``models/imbalanced/MODEL_CARD.md``)."""
 
 from __future__ import annotations
 
@@ -47,6 +52,8 @@ class ShippedPolicy(Policy):
     """
 
     name = "default"
+    #: the folder under models/ that holds this family's seeds
+    family = "default"
 
     def __init__(self, model: Any, table: Any = None, info: dict[str, Any] | None = None):
         self._model = model  # a backend wrapper with encode/decode (policy.backends.BACKENDS)
@@ -62,8 +69,8 @@ class ShippedPolicy(Policy):
         from lcs_sumo.policy.backends import backend_name, wrap_model
 
         if not checkpoint:
-            raise CheckpointError("expected a checkpoint path for the default policy "
-                                  "(--policy default:PATH or --ckpt PATH), got none")
+            raise CheckpointError(f"expected a checkpoint path for the {cls.name} policy "
+                                  f"(--policy {cls.name}:PATH), got none")
         ck = load_checkpoint(checkpoint)
         if table is None and Path(checkpoint).with_name("centroids.pt").is_file():
             table = str(Path(checkpoint).with_name("centroids.pt"))
@@ -79,10 +86,10 @@ class ShippedPolicy(Policy):
 
     @classmethod
     def observation_spec(cls) -> Any:
-        """What the shipped seed-0 checkpoint reads (a checkpoint records its raster), else
-        the harness's default. Asked for every (policy, variant) a run builds: the file is
-        read once per version."""
-        found = default_checkpoints(existing_only=True)
+        """What the family's first shipped checkpoint reads (a checkpoint records its
+        raster), else the harness's default. Asked for every (policy, variant) a run builds:
+        the file is read once per version."""
+        found = family_checkpoints(cls.family, existing_only=True)
         if not found:
             return super().observation_spec()
         path = found[0][1].resolve()
@@ -117,14 +124,29 @@ class ShippedPolicy(Policy):
         return self
 
 
-def default_checkpoints(existing_only: bool = False) -> list[tuple[int, Path, Path]]:
-    """(seed, model.pt, centroids.pt) under models/default/seed{0,1,2}/."""
+class ImbalancedPolicy(ShippedPolicy):
+    """The shipped architecture trained on log-like data (one manoeuvre dominates each
+    approach), so that its commands lose against the visual prior: the policy on which
+    steering has a command-following gap to close."""
+
+    name = "imbalanced"
+    family = "imbalanced"
+
+
+def family_checkpoints(family: str = "default", existing_only: bool = False
+                       ) -> list[tuple[int, Path, Path]]:
+    """(seed, model.pt, centroids.pt) under models/<family>/seed{0,1,2}/."""
     from lcs_sumo.paths import models_dir
 
     rows = []
     for seed in DEFAULT_SEEDS:
-        d = models_dir() / "default" / f"seed{seed}"
+        d = models_dir() / family / f"seed{seed}"
         ck, tb = d / "model.pt", d / "centroids.pt"
         if not existing_only or (ck.is_file() and tb.is_file()):
             rows.append((seed, ck, tb))
     return rows
+
+
+def default_checkpoints(existing_only: bool = False) -> list[tuple[int, Path, Path]]:
+    """(seed, model.pt, centroids.pt) of the default family."""
+    return family_checkpoints("default", existing_only)

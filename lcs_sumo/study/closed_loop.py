@@ -34,12 +34,15 @@ LEDGER = "results.csv"
 
 
 def setting_of(task: Any) -> str:
-    """A task's setting text: the steering spec (``lcs:gamma=0.1``) or ``expert``."""
+    """A task's setting text: the steering spec of the default model (``lcs:gamma=0.1``),
+    another policy's name (``expert``, ``imbalanced``) or that policy's name and spec
+    (``imbalanced/lcs:gamma=0.1``)."""
     from lcs_sumo.steering.spec import SteeringSpec
 
-    if task.policy.name != "default":
-        return task.policy.name
-    return str(SteeringSpec(task.variant, tuple(task.params)))
+    spec = str(SteeringSpec(task.variant, tuple(task.params)))
+    if task.policy.name == "default":
+        return spec
+    return task.policy.name if spec == "none" else f"{task.policy.name}/{spec}"
 
 
 def run_arguments(design: StudyDesign, out: Path, workers: int | None, executor: str,
