@@ -12,6 +12,7 @@ import pytest
 from lcs_sumo.metrics import aggregate, comfort, efficiency, route, stats
 from lcs_sumo.metrics.adherence import adherence_counts, confusion_matrix
 from lcs_sumo.core.records import CommandOutcome, EpisodeResult, Infraction
+from lcs_sumo.report.tables import gap_table, to_markdown
 
 
 def make_result(rc=100.0, infractions=(), driven=100.0, outside=0.0, status="Completed",
@@ -202,6 +203,33 @@ def test_paired_and_breakdowns():
     assert split.loc[("lcs", "held_out"), "n_routes"] == 1
     adh = aggregate.command_adherence_table(frame)
     assert list(adh["label"]) == ["none", "lcs"]
+
+
+def test_conflict_breakdown_pools_events_and_splits_routes_by_kind():
+    df = pd.DataFrame(suite_rows())
+    for c in [c for c in df.columns if c.startswith(("conflict", "control"))]:
+        df[c] = 0
+    # route a: one LEFT conflict event, missed without steering and made with lcs; routes b, c:
+    # one control event each, always made; route dh has no tagged event
+    on_a, lcs = df.route_id == "a", df.variant == "lcs"
+    df.loc[on_a, ["conflict_n", "conflict_LEFT_n"]] = 1
+    df.loc[on_a & lcs, ["conflict_ok", "conflict_LEFT_ok"]] = 1
+    df.loc[df.route_id.isin(["b", "c"]), ["control_n", "control_ok"]] = 1
+    frame = aggregate.complete_frame(df)
+    gap = aggregate.conflict_breakdown(frame).set_index("label")
+    assert gap.loc["none", "conflict"] == 0.0 and gap.loc["lcs", "conflict"] == 100.0
+    assert gap.loc["none", "conflict_n"] == 2  # one event x two seeds
+    assert gap.loc["none", "control"] == 100.0 and gap.loc["none", "control_n"] == 4
+    assert gap.loc["lcs", "conflict_LEFT"] == 100.0 and np.isnan(gap.loc["lcs", "conflict_RIGHT"])
+    # route a alone holds a conflict event, for both labels alike
+    assert gap.loc["lcs", "n_conflict_routes"] == 1 and gap.loc["none", "n_other_routes"] == 3
+    assert gap.loc["lcs", "ds_conflict_routes"] == pytest.approx(100.0)
+    assert gap.loc["lcs", "ds_other_routes"] == pytest.approx((70 + 100 + 100) / 3)
+    md = to_markdown(gap_table(frame))
+    assert "0.0 [0.0, 0.0] (2)" in md and "100.0 [100.0, 100.0] (4)" in md
+    # results written before the tags existed: no table
+    assert gap_table(aggregate.complete_frame(pd.DataFrame(suite_rows()).drop(
+        columns=[c for c in df.columns if c.startswith(("conflict", "control"))]))) is None
 
 
 def test_variant_labels_split_by_varying_params():

@@ -402,3 +402,44 @@ def confusion_by_label(frame: pd.DataFrame) -> dict[str, np.ndarray]:
                 m += arr
         out[lab] = m
     return out
+
+
+#: The decision-event kinds of lcs_sumo.routes.priors (conflict: the command fights the
+#: approach's prior; control: it does not).
+EVENT_KINDS: tuple[str, ...] = ("conflict", "control")
+
+
+def conflict_breakdown(frame: pd.DataFrame) -> pd.DataFrame:
+    """Per label, pooled over routes and seeds: adherence [%] on conflict and control events
+    with a 95% route-bootstrap CI, per command on conflict events, and the DS of the routes
+    that hold a conflict event (reached by any row of the frame, so that every label splits
+    the routes alike) and of the others. Empty when no row has the tags (results written
+    before conflict events existed)."""
+    if "conflict_n" not in frame.columns:
+        return pd.DataFrame()
+    with_conflict = set(frame.loc[frame["conflict_n"].fillna(0) > 0, "route_id"])
+    rows = []
+    for lab in order_labels(frame["label"]):
+        sub = frame[frame["label"] == lab]
+        by_route = sub.groupby("route_id")
+        row: dict[str, Any] = {"label": lab, "n_seeds": int(sub["seed"].nunique())}
+        for kind in EVENT_KINDS:
+            n = by_route[f"{kind}_n"].sum().astype(float)
+            ok = by_route[f"{kind}_ok"].sum().astype(float)
+            total = float(n.sum())
+            row[f"{kind}_n"] = int(total)
+            row[kind] = float(ok.sum()) / total * 100.0 if total else float("nan")
+            lo, hi = stats.bootstrap_ratio_ci(ok.to_numpy(), n.to_numpy())
+            row[f"{kind}_lo"], row[f"{kind}_hi"] = lo * 100.0, hi * 100.0
+            for c in adherence.DECISION_NAMES:
+                cn = float(sub.get(f"{kind}_{c}_n", pd.Series(0.0)).sum())
+                cok = float(sub.get(f"{kind}_{c}_ok", pd.Series(0.0)).sum())
+                row[f"{kind}_{c}"] = cok / cn * 100.0 if cn else float("nan")
+                row[f"{kind}_{c}_n"] = int(cn)
+        has = sub["route_id"].isin(with_conflict)
+        row["ds_conflict_routes"] = float(sub.loc[has, "ds"].mean()) if has.any() else float("nan")
+        row["ds_other_routes"] = float(sub.loc[~has, "ds"].mean()) if (~has).any() else float("nan")
+        row["n_conflict_routes"] = int(sub.loc[has, "route_id"].nunique())
+        row["n_other_routes"] = int(sub.loc[~has, "route_id"].nunique())
+        rows.append(row)
+    return pd.DataFrame(rows)

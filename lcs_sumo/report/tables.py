@@ -183,6 +183,39 @@ def adherence_table(frame: pd.DataFrame) -> Table | None:
                  ["Method", *CMD_NAMES], rows, t.rename(columns={"label": "variant"}))
 
 
+def _pct(value: float, n: int | None = None) -> str:
+    if not np.isfinite(value):
+        return "--"
+    return f"{value:.1f}" + ("" if n is None else f" ({n})")
+
+
+def gap_table(frame: pd.DataFrame) -> Table | None:
+    """The command-following gap: adherence on conflict events (the command fights the
+    approach's manoeuvre prior) beside control events, per command, and DS by route kind."""
+    t = aggregate.conflict_breakdown(frame)
+    if t.empty or not (t["conflict_n"] > 0).any():
+        return None
+    cols = ["Method", "Conflict [%] (95% CI)", "Control [%] (95% CI)",
+            *(f"Conflict {c}" for c in aggregate.adherence.DECISION_NAMES),
+            "DS, routes with conflict", "DS, other routes"]
+    rows = []
+    for _, r in t.iterrows():
+        ci = {k: (f"{_pct(r[k])} [{r[k + '_lo']:.1f}, {r[k + '_hi']:.1f}] ({int(r[k + '_n'])})"
+                  if np.isfinite(r[k]) else "--") for k in aggregate.EVENT_KINDS}
+        rows.append([display_name(r["label"]), ci["conflict"], ci["control"],
+                     *(_pct(r[f"conflict_{c}"], int(r[f"conflict_{c}_n"]))
+                       for c in aggregate.adherence.DECISION_NAMES),
+                     _pct(r["ds_conflict_routes"]) + f" ({int(r['n_conflict_routes'])} routes)",
+                     _pct(r["ds_other_routes"]) + f" ({int(r['n_other_routes'])} routes)"])
+    tab = Table("gap", "Command-following gap: adherence [%] on conflict and control events "
+                "(reached events in brackets; 95% CI resamples routes)", cols, rows,
+                t.rename(columns={"label": "variant"}))
+    tab.notes.append("A conflict event's command has a manoeuvre prior under 0.2 from the ego's "
+                     "approach lane (docs/METRICS.md, Conflict and control events); every other "
+                     "decision event is a control event.")
+    return tab
+
+
 def _pivot_table(name: str, title: str, br: pd.DataFrame, key: str, keys: list[str],
                  metrics: list[str], key_names: dict[str, str] | None = None) -> Table | None:
     if br.empty:
@@ -325,7 +358,8 @@ def build_tables(df: pd.DataFrame, summary: dict) -> list[Table]:
     """Every table the data supports (missing tasks from ``summary['missing_tasks']`` count 0)."""
     df = aggregate.fold_policy(df)
     frame = aggregate.complete_frame(df, _expected(df, summary))
-    tables = [main_table(summary), latency_table(summary), adherence_table(frame), abilities_table(frame),
+    tables = [main_table(summary), latency_table(summary), adherence_table(frame), gap_table(frame),
+              abilities_table(frame),
               town_split_table(frame), scenario_table(frame), ablation_table(frame), paired_table(summary),
               paired_routes_table(frame)]
     return [t for t in tables if t is not None]
