@@ -236,3 +236,12 @@ def test_variant_labels_split_by_varying_params():
     rows = [aggregate.row_from_result(make_result(route_id="a"), "lcs", 0, {"gamma": g}) for g in (0.1, 0.3)]
     s = aggregate.summarize(pd.DataFrame(rows))
     assert set(s["variants"]) == {"lcs[gamma=0.1]", "lcs[gamma=0.3]"}
+
+
+def test_a_parameter_set_on_some_rows_only_splits_the_label():
+    # lcs at its default centroid set (not recorded) beside lcs:centroids=speed
+    rows = [aggregate.row_from_result(make_result(route_id="a", rc=rc), "lcs", 0, params)
+            for rc, params in ((100.0, {"gamma": 0.1}), (40.0, {"gamma": 0.1, "centroids": "speed"}))]
+    s = aggregate.summarize(pd.DataFrame(rows))
+    assert set(s["variants"]) == {"lcs", "lcs[centroids=speed]"}
+    assert s["variants"]["lcs"]["ds"] != s["variants"]["lcs[centroids=speed]"]["ds"]

@@ -154,7 +154,7 @@ def complete_frame(df: pd.DataFrame, expected=None) -> pd.DataFrame:
     out["held_out"] = out["held_out"].map(as_bool)
     for c in (c for c in out.columns if c.startswith(PARAM_PREFIX)):  # missing tasks inherit
         single = out.groupby("variant")[c].agg(lambda x: x.dropna().iloc[0] if x.nunique() == 1 else np.nan)
-        out[c] = out[c].where(out[c].notna(), out["variant"].map(single))
+        out[c] = out[c].where(out[c].notna() | ~absent, out["variant"].map(single))
     out["label"] = variant_labels(out)
     return out.reset_index(drop=True)
 
@@ -194,19 +194,27 @@ def fold_policy(df: pd.DataFrame) -> pd.DataFrame:
 def variant_labels(df: pd.DataFrame) -> pd.Series:
     """Variant name, plus ``[k=v,...]`` for params that differ between rows of that variant.
 
+    A parameter that only some rows set (one left at its default is not recorded, e.g. lcs
+    beside ``lcs:centroids=speed``) splits them too: the rows without it keep the plain name.
     A missing task without params (nan) keeps the plain name unless the variant's params vary.
     """
     params = [c for c in df.columns if c.startswith(PARAM_PREFIX)]
     labels = df["variant"].astype(str).copy()
+    ran = df["status"].astype(str) != "Missing" if "status" in df.columns else None
     for name, group in df.groupby("variant", sort=False):
-        varying = [c for c in params if group[c].nunique(dropna=True) > 1]
+        seen = group if ran is None else group[ran.loc[group.index]]
+        varying = [c for c in params if group[c].nunique(dropna=True) > 1
+                   or (seen[c].notna().any() and seen[c].isna().any())]
         if varying:
             idx = group.index
-            labels.loc[idx] = [
-                f"{name}[" + ",".join(f"{c[len(PARAM_PREFIX):]}={_param_str(r[c])}" for c in varying) + "]"
-                for _, r in group.iterrows()
-            ]
+            labels.loc[idx] = [_label(name, {c: r[c] for c in varying}) for _, r in group.iterrows()]
     return labels
+
+
+def _label(name: str, values: dict[str, Any]) -> str:
+    shown = [f"{c[len(PARAM_PREFIX):]}={_param_str(v)}" for c, v in values.items()
+             if not (isinstance(v, float) and math.isnan(v))]
+    return f"{name}[{','.join(shown)}]" if shown else name
 
 
 def _param_str(v) -> str:
@@ -261,7 +269,10 @@ def per_route(frame: pd.DataFrame, label: str, column: str) -> pd.Series:
 
 
 def paired_differences(frame: pd.DataFrame, reference: str | None = None) -> list[dict[str, Any]]:
-    """Each label minus the reference (default ``none``, else the first) on shared routes."""
+    """Each label minus the reference (default ``none``, else the first) on shared routes.
+
+    A steered row of another policy (``imbalanced/lcs``) is paired with that policy's own
+    unsteered row (``imbalanced``) when the frame has it, never with another model's."""
     labels = order_labels(frame["label"])
     if len(labels) < 2:
         return []
@@ -270,11 +281,13 @@ def paired_differences(frame: pd.DataFrame, reference: str | None = None) -> lis
         raise MetricInputError(f"expected a reference variant among {labels}, got {ref!r}")
     out = []
     for lab in labels:
-        if lab == ref:
+        own = lab.split("/")[0] if "/" in lab else None
+        base = own if reference is None and own in labels else ref
+        if lab == base:
             continue
-        entry: dict[str, Any] = {"variant": lab, "reference": ref}
+        entry: dict[str, Any] = {"variant": lab, "reference": base}
         for metric, col, scale in (("ds", "ds", 1.0), ("sr", "success", 100.0)):
-            a, b = per_route(frame, lab, col), per_route(frame, ref, col)
+            a, b = per_route(frame, lab, col), per_route(frame, base, col)
             shared = a.index.intersection(b.index)
             d = stats.paired_difference(a[shared].to_numpy() * scale, b[shared].to_numpy() * scale)
             entry.update({f"{metric}_diff": d["diff"], f"{metric}_ci": [d["ci_lo"], d["ci_hi"]],
