@@ -5,6 +5,8 @@
 - ``flip --policy NAME[:CKPT] --data DIR``: the open-loop collapse meters of a policy on a
   data set's decision samples (lcs_sumo.gap.flip): flip rate per command on conflict and
   control samples, and the command sensitivity against the expert's separation.
+- ``study --suite NAME=CSV[,CSV] ... --out DIR``: the gap study's tables and claims per
+  (policy, suite) from run results (lcs_sumo.gap.study).
 """
 
 from __future__ import annotations
@@ -33,6 +35,14 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--max-samples", type=int, default=3000,
                    help="decision samples probed at most (evenly spread)")
     f.add_argument("--json", action="store_true", help="print JSON")
+    s = sub.add_parser("study", help="tables and claims per (policy, suite) from run results")
+    s.add_argument("--suite", action="append", required=True, metavar="NAME=CSV[,CSV]",
+                   help="a suite and its results.csv files (later files win for a task); "
+                        "repeat per suite")
+    s.add_argument("--flip", default="", help="comma-separated flip reports (gap flip --json)")
+    s.add_argument("--policies", default="default,imbalanced",
+                   help="policies reported (default: default,imbalanced)")
+    s.add_argument("--out", required=True, help="study folder (GAP.md, claims.json, gap.json)")
     return ap
 
 
@@ -46,6 +56,19 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{args.out}: rho {info['rho']}: {info['samples']} samples, dropped "
               f"{info['dropped_events']} of {info['decision_events']} decision events; "
               f"dominant share {info['dominant_share']}")
+    elif args.cmd == "study":
+        from lcs_sumo.core.errors import UsageError
+        from lcs_sumo.gap.study import build_study
+
+        suites: dict[str, list[str]] = {}
+        for item in args.suite:
+            name, sep, files = item.partition("=")
+            if not sep or not name or not files:
+                raise UsageError(f"expected --suite NAME=CSV[,CSV], got '{item}'")
+            suites[name] = [f for f in files.split(",") if f]
+        build_study(suites, args.out, [f for f in args.flip.split(",") if f],
+                    tuple(p for p in args.policies.split(",") if p))
+        print(f"wrote {args.out}/GAP.md, claims.json and gap.json")
     else:
         from lcs_sumo.gap.flip import flip_report, format_flip
 

@@ -1,0 +1,336 @@
+"""The study where the gap exists: every shipped policy on every suite, from run results.
+
+    python -m lcs_sumo.gap study --suite town_conflict=reports/runs/gap_conflict/results.csv \\
+        --suite town_all=reports/reference/results.csv,reports/runs/gap_all/results.csv \\
+        --flip reports/gap/flip_default.json,reports/gap/flip_imbalanced.json --out reports/gap
+
+The runs themselves are ``python -m lcs_sumo.run`` commands (reports/gap/build.sh holds the
+ones behind the committed study); this step only reads their results, so several runs of one
+suite (the main job's and a later one) combine, the last row of a task winning. Per (policy,
+suite) it writes Table I (DS, SR, efficiency, comfort, latency), the gap table (adherence on
+conflict and control events) and the manoeuvre-or-speed table (the paper's LCS beside the
+speed-matched centroids and the path-only shift), and claims.json, every entry naming its
+policy and suite, with three claims of the gap: LCS raises conflict adherence; LCS closes the
+gap at least as well as two-pass CFG (non-inferior within NONINFERIORITY_POINTS); and the
+mechanism, steering's adherence gain grows with the measured gap (slope over the (policy,
+suite, command) cells, route-bootstrap CI).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from lcs_sumo.core.errors import InputFileError
+from lcs_sumo.metrics import aggregate, stats
+from lcs_sumo.metrics.adherence import DECISION_NAMES
+from lcs_sumo.study.claims import _claim, diff_verdict
+
+EXPERT = "expert"
+#: "At least as well": LCS's conflict adherence may trail CFG's by at most this many points.
+NONINFERIORITY_POINTS = 5.0
+#: A (policy, suite, command) cell enters the mechanism fit with this many conflict events.
+MIN_CELL_EVENTS = 10
+#: Rows of the manoeuvre-or-speed table: the paper's LCS and the two that drop its speed part.
+SPEED_ROWS = ("none", "lcs", "lcs[centroids=speed]", "lcs_path")
+#: The paper's Table I gains in DS over no steering (its CARLA Bench2Drive numbers).
+PAPER_DS_GAIN = {"cfg_action": "86.08 -> 86.87 (+0.79)", "cfg_latent": "86.08 -> 87.07 (+0.99)",
+                 "lcs": "86.08 -> 87.18 (+1.10)"}
+
+
+def load_results(paths: list[str]) -> pd.DataFrame:
+    """The rows of several results.csv files; a task in more than one keeps its last row."""
+    frames = []
+    for p in paths:
+        if not Path(p).is_file():
+            raise InputFileError(f"expected a results file, got missing '{p}'")
+        frames.append(pd.read_csv(p))
+    df = pd.concat(frames, ignore_index=True)
+    key = "task_id" if "task_id" in df.columns else None
+    return df.drop_duplicates(key, keep="last") if key else df
+
+
+def policy_frame(df: pd.DataFrame, policy: str) -> pd.DataFrame:
+    """``policy``'s rows (labelled by variant, as the default model's are) and the expert's,
+    completed (a missing task counts 0) and labelled."""
+    sub = df[df["policy"].astype(str).isin([policy, EXPERT])].copy()
+    sub.loc[sub["policy"] == policy, "policy"] = "default"
+    return aggregate.complete_frame(sub)
+
+
+def route_counts(frame: pd.DataFrame, label: str, kind: str, command: str | None = None
+                 ) -> pd.DataFrame:
+    """Per route (summed over seeds): reached ``kind`` events (n) and those made (ok)."""
+    col = kind if command is None else f"{kind}_{command}"
+    sub = frame[frame["label"] == label]
+    g = sub.groupby("route_id")
+    return pd.DataFrame({"n": g[f"{col}_n"].sum().astype(float),
+                         "ok": g[f"{col}_ok"].sum().astype(float)})
+
+
+def rate(c: pd.DataFrame) -> float:
+    n = float(c["n"].sum())
+    return float(c["ok"].sum()) / n * 100.0 if n else float("nan")
+
+
+def paired_rate_difference(a: pd.DataFrame, b: pd.DataFrame, seed: int = stats.BOOTSTRAP_SEED
+                           ) -> dict[str, Any]:
+    """rate(a) - rate(b) [points] on their shared routes; percentile CI resampling routes (one
+    draw for both)."""
+    shared = a.index.intersection(b.index)
+    a, b = a.loc[shared], b.loc[shared]
+    diff = rate(a) - rate(b)
+    if not len(shared) or not np.isfinite(diff):
+        return {"diff": float("nan"), "ci95": None, "n_routes": int(len(shared))}
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, len(shared), size=(stats.N_RESAMPLES, len(shared)))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ra = a["ok"].to_numpy()[idx].sum(1) / a["n"].to_numpy()[idx].sum(1)
+        rb = b["ok"].to_numpy()[idx].sum(1) / b["n"].to_numpy()[idx].sum(1)
+    lo, hi = np.nanquantile((ra - rb) * 100.0, [0.025, 0.975])
+    return {"diff": diff, "ci95": [float(lo), float(hi)], "n_routes": int(len(shared))}
+
+
+def speed_table(frame: pd.DataFrame) -> list[dict[str, Any]]:
+    """Manoeuvre or speed: conflict / control adherence, blocked share of the tasks, DS and
+    efficiency of the unsteered row, the paper's LCS and the two LCS rows without its speed
+    signal."""
+    rows = []
+    for label in SPEED_ROWS:
+        sub = frame[frame["label"] == label]
+        if sub.empty:
+            continue
+        blocked = (sub["status"].astype(str).str.contains("agent_blocked")).mean() * 100.0
+        rows.append({"label": label, "conflict": rate(route_counts(frame, label, "conflict")),
+                     "control": rate(route_counts(frame, label, "control")),
+                     "blocked_pct": float(blocked), "ds": float(sub["ds"].mean()),
+                     "efficiency": float(pd.to_numeric(sub["efficiency"]).mean()),
+                     "n_tasks": int(len(sub))})
+    return rows
+
+
+def _closed(frame: pd.DataFrame, label: str) -> float:
+    """Share [%] of the conflict gap (expert - none) that ``label`` closes."""
+    none, expert = (rate(route_counts(frame, lab, "conflict")) for lab in ("none", EXPERT_LABEL))
+    gap = expert - none
+    got = rate(route_counts(frame, label, "conflict"))
+    return (got - none) / gap * 100.0 if gap > 0 else float("nan")
+
+
+EXPERT_LABEL = aggregate.policy_label(EXPERT, "none")
+
+
+def gap_claims(frame: pd.DataFrame, policy: str, suite: str) -> list[dict[str, Any]]:
+    """The per-(policy, suite) claims of the gap."""
+    labels = set(frame["label"])
+    tag = {"policy": policy, "suite": suite}
+    out = []
+    conflict = {lab: route_counts(frame, lab, "conflict") for lab in labels}
+    none_rate = rate(conflict["none"]) if "none" in labels else float("nan")
+    expert_rate = rate(conflict[EXPERT_LABEL]) if EXPERT_LABEL in labels else float("nan")
+    gap_text = (f"conflict adherence: none {none_rate:.1f}%, expert {expert_rate:.1f}% "
+                f"(gap {expert_rate - none_rate:.1f} points)")
+    claim = "LCS raises adherence on conflict events"
+    if {"lcs", "none"} <= labels:
+        d = paired_rate_difference(conflict["lcs"], conflict["none"])
+        verdict = diff_verdict(d["ci95"])
+        out.append({**_claim(claim, "conditional collapse: steering restores the command",
+                             f"{d['diff']:+.1f} points over {d['n_routes']} routes "
+                             f"({_closed(frame, 'lcs'):.0f}% of the gap closed)", d["ci95"],
+                             verdict, "as claimed" if verdict == "reproduced" else gap_text), **tag})
+    else:
+        out.append({**_claim(claim, "", "n/a", None, "not measured", "no lcs and none rows"), **tag})
+    claim = "LCS closes the gap at least as well as two-pass CFG"
+    if {"lcs", "cfg_action"} <= labels:
+        d = paired_rate_difference(conflict["lcs"], conflict["cfg_action"])
+        ci = d["ci95"]
+        if not ci:
+            verdict = "not measured"
+        elif ci[1] < 0:
+            verdict = "opposite"
+        elif ci[0] > -NONINFERIORITY_POINTS:
+            verdict = "reproduced"
+        else:
+            verdict = "not reproduced"
+        reason = (f"lcs closes {_closed(frame, 'lcs'):.0f}% of the gap, cfg_action "
+                  f"{_closed(frame, 'cfg_action'):.0f}%; reproduced = the CI of lcs - cfg_action "
+                  f"lies above -{NONINFERIORITY_POINTS:g} points, opposite = below 0; {gap_text}")
+        out.append({**_claim(claim, "LCS matches CFG's command following in one pass",
+                             f"{d['diff']:+.1f} points (lcs - cfg_action) over {d['n_routes']} "
+                             "routes", ci, verdict, reason), **tag})
+    else:
+        out.append({**_claim(claim, "", "n/a", None, "not measured", "no lcs and cfg_action rows"),
+                    **tag})
+    summary = aggregate.summarize(frame.drop(columns=["label"]))
+    for p in summary.get("paired", []):
+        if p["variant"] in PAPER_DS_GAIN and p["reference"] == "none":
+            ci = p.get("ds_ci")
+            verdict = diff_verdict(ci)
+            out.append({**_claim(f"{p['variant']} raises the Driving Score over no steering",
+                                 PAPER_DS_GAIN[p["variant"]], f"{p['ds_diff']:+.2f} DS over "
+                                 f"{p['n_routes']} routes", ci, verdict,
+                                 "as claimed" if verdict == "reproduced" else gap_text), **tag})
+    return out
+
+
+def cell_counts(frames: dict[tuple[str, str], pd.DataFrame], variant: str
+                ) -> dict[tuple[str, str, str], dict[str, pd.DataFrame]]:
+    """Per (policy, suite, command) with a ``variant``, none and expert row: the per-route
+    conflict counts of the three."""
+    out = {}
+    for (policy, suite), frame in frames.items():
+        if not {variant, "none", EXPERT_LABEL} <= set(frame["label"]):
+            continue
+        for c in DECISION_NAMES:
+            out[(policy, suite, c)] = {k: route_counts(frame, lab, "conflict", c) for k, lab in
+                                       (("variant", variant), ("none", "none"),
+                                        ("expert", EXPERT_LABEL))}
+    return out
+
+
+def mechanism_cells(frames: dict[tuple[str, str], pd.DataFrame], variant: str,
+                    routes: dict[str, np.ndarray] | None = None,
+                    counts: dict | None = None) -> list[dict[str, Any]]:
+    """Per (policy, suite, command): the gap (expert - none conflict adherence) and the gain
+    (``variant`` - none) on the routes given per suite (all when None); ``counts``: the
+    :func:`cell_counts` of the frames, when already computed."""
+    cells = []
+    for (policy, suite, c), by in (counts or cell_counts(frames, variant)).items():
+        if routes is not None:
+            by = {k: v.reindex(routes[suite]).fillna(0.0) for k, v in by.items()}
+        if min(float(v["n"].sum()) for v in by.values()) < MIN_CELL_EVENTS:
+            continue
+        r = {k: rate(v) for k, v in by.items()}
+        cells.append({"policy": policy, "suite": suite, "command": c,
+                      "gap": r["expert"] - r["none"], "gain": r["variant"] - r["none"],
+                      "n": int(by["none"]["n"].sum())})
+    return cells
+
+
+def _slope(cells: list[dict[str, Any]]) -> float:
+    if len(cells) < 3:
+        return float("nan")
+    x = np.array([c["gap"] for c in cells])
+    y = np.array([c["gain"] for c in cells])
+    if np.ptp(x) == 0:
+        return float("nan")
+    return float(np.polyfit(x, y, 1)[0])
+
+
+def mechanism_claim(frames: dict[tuple[str, str], pd.DataFrame], variant: str = "lcs",
+                    seed: int = stats.BOOTSTRAP_SEED, n_resamples: int = 500) -> dict[str, Any]:
+    """"Steering's adherence gain grows with the measured gap": the least-squares slope of the
+    gain on the gap over the cells, CI from resampling each suite's routes."""
+    claim = f"{variant}: steering's adherence gain grows with the measured gap"
+    counts = cell_counts(frames, variant)
+    cells = mechanism_cells(frames, variant, counts=counts)
+    slope = _slope(cells)
+    tag = {"policy": ",".join(sorted({c["policy"] for c in cells})) or "-",
+           "suite": ",".join(sorted({c["suite"] for c in cells})) or "-", "cells": cells}
+    if not np.isfinite(slope):
+        return {**_claim(claim, "collapse is what steering repairs", "n/a", None, "not measured",
+                         f"{len(cells)} cells with >= {MIN_CELL_EVENTS} conflict events "
+                         "(3 needed, with different gaps)"), **tag}
+    suite_routes = {}
+    for (_, suite), frame in frames.items():
+        ids = np.array(sorted(set(frame["route_id"])))
+        suite_routes[suite] = ids if suite not in suite_routes else \
+            np.intersect1d(suite_routes[suite], ids)
+    rng = np.random.default_rng(seed)
+    draws = []
+    for _ in range(n_resamples):
+        pick = {s: ids[rng.integers(0, len(ids), len(ids))] for s, ids in suite_routes.items()}
+        draws.append(_slope(mechanism_cells(frames, variant, pick, counts)))
+    draws = np.array([d for d in draws if np.isfinite(d)])
+    ci = [float(v) for v in np.quantile(draws, [0.025, 0.975])] if draws.size else None
+    verdict = diff_verdict(ci)
+    ours = f"slope {slope:+.2f} points of gain per point of gap over {len(cells)} cells: " + \
+        "; ".join(f"{c['policy']}/{c['suite']}/{c['command']} gap {c['gap']:.1f} gain "
+                  f"{c['gain']:+.1f}" for c in cells)
+    return {**_claim(claim, "collapse is what steering repairs (Sec. III)", ours, ci, verdict,
+                     "as claimed" if verdict == "reproduced" else
+                     "the gain does not rise with the gap across the cells"), **tag}
+
+
+def _md_table(columns: list[str], rows: list[list[Any]]) -> str:
+    lines = ["| " + " | ".join(columns) + " |", "|---" * len(columns) + "|"]
+    lines += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+def _fmt(v: Any, digits: int = 1) -> str:
+    return "--" if v is None or (isinstance(v, float) and not np.isfinite(v)) else f"{v:.{digits}f}"
+
+
+def build_study(suites: dict[str, list[str]], out: str | Path, flips: list[str] | None = None,
+                policies: tuple[str, ...] = ("default", "imbalanced")) -> dict[str, Any]:
+    """Read the suites' results, write OUT/GAP.md, OUT/claims.json and OUT/gap.json, and
+    OUT/<suite>/<policy>/tables/ (every table of the run report); returns gap.json's data."""
+    import json
+
+    from lcs_sumo.evaluate.store import atomic_write_json
+    from lcs_sumo.report.tables import build_tables, to_markdown, write_tables
+
+    out = Path(out)
+    frames: dict[tuple[str, str], pd.DataFrame] = {}
+    claims: list[dict[str, Any]] = []
+    parts, numbers = [], {"suites": {}, "flip": []}
+    for suite, paths in suites.items():
+        df = load_results(paths)
+        for policy in policies:
+            if not (df["policy"].astype(str) == policy).any():
+                continue
+            frame = policy_frame(df, policy)
+            frames[(policy, suite)] = frame
+            raw = frame.drop(columns=["label"])
+            summary = aggregate.summarize(raw)
+            write_tables(raw, summary, out / suite / policy)
+            tables = {t.name: t for t in build_tables(raw, summary)}
+            speed = speed_table(frame)
+            claims += gap_claims(frame, policy, suite)
+            numbers["suites"].setdefault(suite, {})[policy] = {
+                "variants": summary["variants"], "tasks": summary["tasks"],
+                "complete": summary["complete"], "speed": speed,
+                "gap": tables["gap"].raw.to_dict("records") if "gap" in tables else []}
+            parts.append(f"## {policy} on {suite}\n")
+            for name in ("main", "latency", "gap"):
+                if name in tables:
+                    parts.append(to_markdown(tables[name], summary))
+            if speed:
+                parts.append("**Manoeuvre or speed: the paper's LCS beside LCS without its "
+                             "speed signal**\n\n" + _md_table(
+                                 ["Method", "Conflict [%]", "Control [%]", "Blocked [% of tasks]",
+                                  "DS", "Efficiency", "Tasks"],
+                                 [[r["label"], _fmt(r["conflict"]), _fmt(r["control"]),
+                                   _fmt(r["blocked_pct"]), _fmt(r["ds"], 2),
+                                   _fmt(r["efficiency"]), r["n_tasks"]] for r in speed]) + "\n")
+    for variant in ("lcs", "cfg_action"):
+        claims.append(mechanism_claim(frames, variant))
+    for path in flips or []:
+        if not Path(path).is_file():
+            raise InputFileError(f"expected a flip report (python -m lcs_sumo.gap flip --json), "
+                                 f"got missing '{path}'")
+        numbers["flip"].append(json.loads(Path(path).read_text()))
+    if numbers["flip"]:
+        from lcs_sumo.gap.flip import format_flip
+
+        parts.append("## Open-loop collapse meters (flip test and command sensitivity)\n\n" +
+                     "\n\n".join(format_flip(r) for r in numbers["flip"]) + "\n")
+    from lcs_sumo.study.claims import claims_markdown
+
+    header = ("# Claims of the gap study, per policy and suite\n\nVerdicts: a difference is "
+              "reproduced when its 95% CI lies above 0, opposite when below; \"at least as well "
+              f"as CFG\" is reproduced when the CI of lcs - cfg_action lies above "
+              f"-{NONINFERIORITY_POINTS:g} points.")
+    rows = [{k: v for k, v in c.items() if k != "cells"} for c in claims]
+    text = claims_markdown([{**c, "claim": f"[{c['policy']} / {c['suite']}] {c['claim']}"}
+                            for c in rows], header)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "GAP.md").write_text("# The gap study\n\n" + "\n\n".join(parts) + "\n\n" + text,
+                                encoding="utf-8")
+    atomic_write_json(out / "claims.json", claims)
+    atomic_write_json(out / "gap.json", aggregate._clean(numbers))
+    return numbers
