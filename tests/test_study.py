@@ -245,8 +245,9 @@ def test_study_end_to_end_on_one_smoke_route_and_resume_rebuilds_it(tmp_path):
     assert ledger.loc[learned, "ckpt_sha256"].eq(shipped).all() and learned.sum() == 11
     assert ledger.loc[~learned, "ckpt_sha256"].isna().all()  # the expert reads no checkpoint
     claims = json.loads((out / "claims.json").read_text())
-    assert all(set(c) == {"claim", "paper", "ours", "ci95", "verdict", "reason"}
-               for c in claims)
+    assert all(set(c) == {"claim", "paper", "ours", "ci95", "verdict", "reason", "policy",
+                          "suite"} for c in claims)
+    assert {(c["policy"], c["suite"]) for c in claims} == {("default", "smoke")}
     by_claim = {c["claim"]: c for c in claims}
     lat = by_claim["LCS costs about half of two-pass CFG"]
     assert lat["verdict"] in ("reproduced", "not reproduced") and lat["ours"] != "n/a"

@@ -357,7 +357,9 @@ def main(argv: list[str] | None = None) -> int:
     plot_sweeps(tables["sweeps"], out / "figures" / "sweeps.png")
     offline = offline_part(args, ckpts, design, out)
     latency = latency_part(ckpts, out)
-    claims = build_claims(tables, offline, latency)
+    # the paper's study drives the shipped default model; the gap study adds other policies
+    claims = [{**c, "policy": "default", "suite": design.suite}
+              for c in build_claims(tables, offline, latency)]
     n_done = int(rows["task_id"].nunique())
     header = (f"# Claims of the paper, checked\n\nSuite `{design.suite}`"
               f"{'' if design.limit is None else f' (first {design.limit} routes)'}, shipped "
