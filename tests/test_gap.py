@@ -92,6 +92,33 @@ def test_the_shipped_priors_and_the_conflict_suite():
     assert "old_town" in s["towns"]
 
 
+def test_the_control_suite_takes_the_dominant_manoeuvre_where_conflicts_are():
+    from lcs_sumo.routes.priors import approach_key, event_kind
+    from lcs_sumo.routes.suite import load_suite
+    from lcs_sumo.routes.summary import summarize
+
+    table = load_priors()
+    conflict = load_suite("town_conflict")
+    where = {(r.town, approach_key(ev.junction_id, ev.from_edge)) for r in conflict
+             for ev in r.plan().events if event_kind(table, r.town, ev) == "conflict"}
+    control = load_suite("town_control")
+    s = summarize(control)
+    assert s["routes"] >= 100 and s["routes_with_conflict"] == 0
+    seen = set()
+    for r in control:
+        hits = {approach_key(ev.junction_id, ev.from_edge) for ev in r.plan().events
+                if event_kind(table, r.town, ev) == "control"
+                and (r.town, approach_key(ev.junction_id, ev.from_edge)) in where
+                and Command(int(ev.command)).name
+                == dominant(table, r.town, approach_key(ev.junction_id, ev.from_edge))}
+        assert hits, f"{r.route_id} passes no conflict approach with its dominant manoeuvre"
+        seen |= {(r.town, k) for k in hits}
+    assert len(seen) >= 0.9 * len(where)  # nearly every conflict approach has its control
+    others = {tuple(r.edges) for name in ("train", "town_all", "town_conflict")
+              for r in load_suite(name)}
+    assert not any(tuple(r.edges) in others for r in control)
+
+
 def _refs(town_events: list[tuple[str, str]]) -> list[EventRef]:
     return [EventRef(f"r{k}", 0, approach, cmd) for k, (approach, cmd) in enumerate(town_events)]
 

@@ -27,11 +27,12 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--routes", required=True, help="suite name or .rou.xml path")
     s.add_argument("--json", action="store_true", help="print JSON")
     b = sub.add_parser("build-suites", help="rebuild routes/{smoke,town_all,train,"
-                       "town_conflict}.rou.xml and networks/priors.json")
+                       "town_conflict,town_control}.rou.xml and networks/priors.json")
     b.add_argument("--out", default=None, help="output folder (default: routes/)")
-    b.add_argument("--only", default=None, choices=("priors", "town_conflict"),
-                   help="rebuild only the manoeuvre priors (from routes/train.rou.xml) or only "
-                        "the conflict suite (from the shipped priors and the other suites)")
+    b.add_argument("--only", default=None, choices=("priors", "town_conflict", "town_control"),
+                   help="rebuild only the manoeuvre priors (from routes/train.rou.xml), only "
+                        "the conflict suite (from the shipped priors and the other suites) or "
+                        "only its control suite (from routes/town_conflict.rou.xml)")
     return ap
 
 
@@ -70,7 +71,8 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(s, indent=2) if args.json else format_summary(s))
     else:
         from lcs_sumo.paths import routes_dir
-        from lcs_sumo.routes.build_suites import build_all, build_priors_file, build_town_conflict
+        from lcs_sumo.routes.build_suites import (build_all, build_priors_file,
+                                                  build_town_conflict, build_town_control)
         from lcs_sumo.routes.suite import load_suite
 
         out = Path(args.out) if args.out else routes_dir()
@@ -79,6 +81,10 @@ def main(argv: list[str] | None = None) -> int:
         elif args.only == "town_conflict":
             paths = [build_town_conflict(out, [r for s in ("smoke", "town_all", "train")
                                                for r in load_suite(s)])]
+        elif args.only == "town_control":
+            paths = [build_town_control(out, load_suite("town_conflict"),
+                                        [r for s in ("smoke", "town_all", "train")
+                                         for r in load_suite(s)])]
         else:
             paths = build_all(out)
         for p in paths:

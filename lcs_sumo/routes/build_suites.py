@@ -208,6 +208,63 @@ def build_town_conflict(out_dir: Path, exclude_routes: list[RouteSpec], n: int =
         "shared with train, town_all or smoke"))
 
 
+def build_town_control(out_dir: Path, conflict_routes: list[RouteSpec],
+                       exclude_routes: list[RouteSpec], n: int = CONFLICT_ROUTES,
+                       seed: int = 17) -> Path:
+    """The control routes of town_conflict: each passes an approach where a town_conflict
+    route has its conflict event, is commanded there with that approach's dominant
+    manoeuvre, and holds no conflict event itself; drawn like town_conflict's (own seed),
+    sharing no edge list with ``exclude_routes`` or the conflict routes. Towns take turns,
+    and within a town a route that covers an approach not yet covered goes first."""
+    from lcs_sumo.gap.imbalance import dominant
+    from lcs_sumo.routes.priors import approach_key, event_kind, load_priors
+    from lcs_sumo.towns import list_towns
+
+    table = load_priors()
+    towns = list_towns()
+    wanted: dict[str, set[str]] = {t: set() for t in towns}
+    for r in conflict_routes:
+        for ev in r.plan().events:
+            if event_kind(table, r.town, ev) == "conflict":
+                wanted.setdefault(r.town, set()).add(approach_key(ev.junction_id, ev.from_edge))
+    exclude = {tuple(r.edges) for r in exclude_routes + conflict_routes}
+    pools = _pool(towns, CONFLICT_POOL_PER_TOWN, "eval", seed, exclude, partial=True)
+
+    def covers(route: RouteSpec, plan: object) -> set[str]:
+        if _conflicts(route, plan, table):
+            return set()
+        keys = {approach_key(ev.junction_id, ev.from_edge): Command(int(ev.command)).name
+                for ev in plan.events if event_kind(table, route.town, ev) == "control"}
+        return {k for k, c in keys.items() if k in wanted[route.town]
+                and c == dominant(table, route.town, k)}
+
+    cands = {t: [(r, covers(r, p)) for r, p in pool] for t, pool in pools.items()}
+    cands = {t: [(r, c) for r, c in rows if c] for t, rows in cands.items()}
+    covered: dict[str, set[str]] = {t: set() for t in towns}
+    chosen: list[RouteSpec] = []
+    while len(chosen) < n and any(cands.values()):
+        for t in towns:
+            if not cands[t] or len(chosen) >= n:
+                continue
+            new = [i for i, (_, c) in enumerate(cands[t]) if c - covered[t]]
+            r, c = cands[t].pop(new[0] if new else 0)
+            covered[t] |= c
+            chosen.append(r)
+    if len(chosen) < n:
+        raise NetworkError(f"expected {n} control routes, found {len(chosen)} in pools of "
+                           f"{CONFLICT_POOL_PER_TOWN} routes per town")
+    routes = [RouteSpec(r.route_id.replace("_eval_", "_control_"), r.town, r.edges, r.scenario,
+                        r.density, r.seed, r.split, r.params, depart_lane=r.depart_lane)
+              for r in sorted(chosen, key=lambda r: r.route_id)]
+    n_cov = sum(len(v) for v in covered.values())
+    n_want = sum(len(v) for v in wanted.values())
+    return write_suite(routes, out_dir / "town_control.rou.xml", _header(
+        "town_control", f"control routes of town_conflict: each is commanded with the dominant "
+        f"manoeuvre at an approach where a town_conflict route has a conflict event ({n_cov} of "
+        f"those {n_want} approaches covered) and holds no conflict event; no edge list is shared "
+        "with train, town_all, smoke or town_conflict"))
+
+
 def build_priors_file(train_routes: list[RouteSpec], path: Path | None = None) -> Path:
     """networks/priors.json: the manoeuvre priors of every town from the train routes and
     the background traffic's rule (lcs_sumo.routes.priors)."""
@@ -231,5 +288,6 @@ def build_all(out_dir: Path) -> list[Path]:
     evals = load_suite(smoke) + load_suite(town_all)
     train = build_train(out_dir, evals)
     priors = build_priors_file(load_suite(train))
-    return [smoke, town_all, train, priors,
-            build_town_conflict(out_dir, evals + load_suite(train))]
+    conflict = build_town_conflict(out_dir, evals + load_suite(train))
+    return [smoke, town_all, train, priors, conflict,
+            build_town_control(out_dir, load_suite(conflict), evals + load_suite(train))]
