@@ -52,6 +52,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--min-delta", type=float, default=0.0,
                    help="an epoch is better only when it lowers the best val loss by at least "
                         "this share of it (e.g. 0.005 = 0.5%%)")
+    p.add_argument("--trainable", default="", metavar="REGEX",
+                   help="train only the parameters whose names match (the rest frozen), e.g. "
+                        "'^(cmd_emb|dist_proj)\\.' for a navigation-token adapter on a frozen "
+                        "backbone; default: all. --p-drop 1 trains an unconditional model "
+                        "(best epoch by the null-command val loss)")
     p.add_argument("--oversample", type=int, default=2,
                    help="times per epoch a braking, starting or lane-change sample is seen "
                         "(1 = once)")
@@ -110,7 +115,8 @@ def main(argv: list[str] | None = None) -> int:
                           weight_decay=args.weight_decay, p_drop=args.p_drop,
                           w_path=args.w_path, w_speed=args.w_speed, val_frac=args.val_frac,
                           seed=args.seed, max_steps=args.max_steps, oversample=args.oversample,
-                          patience=args.patience, min_delta=args.min_delta)
+                          patience=args.patience, min_delta=args.min_delta,
+                          trainable=args.trainable)
         model_cfg = replace(base, hidden=args.hidden) if args.hidden else base
         if init is not None:
             model_cfg = start.config

@@ -278,3 +278,32 @@ def test_a_model_reads_the_navigation_input_its_data_recorded(tiny, tmp_path, ca
     err = capsys.readouterr().err
     assert rc != 0 and err.count("\n") == 1 and "one navigation input" in err
     assert not (tmp_path / "mixed.pt").exists()
+
+
+def test_trainable_freezes_every_other_parameter_and_p_drop_1_is_unconditional(tiny, tmp_path,
+                                                                                capsys):
+    """--trainable REGEX: only the matching parameters move (a navigation-token adapter on a
+    frozen backbone); a pattern that matches nothing is a one-line error. --p-drop 1 keeps
+    the epoch of the best null-command val loss."""
+    from lcs_sumo.cli import main_guard
+
+    common = ["--data", str(tiny), "--batch-size", "16", "--seed", "0", "--quiet",
+              "--threads", "1"]
+    base = tmp_path / "base" / "model.pt"
+    assert train_main(common + ["--out", str(base), "--epochs", "2", "--p-drop", "1"]) == 0
+    start = load_checkpoint(base)
+    hist = start.summary["history"]
+    assert all(h["val_loss"] == h["val_loss_null_command"] for h in hist)
+    adapter = tmp_path / "adapter" / "model.pt"
+    assert train_main(common + ["--out", str(adapter), "--epochs", "1", "--init", str(base),
+                                "--lr", "1e-2", "--trainable", r"^(cmd_emb|dist_proj)\."]) == 0
+    tuned = load_checkpoint(adapter)
+    assert tuned.summary["train_config"]["trainable"] == r"^(cmd_emb|dist_proj)\."
+    moved = {k for k, v in start.model.state_dict().items()
+             if not torch.equal(v, tuned.model.state_dict()[k])}
+    assert moved and all(k.startswith(("cmd_emb.", "dist_proj.")) for k in moved), moved
+    capsys.readouterr()
+    rc = main_guard(train_main, common + ["--out", str(tmp_path / "x" / "model.pt"),
+                                          "--trainable", "^nothing_here"])
+    err = [ln for ln in capsys.readouterr().err.splitlines() if ln.startswith("error:")]
+    assert rc != 0 and len(err) == 1 and "--trainable" in err[0] and "cmd_emb" in err[0]

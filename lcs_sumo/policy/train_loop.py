@@ -50,6 +50,10 @@ class TrainConfig:
     patience: int = 0  # epochs without a better val loss before stopping (0 = never)
     #: an epoch is better only when its val loss is below the best so far by this share of it
     min_delta: float = 0.0
+    #: regular expression on parameter names: only the matching ones train, the rest stay
+    #: frozen (e.g. "^(cmd_emb|dist_proj)\\." trains the navigation token alone, a small
+    #: conditional adapter on a frozen backbone); "" trains everything
+    trainable: str = ""
 
     def __post_init__(self) -> None:
         checks = [("epochs", self.epochs >= 1), ("batch_size", self.batch_size >= 1),
@@ -66,8 +70,9 @@ class TrainConfig:
         """The recorded config; ``min_delta`` only when set, so that runs from before it
         existed still resume and still count as finished."""
         d = asdict(self)
-        if d["min_delta"] == 0.0:
-            del d["min_delta"]
+        for key, unset in (("min_delta", 0.0), ("trainable", "")):
+            if d[key] == unset:
+                del d[key]
         return d
 
 
@@ -198,6 +203,26 @@ def _summary(model: torch.nn.Module, cfg: TrainConfig, data: ExpertData, history
     }
 
 
+def trainable_parameters(model: torch.nn.Module, pattern: str) -> list[torch.nn.Parameter]:
+    """The parameters whose names match ``pattern`` (all when empty); the others are frozen
+    (requires_grad False). A pattern that matches nothing is an error, not a no-op run."""
+    import re
+
+    if not pattern:
+        return list(model.parameters())
+    rx = re.compile(pattern)
+    chosen = []
+    for name, p in model.named_parameters():
+        p.requires_grad_(bool(rx.search(name)))
+        if p.requires_grad:
+            chosen.append(p)
+    if not chosen:
+        tops = dict.fromkeys(n.split(".")[0] for n, _ in model.named_parameters())
+        raise ValueError(f"expected --trainable to match some parameter, got '{pattern}' "
+                         f"(parameter names start with: {', '.join(tops)})")
+    return chosen
+
+
 def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
            on_epoch: Callable[[torch.nn.Module, dict, dict], None] | None,
            resume: dict | None, init: tuple[dict, str] | None) -> tuple[torch.nn.Module, dict]:
@@ -211,7 +236,8 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
     init_sha = None if init is None else init[1]
     if init is not None:
         model.load_state_dict(init[0])
-    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    opt = torch.optim.AdamW(trainable_parameters(model, cfg.trainable), lr=cfg.lr,
+                            weight_decay=cfg.weight_decay)
     rare = rare_samples(data, train_idx)
     epoch_idx = np.concatenate([train_idx] + [rare] * (cfg.oversample - 1))
     steps_per_epoch = math.ceil(len(epoch_idx) / cfg.batch_size)
@@ -280,6 +306,8 @@ def _train(data: ExpertData, cfg: TrainConfig, model_cfg: Any, progress: bool,
             break
         val = evaluate_loss(model, data, val_idx, cfg)
         val_null = evaluate_loss(model, data, val_idx, cfg, null_command=True)
+        if cfg.p_drop == 1.0:  # an unconditional model: the null-command loss is its own
+            val = val_null
         history.append({"epoch": epoch, "train_loss": float(sums[0] / n_ep),
                         "train_path_loss": float(sums[1] / n_ep),
                         "train_speed_loss": float(sums[2] / n_ep),
