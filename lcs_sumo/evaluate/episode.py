@@ -43,7 +43,8 @@ class EpisodeConfig:
     density overrides the route's traffic density ('none' = no background traffic);
     driver_bev False hands the driver a blank BEV (a privileged driver that never reads it
     then costs no rendering; callbacks still get the real one from Episode.bev()); a driver
-    whose ``reads_bev`` is False gets the blank one whatever driver_bev says."""
+    whose ``reads_bev`` is False gets the blank one whatever driver_bev says. sumo: the SUMO
+    backend of the world (WorldConfig.sumo; the runner and collector keep "libsumo")."""
 
     dt_s: float = 0.05
     decision_every: int = 1
@@ -55,8 +56,12 @@ class EpisodeConfig:
     pedestrians: bool = True
     scenarios: bool = True
     driver_bev: bool = True
+    sumo: str = "libsumo"
 
     def __post_init__(self) -> None:
+        from lcs_sumo.world.sumo_api import check_backend
+
+        check_backend(self.sumo)
         if not (isinstance(self.decision_every, int) and self.decision_every >= 1):
             raise ValueError(f"expected decision_every >= 1, got {self.decision_every!r}")
         if not (isinstance(self.frame_every, int) and self.frame_every >= 1):
@@ -107,18 +112,21 @@ def _world_config(controller: Any, config: EpisodeConfig) -> Any:
 
     return WorldConfig(step_length_s=config.dt_s, vehicle=controller.motion.vehicle,
                        density=config.density, pedestrians=config.pedestrians,
-                       scenarios=config.scenarios)
+                       scenarios=config.scenarios, sumo=config.sumo)
 
 
 @contextmanager
 def _sumo_errors() -> Iterator[None]:
-    """libsumo's exceptions become SimulationError; a driver/controller bug keeps its type."""
+    """SUMO's exceptions (libsumo's or traci's) become SimulationError; a driver/controller
+    bug keeps its type."""
+    from lcs_sumo.world.sumo_api import is_sumo_error
+
     try:
         yield
     except LcsError:
         raise
     except Exception as e:
-        if type(e).__module__.startswith("libsumo"):
+        if is_sumo_error(e):
             raise SimulationError(str(e)) from e
         raise
 
@@ -209,7 +217,7 @@ class Episode:
         c = self.config
         with _sumo_errors():
             self.snapshot = snap = self.world.reset()
-            self.monitor = EpisodeMonitor(self.plan, self.world.static, self.world.libsumo, c.dt_s,
+            self.monitor = EpisodeMonitor(self.plan, self.world.static, self.world.api, c.dt_s,
                                           MonitorConfig(time_cap_s=c.time_cap_s), t0_s=snap.time_s,
                                           start_s_m=snap.progress.s_m)
             self.controller.reset()

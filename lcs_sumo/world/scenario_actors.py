@@ -62,10 +62,11 @@ class ScenarioActor:
 
     tag = ""
 
-    def __init__(self, route: Any, plan: Any, static: StaticNet, params: dict):
-        import libsumo
-
-        self.ls = libsumo
+    def __init__(self, route: Any, plan: Any, static: StaticNet, params: dict,
+                 api: Any = None):
+        if api is None:  # the session's SUMO API object; None: the libsumo module
+            import libsumo as api
+        self.ls = api
         self.route, self.plan, self.static, self.params = route, plan, static, params
         self.trigger_s = float(params.get("trigger_s", 60.0))
         self.triggered = False
@@ -317,9 +318,10 @@ class RedLight(ScenarioActor):
             self.forced_at = -1
 
 
-def make_scenario(route: Any, plan: Any, static: StaticNet) -> ScenarioActor | None:
+def make_scenario(route: Any, plan: Any, static: StaticNet, api: Any = None
+                  ) -> ScenarioActor | None:
     """The actor for route.scenario; None for a maneuver-only tag (an empty tag is "none");
     UnknownNameError for a tag SCENARIO_TAGS does not know."""
     tag = (route.scenario or "none").strip().lower()
     cls = SCENARIO_TAGS.get(tag)
-    return None if cls is None else cls(route, plan, static, scenario_params(route))
+    return None if cls is None else cls(route, plan, static, scenario_params(route), api)

@@ -1,9 +1,11 @@
-"""One libsumo simulation with a physically placed ego: the closed-loop world.
+"""One SUMO simulation with a physically placed ego: the closed-loop world.
 
 The ego is a SUMO vehicle that SUMO never drives: each step the harness places its front
 bumper with ``moveToXY(keepRoute=2)`` (so it may leave its route and the road), then SUMO
-moves everyone else. libsumo holds one simulation per process, so a second live session in
-the same process is refused instead of silently replacing the first (docs/DESIGN.md).
+moves everyone else. Every SUMO call goes through one API object (lcs_sumo.world.sumo_api):
+libsumo by default, which holds one simulation per process, so a second live libsumo
+session in the same process is refused instead of silently replacing the first
+(docs/DESIGN.md); ``sumo="traci"`` or ``"auto"`` give further sessions a traci connection each.
 """
 
 from __future__ import annotations
@@ -38,7 +40,7 @@ class WorldConfig:
     rear axle and SUMO gets the front bumper (``vehicle.rear_to_front_m`` along the heading).
     start_offset_m: route progress [m] of the ego's rear axle at reset. actor_radius_m: actors
     within this box half-size [m] of the ego front appear in snapshots. density: override of
-    route.density ('none' disables background traffic).
+    route.density ('none' disables background traffic). sumo: the backend (see the field).
     """
 
     step_length_s: float = 0.05
@@ -57,8 +59,14 @@ class WorldConfig:
     pedestrians: bool = True
     scenarios: bool = True
     sumo_binary: str | None = None
+    #: SUMO backend (lcs_sumo.world.sumo_api): "libsumo" (in-process, one per process),
+    #: "traci" (a sumo process per session) or "auto" (libsumo when free, else traci)
+    sumo: str = "libsumo"
 
     def __post_init__(self) -> None:
+        from lcs_sumo.world.sumo_api import check_backend
+
+        check_backend(self.sumo)
         if not isinstance(self.vehicle, VehicleSpec):
             raise ValueError(f"expected a VehicleSpec, got {type(self.vehicle).__name__}")
         for name in ("step_length_s", "actor_radius_m", "match_threshold_m"):
@@ -112,7 +120,8 @@ class WorldSession:
         self.static: StaticNet | None = None
         self.traffic = None
         self.scenario = None
-        self._ls = None
+        self._ls: Any = None  # the SUMO API object (libsumo module or traci connection)
+        self.backend: str | None = None  # "libsumo" or "traci" while running
         self._step = 0
         self.sumo_step_s = 0.0
         self._seg = 0
@@ -125,12 +134,8 @@ class WorldSession:
 
     # -- lifecycle -------------------------------------------------------------------------
     def _start(self) -> None:
-        import libsumo
+        from lcs_sumo.world.sumo_api import open_sumo
 
-        if libsumo.simulation.isLoaded():
-            raise SimulationError(
-                "expected no running SUMO simulation in this process, got one already loaded "
-                "(libsumo holds one per process; close the other WorldSession first)")
         c = self.config
         cmd = [c.sumo_binary or sumo_binary(), "-n", str(self.route.net_path),
                "--step-length", str(c.step_length_s), "--seed", str(int(self.route.seed)),
@@ -139,8 +144,7 @@ class WorldSession:
                "--duration-log.disable", "--time-to-teleport", str(c.time_to_teleport_s),
                "--time-to-impatience", str(c.time_to_impatience_s),
                "--default.speeddev", "0.1"]
-        libsumo.start(cmd)
-        self._ls = libsumo
+        self._ls, self.backend = open_sumo(cmd, c.sumo)
 
     def reset(self) -> Snapshot:
         """(Re)start the simulation, insert the ego at the route start and the actors."""
@@ -152,7 +156,7 @@ class WorldSession:
         try:
             self._start()
             ls = self._ls
-            self.static = build_static(str(self.route.net_path))
+            self.static = build_static(str(self.route.net_path), api=ls)
             self._add_ego_type()
             ls.route.add("ego_route", list(self.route.edges))
             self._ego = self.initial_state()
@@ -164,8 +168,8 @@ class WorldSession:
             density = self.config.density or self.route.density
             self.traffic = BackgroundTraffic(self.static, self.route, self.plan, density,
                                              pedestrians=self.config.pedestrians)
-            self.traffic.start(self._ego, self.config)
-            self.scenario = (make_scenario(self.route, self.plan, self.static)
+            self.traffic.start(self._ego, self.config, ls)
+            self.scenario = (make_scenario(self.route, self.plan, self.static, ls)
                              if self.config.scenarios else None)
             if self.scenario is not None:
                 self.scenario.start(self._ego)
@@ -173,18 +177,19 @@ class WorldSession:
         except LcsError:
             self.close()
             raise
-        except Exception as e:  # libsumo.TraCIException and friends
+        except Exception as e:  # libsumo's or traci's TraCIException and friends
             self.close()
             raise SimulationError(f"SUMO failed at reset of {self.route.route_id}: {e}") from e
 
     def close(self) -> None:
         """Close the simulation (idempotent); a new session may start afterwards."""
         if self._ls is not None:
+            from lcs_sumo.world.sumo_api import close_sumo
+
             try:
-                if self._ls.simulation.isLoaded():
-                    self._ls.close()
+                close_sumo(self._ls, self.backend)
             finally:
-                self._ls = None
+                self._ls, self.backend = None, None
 
     def __enter__(self) -> "WorldSession":
         return self
@@ -363,6 +368,12 @@ class WorldSession:
 
     # -- helpers for monitors and scenarios ------------------------------------------------
     @property
+    def api(self) -> Any:
+        """The live SUMO API object (libsumo or a traci connection; for monitors that need
+        link states), None when closed."""
+        return self._ls
+
+    @property
     def libsumo(self) -> Any:
-        """The live libsumo module (for monitors that need link states), None when closed."""
+        """The live SUMO API object (the name predates traci sessions; see ``api``)."""
         return self._ls

@@ -1,4 +1,4 @@
-"""Static facts about the loaded network, read once per network through libsumo.
+"""Static facts about the loaded network, read once per network through the SUMO API.
 
 Everything per-step code needs about lanes, signals and the drivable area is precomputed here
 so a step never searches geometry. Built while a simulation of that network is loaded; cached
@@ -8,11 +8,11 @@ per process by (path, mtime) because a network never changes under a running eva
 from __future__ import annotations
 
 import dataclasses
-import functools
 import math
 import os
 import re
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -189,14 +189,29 @@ def _raster(shapes: list[tuple[np.ndarray, float]], junctions: list[np.ndarray],
     return DrivableRaster(float(x0), float(y0), res, mask.astype(bool), dil.astype(bool), dilate_m)
 
 
-def build_static(net_path: str, dilate_m: float = 0.5) -> StaticNet:
-    """Read the loaded simulation's network (libsumo must be running on ``net_path``)."""
-    return _build_cached(os.path.abspath(net_path), os.path.getmtime(net_path), dilate_m)
+#: StaticNet per (path, mtime, dilate_m), at most _CACHE_SIZE, least recently used dropped
+#: first. A dict, not lru_cache: the API object a network is read through is not part of
+#: the key (libsumo and traci read the same facts).
+_CACHE: dict[tuple[str, float, float], StaticNet] = {}
+_CACHE_SIZE = 16
 
 
-@functools.lru_cache(maxsize=16)
-def _build_cached(net_path: str, mtime: float, dilate_m: float) -> StaticNet:
-    import libsumo as ls
+def build_static(net_path: str, dilate_m: float = 0.5, api: Any = None) -> StaticNet:
+    """Read the loaded simulation's network through ``api`` (a SUMO API object running on
+    ``net_path``; None: the libsumo module), once per process per network version."""
+    key = (os.path.abspath(net_path), os.path.getmtime(net_path), dilate_m)
+    hit = _CACHE.pop(key, None)
+    if hit is None:
+        if api is None:
+            import libsumo as api
+        hit = _build(key[0], dilate_m, api)
+        while len(_CACHE) >= _CACHE_SIZE:
+            del _CACHE[next(iter(_CACHE))]
+    _CACHE[key] = hit  # (re)inserted last: the most recently used
+    return hit
+
+
+def _build(net_path: str, dilate_m: float, ls: Any) -> StaticNet:
 
     lane_edge, lane_index, lane_len = {}, {}, {}
     sidewalks: set[str] = set()

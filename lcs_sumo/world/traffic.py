@@ -47,10 +47,12 @@ class BackgroundTraffic:
         self._ls = None
         self._front = (0.0, 0.0)
 
-    def start(self, ego: Any, config: Any) -> None:
-        import libsumo
-
-        self._ls = libsumo
+    def start(self, ego: Any, config: Any, api: Any = None) -> None:
+        """Spawn the initial counts through ``api`` (the session's SUMO API object; None:
+        the libsumo module)."""
+        if api is None:
+            import libsumo as api
+        self._ls = api
         d = config.rear_to_front_m
         self._front = (ego.x_m + d * math.cos(ego.yaw_rad), ego.y_m + d * math.sin(ego.yaw_rad))
         for _ in range(self.n_veh):
