@@ -2,7 +2,8 @@
 
 One ``step`` is one decision of the runner: ``decision_every`` simulation steps (default 2,
 10 Hz at dt 0.05 s), the same controller, world, monitors and time cap as ``lcs_sumo.run``,
-so an agent scored here gets the runner's RC, penalty and DS.
+so an agent scored here gets the runner's RC, penalty and DS. Envs default to
+``sumo="auto"``, so several of them run in one process (vector envs, ``check_env``).
 """
 
 from __future__ import annotations
@@ -22,18 +23,28 @@ from lcs_sumo.core.errors import UnknownNameError
 #: Bound [m] of every waypoint coordinate in the waypoint action spaces (2.5 s at 40 m/s).
 WAYPOINT_BOUND_M = 100.0
 ACTION_TYPES = ("waypoints", "waypoints_flat", "control")
+#: The action types with a Box space, which ``normalize_actions`` rescales to [-1, 1].
+BOX_ACTION_TYPES = ("waypoints_flat", "control")
 _TIMEOUT = "Failed: route_timeout"
 
 
+def max_speed_mps() -> float:
+    """The observation's speed bound [m/s]: the motion model's cap (the ego never exceeds it)."""
+    from lcs_sumo.control.bicycle import BicycleConfig
+
+    return float(BicycleConfig().max_speed_mps)
+
+
 def observation_space(spec: ObservationSpec | None = None) -> spaces.Dict:
-    """The Gymnasium space of a policy observation spec (the harness's by default)."""
+    """The Gymnasium space of a policy observation spec (the harness's by default); every
+    bound is finite, as RL libraries that normalise observations need."""
     if spec is None:
         from lcs_sumo.policy.base import harness_observation
 
         spec = harness_observation()
     return spaces.Dict({
         "bev": spaces.Box(0, 255, spec.bev_shape, dtype=np.uint8),
-        "speed": spaces.Box(0.0, np.inf, (1,), dtype=np.float32),  # [m/s]
+        "speed": spaces.Box(0.0, max_speed_mps(), (1,), dtype=np.float32),  # [m/s]
         "command": spaces.Discrete(len(Command)),  # command id, 0 = null
         "distance": spaces.Box(0.0, NAV_FAR_M, (1,), dtype=np.float32),  # to its decision [m]
     })
@@ -58,6 +69,27 @@ def action_space(action_type: str) -> spaces.Space:
                           np.array([c.max_steer_rad, c.max_accel_mps2], dtype=np.float32),
                           dtype=np.float32)
     raise UnknownNameError("action type", str(action_type), ACTION_TYPES)
+
+
+def normalized_space(space: spaces.Box) -> spaces.Box:
+    """[-1, 1] in every component of ``space`` (see :func:`denormalize`)."""
+    return spaces.Box(-1.0, 1.0, space.shape, dtype=np.float32)
+
+
+def denormalize(action: Any, space: spaces.Box) -> np.ndarray:
+    """A normalised action in ``space``'s units: per component, linear on each side of 0,
+    so 0 -> 0, +1 -> the upper bound, -1 -> the lower bound (``a * high`` for a >= 0,
+    ``-a * low`` below). 0 stays "no steer, no acceleration" though the control bounds are
+    asymmetric (3 m/s^2 up, 8 m/s^2 down); an affine map would make 0 a brake. Values are
+    clipped to [-1, 1] first, as SB3 clips a Gaussian policy's samples to the space."""
+    a = np.asarray(action, dtype=np.float64)
+    if a.shape != space.shape:
+        raise ValueError(f"expected a normalised action of shape {space.shape}, got {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError("expected a finite normalised action, got NaN or inf")
+    a = np.clip(a, -1.0, 1.0)
+    return np.where(a >= 0.0, a * space.high.astype(np.float64),
+                    -a * space.low.astype(np.float64))
 
 
 def to_waypoints(action: Any, action_type: str) -> Waypoints:
@@ -98,12 +130,20 @@ class CommandDriveEnv(gymnasium.Env):
     """Closed-loop command-conditioned driving on a route suite, one decision per step.
 
     Observation (the harness's policy observation): ``bev`` (10, 96, 96) uint8 (the ``nav``
-    raster), ``speed`` (1,) float32 [m/s], ``command`` the command id (0 = null),
-    ``distance`` (1,) float32 to the command's decision point [m]. Action (``action_type``):
-    ``"waypoints"`` {"path": (20, 2), "speed": (10, 2)} [m] in the ego frame, driven through
+    raster), ``speed`` (1,) float32 in [0, 40] [m/s] (the motion model's cap),
+    ``command`` the command id (0 = null), ``distance`` (1,) float32 in [0, 60] to the
+    command's decision point [m]. Action (``action_type``): ``"waypoints"`` {"path": (20, 2),
+    "speed": (10, 2)} [m] in the ego frame, each coordinate within +-100 m, driven through
     the harness's controller exactly as a policy's waypoints; ``"waypoints_flat"`` the same
-    as one (60,) vector; ``"control"`` [steer [rad], accel [m/s^2]] applied through the
-    motion model on every simulation step of the decision.
+    as one (60,) vector (path then speed points, x then y); ``"control"`` [steer [rad] within
+    +-0.6, accel [m/s^2] within [-8, 3]] applied through the motion model on every
+    simulation step of the decision.
+
+    ``normalize_actions=True`` (Box types only) makes the action space [-1, 1] in every
+    component, as RL libraries expect: per component, linear on each side of 0, so 0 -> 0,
+    +1 -> the upper bound and -1 -> the lower bound (control: ``steer = 0.6 a0`` rad,
+    ``accel = 3 a1`` m/s^2 for a1 >= 0 and ``8 a1`` below; waypoints: ``100 a`` m), values
+    outside [-1, 1] clipped. :func:`denormalize` is the map.
 
     Reward: ``DS_t - DS_{t-1}`` with ``DS_t = RC_t x P_t`` (RC [%] of the route completed so
     far, P the running Bench2Drive penalty: infraction factors x (1 - share driven outside
@@ -118,15 +158,25 @@ class CommandDriveEnv(gymnasium.Env):
     learned agent must not read it and it is neither comparable nor cheap to pickle).
     ``result`` holds the EpisodeResult of the last finished episode.
 
-    libsumo runs one simulation per process: one open env per process (vector envs: async).
+    ``sumo`` (lcs_sumo.world.sumo_api): ``"auto"`` (default) drives an episode through
+    libsumo when no other simulation holds it in this process, else through its own traci
+    connection, so several envs run side by side in one process (``check_env`` on
+    ``gymnasium.make``, ``SyncVectorEnv``, SB3's ``DummyVecEnv``) and ``AsyncVectorEnv``'s
+    worker processes each get libsumo; ``"traci"`` always a connection, ``"libsumo"``
+    refuses a second one. Both backends give the same episodes step for step; traci costs
+    a socket round trip per SUMO call. It replaces ``config.sumo`` when ``config`` is given.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
     def __init__(self, routes: str | Sequence[Any] = "smoke", action_type: str = "waypoints",
                  decision_every: int = 2, render_mode: str | None = None,
-                 privileged: bool = False, config: Any = None):
+                 privileged: bool = False, config: Any = None, sumo: str = "auto",
+                 normalize_actions: bool = False):
+        import dataclasses
+
         from lcs_sumo.evaluate.episode import EpisodeConfig
+        from lcs_sumo.world.sumo_api import check_backend
 
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise UnknownNameError("render mode", str(render_mode), self.metadata["render_modes"])
@@ -138,10 +188,22 @@ class CommandDriveEnv(gymnasium.Env):
         if not self.routes:
             raise ValueError("expected at least one route, got none")
         self._by_id = {r.route_id: r for r in self.routes}
-        self.config = config or EpisodeConfig(decision_every=decision_every)
+        check_backend(sumo)
+        self.config = dataclasses.replace(config or EpisodeConfig(decision_every=decision_every),
+                                          sumo=sumo)
         self.action_type = action_type
-        self.action_space = action_space(action_type)
+        #: the space actions are in units of (the action space unless normalised)
+        self.unit_action_space = action_space(action_type)
+        self.normalize_actions = bool(normalize_actions)
+        if self.normalize_actions:
+            if action_type not in BOX_ACTION_TYPES:
+                raise ValueError(f"expected normalize_actions with an action type in "
+                                 f"{list(BOX_ACTION_TYPES)}, got {action_type!r}")
+            self.action_space = normalized_space(self.unit_action_space)
+        else:
+            self.action_space = self.unit_action_space
         self.observation_space = observation_space()
+        self._max_speed = float(self.observation_space["speed"].high[0])
         self.render_mode = render_mode
         self.privileged = privileged
         self.metadata = {**self.metadata,
@@ -181,6 +243,8 @@ class CommandDriveEnv(gymnasium.Env):
         ep = self.episode
         if ep is None or ep.done:
             raise ValueError("expected a running episode, got none (call reset())")
+        if self.normalize_actions:
+            action = denormalize(action, self.unit_action_space)
         if self.action_type == "control":
             a = np.asarray(action, dtype=np.float64)
             if a.shape != (2,):
@@ -223,6 +287,11 @@ class CommandDriveEnv(gymnasium.Env):
         if self.episode is not None:
             self.episode.close()
 
+    @property
+    def sumo_backend(self) -> str | None:
+        """"libsumo" or "traci": what the running episode's world talks to; None between."""
+        return None if self.episode is None else self.episode.world.backend
+
     # -- helpers ------------------------------------------------------------------------------
     def _observation(self, obs: Observation | None) -> dict:
         if obs is None:
@@ -238,7 +307,8 @@ class CommandDriveEnv(gymnasium.Env):
     def _pack(self, bev: np.ndarray, speed_mps: float, command: Command,
               distance_m: float) -> dict:
         self._obs = {"bev": np.array(bev, dtype=np.uint8, copy=True),
-                     "speed": np.array([max(float(speed_mps), 0.0)], dtype=np.float32),
+                     "speed": np.array([min(max(float(speed_mps), 0.0), self._max_speed)],
+                                       dtype=np.float32),
                      "command": np.int64(int(command)),
                      "distance": np.array([float(distance_m)], dtype=np.float32)}
         return self._obs
