@@ -72,3 +72,25 @@ def test_readme_policy_passes_check_policy():
     ns: dict = {}
     exec(compile(_python_block("Bring your own policy"), "README", "exec"), ns)
     check_policy(ns["MyPolicy"])
+
+
+def test_readme_gymnasium_examples_run_as_scripts(tmp_path):
+    """The single-env and the vectorised example, each as a script of its own (the vector
+    one's forkserver workers import it again, which is what its ``__main__`` guard is for);
+    each prints what it ended with, so a script that silently does nothing fails."""
+    import subprocess
+    import sys
+
+    body = README.split("## Gymnasium environment", 1)[1].split("\n## ", 1)[0]
+    single, vector = re.findall(r"```python\n(.*?)```", body, re.S)
+    checks = {"single": (single + 'print(info["status"], round(info["ds"], 3))\n',
+                         r"^Completed \d+\.\d+$"),
+              "vector": (vector + '    print(obs["bev"].shape, reward.shape)\n',
+                         r"^\(2, 10, 96, 96\) \(2,\)$")}
+    for name, (code, expected) in checks.items():
+        script = tmp_path / f"{name}.py"
+        script.write_text(code)
+        done = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                              timeout=300, cwd=tmp_path)
+        assert done.returncode == 0, (name, done.stderr[-2000:])
+        assert re.match(expected, done.stdout.strip().splitlines()[-1]), (name, done.stdout)
