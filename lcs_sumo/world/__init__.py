@@ -1,4 +1,6 @@
-"""The libsumo world: session, traffic, scenario actors, monitors.
+"""The SUMO world: session, traffic, scenario actors, monitors.
 
-Importing this package does not import libsumo; :mod:`lcs_sumo.world.session` does.
+Every SUMO call goes through the session's API object (:mod:`lcs_sumo.world.sumo_api`:
+the libsumo module or a traci connection). Importing this package imports neither; a
+session's ``reset()`` does.
 """
