@@ -55,26 +55,32 @@ def _same(a: list, b: list) -> None:
         assert (ra, ta, ua, ca) == (rb, tb, ub, cb)
 
 
-def test_two_envs_side_by_side_give_the_same_episode():
+def test_three_envs_side_by_side_give_the_same_episode():
     """Interleaved steps on one route: libsumo and traci, the same observations (BEV pixels
-    included), rewards and progress at every step, and an episode that goes somewhere."""
-    a, b = (CommandDriveEnv(**RL_KW) for _ in range(2))
+    included), rewards and progress at every step, and an episode that goes somewhere; a
+    third env (a second traci connection) restarting meanwhile disturbs neither."""
+    a, b, c = (CommandDriveEnv(**RL_KW) for _ in range(3))
     try:
         a.reset(seed=0, options={"route_id": TURN})
         b.reset(seed=0, options={"route_id": TURN})
-        assert (a.sumo_backend, b.sumo_backend) == ("libsumo", "traci")
+        c.reset(seed=0, options={"route_id": "smoke_04_roundabout_town"})
+        assert (a.sumo_backend, b.sumo_backend, c.sumo_backend) == ("libsumo", "traci", "traci")
         ra, rb = [], []
         for k in range(60):
             action = np.array([0.2 * np.sin(k / 8.0), 0.6])
             ra += _drive(a, 1, action)
             rb += _drive(b, 1, action)
+            _drive(c, 1, -action)
+            if k == 20:
+                c.reset(seed=1)  # closes its connection, opens another
+                assert c.sumo_backend == "traci"
             if ra[-1][2] or ra[-1][3]:
                 break
         _same(ra, rb)
         assert ra[-1][4] > 10.0  # RC [%]: it drove
     finally:
-        a.close()
-        b.close()
+        for env in (a, b, c):
+            env.close()
 
 
 def _vector_rollout(vec, steps: int = 25) -> list:
