@@ -188,7 +188,9 @@ def _shipped_specs(args: argparse.Namespace, ckpt_arg: str | None,
         if not any(Path(s.ckpt).is_file() for s in shipped.values()):
             raise CheckpointError(f"expected shipped checkpoints in models/{family}, got none; "
                                   "train them or pass --ckpt PATH")
-        wanted = sorted(shipped) if wanted is None else wanted
+        # without --seeds: every seed the family ships (a family may ship fewer than three)
+        wanted = sorted(s for s, v in shipped.items() if Path(v.ckpt).is_file()) \
+            if wanted is None else wanted
         unknown = [s for s in wanted if s not in shipped]
         if unknown:
             raise CheckpointError(f"expected seeds among {sorted(shipped)}, got {unknown}")
