@@ -250,9 +250,12 @@ def mechanism_claim(frames: dict[tuple[str, str], pd.DataFrame], variant: str = 
     ours = f"slope {slope:+.2f} points of gain per point of gap over {len(cells)} cells: " + \
         "; ".join(f"{c['policy']}/{c['suite']}/{c['command']} gap {c['gap']:.1f} gain "
                   f"{c['gain']:+.1f}" for c in cells)
+    reason = {"reproduced": "as claimed",
+              "opposite": "the gain falls as the gap grows across the cells",
+              "not reproduced": f"the slope's 95% CI holds 0 over {len(cells)} cells: no trend "
+                                "resolved"}.get(verdict, "no bootstrap slope")
     return {**_claim(claim, "collapse is what steering repairs (Sec. III)", ours, ci, verdict,
-                     "as claimed" if verdict == "reproduced" else
-                     "the gain does not rise with the gap across the cells"), **tag}
+                     reason), **tag}
 
 
 def _md_table(columns: list[str], rows: list[list[Any]]) -> str:

@@ -177,6 +177,17 @@ def _conflicts(route: RouteSpec, plan: object, table: dict) -> int:
     return sum(event_kind(table, route.town, ev) == "conflict" for ev in plan.events)
 
 
+def _renamed(chosen: list[RouteSpec], n: int, kind: str) -> list[RouteSpec]:
+    """The ``n`` chosen eval routes of a ``kind`` suite, sorted, ``_eval_`` in their ids
+    replaced by ``_<kind>_``; fewer than ``n`` is an error naming the pools."""
+    if len(chosen) < n:
+        raise NetworkError(f"expected {n} {kind} routes, found {len(chosen)} in pools of "
+                           f"{CONFLICT_POOL_PER_TOWN} routes per town")
+    return [RouteSpec(r.route_id.replace("_eval_", f"_{kind}_"), r.town, r.edges, r.scenario,
+                      r.density, r.seed, r.split, r.params, depart_lane=r.depart_lane)
+            for r in sorted(chosen, key=lambda r: r.route_id)]
+
+
 def build_town_conflict(out_dir: Path, exclude_routes: list[RouteSpec], n: int = CONFLICT_ROUTES,
                         seed: int = 13) -> Path:
     """Evaluation routes that each hold at least one conflict event (a command against the
@@ -197,12 +208,7 @@ def build_town_conflict(out_dir: Path, exclude_routes: list[RouteSpec], n: int =
         for t in towns:
             if cands[t] and len(chosen) < n:
                 chosen.append(cands[t].pop(0))
-    if len(chosen) < n:
-        raise NetworkError(f"expected {n} conflict routes, found {len(chosen)} in pools of "
-                           f"{CONFLICT_POOL_PER_TOWN} routes per town")
-    routes = [RouteSpec(r.route_id.replace("_eval_", "_conflict_"), r.town, r.edges, r.scenario,
-                        r.density, r.seed, r.split, r.params, depart_lane=r.depart_lane)
-              for r in sorted(chosen, key=lambda r: r.route_id)]
+    routes = _renamed(chosen, n, "conflict")
     return write_suite(routes, out_dir / "town_conflict.rou.xml", _header(
         "town_conflict", "every route holds a conflict event (docs/METRICS.md); no edge list is "
         "shared with train, town_all or smoke"))
@@ -250,12 +256,7 @@ def build_town_control(out_dir: Path, conflict_routes: list[RouteSpec],
             r, c = cands[t].pop(new[0] if new else 0)
             covered[t] |= c
             chosen.append(r)
-    if len(chosen) < n:
-        raise NetworkError(f"expected {n} control routes, found {len(chosen)} in pools of "
-                           f"{CONFLICT_POOL_PER_TOWN} routes per town")
-    routes = [RouteSpec(r.route_id.replace("_eval_", "_control_"), r.town, r.edges, r.scenario,
-                        r.density, r.seed, r.split, r.params, depart_lane=r.depart_lane)
-              for r in sorted(chosen, key=lambda r: r.route_id)]
+    routes = _renamed(chosen, n, "control")
     n_cov = sum(len(v) for v in covered.values())
     n_want = sum(len(v) for v in wanted.values())
     return write_suite(routes, out_dir / "town_control.rou.xml", _header(
