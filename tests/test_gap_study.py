@@ -99,6 +99,12 @@ def test_the_study_command_writes_claims_and_refuses_bad_input(tmp_path):
     assert {c["suite"] for c in claims} >= {"town_x"} and all("policy" in c for c in claims)
     assert (out / "town_x" / "imbalanced" / "tables" / "gap.md").is_file()
     assert "Manoeuvre or speed" in (out / "GAP.md").read_text()
+    # the combined rows it wrote rebuild the same claims
+    again = tmp_path / "again"
+    done = subprocess.run(cmd[:5] + [f"town_x={out / 'town_x' / 'results.csv'}", "--out",
+                                     str(again)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert json.loads((again / "claims.json").read_text()) == claims
     for bad, what in ((f"town_x={tmp_path / 'nope.csv'}", "missing"), ("town_x", "NAME=CSV")):
         done = subprocess.run(cmd[:5] + [bad, "--out", str(out)], capture_output=True, text=True)
         assert done.returncode != 0 and what in done.stderr

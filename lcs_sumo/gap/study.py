@@ -270,7 +270,8 @@ def _fmt(v: Any, digits: int = 1) -> str:
 
 def build_study(suites: dict[str, list[str]], out: str | Path, flips: list[str] | None = None,
                 policies: tuple[str, ...] = ("default", "imbalanced")) -> dict[str, Any]:
-    """Read the suites' results, write OUT/GAP.md, OUT/claims.json and OUT/gap.json, and
+    """Read the suites' results, write OUT/GAP.md, OUT/claims.json and OUT/gap.json,
+    OUT/<suite>/results.csv (the combined rows, from which the study rebuilds alone) and
     OUT/<suite>/<policy>/tables/ (every table of the run report); returns gap.json's data."""
     import json
 
@@ -283,6 +284,11 @@ def build_study(suites: dict[str, list[str]], out: str | Path, flips: list[str] 
     parts, numbers = [], {"suites": {}, "flip": []}
     for suite, paths in suites.items():
         df = load_results(paths)
+        (out / suite).mkdir(parents=True, exist_ok=True)
+        rows = out / suite / "results.csv"  # the combined rows: rebuild from them alone
+        tmp = rows.with_suffix(".csv.tmp")
+        df.to_csv(tmp, index=False)
+        tmp.replace(rows)
         for policy in policies:
             if not (df["policy"].astype(str) == policy).any():
                 continue
