@@ -94,3 +94,18 @@ def test_readme_gymnasium_examples_run_as_scripts(tmp_path):
                               timeout=300, cwd=tmp_path)
         assert done.returncode == 0, (name, done.stderr[-2000:])
         assert re.match(expected, done.stdout.strip().splitlines()[-1]), (name, done.stdout)
+
+
+def test_readme_regimes_table_is_the_gap_study():
+    """The two-regimes rows are reports/gap/gap.json's conflict adherence and DS."""
+    import json
+
+    gap = json.loads((ROOT / "reports" / "gap" / "gap.json").read_text())["suites"]
+    for policy in ("default", "imbalanced"):
+        d = gap["town_conflict"][policy]
+        conflict = {r["variant"]: r["conflict"] for r in d["gap"]}
+        row = next(line for line in README.splitlines()
+                   if line.startswith(f"| town_conflict, {policy} |"))
+        want = " / ".join(f"{conflict[v]:.1f}" for v in ("none", "lcs", "cfg_action"))
+        ds = " / ".join(f"{d['variants'][v]['ds']:.2f}" for v in ("none", "lcs", "cfg_action"))
+        assert want in row and ds in row, (row, want, ds)
