@@ -22,6 +22,7 @@ from lcs_sumo.metrics.aggregate import ABILITIES, CMD_NAMES, order_labels
 DISPLAY: dict[str, str] = {
     "none": "No steering (SimLingo-style)", "cfg_action": "Action-Space CFG",
     "cfg_latent": "Latent-Space CFG", "lcs": "LCS", "lcs_uncond": "LCS, unconditional base",
+    "lcs_path": "LCS, path queries only",
 }
 DEFAULT_GAMMA = 0.1  # lcs / lcs_uncond default (the paper's; docs/DESIGN.md, Steering)
 #: Where the comfort signals come from (the trace's accel_lon / accel_lat / yaw_rate).
