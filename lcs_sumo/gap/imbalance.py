@@ -24,8 +24,8 @@ import numpy as np
 
 from lcs_sumo.core.commands import Command
 from lcs_sumo.core.errors import InputFileError
-from lcs_sumo.routes.priors import (DECISIONS, approach_key, approach_share, is_decision,
-                                    load_priors)
+from lcs_sumo.routes.priors import (DECISIONS, approach_key, approach_share, dominant,
+                                    is_decision, load_priors)
 
 VERSION = 1
 
@@ -38,14 +38,6 @@ class EventRef:
     index: int
     approach: str
     command: str
-
-
-def dominant(table: dict[str, Any], town: str, approach: str) -> str | None:
-    """The manoeuvre with the highest prior from the approach (None: no prior there)."""
-    share = approach_share(table, town, approach)
-    if not share:
-        return None
-    return max((d.name for d in DECISIONS), key=lambda name: (share[name], name))
 
 
 def _events_of(route: Any) -> tuple[Any, dict[int, EventRef]]:

@@ -222,8 +222,7 @@ def build_town_control(out_dir: Path, conflict_routes: list[RouteSpec],
     manoeuvre, and holds no conflict event itself; drawn like town_conflict's (own seed),
     sharing no edge list with ``exclude_routes`` or the conflict routes. Towns take turns,
     and within a town a route that covers an approach not yet covered goes first."""
-    from lcs_sumo.gap.imbalance import dominant
-    from lcs_sumo.routes.priors import approach_key, event_kind, load_priors
+    from lcs_sumo.routes.priors import approach_key, dominant, event_kind, load_priors
     from lcs_sumo.towns import list_towns
 
     table = load_priors()

@@ -151,6 +151,14 @@ def approach_share(table: dict[str, Any], town: str, approach: str) -> dict[str,
     return table.get("towns", {}).get(town, {}).get("approaches", {}).get(approach)
 
 
+def dominant(table: dict[str, Any], town: str, approach: str) -> str | None:
+    """The manoeuvre with the highest prior from the approach (None: no prior there)."""
+    share = approach_share(table, town, approach)
+    if not share:
+        return None
+    return max((d.name for d in DECISIONS), key=lambda name: (share[name], name))
+
+
 def prior_of(table: dict[str, Any], town: str, event: Any) -> float | None:
     """The prior of the event's command from its approach; None without one."""
     share = approach_share(table, town, approach_key(event.junction_id, event.from_edge))
