@@ -94,18 +94,21 @@ def paired_rate_difference(a: pd.DataFrame, b: pd.DataFrame, seed: int = stats.B
     return {"diff": diff, "ci95": [float(lo), float(hi)], "n_routes": int(len(shared))}
 
 
-def speed_table(frame: pd.DataFrame) -> list[dict[str, Any]]:
+def speed_table(frame: pd.DataFrame, gap: pd.DataFrame | None = None) -> list[dict[str, Any]]:
     """Manoeuvre or speed: conflict / control adherence, blocked share of the tasks, DS and
     efficiency of the unsteered row, the paper's LCS and the two LCS rows without its speed
-    signal."""
+    signal. ``gap``: the frame's :func:`aggregate.conflict_breakdown` by label, when the
+    caller has it already."""
+    if gap is None:
+        gap = aggregate.conflict_breakdown(frame).set_index("label")
     rows = []
     for label in SPEED_ROWS:
         sub = frame[frame["label"] == label]
         if sub.empty:
             continue
         blocked = (sub["status"].astype(str).str.contains("agent_blocked")).mean() * 100.0
-        rows.append({"label": label, "conflict": rate(route_counts(frame, label, "conflict")),
-                     "control": rate(route_counts(frame, label, "control")),
+        rows.append({"label": label, "conflict": float(gap.loc[label, "conflict"]),
+                     "control": float(gap.loc[label, "control"]),
                      "blocked_pct": float(blocked), "ds": float(sub["ds"].mean()),
                      "efficiency": float(pd.to_numeric(sub["efficiency"]).mean()),
                      "n_tasks": int(len(sub))})
@@ -298,7 +301,8 @@ def build_study(suites: dict[str, list[str]], out: str | Path, flips: list[str] 
             summary = aggregate.summarize(raw)
             write_tables(raw, summary, out / suite / policy)
             tables = {t.name: t for t in build_tables(raw, summary)}
-            speed = speed_table(frame)
+            gap = tables["gap"].raw.set_index("variant") if "gap" in tables else None
+            speed = speed_table(frame, gap)
             claims += gap_claims(frame, policy, suite)
             numbers["suites"].setdefault(suite, {})[policy] = {
                 "variants": summary["variants"], "tasks": summary["tasks"],
