@@ -16,7 +16,7 @@ from lcs_sumo.world.monitors import EpisodeMonitor, MonitorConfig
 from lcs_sumo.world.session import WorldSession
 from lcs_sumo.core.snapshot import EgoState
 from lcs_sumo.testing.fixtures import (FixedWaypointsDriver, RouteFollowDriver, WorldPathDriver,
-                                    arc_path, build_grid_net, fixture_route)
+                                    arc_path, build_grid_net, centreline_state, fixture_route)
 
 
 @pytest.fixture(scope="module")
@@ -25,12 +25,7 @@ def net(tmp_path_factory):
 
 
 def _ghost(world, s_m: float, speed: float, lateral_m: float = 0.0) -> EgoState:
-    p, s = world.plan.polyline_m, world.plan.s_m
-    x, y = np.interp(s_m, s, p[:, 0]), np.interp(s_m, s, p[:, 1])
-    x2, y2 = np.interp(s_m + 1, s, p[:, 0]), np.interp(s_m + 1, s, p[:, 1])
-    yaw = math.atan2(y2 - y, x2 - x)
-    return EgoState(float(x - lateral_m * math.sin(yaw)), float(y + lateral_m * math.cos(yaw)),
-                    yaw, speed)
+    return centreline_state(world.plan, s_m, speed, lateral_m)
 
 
 def _parked(libsumo, vid: str, edge: str, lane: int, pos: float) -> None:

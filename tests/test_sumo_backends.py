@@ -3,8 +3,6 @@ row for row, several worlds run side by side in one process, bad input is one li
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 
@@ -13,7 +11,7 @@ from lcs_sumo.core.snapshot import EgoState
 from lcs_sumo.evaluate.episode import EpisodeConfig, run_episode
 from lcs_sumo.expert.expert_driver import ExpertDriver
 from lcs_sumo.routes.suite import load_suite
-from lcs_sumo.testing.fixtures import build_grid_net, fixture_route
+from lcs_sumo.testing.fixtures import build_grid_net, centreline_state, fixture_route
 from lcs_sumo.world.session import WorldConfig, WorldSession
 
 #: Result fields that measure this machine, not the episode.
@@ -47,10 +45,7 @@ def net(tmp_path_factory):
 
 
 def _ghost(world: WorldSession, s_m: float, speed: float = 6.0) -> EgoState:
-    p, s = world.plan.polyline_m, world.plan.s_m
-    x, y = np.interp(s_m, s, p[:, 0]), np.interp(s_m, s, p[:, 1])
-    x2, y2 = np.interp(s_m + 1, s, p[:, 0]), np.interp(s_m + 1, s, p[:, 1])
-    return EgoState(float(x), float(y), math.atan2(y2 - y, x2 - x), speed)
+    return centreline_state(world.plan, s_m, speed)
 
 
 def test_auto_worlds_run_side_by_side_and_end_their_sumo(net):

@@ -10,7 +10,7 @@ import pytest
 from lcs_sumo.core.errors import SimulationError, UnknownNameError
 from lcs_sumo.world.session import WorldConfig, WorldSession
 from lcs_sumo.core.snapshot import EgoState
-from lcs_sumo.testing.fixtures import build_grid_net, fixture_route
+from lcs_sumo.testing.fixtures import build_grid_net, centreline_state, fixture_route
 
 
 @pytest.fixture(scope="module")
@@ -19,11 +19,7 @@ def net(tmp_path_factory):
 
 
 def _ghost(world: WorldSession, s_m: float, speed: float = 8.0) -> EgoState:
-    """An ego state exactly on the route centreline at progress s_m."""
-    p, s = world.plan.polyline_m, world.plan.s_m
-    x, y = np.interp(s_m, s, p[:, 0]), np.interp(s_m, s, p[:, 1])
-    x2, y2 = np.interp(s_m + 1, s, p[:, 0]), np.interp(s_m + 1, s, p[:, 1])
-    return EgoState(float(x), float(y), math.atan2(y2 - y, x2 - x), speed)
+    return centreline_state(world.plan, s_m, speed)
 
 
 def test_reset_places_ego_front_bumper_and_reports_lane(net):

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from lcs_sumo.core.driving import N_PATH, N_SPEED, SPEED_DT_S, Observation, Waypoints
+from lcs_sumo.core.snapshot import EgoState
 
 
 def build_grid_net(out_dir: str | Path, name: str = "grid", lanes: int = 2, length_m: float = 100.0,
@@ -41,6 +42,19 @@ def fixture_route(net_path: str | Path, edges: tuple[str, ...], scenario: str = 
     return RouteSpec(route_id=route_id, town="fixture", edges=tuple(edges), scenario=scenario,
                      density=density, seed=seed, split="eval", params=dict(params or {}),
                      net=str(net_path))
+
+
+def centreline_state(plan: Any, s_m: float, speed: float, lateral_m: float = 0.0) -> EgoState:
+    """An ego state on the route plan's centreline at progress ``s_m`` [m], heading along it,
+    ``lateral_m`` to its left: what a test places the ego at to pose a scene."""
+    import math
+
+    p, s = plan.polyline_m, plan.s_m
+    x, y = np.interp(s_m, s, p[:, 0]), np.interp(s_m, s, p[:, 1])
+    x2, y2 = np.interp(s_m + 1, s, p[:, 0]), np.interp(s_m + 1, s, p[:, 1])
+    yaw = math.atan2(y2 - y, x2 - x)
+    return EgoState(float(x - lateral_m * math.sin(yaw)), float(y + lateral_m * math.cos(yaw)),
+                    yaw, speed)
 
 
 def speed_waypoints(speed_mps: float) -> np.ndarray:
