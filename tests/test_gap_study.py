@@ -109,3 +109,39 @@ def test_the_study_command_writes_claims_and_refuses_bad_input(tmp_path):
         done = subprocess.run(cmd[:5] + [bad, "--out", str(out)], capture_output=True, text=True)
         assert done.returncode != 0 and what in done.stderr
         assert "Traceback" not in done.stderr and len(done.stderr.strip().splitlines()) == 1
+
+
+def test_the_dropout_figure_per_p_drop_and_variant(tmp_path):
+    """Two 'trainings': at p_drop 0.3 the imbalanced rows, at 0.7 the default rows; the figure's
+    numbers are each policy's own DS, SR and conflict adherence, and the expert is left out."""
+    df = results_table()
+    files = {}
+    for p_drop, policy in ((0.3, "imbalanced"), (0.7, "default")):
+        files[p_drop] = tmp_path / f"p{p_drop}.csv"
+        df[df["policy"].isin([policy, "expert"])].to_csv(files[p_drop], index=False)
+    pts = study.dropout_points(study.dropout_rows({k: [str(v)] for k, v in files.items()}))
+    assert list(pts["variant"]) == ["none", "none", "cfg_action", "cfg_action", "lcs", "lcs"]
+    got = pts.set_index(["variant", "p_drop"])
+    for p_drop, policy in ((0.3, "imbalanced"), (0.7, "default")):
+        for variant in study.DROPOUT_VARIANTS:
+            rows = df[(df["policy"] == policy) & (df["variant"] == variant)]
+            assert got.loc[(variant, p_drop), "ds"] == pytest.approx(rows["ds"].mean())
+            assert got.loc[(variant, p_drop), "sr"] == pytest.approx(rows["success"].mean() * 100)
+            assert got.loc[(variant, p_drop), "conflict"] == pytest.approx(
+                100 * rows["conflict_ok"].sum() / rows["conflict_n"].sum())
+            assert got.loc[(variant, p_drop), "tasks"] == 30
+    assert got.loc[("lcs", 0.3), "conflict"] == pytest.approx(100 * 25 / 30)
+    # through the command: the figure, its table in GAP.md and its numbers in gap.json
+    csv = tmp_path / "results.csv"
+    df.to_csv(csv, index=False)
+    out = tmp_path / "gap"
+    cmd = [sys.executable, "-m", "lcs_sumo.gap", "study", "--suite", f"town_x={csv}",
+           "--out", str(out)] + [a for k, v in files.items() for a in ("--dropout", f"{k}={v}")]
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert (out / "dropout.png").stat().st_size > 10_000
+    assert "## Dropout ratio" in (out / "GAP.md").read_text()
+    assert len(json.loads((out / "gap.json").read_text())["dropout"]) == 6
+    done = subprocess.run(cmd[:8] + ["--dropout", f"high={csv}"], capture_output=True, text=True)
+    assert done.returncode == 2 and "with a number P" in done.stderr
+    assert "Traceback" not in done.stderr

@@ -39,11 +39,24 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--suite", action="append", required=True, metavar="NAME=CSV[,CSV]",
                    help="a suite and its results.csv files (later files win for a task); "
                         "repeat per suite")
+    s.add_argument("--dropout", action="append", default=[], metavar="P=CSV[,CSV]",
+                   help="the dropout figure: a training p_drop and the results.csv files of "
+                        "the policy trained with it; repeat per p_drop")
     s.add_argument("--flip", default="", help="comma-separated flip reports (gap flip --json)")
     s.add_argument("--policies", default="default,imbalanced",
                    help="policies reported (default: default,imbalanced)")
     s.add_argument("--out", required=True, help="study folder (GAP.md, claims.json, gap.json)")
     return ap
+
+
+def _named_files(item: str, form: str) -> tuple[str, list[str]]:
+    """``NAME=A,B`` -> (NAME, [A, B]); a one-line UsageError naming ``form`` otherwise."""
+    from lcs_sumo.core.errors import UsageError
+
+    name, sep, files = item.partition("=")
+    if not sep or not name or not files:
+        raise UsageError(f"expected {form}, got '{item}'")
+    return name, [f for f in files.split(",") if f]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -60,14 +73,17 @@ def main(argv: list[str] | None = None) -> int:
         from lcs_sumo.core.errors import UsageError
         from lcs_sumo.gap.study import build_study
 
-        suites: dict[str, list[str]] = {}
-        for item in args.suite:
-            name, sep, files = item.partition("=")
-            if not sep or not name or not files:
-                raise UsageError(f"expected --suite NAME=CSV[,CSV], got '{item}'")
-            suites[name] = [f for f in files.split(",") if f]
+        suites = dict(_named_files(item, "--suite NAME=CSV[,CSV]") for item in args.suite)
+        dropout = {}
+        for item in args.dropout:
+            value, files = _named_files(item, "--dropout P=CSV[,CSV]")
+            try:
+                dropout[float(value)] = files
+            except ValueError:
+                raise UsageError(f"expected --dropout P=CSV[,CSV] with a number P, got "
+                                 f"'{item}'") from None
         build_study(suites, args.out, [f for f in args.flip.split(",") if f],
-                    tuple(p for p in args.policies.split(",") if p))
+                    tuple(p for p in args.policies.split(",") if p), dropout or None)
         print(f"wrote {args.out}/GAP.md, claims.json and gap.json")
     else:
         from lcs_sumo.gap.flip import flip_report, format_flip

@@ -272,10 +272,12 @@ def _fmt(v: Any, digits: int = 1) -> str:
 
 
 def build_study(suites: dict[str, list[str]], out: str | Path, flips: list[str] | None = None,
-                policies: tuple[str, ...] = ("default", "imbalanced")) -> dict[str, Any]:
+                policies: tuple[str, ...] = ("default", "imbalanced"),
+                dropout: dict[float, list[str]] | None = None) -> dict[str, Any]:
     """Read the suites' results, write OUT/GAP.md, OUT/claims.json and OUT/gap.json,
     OUT/<suite>/results.csv (the combined rows, from which the study rebuilds alone) and
-    OUT/<suite>/<policy>/tables/ (every table of the run report); returns gap.json's data."""
+    OUT/<suite>/<policy>/tables/ (every table of the run report); with ``dropout`` (p_drop
+    -> results files) also the dropout figure, OUT/dropout.png; returns gap.json's data."""
     import json
 
     from lcs_sumo.evaluate.store import atomic_write_json
@@ -327,6 +329,12 @@ def build_study(suites: dict[str, list[str]], out: str | Path, flips: list[str] 
             raise InputFileError(f"expected a flip report (python -m lcs_sumo.gap flip --json), "
                                  f"got missing '{path}'")
         numbers["flip"].append(json.loads(Path(path).read_text()))
+    if dropout:
+        pts, table = write_dropout(dropout, out)
+        numbers["dropout"] = pts.to_dict("records")
+        parts.append("## Dropout ratio (the paper's Fig. 2, left; `dropout.png`)\n\nOne "
+                     "policy per training p_drop, same data and recipe otherwise; DS and SR "
+                     "mean ± std over seeds.\n\n" + table + "\n")
     if numbers["flip"]:
         from lcs_sumo.gap.flip import format_flip
 
@@ -347,3 +355,58 @@ def build_study(suites: dict[str, list[str]], out: str | Path, flips: list[str] 
     atomic_write_json(out / "claims.json", claims)
     atomic_write_json(out / "gap.json", aggregate._clean(numbers))
     return numbers
+
+
+#: The dropout figure's variants (the paper's Fig. 2, left): no steering and the two it compares.
+DROPOUT_VARIANTS = ("none", "cfg_action", "lcs")
+
+
+def dropout_rows(runs: dict[float, list[str]]) -> pd.DataFrame:
+    """The rows behind the dropout figure: ``runs`` maps each training p_drop to the
+    results.csv files of the policy trained with it (one policy per p_drop); the expert's rows
+    and variants outside DROPOUT_VARIANTS are left out; a ``p_drop`` column is added."""
+    if not runs:
+        raise InputFileError("expected at least one --dropout P=CSV, got none")
+    frames = []
+    for p_drop, paths in sorted(runs.items()):
+        df = load_results(paths)
+        df = df[(df["policy"].astype(str) != EXPERT) & df["variant"].isin(DROPOUT_VARIANTS)]
+        frames.append(df.assign(p_drop=float(p_drop)))
+    df = pd.concat(frames, ignore_index=True)
+    df["success"] = pd.to_numeric(df["success"], errors="coerce").fillna(0.0)
+    return df
+
+
+def dropout_points(df: pd.DataFrame) -> pd.DataFrame:
+    """The paper's dropout figure as numbers (``dropout_rows`` in): per p_drop and variant,
+    DS and SR (mean ± std over seeds) and conflict/control adherence [%] over reached events."""
+    from lcs_sumo.report.plots import sweep_points
+
+    pts = sweep_points(df, "p_drop")
+    for kind in ("conflict", "control"):
+        sums = df.groupby(["variant", "p_drop"])[[f"{kind}_n", f"{kind}_ok"]].sum()
+        share = (sums[f"{kind}_ok"] / sums[f"{kind}_n"].where(sums[f"{kind}_n"] > 0) * 100.0)
+        pts = pts.merge(share.rename(kind).reset_index(), on=["variant", "p_drop"], how="left")
+    tasks = df.groupby(["variant", "p_drop"]).size().rename("tasks").reset_index()
+    pts = pts.merge(tasks, on=["variant", "p_drop"], how="left")
+    pts["_order"] = pts["variant"].map({v: k for k, v in enumerate(DROPOUT_VARIANTS)})
+    return pts.sort_values(["_order", "p_drop"]).drop(columns="_order").reset_index(drop=True)
+
+
+def write_dropout(runs: dict[float, list[str]], out: str | Path) -> tuple[pd.DataFrame, str]:
+    """OUT/dropout.png (DS and SR against p_drop, one line per variant, std over seeds) and
+    the figure's numbers as a markdown table."""
+    from lcs_sumo.report.plots import plot_sweep
+    from lcs_sumo.report.tables import display_name
+
+    rows = dropout_rows(runs)
+    pts = dropout_points(rows)
+    plot_sweep(rows, "p_drop", Path(out) / "dropout.png")
+    table = _md_table(["Method", "p_drop", "DS", "SR [%]", "Conflict [%]", "Control [%]",
+                       "Seeds", "Tasks"],
+                      [[display_name(r["variant"]), f"{r['p_drop']:g}",
+                        f"{_fmt(r['ds'], 2)} ± {_fmt(r['ds_std'], 2)}",
+                        f"{_fmt(r['sr'])} ± {_fmt(r['sr_std'])}", _fmt(r["conflict"]),
+                        _fmt(r["control"]), int(r["n_seeds"]), int(r["tasks"])]
+                       for r in pts.to_dict("records")])
+    return pts, table
