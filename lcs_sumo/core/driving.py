@@ -5,8 +5,10 @@ Waypoints are in the ego frame: origin at the rear-axle centre, x forward, y lef
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Protocol, runtime_checkable
+from typing import Any, ClassVar
 
 import numpy as np
 
@@ -81,13 +83,37 @@ class Waypoints:
             )
 
 
-@runtime_checkable
-class Driver(Protocol):
-    """What an episode drives with. Optional attribute: ``reads_bev = False`` says the
-    driver plans from ``obs.privileged`` only, and the episode then skips rendering its BEV."""
+class Driver(ABC):
+    """What an episode drives with: the one contract the episode loop and the runner read.
 
+    Subclasses implement :meth:`reset` and :meth:`act`; the class attributes say what the
+    loop should render and record, and keep their defaults where they fit:
+
+    - ``observation``: the ObservationSpec the driver reads (the episode renders exactly
+      that raster and gives that navigation input); None: the harness's default raster and
+      navigation input (lcs_sumo.observe.bev ``nav``, ``command+distance/v2``).
+    - ``reads_bev``: False says the driver plans from ``obs.privileged`` only, so the
+      episode skips rendering its BEV (callbacks still render on demand).
+    - ``latency_ms``: per-decision latency [ms] since the last reset, for drivers that time
+      their decisions (empty otherwise); copied into the episode's result.
+    - ``observation_description``: one line for ``--list-policies`` when the driver is a
+      privileged class of the policy registry.
+    """
+
+    observation: ObservationSpec | None = None
+    reads_bev: ClassVar[bool] = True
+    latency_ms: Sequence[float] = ()
+    observation_description: ClassVar[str] = "privileged world state"
+
+    @abstractmethod
     def reset(self, route: Any) -> None:
         """Called once before an episode with its RouteSpec."""
 
+    @abstractmethod
     def act(self, obs: Observation) -> Waypoints:
         """One decision: observation in, waypoints out."""
+
+    def describe(self) -> dict[str, Any]:
+        """JSON-able identity saved with the episode's result (``meta["driver"]``) when not
+        empty: a steered policy's variant config and checkpoint hashes; {} by default."""
+        return {}

@@ -21,7 +21,7 @@ import numpy as np
 
 from lcs_sumo.core.commands import NAV_DISTANCE, NAV_FAR_M, Command
 from lcs_sumo.core.errors import LcsError, SimulationError
-from lcs_sumo.core.driving import Observation, Waypoints
+from lcs_sumo.core.driving import Driver, Observation, Waypoints
 from lcs_sumo.core.records import TRACE_COLUMNS, EpisodeResult
 from lcs_sumo.core.snapshot import EgoState, Snapshot
 from lcs_sumo.evaluate.callbacks import EpisodeCallback, FrameCapture
@@ -149,7 +149,7 @@ class Episode:
     the current step), ``done`` and ``status``.
     """
 
-    def __init__(self, route: Any, driver: Any = None, config: EpisodeConfig | None = None,
+    def __init__(self, route: Any, driver: Driver | None = None, config: EpisodeConfig | None = None,
                  callbacks: Sequence[EpisodeCallback] = (), bev_renderer: Any = None,
                  controller: Any = None, plan: Any = None, world_config: Any = None):
         from lcs_sumo.world.session import WorldSession
@@ -166,14 +166,14 @@ class Episode:
         if bev_renderer is None:  # the raster the driver declares, else the default one
             from lcs_sumo.observe.bev import BevRenderer, BevSpec
 
-            declared = getattr(driver, "observation", None)
+            declared = None if driver is None else driver.observation
             bev_renderer = BevRenderer(route.net_path, None if declared is None
                                        else BevSpec.from_observation(declared))
         self.bev_renderer = bev_renderer
         #: the navigation input given (the driver's declared one; a driver that declares
         #: none, as the expert, gets the default)
-        self.navigation = str(getattr(getattr(driver, "observation", None), "navigation", "")
-                              or NAV_DISTANCE)
+        declared = None if driver is None else driver.observation
+        self.navigation = (declared.navigation if declared is not None else "") or NAV_DISTANCE
         self.callbacks: list[EpisodeCallback] = []
         if config.capture_frames:  # first: later callbacks see meta["frames"] at the end
             window = None
@@ -288,7 +288,7 @@ class Episode:
         self._begun = True
         self.observation = None
         if self.step_index % c.decision_every == 0 or self._decided is None:
-            if c.driver_bev and getattr(self.driver, "reads_bev", True):
+            if c.driver_bev and (self.driver is None or self.driver.reads_bev):
                 bev = self.bev()
             else:  # a privileged driver never reads it: callbacks render on demand
                 if self._blank is None:
@@ -398,7 +398,7 @@ class Episode:
         meta = {"density": config.density or route.density, "seed": int(route.seed),
                 "split": route.split, "held_out": bool(_held_out(is_held_out, route.town)),
                 "time_cap_s": monitor.time_cap_s, "decision_every": config.decision_every,
-                "params": dict(getattr(route, "params", {}) or {}), "lanes": self._lanes,
+                "params": dict(route.params or {}), "lanes": self._lanes,
                 "phase_ms_per_step": self.phase_ms_per_step()}
         return EpisodeResult(
             route_id=route.route_id, town=route.town, scenario=route.scenario, status=self.status,
@@ -407,12 +407,12 @@ class Episode:
             distance_outside_lanes_m=float(monitor.outside_m),
             infractions=list(monitor.infractions),
             events=tag_events(monitor.outcomes(), self.plan, route.town),
-            latency_ms=[float(x) for x in getattr(self.driver, "latency_ms", []) or []],
+            latency_ms=[] if self.driver is None else [float(x) for x in self.driver.latency_ms],
             sim_time_s=float(steps * config.dt_s), wall_time_s=time.perf_counter() - self.wall0,
             steps=steps, meta=meta, trace=trace)
 
 
-def run_episode(route: Any, driver: Any, config: EpisodeConfig | None = None,
+def run_episode(route: Any, driver: Driver, config: EpisodeConfig | None = None,
                 bev_renderer: Any = None, controller: Any = None, plan: Any = None,
                 callbacks: Sequence[EpisodeCallback] = (), world_config: Any = None
                 ) -> EpisodeResult:

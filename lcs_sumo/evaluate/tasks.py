@@ -266,8 +266,9 @@ class EpisodeWorker:
 
         driver = self.driver(task)
         result = run_episode(task.route, driver, EpisodeConfig(**dict(task.episode)))
-        if hasattr(driver, "describe"):  # variant config + checkpoint/table hashes
-            result.meta.setdefault("driver", driver.describe())
+        identity = driver.describe()  # variant config + checkpoint/table hashes
+        if identity:
+            result.meta.setdefault("driver", identity)
         return result
 
     def __call__(self, task: EvalTask) -> dict[str, str]:

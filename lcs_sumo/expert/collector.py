@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from lcs_sumo.core.commands import Command
-from lcs_sumo.core.driving import N_PATH, N_SPEED, Observation, Waypoints
+from lcs_sumo.core.driving import N_PATH, N_SPEED, Driver, Observation, Waypoints
 from lcs_sumo.evaluate.callbacks import EpisodeCallback
 from lcs_sumo.expert.expert_driver import ExpertDriver
 from lcs_sumo.expert.perturb import PerturbCallback, PerturbConfig, Perturber, route_rng
@@ -234,7 +234,7 @@ class CollisionStop(EpisodeCallback):
             ep.stop("Failed: collision")
 
 
-class MixedDriver:
+class MixedDriver(Driver):
     """DAgger's driver: at each decision the expert's waypoints steer with probability
     ``beta`` (a seeded draw), else the policy's; both are asked every time, so either one's
     state follows the episode. ``observation`` is the policy's (what the episode renders).
@@ -243,7 +243,7 @@ class MixedDriver:
 
     def __init__(self, policy: Any, expert: Any, beta: float, rng: np.random.Generator):
         self.policy, self.expert, self.beta, self.rng = policy, expert, float(beta), rng
-        self.observation = getattr(policy, "observation", None)
+        self.observation = policy.observation
         self._last: tuple[Observation, Waypoints] | None = None
 
     def reset(self, route: Any) -> None:
@@ -260,7 +260,7 @@ class MixedDriver:
         return _ExpertLabels(self)
 
 
-class _ExpertLabels:
+class _ExpertLabels(Driver):
     """SampleRecorder's labeller for a MixedDriver: its expert's waypoints for the decision
     just made (the recorder asks right after the driver acted on the same observation)."""
 

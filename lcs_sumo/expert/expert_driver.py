@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.core.driving import Observation, Waypoints
+from lcs_sumo.core.driving import Driver, Observation, Waypoints
 from lcs_sumo.core.projection import RouteProjector
 from lcs_sumo.core.vehicle import EGO_VEHICLE, VehicleSpec
 from lcs_sumo.expert import hazards as hz
@@ -54,7 +54,7 @@ def _edge(lane_id: str) -> str:
     return lane_id.rsplit("_", 1)[0] if "_" in lane_id else lane_id
 
 
-class ExpertDriver:
+class ExpertDriver(Driver):
     """Privileged driver; implements :class:`lcs_sumo.core.driving.Driver`.
 
     Needs ``obs.privileged`` with ``snapshot`` (Snapshot) and ``plan`` (RoutePlan); ``net``

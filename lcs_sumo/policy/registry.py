@@ -4,8 +4,8 @@ Names come from the entry-point group ``lcs_sumo.policies`` (the built-ins ``def
 shipped model, and ``expert``, the privileged driver, are registered by this package) plus a
 ``"module:Class"`` string for an unregistered class. A registered object is either a
 :class:`~lcs_sumo.policy.base.Policy` subclass (learned: driven through a steering variant)
-or a privileged driver class with ``learned = False`` (reads the world; steering does not
-apply). :func:`lcs_sumo.steering.steered_driver.build_driver` turns a policy choice and a steering
+or a privileged :class:`~lcs_sumo.core.driving.Driver` subclass (reads the world; steering
+does not apply). :func:`lcs_sumo.steering.steered_driver.build_driver` turns a policy choice and a steering
 spec into the episode's driver; :func:`check_compatible` checks first that the two fit.
 """
 
@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from lcs_sumo.core.driving import Driver
 from lcs_sumo.core.errors import PolicyError, UnknownNameError
 from lcs_sumo.core.registry import EntryPointRegistry
 from lcs_sumo.policy.base import Policy, unrenderable
@@ -30,11 +31,10 @@ class PolicyRegistry(EntryPointRegistry):
     def validate(self, name: str, obj: Any) -> None:
         if isinstance(obj, type) and issubclass(obj, Policy):
             return
-        if isinstance(obj, type) and getattr(obj, "learned", True) is False \
-                and callable(getattr(obj, "act", None)) and callable(getattr(obj, "reset", None)):
+        if isinstance(obj, type) and issubclass(obj, Driver):
             return
         raise PolicyError(f"expected '{name}' to be a Policy subclass (or a privileged "
-                          f"driver class with learned = False), got {obj!r}")
+                          f"Driver subclass), got {obj!r}")
 
     def parse(self, text: str) -> tuple[str, str | None]:
         """``NAME[:CHECKPOINT]`` or ``module:Class[:CHECKPOINT]`` -> (name, checkpoint)."""
@@ -57,7 +57,7 @@ def observation_line(cls: Any) -> str:
     """What a policy class reads, in one line."""
     if isinstance(cls, type) and issubclass(cls, Policy):
         return cls.observation_spec().describe()
-    return getattr(cls, "observation_description", "privileged world state")
+    return cls.observation_description
 
 
 def check_compatible(name: str, cls: Any, variant_cls: Any) -> None:
@@ -82,7 +82,7 @@ def format_policy_list(registry: PolicyRegistry) -> str:
     """One line per installed policy: name, distribution and version, observation."""
 
     def detail(cls: Any) -> str:
-        if not getattr(cls, "learned", True):
+        if not issubclass(cls, Policy):
             return f"{observation_line(cls)}  (privileged)"
         return f"{observation_line(cls)}  ({'latent' if cls.has_latent else 'no latent'})"
 

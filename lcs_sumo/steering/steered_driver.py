@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 import torch
 
-from lcs_sumo.core.driving import Observation, Waypoints
+from lcs_sumo.core.driving import Driver, Observation, Waypoints
 from lcs_sumo.core.errors import CheckpointError, ObservationError, PolicyError
 from lcs_sumo.core.commands import NAV_WITH_DISTANCES
 from lcs_sumo.policy.navigation import NavigationBound
@@ -29,7 +29,7 @@ from lcs_sumo.steering.base import SteeringVariant
 from lcs_sumo.steering.checker import EncoderCounter
 
 
-class PolicyDriver:
+class PolicyDriver(Driver):
     """Implements lcs_sumo.core.driving.Driver for a DrivingPolicy and a SteeringVariant."""
 
     def __init__(self, model: Any, variant: SteeringVariant, table: Any = None,

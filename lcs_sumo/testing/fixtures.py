@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.core.driving import N_PATH, N_SPEED, SPEED_DT_S, Observation, Waypoints
+from lcs_sumo.core.driving import N_PATH, N_SPEED, SPEED_DT_S, Driver, Observation, Waypoints
 from lcs_sumo.core.snapshot import EgoState
 
 
@@ -72,7 +72,7 @@ def arc_path(curvature_per_m: float, spacing_m: float = 1.0) -> np.ndarray:
     return np.stack([np.sin(k * s) / k, (1.0 - np.cos(k * s)) / k], axis=1)
 
 
-class RouteFollowDriver:
+class RouteFollowDriver(Driver):
     """Follows the route centreline (plus a lateral offset [m], left positive) at speed_mps."""
 
     def __init__(self, speed_mps: float = 8.0, offset_m: float = 0.0, offset_from_s: float = 0.0):
