@@ -70,7 +70,8 @@ def main(argv: list[str] | None = None) -> int:
     from lcs_sumo.core.commands import Command
     from lcs_sumo.policy.checkpoint import load_checkpoint
     from lcs_sumo.policy.data import load_expert_data, split_indices
-    from lcs_sumo.policy.navigation import NavigationBound
+    from lcs_sumo.policy.navigation import Navigation
+    from lcs_sumo.policy.shipped import ModelPolicy
 
     torch.set_num_threads(max(1, args.threads))
     ck = load_checkpoint(args.ckpt)
@@ -82,11 +83,12 @@ def main(argv: list[str] | None = None) -> int:
     if args.max_samples and len(idx) > args.max_samples:
         idx = idx[np.linspace(0, len(idx) - 1, args.max_samples).astype(int)]
     zs = []
+    policy = ModelPolicy(ck.model)
     with torch.inference_mode():
         for s in range(0, len(idx), 256):
             b = data.batch(idx[s:s + 256])
-            zs.append(NavigationBound(ck.model).bind(b["distance"]).encode(
-                b["bev"], b["speed"], b["command"]).flatten(1).numpy())
+            nav = Navigation(b["command"], b["distance"])
+            zs.append(policy.encode(b["bev"], b["speed"], nav).flatten(1).numpy())
     z = np.concatenate(zs).astype(np.float64)
     labels = data.command[idx]
     xy, evr = pca_2d(z)

@@ -79,8 +79,8 @@ def pinned_outputs(obs: dict[str, np.ndarray] | None = None) -> dict[str, np.nda
 
     from lcs_sumo.policy.centroid_table import CentroidTable
     from lcs_sumo.policy.checkpoint import load_checkpoint
-    from lcs_sumo.policy.navigation import NavigationBound
-    from lcs_sumo.policy.shipped import default_checkpoints
+    from lcs_sumo.policy.navigation import Navigation
+    from lcs_sumo.policy.shipped import ModelPolicy, default_checkpoints
     from lcs_sumo.steering.registry import SteeringRegistry
 
     obs = obs if obs is not None else load_pinned()
@@ -88,8 +88,9 @@ def pinned_outputs(obs: dict[str, np.ndarray] | None = None) -> dict[str, np.nda
     ck = load_checkpoint(ck_path)
     table = CentroidTable.load(tb_path, expected_ckpt_hash=ck.sha256)
     reg = SteeringRegistry()
-    model = NavigationBound(ck.model.eval()).bind(torch.from_numpy(obs["distance"]))
-    args = [torch.from_numpy(obs[k]) for k in ("bev", "speed", "command")]
+    model = ModelPolicy(ck.model.eval())
+    nav = Navigation(torch.from_numpy(obs["command"]), torch.from_numpy(obs["distance"]))
+    args = [torch.from_numpy(obs["bev"]), torch.from_numpy(obs["speed"]), nav]
     out = {}
     with torch.inference_mode():
         for name in PINNED_VARIANTS:

@@ -226,11 +226,16 @@ def test_path_only_lcs_passes_the_variant_checks_and_moves_only_the_path():
     _, ck_path, tb_path = default_checkpoints(existing_only=True)[0]
     ck = load_checkpoint(ck_path)
     table = CentroidTable.load(tb_path, expected_ckpt_hash=ck.sha256)
-    model = ck.model.eval()
+    from lcs_sumo.policy.navigation import Navigation
+    from lcs_sumo.policy.shipped import ModelPolicy
+
+    config = ck.model.config
+    model = ModelPolicy(ck.model.eval())
     g = torch.Generator().manual_seed(0)
-    shape = (2, len(model.config.bev_channels), model.config.image_size, model.config.image_size)
+    shape = (2, len(config.bev_channels), config.image_size, config.image_size)
     bev = (torch.rand(shape, generator=g) > 0.9).to(torch.uint8) * 255
-    speed, cmd = torch.tensor([3.0, 6.0]), torch.tensor([int(Command.LEFT), int(Command.RIGHT)])
+    speed = torch.tensor([3.0, 6.0])
+    cmd = Navigation(torch.tensor([int(Command.LEFT), int(Command.RIGHT)]))
     with torch.inference_mode():
         z = model.encode(bev, speed, cmd)
         _, speed_plain = model.decode(z)

@@ -10,7 +10,7 @@ import torch
 
 from lcs_sumo.core.commands import NAV_FAR_M, Command
 from lcs_sumo.policy.nav_model import NavPolicy, NavPolicyConfig
-from lcs_sumo.policy.navigation import NavigationBound
+from lcs_sumo.policy.navigation import Navigation
 
 CHANNELS = ("drivable", "lane_lines", "vehicles", "pedestrians", "tl_red", "tl_yellow",
             "tl_green", "ego")
@@ -153,20 +153,25 @@ def test_null_command_drops_the_distance_and_a_real_one_reads_it(model):
     assert (zca - z0a).abs().amax(dim=(1, 2)).min() > 1e-3
 
 
-def test_bound_distance_reaches_every_row_and_the_stacked_cfg_pair(model):
+def test_the_policy_gives_the_distance_to_every_row_and_the_stacked_cfg_pair(model):
+    from lcs_sumo.policy.shipped import ModelPolicy
+
     bev, speed, command, distance = _inputs()
+    policy = ModelPolicy(model)
+    nav = Navigation(command, distance)
     with torch.no_grad():
         direct = model.encode(bev, speed, command, distance)
-        bound = NavigationBound(model).bind(distance)
-        np.testing.assert_allclose(bound.encode(bev, speed, command), direct, atol=1e-6)
-        pair = bound.encode(torch.cat([bev, bev]), torch.cat([speed, speed]),
-                            torch.cat([command, command]))
+        np.testing.assert_allclose(policy.encode(bev, speed, nav), direct, atol=1e-6)
+        pair = policy.encode(torch.cat([bev, bev]), torch.cat([speed, speed]),
+                             Navigation.cat([nav.null(), nav]))
         np.testing.assert_allclose(pair[3:], direct, atol=1e-5)
-        one = NavigationBound(model).bind(float(distance[1]))
-        np.testing.assert_allclose(one.encode(bev[1:2], speed[1:2], command[1:2]),
-                                   direct[1:2], atol=1e-6)
-        with pytest.raises(ValueError, match="k x 3"):
-            bound.encode(bev[:2], speed[:2], command[:2])
+        np.testing.assert_allclose(pair[:3], model.encode(bev, speed, command * 0, distance),
+                                   atol=1e-5)
+        one = Navigation.of(int(command[1]), float(distance[1]))
+        np.testing.assert_allclose(policy.encode(bev[1:2], speed[1:2], one), direct[1:2],
+                                   atol=1e-6)
+        far = policy.encode(bev, speed, Navigation(command))  # no distance: NAV_FAR_M
+        np.testing.assert_allclose(far, model.encode(bev, speed, command), atol=1e-6)
 
 
 @pytest.mark.parametrize("backend", ["torchscript", "onnxruntime"])

@@ -202,11 +202,11 @@ def test_one_model_load_per_checkpoint_shared_by_every_variant():
                             SteeringSpec(spec), reg, cache=cache)
                for spec in ("none", "lcs", "cfg_action")]
     assert len(cache) == 1
-    assert drivers[0].model is drivers[1].model is drivers[2].model
-    assert len(drivers[0].model._ort_enc) <= 1  # one encode session at most, shared
+    assert drivers[0].policy.model is drivers[1].policy.model is drivers[2].policy.model
+    assert len(drivers[0].policy.model._ort_enc) <= 1  # one encode session at most, shared
     checked = build_driver("default", str(ck), str(tb), "onnxruntime",
                            SteeringSpec("lcs"), reg, cache={}, check_only=True)
-    assert backend_name(checked.model) == "eager" and checked._fused is None
+    assert backend_name(checked.policy.model) == "eager" and checked._fused is None
 
 
 def test_sessions_take_the_thread_count_of_when_they_are_built(monkeypatch):

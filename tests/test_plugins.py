@@ -29,8 +29,8 @@ class ShrinkSteering(SteeringVariant):
     name = "demo_shrink"
     defaults = {"alpha": 0.5}
 
-    def predict(self, model, bev, speed, command, table=None):
-        return model.decode(self._params["alpha"] * model.encode(bev, speed, command))
+    def predict(self, model, bev, speed, navigation, table=None):
+        return model.decode(self._params["alpha"] * model.encode(bev, speed, navigation))
 
 
 class BlendSteering(SteeringVariant):
@@ -47,10 +47,10 @@ class BlendSteering(SteeringVariant):
     def num_passes(self):
         return 2
 
-    def predict(self, model, bev, speed, command, table=None):
+    def predict(self, model, bev, speed, navigation, table=None):
         b = self._params["beta"]
-        zc = model.encode(bev, speed, command)
-        z0 = model.encode(bev, speed, command * 0)
+        zc = model.encode(bev, speed, navigation)
+        z0 = model.encode(bev, speed, navigation.null())
         return model.decode(b * zc + (1.0 - b) * z0)
 '''
 

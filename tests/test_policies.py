@@ -157,3 +157,54 @@ def test_example_plugin_drives_smoke_and_refuses_lcs(tmp_path):
                "--out", str(tmp_path / "bad"))
     assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1
     assert "latent" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_a_policy_of_the_first_signature_is_adapted_and_an_old_variant_is_refused():
+    """encode(bev, speed, command) and act(bev, speed, command) get navigation.command (the
+    one adapter, lcs_sumo.policy.base.legacy_command_adapter); a steering variant with the
+    old predict(model, bev, speed, command, table) is a one-line error naming the new one."""
+    from lcs_sumo.core.errors import SteeringError
+    from lcs_sumo.policy.navigation import Navigation
+    from lcs_sumo.steering.none import NoSteering
+
+    class Old(Policy):
+        latent_shape = (30, 2)
+
+        def encode(self, bev, speed, command):
+            return command.float()[:, None, None].expand(-1, 30, 2)
+
+        def decode(self, z):
+            return z[:, :20], z[:, 20:]
+
+    class New(Policy):
+        latent_shape = (30, 2)
+
+        def encode(self, bev, speed, navigation):
+            return navigation.command.float()[:, None, None].expand(-1, 30, 2)
+
+        def decode(self, z):
+            return z[:, :20], z[:, 20:]
+
+    nav = Navigation(torch.tensor([3, 5]), torch.tensor([10.0, 20.0]))
+    bev, speed = torch.zeros(2, 10, 96, 96, dtype=torch.uint8), torch.zeros(2)
+    assert Old.encode.legacy_command and not hasattr(New.encode, "legacy_command")
+    assert torch.equal(Old().encode(bev, speed, nav), New().encode(bev, speed, nav))
+    check_policy(Old)
+    check_policy(_Lane)
+
+    class OldVariant(NoSteering):
+        name = "old_variant"
+
+        def predict(self, model, bev, speed, command, table=None):
+            return model.decode(model.encode(bev, speed, command))
+
+    with pytest.raises(SteeringError, match=r"expected predict\(model, bev, speed, navigation"
+                       ) as exc:
+        OldVariant()
+    assert "\n" not in str(exc.value)
+
+
+class _Lane(ActionPolicy):
+    def act(self, bev, speed, command):  # the first signature, adapted
+        b = bev.shape[0]
+        return torch.zeros(b, 20, 2) + command[:, None, None], torch.zeros(b, 10, 2)

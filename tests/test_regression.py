@@ -130,9 +130,9 @@ def test_on_an_unknown_kind_lcs_applied_twice_fails(unknown_kind):
     assert compare_outputs(pinned, pinned_outputs()) == []
     original = LatentCentroidSteering.predict
 
-    def twice(self, model, bev, speed, command, table=None):
-        delta = self._require_table(table).delta_for(command, self._params["centroids"])
-        z = model.encode(bev, speed, command) + 2.0 * self._params["gamma"] * delta
+    def twice(self, model, bev, speed, navigation, table=None):
+        delta = self._require_table(table).delta_for(navigation.command, self._params["centroids"])
+        z = model.encode(bev, speed, navigation) + 2.0 * self._params["gamma"] * delta
         return model.decode(z)
 
     with pytest.MonkeyPatch.context() as mp:

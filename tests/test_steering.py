@@ -19,6 +19,9 @@ from lcs_sumo.policy.centroid_table import CentroidTable, compute_centroids
 from lcs_sumo.core.errors import ObservationError
 from lcs_sumo.steering.steered_driver import PolicyDriver, load_policy
 from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+from lcs_sumo.policy.base import Policy
+from lcs_sumo.policy.navigation import Navigation
+from lcs_sumo.policy.shipped import ModelPolicy
 from lcs_sumo.steering.base import Param
 from lcs_sumo.steering.checker import VariantCheckError, check_variant
 from lcs_sumo.steering.registry import SteeringRegistry, format_steering_list
@@ -28,8 +31,10 @@ H = 4
 BUILTIN = ["cfg_action", "cfg_latent", "lcs", "lcs_uncond", "none"]
 
 
-class LinearModel:
-    """z = E[c] + speed * S + mean(bev/255) * V; g(z) = 2 z[..., :2] + 1 (affine, hand-set)."""
+class LinearModel(Policy):
+    """z = E[c] + speed * S + mean(bev/255) * V; g(z) = 2 z[..., :2] + 1 (affine, hand-set).
+    Written with the first encode signature (bev, speed, command): the Policy adapter hands
+    it navigation.command."""
 
     latent_shape = (30, H)
 
@@ -85,22 +90,22 @@ def test_formulas_on_linear_model(reg, inputs):
     params = {"cfg_action": {"w": 2.5}, "cfg_latent": {"w": 2.5}, "lcs": {"gamma": 0.3},
               "lcs_uncond": {"gamma": 0.3}, "none": {}}
     for name, want in expect.items():
-        path, swp = reg.create(name, **params[name]).predict(m, bev, spd, cmd, table)
+        path, swp = reg.create(name, **params[name]).predict(m, bev, spd, Navigation(cmd), table)
         torch.testing.assert_close(torch.cat([path, swp], 1), want, msg=name)
 
 
 def test_formulas_on_real_policy_and_cfg_spaces_differ(reg, inputs):
     torch.manual_seed(0)
-    m = DrivingPolicy(PolicyConfig(hidden=16, n_heads=2)).eval()
+    m = ModelPolicy(DrivingPolicy(PolicyConfig(hidden=16, n_heads=2)).eval())
     bev, spd, cmd = inputs
     delta = torch.randn(7, 30, 16)
     delta[0] = 0
     with torch.inference_mode():
-        zc, z0 = m.encode(bev, spd, cmd), m.encode(bev, spd, torch.zeros_like(cmd))
+        zc, z0 = m.encode(bev, spd, Navigation(cmd)), m.encode(bev, spd, Navigation(torch.zeros_like(cmd)))
         (pc, sc), (p0, s0) = m.decode(zc), m.decode(z0)
-        pa, sa = reg.create("cfg_action").predict(m, bev, spd, cmd, None)
-        pl, sl = reg.create("cfg_latent").predict(m, bev, spd, cmd, None)
-        plcs, slcs = reg.create("lcs").predict(m, bev, spd, cmd, _table(delta))
+        pa, sa = reg.create("cfg_action").predict(m, bev, spd, Navigation(cmd), None)
+        pl, sl = reg.create("cfg_latent").predict(m, bev, spd, Navigation(cmd), None)
+        plcs, slcs = reg.create("lcs").predict(m, bev, spd, Navigation(cmd), _table(delta))
         want_lcs = m.decode(zc + 0.1 * delta[cmd])
     torch.testing.assert_close(pa, p0 + 3.0 * (pc - p0))
     torch.testing.assert_close(sa, s0 + 3.0 * (sc - s0))
@@ -112,17 +117,17 @@ def test_formulas_on_real_policy_and_cfg_spaces_differ(reg, inputs):
 
 def test_identities_w1_gamma0(reg, inputs):
     torch.manual_seed(0)
-    m = DrivingPolicy(PolicyConfig(hidden=16, n_heads=2)).eval()
+    m = ModelPolicy(DrivingPolicy(PolicyConfig(hidden=16, n_heads=2)).eval())
     bev, spd, cmd = inputs
     table = _table(torch.randn(7, 30, 16))
     with torch.inference_mode():
-        base = reg.create("none").predict(m, bev, spd, cmd, table)
-        null = reg.create("none").predict(m, bev, spd, torch.zeros_like(cmd), table)
+        base = reg.create("none").predict(m, bev, spd, Navigation(cmd), table)
+        null = reg.create("none").predict(m, bev, spd, Navigation(torch.zeros_like(cmd)), table)
         for name, params, want in [("cfg_action", {"w": 1}, base), ("cfg_latent", {"w": 1}, base),
                                    ("lcs", {"gamma": 0}, base),
                                    ("lcs_uncond", {"gamma": 0.0}, null)]:
             v = reg.create(name, **params)
-            out = v.predict(m, bev, spd, cmd, table)
+            out = v.predict(m, bev, spd, Navigation(cmd), table)
             torch.testing.assert_close(out[0], want[0], msg=name)
             torch.testing.assert_close(out[1], want[1], msg=name)
     assert reg.create("cfg_action", w=1).num_passes == 1
@@ -132,11 +137,11 @@ def test_identities_w1_gamma0(reg, inputs):
 @pytest.mark.parametrize("name", ["cfg_action", "cfg_latent"])
 def test_batched_equals_sequential(reg, inputs, name):
     torch.manual_seed(0)
-    m = DrivingPolicy(PolicyConfig(hidden=16, n_heads=2)).eval()
+    m = ModelPolicy(DrivingPolicy(PolicyConfig(hidden=16, n_heads=2)).eval())
     bev, spd, cmd = inputs
     with torch.inference_mode():
-        a = reg.create(name, batched=False).predict(m, bev, spd, cmd, None)
-        b = reg.create(name, batched=True).predict(m, bev, spd, cmd, None)
+        a = reg.create(name, batched=False).predict(m, bev, spd, Navigation(cmd), None)
+        b = reg.create(name, batched=True).predict(m, bev, spd, Navigation(cmd), None)
     torch.testing.assert_close(a[0], b[0], atol=1e-5, rtol=1e-5)
     torch.testing.assert_close(a[1], b[1], atol=1e-5, rtol=1e-5)
 
@@ -230,8 +235,8 @@ def test_checker_passes_builtins_and_catches_broken(reg):
     class Noisy(reg.get("none")):
         name = "noisy"
 
-        def predict(self, model, bev, speed, command, table=None):
-            p, s = super().predict(model, bev, speed, command, table)
+        def predict(self, model, bev, speed, navigation, table=None):
+            p, s = super().predict(model, bev, speed, navigation, table)
             return p + torch.rand(()), s
 
     with pytest.raises(VariantCheckError, match="not deterministic"):
@@ -255,7 +260,7 @@ def test_centroids_numeric_and_missing_command_warning():
         table = compute_centroids(m, data, np.arange(n), "ck", batch_size=5)
     assert any("CHANGELANERIGHT" in str(w.message) for w in caught)
     b = data.batch(np.arange(n))
-    z = m.encode(b["bev"], b["speed"], b["command"])
+    z = m.encode(b["bev"], b["speed"], Navigation(b["command"]))
     mu_g = z.mean(0)
     for c in range(1, 6):
         torch.testing.assert_close(table.delta[c], z[b["command"] == c].mean(0) - mu_g)

@@ -89,13 +89,17 @@ def probe_samples(data_dir: str | Path, max_samples: int) -> list[dict[str, Any]
 def _paths(model: Any, samples: list[dict], commands: list[int]) -> np.ndarray:
     import torch
 
+    from lcs_sumo.policy.navigation import Navigation
+    from lcs_sumo.policy.shipped import as_policy
+
+    policy = as_policy(model)
     with torch.inference_mode():
         bev = torch.from_numpy(np.stack([s["bev"] for s in samples]))
         speed = torch.tensor([s["speed"] for s in samples], dtype=torch.float32)
         dist = torch.tensor([s["distance"] for s in samples], dtype=torch.float32)
         cmd = torch.tensor(commands, dtype=torch.long)
-        z = model.encode(bev, speed, cmd, dist)
-        path, _ = model.decode(z)
+        z = policy.encode(bev, speed, Navigation(cmd, dist))
+        path, _ = policy.decode(z)
     return path.numpy()
 
 

@@ -1,18 +1,27 @@
 """The policy interface: what any driving model must offer to be evaluated and steered.
 
 A policy is F(I, c) = g(f(I, c)), split where the steering variants need it:
-``encode(bev, speed, command) -> z`` and ``decode(z) -> (path, speed waypoints)``, on batched
-torch tensors. The null command (0) is the dropout token: ``encode`` with command 0 is
-F(I, null). A policy declares the observation it reads (:class:`ObservationSpec`) and whether
+``encode(bev, speed, navigation) -> z`` and ``decode(z) -> (path, speed waypoints)``, on
+batched torch tensors; ``navigation`` is a :class:`~lcs_sumo.policy.navigation.Navigation`
+(the command and the distance to its decision point). Its null input (command 0) is the
+dropout token: ``encode`` with ``navigation.null()`` is F(I, null). A policy declares the observation it reads (:class:`ObservationSpec`) and whether
 it has a latent; one without (:class:`ActionPolicy`) still runs ``none`` and ``cfg_action``,
 which only combine outputs. Third-party policies register in the entry-point group
 ``lcs_sumo.policies`` (see :mod:`lcs_sumo.policy.registry`); ``check_policy`` in
 :mod:`lcs_sumo.policy.checker` tests one against this contract.
+
+Policies written against the first signature, ``encode(bev, speed, command)`` (or an
+``ActionPolicy``'s ``act(bev, speed, command)``), keep working: a subclass whose method's
+third parameter is named ``command`` is adapted once, when the class is defined
+(:func:`legacy_command_adapter`), and is handed ``navigation.command``.
 """
 
 from __future__ import annotations
 
+import functools
+import inspect
 from abc import ABC, abstractmethod
+from collections.abc import Callable
 from typing import Any, ClassVar
 
 import torch
@@ -21,6 +30,7 @@ from lcs_sumo.core.driving import N_PATH, N_SPEED, ObservationSpec
 from lcs_sumo.core.errors import PolicyError
 # the navigation inputs the harness gives (their meanings: lcs_sumo.core.commands)
 from lcs_sumo.core.commands import NAVIGATION_INPUTS  # noqa: F401 - re-exported
+from lcs_sumo.policy.navigation import Navigation
 
 
 def harness_observation() -> ObservationSpec:
@@ -47,11 +57,33 @@ def unrenderable(spec: ObservationSpec) -> str | None:
     return None
 
 
+def legacy_command_adapter(method: Callable[..., Any]) -> Callable[..., Any]:
+    """``method(self, bev, speed, command)`` (the first policy signature) as
+    ``method(self, bev, speed, navigation)``: the old method gets ``navigation.command``.
+    Applied by :class:`Policy` to a subclass's ``encode`` (an ActionPolicy's ``act``) whose
+    third parameter is named ``command``; new code takes the Navigation itself."""
+
+    @functools.wraps(method)
+    def adapted(self: Any, bev: torch.Tensor, speed: torch.Tensor, navigation: Navigation
+                ) -> Any:
+        return method(self, bev, speed, navigation.command)
+
+    adapted.legacy_command = True  # type: ignore[attr-defined]
+    return adapted
+
+
+def _takes_command(method: Callable[..., Any]) -> bool:
+    """Whether ``method``'s third parameter (after self, bev, speed) is ``command``."""
+    names = list(inspect.signature(method).parameters)
+    return len(names) >= 4 and names[3] == "command"
+
+
 class Policy(ABC):
     """A command-conditioned driving policy the harness can drive with and steer.
 
     Tensors: bev uint8 [B, C, H, W] as the observation spec says, speed float32 [B] [m/s],
-    command int64 [B] (0 = null); z [B, *latent_shape]; path [B, 20, 2] and speed
+    navigation a Navigation of B rows (command int64 [B], 0 = null; distance [B] [m] when
+    the observation's navigation input has one); z [B, *latent_shape]; path [B, 20, 2] and speed
     waypoints [B, 10, 2] [m] in the ego frame (x forward, y left).
     """
 
@@ -63,6 +95,16 @@ class Policy(ABC):
     has_latent: ClassVar[bool] = True
     #: False: a privileged driver (reads the world, not the observation); steering n/a.
     learned: ClassVar[bool] = True
+
+    #: Adapted encode/act methods: see legacy_command_adapter.
+    _ADAPTED: ClassVar[tuple[str, ...]] = ("encode",)
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        for name in cls._ADAPTED:
+            method = cls.__dict__.get(name)
+            if callable(method) and _takes_command(method):
+                setattr(cls, name, legacy_command_adapter(method))
 
     @classmethod
     def load(cls, checkpoint: str | None = None, backend: str = "auto") -> "Policy":
@@ -85,7 +127,8 @@ class Policy(ABC):
         return type(self).observation_spec()
 
     @abstractmethod
-    def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
+    def encode(self, bev: torch.Tensor, speed: torch.Tensor, navigation: Navigation
+               ) -> torch.Tensor:
         """z = f(I, c) [B, *latent_shape]."""
 
     @abstractmethod
@@ -105,6 +148,12 @@ class Policy(ABC):
         """JSON-able identity saved with every result (checkpoint hashes, runtime...)."""
         return {}
 
+    def fuse(self, variant: Any, table: Any) -> Any:
+        """The whole decision (encode, ``variant``, decode) as one runtime call, where the
+        policy's runtime compiles it (lcs_sumo.policy.onnx_backend.FusedDecision); None (the
+        default): the driver calls ``variant.predict`` on the policy."""
+        return None
+
     def eval(self) -> "Policy":
         return self
 
@@ -115,14 +164,16 @@ class ActionPolicy(Policy):
     combine decoded outputs) work unchanged; latent variants refuse it."""
 
     has_latent = False
+    _ADAPTED = ("encode", "act")
 
     @abstractmethod
-    def act(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor
+    def act(self, bev: torch.Tensor, speed: torch.Tensor, navigation: Navigation
             ) -> tuple[torch.Tensor, torch.Tensor]:
         """(path [B, 20, 2], speed waypoints [B, 10, 2]) [m]."""
 
-    def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
-        path, spd = self.act(bev, speed, command)
+    def encode(self, bev: torch.Tensor, speed: torch.Tensor, navigation: Navigation
+               ) -> torch.Tensor:
+        path, spd = self.act(bev, speed, navigation)
         return torch.cat([path, spd], dim=1)
 
     def decode(self, z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:

@@ -32,7 +32,7 @@ import torch
 from lcs_sumo.core.commands import Command, NUM_COMMAND_TOKENS
 from lcs_sumo.core.errors import CheckpointError
 from lcs_sumo.policy.checkpoint import atomic_torch_save, safe_torch_load
-from lcs_sumo.policy.navigation import NavigationBound
+from lcs_sumo.policy.navigation import Navigation
 
 FORMAT = "lcs_sumo.centroids"
 #: A junction command's samples count as its decision window within this distance [m] of
@@ -151,6 +151,9 @@ def compute_centroids(model: torch.nn.Module, data, idx: np.ndarray, ckpt_sha256
 
     if isinstance(model, torch.nn.Module):
         model.eval()
+    from lcs_sumo.policy.shipped import as_policy
+
+    policy = as_policy(model)
     idx = np.asarray(idx)
     if len(idx) == 0:
         raise CheckpointError("expected training samples to compute centroids from, got none")
@@ -169,7 +172,7 @@ def compute_centroids(model: torch.nn.Module, data, idx: np.ndarray, ckpt_sha256
         if int(cmd.min()) < 0 or int(cmd.max()) >= NUM_COMMAND_TOKENS:
             raise CheckpointError(f"expected command ids 0..{NUM_COMMAND_TOKENS - 1}, got "
                                   f"{int(cmd.min())}..{int(cmd.max())}")
-        z = NavigationBound(model).bind(b["distance"]).encode(b["bev"], b["speed"], cmd).double()
+        z = policy.encode(b["bev"], b["speed"], Navigation(cmd, b["distance"])).double()
         if sums is None:
             sums = torch.zeros((NUM_COMMAND_TOKENS, *z.shape[1:]), dtype=torch.float64)
             dsums = torch.zeros_like(sums)

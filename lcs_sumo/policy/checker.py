@@ -12,22 +12,32 @@ from typing import Any
 
 import torch
 
-from lcs_sumo.core.commands import Command
+from lcs_sumo.core.commands import NAV_FAR_M, NAV_WITH_DISTANCES, Command
 from lcs_sumo.core.driving import N_PATH, N_SPEED, ObservationSpec
 from lcs_sumo.core.errors import LcsError, PolicyCheckError
 from lcs_sumo.policy.base import Policy, unrenderable
+from lcs_sumo.policy.navigation import Navigation
 
 
 def _fail(cls: type, msg: str) -> None:
     raise PolicyCheckError(f"policy {cls.__name__}: {msg}")
 
 
-def _inputs(spec: ObservationSpec, batch: int, seed: int) -> tuple[torch.Tensor, ...]:
+def _inputs(spec: ObservationSpec, batch: int, seed: int
+            ) -> tuple[torch.Tensor, torch.Tensor, Navigation]:
     g = torch.Generator().manual_seed(seed)
     bev = (torch.rand((batch, *spec.bev_shape), generator=g) > 0.9).to(torch.uint8) * 255
     speed = torch.rand(batch, generator=g) * 12.0
     command = torch.randint(1, len(Command), (batch,), generator=g)
-    return bev, speed, command
+    distance = (torch.rand(batch, generator=g) * NAV_FAR_M
+                if spec.navigation in NAV_WITH_DISTANCES else None)
+    return bev, speed, Navigation(command, distance)
+
+
+def _row(nav: Navigation, i: int) -> Navigation:
+    """Row ``i`` of ``nav`` as a batch of one."""
+    dist = None if nav.distance_m is None else nav.distance_m[i:i + 1]
+    return Navigation(nav.command[i:i + 1], dist)
 
 
 def _check_outputs(cls: type, out: Any, batch: int) -> None:
@@ -70,22 +80,22 @@ def check_policy(cls: type, checkpoint: str | None = None, seed: int = 0,
     shape = tuple(policy.latent_shape)
     with torch.inference_mode():
         for batch in (1, 2):
-            bev, speed, command = _inputs(spec, batch, seed)
-            z = policy.encode(bev, speed, command)
+            bev, speed, nav = _inputs(spec, batch, seed)
+            z = policy.encode(bev, speed, nav)
             if not isinstance(z, torch.Tensor) or tuple(z.shape) != (batch, *shape):
                 _fail(cls, f"expected encode to give z of shape {(batch, *shape)}, got "
                            f"{getattr(z, 'shape', type(z).__name__)}")
             if not torch.isfinite(z).all():
                 _fail(cls, "expected a finite latent, got NaN/inf")
             _check_outputs(cls, policy.decode(z), batch)
-            again = policy.encode(bev, speed, command)
+            again = policy.encode(bev, speed, nav)
             if not torch.allclose(z, again, atol=atol):
                 _fail(cls, "expected the same latent for the same input (deterministic)")
-            null = policy.encode(bev, speed, torch.zeros_like(command))  # the dropout token
+            null = policy.encode(bev, speed, nav.null())  # the dropout token
             _check_outputs(cls, policy.decode(null), batch)
-        bev, speed, command = _inputs(spec, 2, seed + 1)
-        both = policy.encode(bev, speed, command)
-        one = torch.cat([policy.encode(bev[i:i + 1], speed[i:i + 1], command[i:i + 1])
+        bev, speed, nav = _inputs(spec, 2, seed + 1)
+        both = policy.encode(bev, speed, nav)
+        one = torch.cat([policy.encode(bev[i:i + 1], speed[i:i + 1], _row(nav, i))
                          for i in range(2)])
         if not torch.allclose(both, one, atol=atol):
             _fail(cls, "expected rows of a batch to be encoded independently (batch of 2 "

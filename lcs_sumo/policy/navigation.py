@@ -1,58 +1,51 @@
-"""The navigation input beyond the command id, bound to a model for steering variants.
+"""The navigation input a policy encodes: the command and the distance to its decision point.
 
-A steering variant calls ``encode(bev, speed, command)`` and only ever switches the command
-(CFG's null pass, LCS's centroids). The navigation model also reads the distance to the
-command's decision point [m]; :class:`NavigationBound` carries it for the rows being
-encoded, so variants (and plugins) stay unchanged, and the null command drops the whole
-navigation input inside the model.
+``Policy.encode(bev, speed, navigation)`` takes one :class:`Navigation` for the batch, as a
+navigation system says "in 40 m, turn left". A steering variant only ever switches the
+command (CFG's null pass, LCS's centroid of the command); :meth:`Navigation.null` is the one
+null input (the dropout token: a model drops the whole navigation input on it, distance
+included), and :meth:`Navigation.cat` stacks the inputs of a batched pair.
 """
 
 from __future__ import annotations
 
-from typing import Any
+from collections.abc import Sequence
+from dataclasses import dataclass
 
 import torch
 
-from lcs_sumo.core.commands import NAV_COMMAND, NAV_WITH_DISTANCES
 
+@dataclass(frozen=True)
+class Navigation:
+    """command: int64 [B] (0 = null); distance_m: float32 [B] [m] to each command's
+    decision point, or None where the policy reads the command only (the harness then
+    gives no distance; a model that reads one takes lcs_sumo.core.commands.NAV_FAR_M)."""
 
-def uses_distance(model: Any) -> bool:
-    """Whether ``model.encode`` takes the distance (its ``navigation`` says so)."""
-    return getattr(model, "navigation", NAV_COMMAND) in NAV_WITH_DISTANCES
+    command: torch.Tensor
+    distance_m: torch.Tensor | None = None
 
+    @classmethod
+    def of(cls, command: int, distance_m: float | None = None) -> "Navigation":
+        """One decision's input (batch 1)."""
+        dist = None if distance_m is None else torch.tensor([float(distance_m)],
+                                                             dtype=torch.float32)
+        return cls(torch.tensor([int(command)], dtype=torch.long), dist)
 
-class NavigationBound:
-    """``encode(bev, speed, command)`` with the bound distance [m] passed on to a model that
-    reads it: a float (every row) or a [B] tensor (one per row; a batch of k * B rows, as
-    CFG's stacked pair, gets it k times). Unbound (None), or for a model without it, the
-    call is the model's own."""
+    def __len__(self) -> int:
+        return int(self.command.shape[0])
 
-    def __init__(self, model: Any):
-        self.model = model
-        self._distance: torch.Tensor | float | None = None
-        self._reads = uses_distance(model)
+    def null(self) -> "Navigation":
+        """The null input for every row: command 0. The distance rides along unchanged (a
+        model masks it under the null command, so F(I, null) does not depend on it)."""
+        return Navigation(torch.zeros_like(self.command), self.distance_m)
 
-    def bind(self, distance_m: torch.Tensor | float | None) -> "NavigationBound":
-        self._distance = distance_m
-        return self
+    def with_command(self, command: torch.Tensor) -> "Navigation":
+        """The same rows with another command [B]."""
+        return Navigation(command, self.distance_m)
 
-    def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
-        if self._distance is None or not self._reads:
-            return self.model.encode(bev, speed, command)
-        n = int(bev.shape[0])
-        d = self._distance
-        if isinstance(d, torch.Tensor):
-            d = d.float().reshape(-1)
-            if n != len(d):
-                if len(d) == 0 or n % len(d):
-                    raise ValueError(f"expected a batch of k x {len(d)} rows, got {n}")
-                d = d.repeat(n // len(d))
-        else:
-            d = torch.full((n,), float(d), dtype=torch.float32)
-        return self.model.encode(bev, speed, command, d)
-
-    def decode(self, z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        return self.model.decode(z)
-
-    def __getattr__(self, item: str) -> Any:  # latent_shape, config, ...
-        return getattr(self.model, item)
+    @staticmethod
+    def cat(parts: Sequence["Navigation"]) -> "Navigation":
+        """The rows of ``parts`` stacked, as ``torch.cat`` stacks their BEVs."""
+        dists = [p.distance_m for p in parts]
+        dist = None if any(d is None for d in dists) else torch.cat(dists)  # type: ignore[arg-type]
+        return Navigation(torch.cat([p.command for p in parts]), dist)

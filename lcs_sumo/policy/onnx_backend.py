@@ -163,15 +163,18 @@ class _DecisionGraph(torch.nn.Module):
     """encode -> steering variant -> decode as one module, for a one-call export."""
 
     def __init__(self, model: torch.nn.Module, variant: Any, table: Any):
+        from lcs_sumo.policy.shipped import ModelPolicy
+
         super().__init__()
         self.model, self.variant, self.table = model, variant, table
+        self.policy = ModelPolicy(model)  # the eager module behind the Policy interface
 
     def forward(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
-                *navigation: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        from lcs_sumo.policy.navigation import NavigationBound
+                *distance: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        from lcs_sumo.policy.navigation import Navigation
 
-        bound = NavigationBound(self.model).bind(navigation[0] if navigation else None)
-        return self.variant.predict(bound, bev, speed, command, self.table)
+        navigation = Navigation(command, distance[0] if distance else None)
+        return self.variant.predict(self.policy, bev, speed, navigation, self.table)
 
 
 class FusedDecision:
@@ -217,9 +220,10 @@ class FusedDecision:
         path, spd = run.arrays(feeds)
         return path, spd
 
+
 def fuse(model: Any, variant: Any, table: Any) -> FusedDecision | None:
     """The one-call decision for ``variant`` on an ONNX Runtime model, or None (another
     runtime, or a variant that does not declare itself ``traceable``)."""
-    if not isinstance(model, OrtPolicy) or not getattr(variant, "traceable", False):
+    if not isinstance(model, OrtPolicy) or not variant.traceable:
         return None
     return FusedDecision(model, variant, table)

@@ -52,15 +52,16 @@ def boxes_hit_pixels(traj_m: np.ndarray, vehicle_mask: np.ndarray) -> bool:
 def predict_all(model: Any, variant: Any, table: Any, data: Any, idx: np.ndarray,
                 batch_size: int = 256) -> tuple[np.ndarray, np.ndarray]:
     """Predicted (path [N, 20, 2], speed waypoints [N, 10, 2]) for data rows ``idx``."""
-    from lcs_sumo.policy.navigation import NavigationBound
+    from lcs_sumo.policy.navigation import Navigation
+    from lcs_sumo.policy.shipped import as_policy
 
     paths, speeds = [], []
-    model = NavigationBound(model)
+    policy = as_policy(model)
     with torch.inference_mode():
         for start in range(0, len(idx), batch_size):
             b = data.batch(idx[start:start + batch_size])
-            p, s = variant.predict(model.bind(b["distance"]), b["bev"], b["speed"], b["command"],
-                                   table)
+            nav = Navigation(b["command"], b["distance"])
+            p, s = variant.predict(policy, b["bev"], b["speed"], nav, table)
             paths.append(p.numpy())
             speeds.append(s.numpy())
     return np.concatenate(paths), np.concatenate(speeds)

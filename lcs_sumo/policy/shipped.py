@@ -14,26 +14,29 @@ from typing import Any
 
 import torch
 
+from lcs_sumo.core.commands import NAV_COMMAND, NAV_WITH_DISTANCES
+from lcs_sumo.core.driving import ObservationSpec
 from lcs_sumo.policy.base import Policy
+from lcs_sumo.policy.navigation import Navigation
 
 DEFAULT_SEEDS = (0, 1, 2)
 
 
-def model_observation(model: Any) -> Any:
-    """The ObservationSpec a DrivingPolicy-style model reads: the BEV channels recorded in
-    its config (the navigation model, with the command + distance input its config names),
-    else the 8-channel "v1" raster with the command only (the FiLM model)."""
-    from lcs_sumo.core.driving import ObservationSpec
+def model_observation(model: Any) -> ObservationSpec:
+    """The ObservationSpec one of the harness's models reads (the module or its runtime,
+    which keeps the module's ``config``): the navigation model's config records its BEV
+    channels and its command + distance input; the FiLM model reads the 8-channel "v1"
+    raster with the command only."""
     from lcs_sumo.observe.bev import BEV_CHANNELS, BevSpec
+    from lcs_sumo.policy.nav_model import NavPolicyConfig
 
-    cfg = getattr(model, "config", None)
-    channels = tuple(getattr(cfg, "bev_channels", ()) or ())
+    cfg = model.config
     m_per_px = BevSpec().m_per_px
-    if channels:
+    if isinstance(cfg, NavPolicyConfig):
         size = int(cfg.image_size)
-        return ObservationSpec(channels, (size, size), m_per_px,
-                               navigation=str(model.navigation))
-    return ObservationSpec(tuple(BEV_CHANNELS), (96, 96), m_per_px, navigation="command")
+        return ObservationSpec(tuple(cfg.bev_channels), (size, size), m_per_px,
+                               navigation=str(cfg.navigation))
+    return ObservationSpec(tuple(BEV_CHANNELS), (96, 96), m_per_px, navigation=NAV_COMMAND)
 
 
 @functools.lru_cache(maxsize=4)
@@ -44,8 +47,67 @@ def _recorded_observation(path: str, mtime_ns: int) -> Any:
     return model_observation(load_checkpoint(path).model)
 
 
-class ShippedPolicy(Policy):
-    """A ``weights_only`` DrivingPolicy checkpoint + the centroid table next to it.
+class ModelPolicy(Policy):
+    """One of the harness's torch models (the FiLM or the navigation model, eager or in a
+    runtime of policy.backends.BACKENDS) behind the Policy interface: ``encode`` hands the
+    model the command, and the distance where the model's navigation input has one. Every
+    caller of the shipped models (the driver, centroids, open-loop metrics, the study)
+    goes through it, so the tensor signatures of the modules stay in one place."""
+
+    def __init__(self, model: Any, table: Any = None, info: dict[str, Any] | None = None):
+        self._model = model
+        self._table = table
+        self._info = dict(info or {})
+        self._observation = model_observation(model)
+        self._reads_distance = self._observation.navigation in NAV_WITH_DISTANCES
+
+    def reads(self) -> ObservationSpec:
+        return self._observation
+
+    def encode(self, bev: torch.Tensor, speed: torch.Tensor, navigation: Navigation
+               ) -> torch.Tensor:
+        if self._reads_distance and navigation.distance_m is not None:
+            distance = navigation.distance_m.float().reshape(-1)
+            return self._model.encode(bev, speed, navigation.command, distance)
+        return self._model.encode(bev, speed, navigation.command)
+
+    def decode(self, z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        return self._model.decode(z)
+
+    @property
+    def latent_shape(self) -> tuple[int, ...]:
+        return tuple(self._model.latent_shape)
+
+    @property
+    def model(self) -> Any:
+        """The runtime wrapper (ONNX Runtime, TorchScript) or the eager module."""
+        return self._model
+
+    def centroid_table(self) -> Any:
+        return self._table
+
+    def describe(self) -> dict[str, Any]:
+        return dict(self._info)
+
+    def eval(self) -> "ModelPolicy":
+        self._model.eval()
+        return self
+
+    def fuse(self, variant: Any, table: Any) -> Any:
+        from lcs_sumo.policy.onnx_backend import fuse
+
+        return fuse(self._model, variant, table)
+
+
+def as_policy(model: Any) -> Policy:
+    """``model`` behind the Policy interface: a Policy as it is, one of the harness's torch
+    models (or its runtime) as a :class:`ModelPolicy`. For the tools that take either (the
+    centroid pass, open-loop metrics, the latency benchmark, PolicyDriver)."""
+    return model if isinstance(model, Policy) else ModelPolicy(model)
+
+
+class ShippedPolicy(ModelPolicy):
+    """A ``weights_only`` checkpoint of the harness's models + the centroid table next to it.
 
     ``load(checkpoint, backend, table)``: ``table`` defaults to ``centroids.pt`` beside the
     checkpoint when that file exists (latent-centroid variants need it; the others do not).
@@ -55,11 +117,6 @@ class ShippedPolicy(Policy):
     #: the folder under models/ that holds this family's seeds
     family = "default"
 
-    def __init__(self, model: Any, table: Any = None, info: dict[str, Any] | None = None):
-        self._model = model  # a backend wrapper with encode/decode (policy.backends.BACKENDS)
-        self._table = table
-        self._info = dict(info or {})
-
     @classmethod
     def load(cls, checkpoint: str | None = None, backend: str = "auto",
              table: str | None = None) -> "ShippedPolicy":
@@ -67,6 +124,7 @@ class ShippedPolicy(Policy):
         from lcs_sumo.policy.centroid_table import CentroidTable
         from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint
         from lcs_sumo.policy.backends import backend_name, wrap_model
+        from lcs_sumo.policy.onnx_backend import OrtPolicy
 
         if not checkpoint:
             raise CheckpointError(f"expected a checkpoint path for the {cls.name} policy "
@@ -80,7 +138,7 @@ class ShippedPolicy(Policy):
                 "centroids": table, "centroids_sha256": checkpoint_hash(table) if table else None,
                 "training_seed": ck.summary.get("train_config", {}).get("seed"),
                 "backend": backend_name(model)}
-        if getattr(model, "fallback_reason", None):  # some batch size fell back to TorchScript
+        if isinstance(model, OrtPolicy) and model.fallback_reason:  # a batch size fell back
             info["backend_fallback"] = model.fallback_reason
         return cls(model, tab, info)
 
@@ -95,33 +153,6 @@ class ShippedPolicy(Policy):
         path = found[0][1].resolve()
         return _recorded_observation(str(path), path.stat().st_mtime_ns)
 
-    def reads(self) -> Any:
-        return model_observation(self._model)
-
-    def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
-        return self._model.encode(bev, speed, command)
-
-    def decode(self, z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        return self._model.decode(z)
-
-    @property
-    def latent_shape(self) -> tuple[int, ...]:
-        return tuple(self._model.latent_shape)
-
-    @property
-    def model(self) -> Any:
-        """The runtime wrapper (ONNX Runtime, TorchScript or the eager module)."""
-        return self._model
-
-    def centroid_table(self) -> Any:
-        return self._table
-
-    def describe(self) -> dict[str, Any]:
-        return dict(self._info)
-
-    def eval(self) -> "ShippedPolicy":
-        self._model.eval()
-        return self
 
 
 class ImbalancedPolicy(ShippedPolicy):

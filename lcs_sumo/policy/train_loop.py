@@ -29,7 +29,7 @@ from tqdm import tqdm
 from lcs_sumo.core.commands import Command
 from lcs_sumo.policy.data import ExpertData, split_indices, split_routes
 from lcs_sumo.policy.model import DrivingPolicy
-from lcs_sumo.policy.navigation import uses_distance
+from lcs_sumo.policy.nav_model import NavPolicy
 
 
 @dataclass(frozen=True)
@@ -86,7 +86,7 @@ def apply_command_dropout(command: torch.Tensor, p_drop: float,
 def policy_forward(model: torch.nn.Module, batch: dict[str, torch.Tensor],
                    command: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     """F(I, c) on a data batch: the distance goes to a model whose navigation input has it."""
-    if uses_distance(model):
+    if isinstance(model, NavPolicy):  # its navigation input always has the distance
         return model(batch["bev"], batch["speed"], command, batch["distance"])
     return model(batch["bev"], batch["speed"], command)
 

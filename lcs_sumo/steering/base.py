@@ -1,8 +1,9 @@
 """One interface for every steering variant, shaped like a diffusers guider.
 
-A variant turns a policy ``model`` (anything with ``encode(bev, speed, command) -> z`` and
-``decode(z) -> (path, speed_wps)``, see lcs_sumo.policy.model) and, if it needs one, a
-centroid table into guided waypoints. Each class declares its parameters once, in
+A variant turns a policy ``model`` (a :class:`~lcs_sumo.policy.base.Policy`:
+``encode(bev, speed, navigation) -> z`` and ``decode(z) -> (path, speed_wps)``) and, if it
+needs one, a centroid table into guided waypoints; it only ever switches the navigation's
+command (``navigation.null()``, the centroid of ``navigation.command``). Each class declares its parameters once, in
 ``parameters`` (name -> :class:`Param`: type, default, check); that declaration is the only
 table of them: constructor arguments, ``--steering lcs:gamma=0.2`` specs
 (lcs_sumo.steering.spec), task ids and ``--list-steering`` all read it. Arguments are checked
@@ -18,6 +19,7 @@ docs/DESIGN.md.
 from __future__ import annotations
 
 import difflib
+import inspect
 import math
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping
@@ -28,6 +30,8 @@ from typing import Any, ClassVar
 import torch
 
 from lcs_sumo.core.errors import SteeringError
+from lcs_sumo.policy.base import Policy
+from lcs_sumo.policy.navigation import Navigation
 from lcs_sumo.policy.centroid_table import CENTROID_SETS
 from lcs_sumo.steering.spec import format_value
 
@@ -177,6 +181,12 @@ class SteeringVariant(ABC):
 
     def __init__(self, **params: Any):
         label = self.label()
+        names = list(inspect.signature(type(self).predict).parameters)
+        if len(names) > 4 and names[4] == "command":
+            raise SteeringError(f"steering variant '{label}': predict(model, bev, speed, "
+                                f"command, table) is the old signature; expected predict(model, "
+                                f"bev, speed, navigation, table) with a "
+                                f"lcs_sumo.policy.navigation.Navigation")
         unknown = sorted(set(params) - set(self.parameters))
         if unknown:
             raise unknown_parameter(label, unknown[0], self.parameters)
@@ -200,10 +210,11 @@ class SteeringVariant(ABC):
         return 1
 
     @abstractmethod
-    def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
-                table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
+    def predict(self, model: Policy, bev: torch.Tensor, speed: torch.Tensor,
+                navigation: Navigation, table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
         """bev uint8 [B, C, 96, 96] (C = 10 for the shipped model's ``nav`` raster), speed [B]
-        [m/s], command [B] long -> (path [B, 20, 2], speed_wps [B, 10, 2]) [m], ego frame."""
+        [m/s], navigation of B rows -> (path [B, 20, 2], speed_wps [B, 10, 2]) [m], ego
+        frame."""
 
     def reset(self) -> None:
         """Clear per-episode state (the built-in variants are stateless)."""
@@ -232,18 +243,14 @@ CENTROID_SHIFT_PARAMETERS = {
 }
 
 
-def null_like(command: torch.Tensor) -> torch.Tensor:
-    """The null command (0) for every row of ``command``."""
-    return torch.zeros_like(command)
-
-
-def encode_pair(model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
+def encode_pair(model: Policy, bev: torch.Tensor, speed: torch.Tensor, navigation: Navigation,
                 batched: bool) -> tuple[torch.Tensor, torch.Tensor]:
     """(z_0, z_c) = (f(I, 0), f(I, c)): two sequential passes, or one batch of two."""
-    null = null_like(command)
+    null = navigation.null()
     if not batched:
-        return model.encode(bev, speed, null), model.encode(bev, speed, command)
-    z = model.encode(torch.cat([bev, bev]), torch.cat([speed, speed]), torch.cat([null, command]))
+        return model.encode(bev, speed, null), model.encode(bev, speed, navigation)
+    z = model.encode(torch.cat([bev, bev]), torch.cat([speed, speed]),
+                     Navigation.cat([null, navigation]))
     return z.chunk(2, dim=0)
 
 
@@ -267,11 +274,11 @@ class GuidanceScaleVariant(SteeringVariant):
         is, two passes as two runtime calls (the two-pass cost LCS is compared with)."""
         return bool(self._params["batched"]) or self._params["w"] == 1.0
 
-    def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
-                table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
+    def predict(self, model: Policy, bev: torch.Tensor, speed: torch.Tensor,
+                navigation: Navigation, table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
         if self._params["w"] == 1.0:
-            return model.decode(model.encode(bev, speed, command))
-        z0, zc = encode_pair(model, bev, speed, command, self._params["batched"])
+            return model.decode(model.encode(bev, speed, navigation))
+        z0, zc = encode_pair(model, bev, speed, navigation, self._params["batched"])
         return self.combine(model, z0, zc, self._params["w"])
 
     @abstractmethod

@@ -14,35 +14,32 @@ import torch
 
 from lcs_sumo.core.commands import NUM_COMMAND_TOKENS
 from lcs_sumo.core.errors import LcsError, VariantCheckError
+from lcs_sumo.policy.base import Policy
+from lcs_sumo.policy.navigation import Navigation
 from lcs_sumo.steering.base import SteeringVariant
 
 
-class EncoderCounter:
-    """Wraps a model; counts encode() calls and encoded rows (passes x batch)."""
+class EncoderCounter(Policy):
+    """A policy that counts the encode() calls and encoded rows (passes x batch) of the
+    policy it wraps: how the checker holds a variant to its declared ``num_passes``."""
 
-    def __init__(self, model: Any):
-        self.model = model
+    def __init__(self, policy: Policy):
+        self.policy = policy
         self.calls = 0
         self.rows = 0
 
-    def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
+    def encode(self, bev: torch.Tensor, speed: torch.Tensor, navigation: Navigation
+               ) -> torch.Tensor:
         self.calls += 1
         self.rows += int(bev.shape[0])
-        return self.model.encode(bev, speed, command)
+        return self.policy.encode(bev, speed, navigation)
 
     def decode(self, z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        return self.model.decode(z)
+        return self.policy.decode(z)
 
-    def count(self, calls: int, rows: int) -> None:
-        """Passes made outside ``encode`` (a fused one-call decision)."""
-        self.calls += calls
-        self.rows += rows
-
-    def reset_counts(self) -> None:
-        self.calls = self.rows = 0
-
-    def __getattr__(self, item: str) -> Any:  # latent_shape, config, ...
-        return getattr(self.model, item)
+    @property
+    def latent_shape(self) -> tuple[int, ...]:
+        return self.policy.latent_shape
 
 
 def _fail(cls: type, msg: str) -> None:
@@ -54,6 +51,7 @@ def check_variant(cls: type, params: dict[str, Any] | None = None, batch: int = 
     """Run the contract checks on ``cls`` (constructed with ``params`` or its defaults)."""
     from lcs_sumo.policy.centroid_table import CentroidTable
     from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+    from lcs_sumo.policy.shipped import ModelPolicy
 
     if not (isinstance(cls, type) and issubclass(cls, SteeringVariant)):
         raise VariantCheckError(f"expected a SteeringVariant subclass, got {cls!r}")
@@ -89,7 +87,8 @@ def check_variant(cls: type, params: dict[str, Any] | None = None, batch: int = 
         _fail(cls, "accepted an unknown parameter 'definitely_not_a_parameter'")
 
     torch.manual_seed(seed)
-    model = DrivingPolicy(PolicyConfig(hidden=16, n_heads=2, channels=(8, 8, 8, 8))).eval()
+    model = ModelPolicy(DrivingPolicy(PolicyConfig(hidden=16, n_heads=2,
+                                                   channels=(8, 8, 8, 8))).eval())
     shape = model.latent_shape
     gen = torch.Generator().manual_seed(seed)
     delta = torch.randn((NUM_COMMAND_TOKENS, *shape), generator=gen)
@@ -100,10 +99,11 @@ def check_variant(cls: type, params: dict[str, Any] | None = None, batch: int = 
     speed = torch.rand(batch, generator=gen) * 10
     command = torch.randint(1, NUM_COMMAND_TOKENS, (batch,), generator=gen)
     counter = EncoderCounter(model)
+    navigation = Navigation(command)
     outs = []
     for _ in range(2):
         with torch.inference_mode():
-            out = variant.predict(counter, bev, speed, command, table)
+            out = variant.predict(counter, bev, speed, navigation, table)
         if not (isinstance(out, tuple) and len(out) == 2):
             _fail(cls, f"expected predict to return (path, speed_wps), got {type(out).__name__}")
         path, swp = out

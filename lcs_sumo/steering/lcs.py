@@ -11,6 +11,8 @@ from typing import Any
 
 import torch
 
+from lcs_sumo.policy.base import Policy
+from lcs_sumo.policy.navigation import Navigation
 from lcs_sumo.steering.base import CENTROID_SHIFT_PARAMETERS, SteeringVariant
 
 
@@ -22,7 +24,8 @@ class LatentCentroidSteering(SteeringVariant):
     parameters = CENTROID_SHIFT_PARAMETERS
     needs_table = True
 
-    def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
-                table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
-        delta = self._require_table(table).delta_for(command, self._params["centroids"])
-        return model.decode(model.encode(bev, speed, command) + self._params["gamma"] * delta)
+    def predict(self, model: Policy, bev: torch.Tensor, speed: torch.Tensor,
+                navigation: Navigation, table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
+        delta = self._require_table(table).delta_for(navigation.command,
+                                                     self._params["centroids"])
+        return model.decode(model.encode(bev, speed, navigation) + self._params["gamma"] * delta)

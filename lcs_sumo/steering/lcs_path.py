@@ -12,6 +12,8 @@ from typing import Any
 
 import torch
 
+from lcs_sumo.policy.base import Policy
+from lcs_sumo.policy.navigation import Navigation
 from lcs_sumo.policy.model import N_PATH_TOKENS
 from lcs_sumo.steering.lcs import LatentCentroidSteering
 
@@ -21,10 +23,11 @@ class PathOnlyCentroidSteering(LatentCentroidSteering):
 
     name = "lcs_path"
 
-    def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
-                table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
-        delta = self._require_table(table).delta_for(command, self._params["centroids"])
+    def predict(self, model: Policy, bev: torch.Tensor, speed: torch.Tensor,
+                navigation: Navigation, table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
+        delta = self._require_table(table).delta_for(navigation.command,
+                                                     self._params["centroids"])
         mask = torch.zeros(delta.shape[1], 1, dtype=delta.dtype)
         mask[:N_PATH_TOKENS] = 1.0
-        return model.decode(model.encode(bev, speed, command)
+        return model.decode(model.encode(bev, speed, navigation)
                             + self._params["gamma"] * delta * mask)

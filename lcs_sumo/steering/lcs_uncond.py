@@ -10,7 +10,9 @@ from typing import Any
 
 import torch
 
-from lcs_sumo.steering.base import CENTROID_SHIFT_PARAMETERS, SteeringVariant, null_like
+from lcs_sumo.policy.base import Policy
+from lcs_sumo.policy.navigation import Navigation
+from lcs_sumo.steering.base import CENTROID_SHIFT_PARAMETERS, SteeringVariant
 
 
 class LatentCentroidSteeringUncond(SteeringVariant):
@@ -21,8 +23,9 @@ class LatentCentroidSteeringUncond(SteeringVariant):
     parameters = CENTROID_SHIFT_PARAMETERS
     needs_table = True
 
-    def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
-                table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
-        delta = self._require_table(table).delta_for(command, self._params["centroids"])
-        z0 = model.encode(bev, speed, null_like(command))
+    def predict(self, model: Policy, bev: torch.Tensor, speed: torch.Tensor,
+                navigation: Navigation, table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
+        delta = self._require_table(table).delta_for(navigation.command,
+                                                     self._params["centroids"])
+        z0 = model.encode(bev, speed, navigation.null())
         return model.decode(z0 + self._params["gamma"] * delta)

@@ -6,6 +6,8 @@ from typing import Any
 
 import torch
 
+from lcs_sumo.policy.base import Policy
+from lcs_sumo.policy.navigation import Navigation
 from lcs_sumo.steering.base import SteeringVariant
 
 
@@ -16,6 +18,6 @@ class NoSteering(SteeringVariant):
     traceable = True
     needs_latent = False
 
-    def predict(self, model: Any, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor,
-                table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
-        return model.decode(model.encode(bev, speed, command))
+    def predict(self, model: Policy, bev: torch.Tensor, speed: torch.Tensor,
+                navigation: Navigation, table: Any = None) -> tuple[torch.Tensor, torch.Tensor]:
+        return model.decode(model.encode(bev, speed, navigation))

@@ -2,13 +2,14 @@
 
 It sits above both the policy and the steering layer: it composes them.
 
-Each ``act`` converts the observation to tensors, runs ``variant.predict`` under
+Each ``act`` converts the observation to tensors (the navigation input as a
+lcs_sumo.policy.navigation.Navigation), runs ``variant.predict`` on the policy under
 ``torch.inference_mode`` (on ONNX Runtime with a ``traceable`` variant: the whole decision as
 one runtime call, lcs_sumo.policy.onnx_backend.FusedDecision, fed numpy arrays straight from
 the observation) and returns ego-frame Waypoints (float32) [m].
 It appends the decision latency [ms] (observation in to waypoints out, perf_counter) to
-``latency_ms`` and counts encoder passes in ``encoder_calls`` (encoded rows; batch 1, so
-passes per decision sum up; a batched two-pass CFG counts 2). ``reset`` clears both and
+``latency_ms`` and counts encoder passes in ``encoder_calls`` (the variant's declared
+passes per decision, batch 1; a batched two-pass CFG counts 2). ``reset`` clears both and
 resets the variant.
 """
 
@@ -21,53 +22,54 @@ from typing import Any
 import numpy as np
 import torch
 
-from lcs_sumo.core.driving import Driver, Observation, Waypoints
+from lcs_sumo.core.driving import Driver, Observation, ObservationSpec, Waypoints
 from lcs_sumo.core.errors import CheckpointError, ObservationError, PolicyError
 from lcs_sumo.core.commands import NAV_WITH_DISTANCES
-from lcs_sumo.policy.navigation import NavigationBound
+from lcs_sumo.policy.navigation import Navigation
 from lcs_sumo.steering.base import SteeringVariant
-from lcs_sumo.steering.checker import EncoderCounter
 
 
 class PolicyDriver(Driver):
-    """Implements lcs_sumo.core.driving.Driver for a DrivingPolicy and a SteeringVariant."""
+    """Implements lcs_sumo.core.driving.Driver for a Policy (or one of the harness's torch
+    models, wrapped as lcs_sumo.policy.shipped.ModelPolicy) and a SteeringVariant.
 
-    def __init__(self, model: Any, variant: SteeringVariant, table: Any = None,
-                 info: dict | None = None, bev_shape: tuple[int, int, int] | None = None,
-                 observation: Any = None):
+    ``observation``: what the policy reads (its ``reads()`` unless given); the episode
+    renders it. ``table``: the centroid table (default: the policy's own)."""
+
+    def __init__(self, policy: Any, variant: SteeringVariant, table: Any = None,
+                 info: dict | None = None, observation: ObservationSpec | None = None):
+        from lcs_sumo.policy.shipped import as_policy
+
+        policy = as_policy(policy)  # a Policy, or one of the harness's models
         if not isinstance(variant, SteeringVariant):
             raise TypeError(f"expected a SteeringVariant, got {type(variant).__name__}")
         if variant.needs_table and table is None:
             raise CheckpointError(f"steering variant '{variant.name}' needs a centroid table, "
                                   f"got none")
         if table is not None:
-            table.check_model(model)
-        self.model = model.eval()
+            table.check_model(policy)
+        self.policy = policy.eval()
         self.variant = variant
         self.table = table
         self.info = dict(info or {})
-        from lcs_sumo.policy.shipped import model_observation
-
         #: what this driver reads (lcs_sumo.core.driving.ObservationSpec): the episode renders it
-        self.observation = observation or model_observation(self.model)
-        self.bev_shape = tuple(bev_shape or self.observation.bev_shape)
-        self._nav = NavigationBound(self.model)
+        self.observation = observation or self.policy.reads()
+        self.bev_shape = tuple(self.observation.bev_shape)
         self._uses_distance = self.observation.navigation in NAV_WITH_DISTANCES
-        self._counter = EncoderCounter(self._nav)
-        from lcs_sumo.policy.onnx_backend import fuse
-
         #: the whole decision as one runtime call, where the runtime and variant allow it
-        self._fused = fuse(self.model, variant, table)
+        self._fused = self.policy.fuse(variant, table)
         self.latency_ms: list[float] = []
+        self._decisions = 0
 
     @property
     def encoder_calls(self) -> int:
-        """Encoder passes since the last reset (rows encoded)."""
-        return self._counter.rows
+        """Encoder passes since the last reset: the variant's declared passes per decision
+        (batch 1; check_variant holds every variant to its ``num_passes``)."""
+        return self._decisions * self.variant.num_passes
 
     def reset(self, route: Any = None) -> None:
         self.latency_ms.clear()
-        self._counter.reset_counts()
+        self._decisions = 0
         self.variant.reset()
 
     def act(self, obs: Observation) -> Waypoints:
@@ -77,13 +79,12 @@ class PolicyDriver(Driver):
             raise ObservationError(f"expected bev uint8 {self.bev_shape}, got "
                                    f"{getattr(bev, 'dtype', type(bev).__name__)} "
                                    f"{getattr(bev, 'shape', '')}")
+        self._decisions += 1
         if self._fused is not None:  # the one-call graph, numpy in and out
             dist = float(obs.distance_m) if self._uses_distance else None
             out = self._fused.run_arrays(np.ascontiguousarray(bev), float(obs.speed_mps),
                                          int(obs.command), dist)
             if out is not None:
-                passes = self.variant.num_passes
-                self._counter.count(passes, passes)
                 # fresh runtime outputs, owned by nobody else: no copy needed
                 wp = Waypoints(path_m=out[0][0], speed_m=out[1][0])
                 self.latency_ms.append((time.perf_counter() - t0) * 1e3)
@@ -91,11 +92,9 @@ class PolicyDriver(Driver):
         with torch.inference_mode():
             bev_t = torch.from_numpy(np.ascontiguousarray(bev))[None]
             speed_t = torch.tensor([float(obs.speed_mps)], dtype=torch.float32)
-            cmd_t = torch.tensor([int(obs.command)], dtype=torch.long)
-            dist_t = (torch.tensor([float(obs.distance_m)], dtype=torch.float32)
-                      if self._uses_distance else None)
-            self._nav.bind(dist_t)
-            path, spd = self.variant.predict(self._counter, bev_t, speed_t, cmd_t, self.table)
+            nav = Navigation.of(int(obs.command),
+                                float(obs.distance_m) if self._uses_distance else None)
+            path, spd = self.variant.predict(self.policy, bev_t, speed_t, nav, self.table)
             wp = Waypoints(path_m=path[0].numpy().astype(np.float32, copy=True),
                            speed_m=spd[0].numpy().astype(np.float32, copy=True))
         self.latency_ms.append((time.perf_counter() - t0) * 1e3)
@@ -142,7 +141,7 @@ def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_na
                                                         "centroids_sha256": None})
         if cache is not None:
             cache[key] = policy
-    driver = PolicyDriver(policy.model, variant, policy.centroid_table(), info=policy.describe())
+    driver = PolicyDriver(policy, variant, policy.centroid_table(), info=policy.describe())
     if warm:
         driver.warmup()
     return driver
@@ -164,7 +163,7 @@ def build_driver(policy_name: str, checkpoint: str | None, table: str | None, ba
     check_compatible(policy_name, cls, steering_registry.get(steering.name))
     if not issubclass(cls, Policy):
         return cls()
-    if issubclass(cls, ShippedPolicy):  # the runtime wrapper drives directly (no extra hop)
+    if issubclass(cls, ShippedPolicy):  # checkpoint, table and runtime shared per worker
         if not checkpoint:
             raise PolicyError("expected a checkpoint for the default policy "
                               "(--policy default:PATH or --ckpt PATH), got none")
@@ -179,7 +178,6 @@ def build_driver(policy_name: str, checkpoint: str | None, table: str | None, ba
     policy = cls.load(checkpoint, backend=backend)
     variant = steering_registry.create(steering.name, **steering.params_dict)
     info = {"policy": policy_name, **policy.describe()}
-    driver = PolicyDriver(policy.eval(), variant, policy.centroid_table(), info=info,
-                          observation=policy.reads())
+    driver = PolicyDriver(policy, variant, policy.centroid_table(), info=info)
     driver.warmup()
     return driver

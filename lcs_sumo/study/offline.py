@@ -68,14 +68,16 @@ def _path_dist(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def paired_passes(model: Any, data: Any, idx: np.ndarray, batch_size: int = 256
                   ) -> dict[str, np.ndarray]:
     """For rows ``idx``: z_c and z_0 norms, |z_c - z_0|, the paths of F(I, c) and F(I, null)."""
-    from lcs_sumo.policy.navigation import NavigationBound
+    from lcs_sumo.policy.navigation import Navigation
+    from lcs_sumo.policy.shipped import as_policy
 
     out: dict[str, list] = {k: [] for k in ("zc_norm", "zdiff_norm", "path_c", "path_0", "zc")}
+    m = as_policy(model)
     for start in range(0, len(idx), batch_size):
         b = data.batch(idx[start:start + batch_size])
-        m = NavigationBound(model).bind(b["distance"])
-        zc = m.encode(b["bev"], b["speed"], b["command"])
-        z0 = m.encode(b["bev"], b["speed"], torch.zeros_like(b["command"]))
+        nav = Navigation(b["command"], b["distance"])
+        zc = m.encode(b["bev"], b["speed"], nav)
+        z0 = m.encode(b["bev"], b["speed"], nav.null())
         out["zc_norm"].append(zc.flatten(1).norm(dim=1).numpy())
         out["zdiff_norm"].append((zc - z0).flatten(1).norm(dim=1).numpy())
         out["path_c"].append(m.decode(zc)[0].numpy())

@@ -16,6 +16,7 @@ from __future__ import annotations
 import torch
 
 from lcs_sumo.policy.base import ActionPolicy
+from lcs_sumo.policy.navigation import Navigation
 
 #: BEV geometry of the harness (lcs_sumo.observe.bev.BevSpec defaults).
 _EGO_ROW, _EGO_COL, _M_PER_PX = 84, 48, 0.5
@@ -28,7 +29,7 @@ class LaneKeeper(ActionPolicy):
     name = "example_lane_keeper"
     cruise_mps = 7.0
 
-    def act(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor
+    def act(self, bev: torch.Tensor, speed: torch.Tensor, navigation: Navigation
             ) -> tuple[torch.Tensor, torch.Tensor]:
         batch = bev.shape[0]
         lines = bev[:, _LANE_LINES, _EGO_ROW - 10:_EGO_ROW - 2].float().mean(dim=1)  # (B, W)
