@@ -97,14 +97,16 @@ def run_suite(pinned: list[str], out_dir: Path, workers: int = 2,
     if SEED not in shipped:
         raise LcsError(f"expected the shipped model seed {SEED} under models/default, got none")
     ck, tb = shipped[SEED]
-    variants = resolve_steering(",".join(VARIANTS), SteeringRegistry())
-    from lcs_sumo.run import DEFAULT_DECISION_EVERY, episode_kwargs
+    registry = SteeringRegistry()  # one registry for both task lists
+    variants = resolve_steering(",".join(VARIANTS), registry)
+    from lcs_sumo.evaluate.request import DEFAULT_DECISION_EVERY
+    from lcs_sumo.run import episode_kwargs
 
     routes = regression_routes(pinned)
     episode = episode_kwargs(DEFAULT_DECISION_EVERY, media=False)
     tasks = [] if expert_only else make_tasks(routes, variants,
                                               [PolicySpec(SEED, str(ck), str(tb))], episode=episode)
-    tasks += make_tasks(routes, resolve_steering("none", SteeringRegistry()),
+    tasks += make_tasks(routes, resolve_steering("none", registry),
                         [PolicySpec(0, "", "", name="expert")], episode=episode)
     run_tasks(RunConfig(suite="regression", tasks=tasks, out_dir=out_dir, workers=workers,
                         executor="sequential" if expert_only else "process",

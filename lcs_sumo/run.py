@@ -30,16 +30,13 @@ from typing import Any
 from lcs_sumo.cli import check_out_folder, main_guard
 from lcs_sumo.core.errors import CheckpointError, LcsError, UsageError
 from lcs_sumo.evaluate.executors import EXECUTORS, check_executor
+from lcs_sumo.evaluate.request import DEFAULT_DECISION_EVERY, RunRequest
 from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
 from lcs_sumo.steering.spec import SteeringSpec
 
 DEFAULT_STEERING = "none,cfg_action,cfg_latent,lcs"
 #: Who drives when --policy is not given: the shipped model and the expert beside it.
 DEFAULT_POLICIES = "default,expert"
-#: Policy decisions every 2nd 0.05 s step (10 Hz); control and simulation run at 20 Hz.
-#: SimLingo decides every frame; at 20 Hz the default main job does not fit its 30-minute
-#: budget on 2 cores. ``--decision-every 1`` restores it.
-DEFAULT_DECISION_EVERY = 2
 #: Frame capture for failure videos: every 4th step (the worker keeps the last 30 s).
 FRAME_EVERY_STEPS = 4
 
@@ -122,22 +119,38 @@ def suite_label(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9._-]+", "-", base) or "suite"
 
 
-def load_routes(args: argparse.Namespace) -> list[Any]:
+def request_from_args(args: argparse.Namespace, variants: list[SteeringSpec],
+                      steering_given: bool = True) -> RunRequest:
+    """The one translation of a parsed run command line (:func:`add_run_arguments`) into a
+    RunRequest; ``variants``: its checked steering specs (see :func:`resolve_variants`);
+    ``steering_given``: they were named, not the run's default list."""
+    return RunRequest(
+        steering=tuple(variants), suite=args.routes, steering_given=steering_given,
+        policies=None if args.policy is None else tuple(_csv(args.policy)),
+        seeds=None if args.seeds is None else tuple(int_list(args.seeds, "--seeds")),
+        ckpt=args.ckpt, table=args.table, workers=args.workers, executor=args.executor,
+        ray_address=args.ray_address, out=args.out, resume=args.resume,
+        retry_crashed=args.retry_crashed, limit=args.limit, decision_every=args.decision_every,
+        time_cap_s=args.time_cap_s, backend=args.backend, media=not args.no_media,
+        report=not args.no_report, progress=not args.no_progress)
+
+
+def load_routes(request: RunRequest) -> list[Any]:
     from lcs_sumo.routes.suite import load_suite
 
-    if not args.routes:
+    if not request.suite:
         raise LcsError("expected --routes SUITE (e.g. --routes town_all), got none")
-    routes = list(load_suite(args.routes))
-    if args.limit is not None:
-        if args.limit < 1:
-            raise LcsError(f"expected --limit >= 1, got {args.limit}")
-        routes = routes[: args.limit]
+    routes = list(load_suite(request.suite))
+    if request.limit is not None:
+        if request.limit < 1:
+            raise LcsError(f"expected --limit >= 1, got {request.limit}")
+        routes = routes[: request.limit]
     if not routes:
-        raise LcsError(f"expected at least one route in suite '{args.routes}', got none")
+        raise LcsError(f"expected at least one route in suite '{request.suite}', got none")
     return routes
 
 
-def resolve_policies(args: argparse.Namespace, policy_registry: Any,
+def resolve_policies(request: RunRequest, policy_registry: Any,
                      default: str = "default") -> list[PolicySpec]:
     """Who drives: ``--policy`` (or ``default``) resolved to PolicySpecs; files must exist.
 
@@ -148,25 +161,26 @@ def resolve_policies(args: argparse.Namespace, policy_registry: Any,
     from lcs_sumo.policy.backends import BACKENDS
     from lcs_sumo.policy.shipped import ShippedPolicy
 
-    backend = BACKENDS.check(args.backend)
+    backend = BACKENDS.check(request.backend)
     specs: list[PolicySpec] = []
-    for text in _csv(args.policy or default):
+    for text in request.policies or _csv(default):
         name, ckpt = policy_registry.parse(text)
         cls = policy_registry.get(name)  # importable and a policy: checked now
         if isinstance(cls, type) and issubclass(cls, ShippedPolicy):
-            given = ckpt or (args.ckpt if name == "default" else None)
-            specs += [dataclasses.replace(s, name=name) for s in _shipped_specs(args, given, cls)]
+            given = ckpt or (request.ckpt if name == "default" else None)
+            specs += [dataclasses.replace(s, name=name)
+                      for s in _shipped_specs(request, given, cls)]
         else:
             if ckpt and not Path(ckpt).exists():
                 raise CheckpointError(f"expected a checkpoint for policy '{name}', got missing "
                                       f"'{ckpt}'")
             specs.append(PolicySpec(0, ckpt or "", "", name=name))
-    if (args.ckpt or args.table) and not any(s.name == "default" for s in specs):
+    if (request.ckpt or request.table) and not any(s.name == "default" for s in specs):
         raise LcsError("expected --ckpt/--table only with the default policy in --policy")
     return [dataclasses.replace(s, backend=backend) for s in specs]
 
 
-def _shipped_specs(args: argparse.Namespace, ckpt_arg: str | None,
+def _shipped_specs(request: RunRequest, ckpt_arg: str | None,
                    cls: Any = None) -> list[PolicySpec]:
     """A shipped family's (seed, checkpoint, table) triples (``cls``: its ShippedPolicy
     class; the default family when None)."""
@@ -175,14 +189,15 @@ def _shipped_specs(args: argparse.Namespace, ckpt_arg: str | None,
     family = (cls or ShippedPolicy).family
     if ckpt_arg:
         ckpt = Path(ckpt_arg)
-        table = Path(args.table) if args.table else ckpt.with_name("centroids.pt")
-        if args.seeds not in (None, "0"):
-            raise LcsError(f"expected no --seeds with --ckpt (its seed label is 0), got '{args.seeds}'")
+        table = Path(request.table) if request.table else ckpt.with_name("centroids.pt")
+        if request.seeds not in (None, (0,)):
+            seeds = ",".join(str(s) for s in request.seeds or ())
+            raise LcsError(f"expected no --seeds with --ckpt (its seed label is 0), got '{seeds}'")
         specs = [PolicySpec(0, str(ckpt), str(table))]
     else:
-        if args.table:
+        if request.table:
             raise LcsError("expected --table only together with --ckpt")
-        wanted = None if args.seeds is None else int_list(args.seeds, "--seeds")
+        wanted = None if request.seeds is None else list(request.seeds)
         shipped = {int(s): PolicySpec(int(s), str(c), str(t))
                    for s, c, t in family_checkpoints(family)}
         if not any(Path(s.ckpt).is_file() for s in shipped.values()):
@@ -213,16 +228,11 @@ def resolve_variants(args: argparse.Namespace, registry: Any) -> list[SteeringSp
 
 def episode_kwargs(decision_every: int | None, media: bool, time_cap_s: float | None = None
                    ) -> dict[str, Any]:
-    """EpisodeConfig keyword arguments, restricted to the fields the episode module has."""
-    from lcs_sumo.evaluate.episode import EpisodeConfig
-
-    fields = {f.name for f in dataclasses.fields(EpisodeConfig)}
+    """EpisodeConfig keyword arguments of a run (media: frame capture for failure videos)."""
     kw: dict[str, Any] = {}
     if decision_every is not None:
         if decision_every < 1:
             raise LcsError(f"expected --decision-every >= 1, got {decision_every}")
-        if "decision_every" not in fields:
-            raise LcsError("expected an episode loop with decision_every, got none")
         kw["decision_every"] = decision_every
     if time_cap_s is not None:
         if not time_cap_s > 0:
@@ -231,9 +241,8 @@ def episode_kwargs(decision_every: int | None, media: bool, time_cap_s: float | 
     if media:
         from lcs_sumo.evaluate.tasks import FRAME_WINDOW_S
 
-        wanted = {"capture_frames": True, "frame_every": FRAME_EVERY_STEPS,
-                  "frame_window_s": FRAME_WINDOW_S}
-        kw.update({k: v for k, v in wanted.items() if k in fields})
+        kw.update({"capture_frames": True, "frame_every": FRAME_EVERY_STEPS,
+                   "frame_window_s": FRAME_WINDOW_S})
     return kw
 
 
@@ -326,56 +335,53 @@ def check_same_weights(out: Path, old_meta: dict[str, Any], weights: dict[str, s
                            f"records made with sha256 {old[path][:12]}; use a new --out")
 
 
-def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
-         default_root: Path, extra: dict[str, Any], default_policies: str = "default",
-         steering_given: bool = True):
-    """Validate everything the command names; the RunConfig to execute. ``steering_given``:
-    the variants were named on the command line (not the run's default list)."""
-    from lcs_sumo.policy.registry import PolicyRegistry
-
+def plan(request: RunRequest, registry: Any, policy_registry: Any, default_root: Path,
+         extra: dict[str, Any], default_policies: str = "default"):
+    """Validate everything ``request`` names; the RunConfig to execute. ``registry``: the
+    steering registry; ``policy_registry``: the policy registry (both the caller's)."""
     from lcs_sumo.evaluate.runner import RunConfig, check_out_dir
 
-    check_executor(args.executor)
-    if args.ray_address is not None and args.executor != "ray":
+    check_executor(request.executor)
+    if request.ray_address is not None and request.executor != "ray":
         raise UsageError(f"expected --ray-address only with --executor ray, got --executor "
-                         f"{args.executor}")
-    workers = (os.cpu_count() or 1) if args.workers is None else args.workers
+                         f"{request.executor}")
+    workers = (os.cpu_count() or 1) if request.workers is None else request.workers
     if workers < 1:
         raise LcsError(f"expected --workers >= 1, got {workers}")
-    if args.retry_crashed and not args.resume:
+    if request.retry_crashed and not request.resume:
         raise LcsError("expected --retry-crashed together with --resume")
-    routes = load_routes(args)
-    policy_registry = PolicyRegistry()
-    policies = resolve_policies(args, policy_registry, default_policies)
-    variants = privileged_steering(policies, variants, policy_registry, steering_given)
-    episode = episode_kwargs(args.decision_every, not args.no_media, args.time_cap_s)
+    routes = load_routes(request)
+    policies = resolve_policies(request, policy_registry, default_policies)
+    variants = privileged_steering(policies, list(request.steering), policy_registry,
+                                   request.steering_given)
+    episode = episode_kwargs(request.decision_every, request.media, request.time_cap_s)
     from lcs_sumo.routes.suite import check_routes
 
-    check_routes(routes, args.routes)  # bad edges/town: one line now, not Crashed records later
-    out = check_out_folder(args.out or default_root / suite_label(args.routes))
-    check_out_dir(out, args.resume)
+    check_routes(routes, request.suite)  # bad edges/town: one line now, not Crashed records
+    out = check_out_folder(request.out or default_root / suite_label(request.suite))
+    check_out_dir(out, request.resume)
     weights, old_meta = weight_hashes(policies), old_run_meta(out)
     check_same_weights(out, old_meta, weights)
     from lcs_sumo.evaluate.machine import machine_change_note, machine_info, machines_of
 
     machine = machine_info()
-    earlier = old_meta if args.resume else {}  # a fresh folder: no machines to carry or warn of
+    earlier = old_meta if request.resume else {}  # a fresh folder: no machines to carry or warn of
     note = machine_change_note(earlier, machine)
     if note:
         print(note, file=sys.stderr)
     validate_policies(policies, variants, registry, policy_registry)
     tasks = make_policy_tasks(routes, variants, policies, episode, policy_registry)
     return RunConfig(
-        suite=args.routes, tasks=tasks, out_dir=out, executor=args.executor, workers=workers,
-        ray_address=args.ray_address,
-        resume=args.resume, retry_crashed=args.retry_crashed, progress=not args.no_progress,
-        report=not args.no_report, media=not args.no_media,
+        suite=request.suite, tasks=tasks, out_dir=out, executor=request.executor,
+        workers=workers, ray_address=request.ray_address,
+        resume=request.resume, retry_crashed=request.retry_crashed, progress=request.progress,
+        report=request.report, media=request.media,
         extra={"variants": [[v.name, v.params_dict] for v in variants],
                "steering": [str(v) for v in variants], "policies": [s.name for s in policies],
                "seeds": sorted({s.seed for s in policies if s.table}),
                "checkpoints": [dataclasses.asdict(s) for s in policies], "weights": weights,
                "machines": machines_of(earlier, machine), "episode": episode,
-               "limit": args.limit, **extra},
+               "limit": request.limit, **extra},
     )
 
 
@@ -403,19 +409,20 @@ def main(argv: list[str] | None = None) -> int:
     from lcs_sumo.paths import reports_dir
     from lcs_sumo.steering.registry import SteeringRegistry, format_steering_list
 
+    from lcs_sumo.policy.registry import PolicyRegistry, format_policy_list
+
     args = build_parser().parse_args(argv)
-    registry = SteeringRegistry()
+    registry, policy_registry = SteeringRegistry(), PolicyRegistry()
     if args.list_steering:
         print(format_steering_list(registry))
         return 0
     if args.list_policies:
-        from lcs_sumo.policy.registry import PolicyRegistry, format_policy_list
-
-        print(format_policy_list(PolicyRegistry()))
+        print(format_policy_list(policy_registry))
         return 0
-    variants = resolve_variants(args, registry)
-    config = plan(args, variants, registry, reports_dir() / "runs", {"command": sys.argv[1:]},
-                  DEFAULT_POLICIES, steering_given=args.steering is not None)
+    request = request_from_args(args, resolve_variants(args, registry),
+                                steering_given=args.steering is not None)
+    config = plan(request, registry, policy_registry, reports_dir() / "runs",
+                  {"command": sys.argv[1:]}, DEFAULT_POLICIES)
     if args.dry_run:
         print_dry_run(config)
         return 0

@@ -138,7 +138,8 @@ def main(argv: list[str] | None = None) -> int:
     from lcs_sumo.evaluate.runner import results_frame, run_tasks
     from lcs_sumo.evaluate.store import RecordStore
     from lcs_sumo.paths import reports_dir
-    from lcs_sumo.run import plan, print_dry_run, suite_label
+    from lcs_sumo.policy.registry import PolicyRegistry
+    from lcs_sumo.run import plan, print_dry_run, request_from_args, suite_label
     from lcs_sumo.steering.registry import SteeringRegistry
 
     args = build_parser().parse_args(argv)
@@ -147,7 +148,8 @@ def main(argv: list[str] | None = None) -> int:
     variants = sweep_specs(args.param, values, args.steering, registry)
     if args.out is None:
         args.out = str(reports_dir() / "sweeps" / f"{suite_label(args.routes or '')}_{args.param}")
-    config = plan(args, variants, registry, reports_dir() / "sweeps",
+    config = plan(request_from_args(args, variants), registry, PolicyRegistry(),
+                  reports_dir() / "sweeps",
                   {"sweep": {"param": args.param, "values": values}, "command": sys.argv[1:]})
     if args.dry_run:
         print_dry_run(config)

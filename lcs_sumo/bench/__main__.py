@@ -88,7 +88,8 @@ def run_bench(quick: bool) -> dict[str, Any]:
     res["bev"] = bench_bev(bev_net, n_vehicles=100, frames=200 if quick else 500)
     res["sim_step"] = bench_sim_step(town_net_path("highway_town"), counts=(50, 100, 200),
                                      steps=150 if quick else 400)
-    from lcs_sumo.run import DEFAULT_DECISION_EVERY, episode_kwargs
+    from lcs_sumo.evaluate.request import DEFAULT_DECISION_EVERY
+    from lcs_sumo.run import episode_kwargs
 
     res["closed_loop"] = bench_closed_loop(
         "town_all", n_routes=3 if quick else 8, variants=list(VARIANTS), policies=policies,

@@ -13,7 +13,6 @@ route x seed episodes. Paired differences resample routes (or episodes) jointly.
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import functools
 import sys
@@ -24,6 +23,7 @@ import numpy as np
 import pandas as pd
 
 from lcs_sumo.core.commands import COMMANDS
+from lcs_sumo.evaluate.request import RunRequest
 from lcs_sumo.evaluate.store import atomic_write
 from lcs_sumo.metrics import stats
 from lcs_sumo.metrics.aggregate import as_bool
@@ -45,19 +45,14 @@ def setting_of(task: Any) -> str:
     return task.policy.name if spec == "none" else f"{task.policy.name}/{spec}"
 
 
-def run_arguments(design: StudyDesign, out: Path, workers: int | None, executor: str,
-                  media: bool, progress: bool) -> argparse.Namespace:
-    """The run command line the study's tasks are planned with."""
-    from lcs_sumo.run import build_parser
-
-    argv = ["--routes", design.suite, "--seeds", ",".join(str(s) for s in design.seeds),
-            "--out", str(out / "runs"), "--resume", "--no-report", "--executor", executor,
-            "--decision-every", str(design.decision_every)]
-    argv += [] if workers is None else ["--workers", str(workers)]
-    argv += [] if design.limit is None else ["--limit", str(design.limit)]
-    argv += [] if media else ["--no-media"]
-    argv += [] if progress else ["--no-progress"]
-    return build_parser().parse_args(argv)
+def run_request(design: StudyDesign, specs: list[Any], out: Path, workers: int | None,
+                executor: str, media: bool, progress: bool) -> RunRequest:
+    """The run request the study's tasks are planned with (every setting, resumed into
+    OUT/runs, no per-run report)."""
+    return RunRequest(steering=tuple(specs), suite=design.suite, seeds=tuple(design.seeds),
+                      out=str(out / "runs"), resume=True, report=False, executor=executor,
+                      decision_every=design.decision_every, workers=workers,
+                      limit=design.limit, media=media, progress=progress)
 
 
 def read_ledger(path: Path) -> pd.DataFrame:
@@ -112,13 +107,15 @@ def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
     is rewritten with every row there is, also when interrupted."""
     from lcs_sumo.evaluate.runner import results_frame, run_tasks
     from lcs_sumo.evaluate.store import RecordStore
+    from lcs_sumo.policy.registry import PolicyRegistry
     from lcs_sumo.run import plan
     from lcs_sumo.steering.registry import SteeringRegistry
 
     registry = SteeringRegistry()
-    specs = study_specs(design, registry)
-    args = run_arguments(design, out, workers, executor, media, progress)
-    config = plan(args, specs, registry, out, {"study": design.describe()}, "default,expert")
+    request = run_request(design, study_specs(design, registry), out, workers, executor, media,
+                          progress)
+    config = plan(request, registry, PolicyRegistry(), out, {"study": design.describe()},
+                  "default,expert")
     tasks = config.tasks
     ledger = read_ledger(out / LEDGER)
     known = set(ledger["task_id"].astype(str))
