@@ -106,12 +106,9 @@ def plot_sweep_table(table: pd.DataFrame, param: str, path: Path,
     """DS and SR against the parameter, one line per variant: the report's plot_sweep over
     the results rows when available, else a plot of the sweep table itself."""
     if results is not None and len(results):
-        try:
-            from lcs_sumo.report.plots import plot_sweep
-        except ImportError:
-            plot_sweep = None
-        if plot_sweep is not None:
-            return plot_sweep(results, param, path)
+        from lcs_sumo.report.plots import plot_sweep
+
+        return plot_sweep(results, param, path)
     import matplotlib
 
     matplotlib.use("Agg")

@@ -171,3 +171,59 @@ def test_run_json_of_a_real_run_stores_repository_relative_paths(tmp_path):
     strings = _strings(run)
     assert [s for s in strings if os.path.isabs(s) or str(repo_root()) in s] == []
     assert len(list((out / "records").glob("*.json"))) == 1  # the episode did run
+
+
+#: The hasattr / getattr(..., default) calls lcs_sumo keeps, each with its reason; any other
+#: one is a probe on a contract that should be declared instead (core.driving.Driver,
+#: policy.base.Policy, ...). Keys: "path: call" as ast.unparse writes the call.
+KEPT_PROBES = {
+    # foreign objects: functions, entry points and distributions, numpy/torch values
+    "lcs_sumo/cli.py: getattr(main, '__module__', 'lcs_sumo')": "any callable",
+    "lcs_sumo/core/registry.py: hasattr(obj, part)": "resolving module:attr of any module",
+    "lcs_sumo/core/registry.py: getattr(dist, 'name', '?')": "importlib.metadata distribution",
+    "lcs_sumo/core/registry.py: getattr(dist, 'version', '?')": "importlib.metadata distribution",
+    "lcs_sumo/core/registry.py: getattr(e.dist, 'name', '')": "importlib.metadata entry point",
+    "lcs_sumo/policy/checkpoint.py: hasattr(o, 'tolist')": "numpy/torch scalars in JSON",
+    "lcs_sumo/policy/checker.py: getattr(t, 'shape', type(t).__name__)": "a plugin's output",
+    "lcs_sumo/policy/checker.py: getattr(z, 'shape', type(z).__name__)": "a plugin's output",
+    "lcs_sumo/steering/checker.py: getattr(t, 'shape', type(t).__name__)": "a plugin's output",
+    "lcs_sumo/steering/steered_driver.py: getattr(bev, 'dtype', type(bev).__name__)":
+        "the error message for a BEV that is not an array",
+    "lcs_sumo/steering/steered_driver.py: getattr(bev, 'shape', '')":
+        "the error message for a BEV that is not an array",
+    "lcs_sumo/world/sumo_api.py: getattr(api, '_process', None)": "a libsumo/traci module",
+    # the expert reads obs.privileged as an object or a dict (callers outside the episode)
+    "lcs_sumo/expert/expert_driver.py: getattr(priv, key, default)": "object or dict",
+    # records read back from JSON carry fewer fields than in memory
+    "lcs_sumo/report/trajectory.py: getattr(ev, 'x_m', None)": "events from JSON",
+    "lcs_sumo/report/trajectory.py: getattr(ev, 'success', None)": "events from JSON",
+    # not yet declared on their types (issue 32 leftovers, listed in its note)
+    "lcs_sumo/expert/expert_driver.py: getattr(self._route, 'route_id', None)": "to declare",
+    "lcs_sumo/expert/starts.py: getattr(plan, 'lanes', ())": "to declare",
+    "lcs_sumo/routes/priors.py: getattr(event, 'kind', '')": "to declare",
+    "lcs_sumo/train.py: hasattr(model_cfg, 'navigation')": "to declare",
+    "lcs_sumo/world/monitors.py: getattr(plan, 'lanes', ())": "to declare",
+    "lcs_sumo/world/monitors.py: getattr(plan, 'junctions', [])": "to declare",
+    "lcs_sumo/world/scenario_actors.py: getattr(route, 'params', None)": "to declare",
+    "lcs_sumo/world/session.py: hasattr(route, 'plan')": "to declare",
+    "lcs_sumo/world/session.py: getattr(self.plan, 'lanes', None)": "to declare",
+}
+
+
+def test_no_new_attribute_probes_in_the_package():
+    """A new hasattr(x, name) or getattr(x, name, default) in lcs_sumo/ fails here: declare
+    the attribute on the contract (Driver, Policy, SteeringVariant...) instead, or add the
+    call to KEPT_PROBES with the reason it must probe."""
+    import ast
+
+    root = repo_root()
+    found = set()
+    for path in sorted((root / "lcs_sumo").rglob("*.py")):
+        rel = path.relative_to(root).as_posix()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+                    and (node.func.id == "hasattr"
+                         or (node.func.id == "getattr" and len(node.args) == 3))):
+                found.add(f"{rel}: {ast.unparse(node)}")
+    assert sorted(found - set(KEPT_PROBES)) == []
+    assert sorted(set(KEPT_PROBES) - found) == []  # a removed probe leaves the list too

@@ -10,8 +10,6 @@ from __future__ import annotations
 import math
 from enum import IntEnum
 
-from lcs_sumo.core.errors import UnknownNameError
-
 
 class Command(IntEnum):
     NULL = 0
@@ -53,22 +51,6 @@ NAV_DISTANCE = "command+distance/v2"
 NAVIGATION_INPUTS = (NAV_COMMAND, NAV_DISTANCE_V1, NAV_DISTANCE)
 #: The inputs that carry a distance (what a navigation system says: "in 40 m, turn left").
 NAV_WITH_DISTANCES = (NAV_DISTANCE_V1, NAV_DISTANCE)
-
-
-def parse_command(value: str | int) -> Command:
-    """Accept an id, a name (case-insensitive) or a phrase."""
-    if isinstance(value, int) or (isinstance(value, str) and value.isdigit()):
-        try:
-            return Command(int(value))
-        except ValueError:
-            raise UnknownNameError("command id", str(value), [str(int(c)) for c in Command]) from None
-    key = value.strip().upper()
-    if key in Command.__members__:
-        return Command[key]
-    for cmd, phrase in PHRASES.items():
-        if phrase and phrase == value.strip().lower():
-            return cmd
-    raise UnknownNameError("command", value, Command.__members__)
 
 
 # -- the command rule: which command a junction movement is ---------------------------------

@@ -271,11 +271,8 @@ def finalize(out_dir: Path, tasks: list[EvalTask], report: bool = True) -> dict[
 
 def build_report_safely(out_dir: Path) -> None:
     """The report is derived data: a failure there is reported, results stay written."""
-    try:
-        from lcs_sumo.report import build_report
-    except ImportError as exc:
-        print(f"warning: report skipped ({exc})", file=sys.stderr)
-        return
+    from lcs_sumo.report import build_report
+
     try:
         build_report(out_dir)
     except LcsError as exc:

@@ -81,10 +81,3 @@ def confusion_matrix(events: Iterable[CommandOutcome]) -> np.ndarray:
             col = len(CONFUSION_COLUMNS) - 2
         m[row, col] += 1
     return m
-
-
-def adherence_share(counts: dict[str, tuple[int, int]]) -> float:
-    """Overall share of reached events executed as commanded (nan when none reached)."""
-    n = sum(v[0] for v in counts.values())
-    ok = sum(v[1] for v in counts.values())
-    return ok / n if n else float("nan")

@@ -54,6 +54,9 @@ def wrap_model(model: torch.nn.Module, backend: str = "auto") -> Any:
 
 def backend_name(model: Any) -> str:
     """Which runtime a wrapped model uses ("onnxruntime", "torchscript" or "eager")."""
+    from lcs_sumo.policy.onnx_backend import OrtPolicy
     from lcs_sumo.policy.traced import TracedPolicy
 
-    return getattr(model, "backend", "torchscript" if isinstance(model, TracedPolicy) else "eager")
+    if isinstance(model, OrtPolicy):
+        return OrtPolicy.backend
+    return "torchscript" if isinstance(model, TracedPolicy) else "eager"
