@@ -141,7 +141,16 @@ def test_the_dropout_figure_per_p_drop_and_variant(tmp_path):
     assert done.returncode == 0, done.stderr
     assert (out / "dropout.png").stat().st_size > 10_000
     assert "## Dropout ratio" in (out / "GAP.md").read_text()
-    assert len(json.loads((out / "gap.json").read_text())["dropout"]) == 6
+    numbers = json.loads((out / "gap.json").read_text())["dropout"]
+    assert len(numbers) == 6
+    # the rows it wrote rebuild the same figure numbers
+    again = tmp_path / "again"
+    done = subprocess.run(cmd[:6] + ["--out", str(again), "--dropout",
+                                     f"0.3={out / 'dropout' / 'p0.3.csv'}", "--dropout",
+                                     f"0.7={out / 'dropout' / 'p0.7.csv'}"],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert json.loads((again / "gap.json").read_text())["dropout"] == numbers
     done = subprocess.run(cmd[:8] + ["--dropout", f"high={csv}"], capture_output=True, text=True)
     assert done.returncode == 2 and "with a number P" in done.stderr
     assert "Traceback" not in done.stderr

@@ -394,14 +394,17 @@ def dropout_points(df: pd.DataFrame) -> pd.DataFrame:
 
 
 def write_dropout(runs: dict[float, list[str]], out: str | Path) -> tuple[pd.DataFrame, str]:
-    """OUT/dropout.png (DS and SR against p_drop, one line per variant, std over seeds) and
-    the figure's numbers as a markdown table."""
+    """OUT/dropout.png (DS and SR against p_drop, one line per variant, std over seeds),
+    OUT/dropout/p<P>.csv (its rows) and the figure's numbers as a markdown table."""
     from lcs_sumo.report.plots import plot_sweep
     from lcs_sumo.report.tables import display_name
 
     rows = dropout_rows(runs)
     pts = dropout_points(rows)
     plot_sweep(rows, "p_drop", Path(out) / "dropout.png")
+    (Path(out) / "dropout").mkdir(parents=True, exist_ok=True)
+    for p_drop, sub in rows.groupby("p_drop"):  # the rows, from which the figure rebuilds alone
+        sub.drop(columns="p_drop").to_csv(Path(out) / "dropout" / f"p{p_drop:g}.csv", index=False)
     table = _md_table(["Method", "p_drop", "DS", "SR [%]", "Conflict [%]", "Control [%]",
                        "Seeds", "Tasks"],
                       [[display_name(r["variant"]), f"{r['p_drop']:g}",

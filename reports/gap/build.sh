@@ -6,7 +6,10 @@
 # rows: python -m lcs_sumo.gap study --out reports/gap \
 #   --suite town_conflict=reports/gap/town_conflict/results.csv \
 #   --suite town_all=reports/gap/town_all/results.csv \
-#   --flip reports/gap/flip_default.json,reports/gap/flip_imbalanced.json
+#   --flip reports/gap/flip_default.json,reports/gap/flip_imbalanced.json \
+#   $(for f in reports/gap/dropout/p*.csv; do p=${f##*/p}; echo --dropout ${p%.csv}=$f; done)
+# The dropout figure's policies: DROPOUT="0.1 0.5 0.7" bash models/imbalanced/build.sh
+# (seed 0's adapter at those p_drop; 0.3 is the shipped one); those found are run here.
 set -euo pipefail
 SEEDS=${SEEDS:-0}
 RUNS=${RUNS:-reports/runs}
@@ -23,8 +26,16 @@ for p in default imbalanced; do
   [ -f "reports/gap/flip_$p.json" ] || python -m lcs_sumo.gap flip --policy "$p" \
     --data data/nav2_mixed --json > "reports/gap/flip_$p.json"
 done
+D=data/adapter/rho0.95/seed0
+DROP=(--dropout "0.3=$RUNS/gap_conflict_imbalanced/results.csv")
+for p in 0.1 0.5 0.7; do
+  [ -f "$D/attnx_p$p/model.pt" ] || continue
+  $R --routes town_conflict --policy "default:$D/attnx_p$p/model.pt" \
+    --steering none,cfg_action:w=3,lcs:gamma=0.1 --out "$RUNS/gap_dropout_p$p"
+  DROP+=(--dropout "$p=$RUNS/gap_dropout_p$p/results.csv")
+done
 C="$RUNS/gap_conflict_default/results.csv,$RUNS/gap_conflict_imbalanced/results.csv"
 python -m lcs_sumo.gap study --out reports/gap \
   --suite "town_conflict=$C,$RUNS/gap_conflict_imbalanced_more/results.csv" \
   --suite "town_all=reports/reference/results.csv,$RUNS/gap_all_imbalanced/results.csv" \
-  --flip reports/gap/flip_default.json,reports/gap/flip_imbalanced.json
+  --flip reports/gap/flip_default.json,reports/gap/flip_imbalanced.json "${DROP[@]}"
