@@ -86,7 +86,13 @@ def add_run_arguments(p: argparse.ArgumentParser,
     p.add_argument("--time-cap-s", type=float, default=None, help="episode time cap [s] "
                    "(default: the route's, Bench2Drive-style)")
     p.add_argument("--backend", default="auto", help="model runtime: auto (ONNX Runtime when "
-                   "installed, else TorchScript), onnxruntime, torchscript or eager")
+                   "installed, else TorchScript), onnxruntime, torchscript, eager or "
+                   "deterministic (see --deterministic)")
+    p.add_argument("--deterministic", action="store_true", help="the same closed-loop results "
+                   "on any CPU kind (= --backend deterministic): the shipped model in float64 on "
+                   "one thread, waypoints rounded to 0.1 mm; several times the default backend's "
+                   "cost per decision (python -m lcs_sumo.bench prints it); run.json records "
+                   "it")
     p.add_argument("--no-media", action="store_true", help="no videos/trajectory plots of "
                    "failed routes (and no frame capture)")
     p.add_argument("--no-report", action="store_true", help="skip tables/ and plots/")
@@ -137,6 +143,17 @@ def load_routes(args: argparse.Namespace) -> list[Any]:
     return routes
 
 
+def run_backend(args: argparse.Namespace) -> str:
+    """The model runtime ``--backend`` and ``--deterministic`` name together (one line when
+    they disagree)."""
+    if not getattr(args, "deterministic", False):
+        return args.backend
+    if args.backend not in ("auto", "deterministic"):
+        raise UsageError(f"expected --deterministic alone or with --backend deterministic, got "
+                         f"--backend {args.backend}")
+    return "deterministic"
+
+
 def resolve_policies(args: argparse.Namespace, policy_registry: Any,
                      default: str = "default") -> list[PolicySpec]:
     """Who drives: ``--policy`` (or ``default``) resolved to PolicySpecs; files must exist.
@@ -148,7 +165,7 @@ def resolve_policies(args: argparse.Namespace, policy_registry: Any,
     from lcs_sumo.policy.backends import BACKENDS
     from lcs_sumo.policy.shipped import ShippedPolicy
 
-    backend = BACKENDS.check(args.backend)
+    backend = BACKENDS.check(run_backend(args))
     specs: list[PolicySpec] = []
     for text in _csv(args.policy or default):
         name, ckpt = policy_registry.parse(text)
@@ -375,7 +392,8 @@ def plan(args: argparse.Namespace, variants: list[SteeringSpec], registry: Any,
                "seeds": sorted({s.seed for s in policies if s.table}),
                "checkpoints": [dataclasses.asdict(s) for s in policies], "weights": weights,
                "machines": machines_of(earlier, machine), "episode": episode,
-               "limit": args.limit, **extra},
+               "limit": args.limit, "deterministic": run_backend(args) == "deterministic",
+               **extra},
     )
 
 

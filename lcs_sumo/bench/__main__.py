@@ -55,6 +55,24 @@ def _latency(model: Any, table: Any, n: int, backend: str) -> dict[str, Any]:
     return out
 
 
+def deterministic_cost(model: Any, table: Any, n: int) -> dict[str, Any]:
+    """ms per decision of the default runtime, the eager module and ``--deterministic``,
+    interleaved in one run (none and lcs), and the deterministic one's ratio to each."""
+    from lcs_sumo.policy.backends import wrap_model
+    from lcs_sumo.steering.latency import measure_backend_cost
+    from lcs_sumo.steering.registry import SteeringRegistry
+
+    reg = SteeringRegistry()
+    default = _backends()[0]
+    runtimes = list(dict.fromkeys((default, "eager", "deterministic")))
+    ms = measure_backend_cost({b: wrap_model(model, b) for b in runtimes},
+                              {v: reg.create(v) for v in ("none", "lcs")}, table, n=n)
+    det = ms["deterministic"]
+    return {"default": default, "latency_ms": ms,
+            "ratio": {v: det[v] / ms[default][v] for v in det},
+            "ratio_to_eager": {v: det[v] / ms["eager"][v] for v in det}}
+
+
 def _backends() -> list[str]:
     """The default runtime first (what the runner uses), then TorchScript for comparison."""
     from lcs_sumo.policy import onnx_backend
@@ -84,6 +102,7 @@ def run_bench(quick: bool) -> dict[str, Any]:
     res["ratios"] = lat["sequential"]["ratios"]
     res["latency_batched_cfg"] = lat["batched"]
     res["latency_by_backend"] = by_backend
+    res["deterministic_cost"] = deterministic_cost(model, table, 100 if quick else 300)
     bev_net = town_net_path("spider_town")
     res["bev"] = bench_bev(bev_net, n_vehicles=100, frames=200 if quick else 500)
     res["sim_step"] = bench_sim_step(town_net_path("highway_town"), counts=(50, 100, 200),
@@ -131,6 +150,12 @@ def to_markdown(r: dict[str, Any]) -> str:
                          + " | " + " | ".join(f"{ra.get(k, float('nan')):.2f}" for k in (
                              "lcs/none", "cfg_action/none", "cfg_latent/none", "lcs/cfg_action"))
                          + " |")
+    det = r.get("deterministic_cost")
+    if det:
+        ms, ra = det["latency_ms"], det["ratio"]
+        lines += ["", f"`--deterministic` against `{det['default']}` (interleaved): " + ", ".join(
+            f"{v} {ms['deterministic'][v]:.2f} vs {ms[det['default']][v]:.2f} ms ({ra[v]:.1f}x; "
+            f"{det['ratio_to_eager'][v]:.1f}x the eager module's)" for v in ra) + "."]
     cl = r.get("ratios_closed_loop")
     if cl:
         lines += ["", "Inside the closed loop (every decision of the main-job sample's episodes, "

@@ -1,7 +1,8 @@
 """Model runtimes: how a trained DrivingPolicy executes (``--backend``).
 
 Every backend keeps DrivingPolicy's ``encode``/``decode``; "auto" is ONNX Runtime when
-installed, else TorchScript.
+installed, else TorchScript; "deterministic" (float64, waypoints on a 0.1 mm grid) gives the
+same closed loops on any CPU kind, at a cost per decision (lcs_sumo.policy.deterministic).
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ BACKENDS = Registry("model backend", {
     "onnxruntime": f"{__name__}:onnxruntime_backend",
     "torchscript": "lcs_sumo.policy.traced:TracedPolicy",
     "eager": f"{__name__}:eager_backend",
+    "deterministic": "lcs_sumo.policy.deterministic:DeterministicPolicy",
 })
 
 
@@ -53,7 +55,8 @@ def wrap_model(model: torch.nn.Module, backend: str = "auto") -> Any:
 
 
 def backend_name(model: Any) -> str:
-    """Which runtime a wrapped model uses ("onnxruntime", "torchscript" or "eager")."""
+    """Which runtime a wrapped model uses ("onnxruntime", "torchscript", "eager" or
+    "deterministic")."""
     from lcs_sumo.policy.traced import TracedPolicy
 
     return getattr(model, "backend", "torchscript" if isinstance(model, TracedPolicy) else "eager")

@@ -120,13 +120,14 @@ class DrivingPolicy(nn.Module):
     def encode(self, bev: torch.Tensor, speed: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
         """f(I, c): bev uint8 [B, C, 96, 96] (0/255), speed [B] [m/s], command [B] long -> z [B, 30, H]."""
         # channels_last: ~35% faster small convs on CPU (mkldnn) at batch 1
-        x = bev.contiguous(memory_format=torch.channels_last).float() * (1.0 / 255.0)
+        dt = self.queries.dtype  # float32; float64 under the deterministic backend
+        x = bev.contiguous(memory_format=torch.channels_last).to(dt) * (1.0 / 255.0)
         command = command.long()
         for stage in self.stages:
             x = stage(x, command)
         b = x.shape[0]
         feat = self.feat_proj(x.flatten(2).transpose(1, 2)) + self.feat_pos  # [B, 36, H]
-        spd = (speed.float().reshape(b, 1) * (1.0 / SPEED_SCALE_MPS))
+        spd = (speed.to(dt).reshape(b, 1) * (1.0 / SPEED_SCALE_MPS))
         cond = self.cmd_emb(command) + self.speed_emb(spd)  # [B, H]
         q_tok = self.queries + cond[:, None, :]  # [B, 30, H]
         nh, h = self.config.n_heads, self.config.hidden

@@ -153,7 +153,8 @@ class NavPolicy(nn.Module):
                distance: torch.Tensor | None = None) -> torch.Tensor:
         """f(I, c, d): bev uint8 [B, C, S, S] (0/255), speed [B] [m/s], command [B] long,
         distance [B] [m] (None: NAV_FAR_M) -> z [B, 30, H]."""
-        x = bev.contiguous(memory_format=torch.channels_last).float().mul_(1.0 / 255.0)
+        dt = self.queries.dtype  # float32; float64 under the deterministic backend
+        x = bev.contiguous(memory_format=torch.channels_last).to(dt).mul_(1.0 / 255.0)
         for conv in self.convs:
             x = F.relu(conv(x))
         x = F.relu(x + self.refine(x))
@@ -162,11 +163,11 @@ class NavPolicy(nn.Module):
         command = command.long()
         if distance is None:
             distance = torch.full((b,), NAV_FAR_M)
-        d = distance.float().reshape(b, 1).clamp(0.0, NAV_FAR_M)
+        d = distance.to(dt).reshape(b, 1).clamp(0.0, NAV_FAR_M)
         dist_feat = torch.cat([d * (1.0 / _DIST_SCALE_M), torch.exp(d * -0.1)], dim=1)
-        real = (command != 0).float().reshape(b, 1)
+        real = (command != 0).to(dt).reshape(b, 1)
         nav = self.cmd_emb(command) + real * self.dist_proj(dist_feat)  # [B, H]
-        spd = self.speed_proj(speed.float().reshape(b, 1) * (1.0 / SPEED_SCALE_MPS))
+        spd = self.speed_proj(speed.to(dt).reshape(b, 1) * (1.0 / SPEED_SCALE_MPS))
         tok = torch.cat([self.queries.expand(b, -1, -1), nav[:, None], spd[:, None]], dim=1)
         for block in self.blocks:
             tok = block(tok, feat)

@@ -7,6 +7,7 @@ background load hits them alike; the figure per variant is the median over ``n``
 
 from __future__ import annotations
 
+import copy
 import statistics
 from typing import Any
 
@@ -64,6 +65,29 @@ def measure_latency(model: Any, variants: dict[str, SteeringVariant], n: int = 3
             params = {k: val for k, val in v.config.items() if k != "name"}
             v = type(v)(**{**params, "batched": True})
         drivers[name] = PolicyDriver(model, v, tbl)
+    return _interleaved(drivers, n, threads, warmup, seed)
+
+
+def measure_backend_cost(models: dict[str, Any], variants: dict[str, SteeringVariant],
+                         table: Any = None, n: int = 300, threads: int = 1,
+                         warmup: int = 20, seed: int = 0) -> dict[str, dict[str, float]]:
+    """Median ms per decision of each (runtime, variant), all interleaved in one run:
+    {runtime label: {variant: ms}} for ``models`` {label: a wrapped model} (one model
+    under several runtimes, e.g. the default and the deterministic one)."""
+    if n < 1 or threads < 1:
+        raise ValueError(f"expected n >= 1 and threads >= 1, got n={n}, threads={threads}")
+    drivers = {}
+    for label, model in models.items():
+        tbl = table if table is not None else _zero_table(model)
+        for name, v in variants.items():
+            drivers[(label, name)] = PolicyDriver(model, copy.deepcopy(v), tbl)
+    ms = _interleaved(drivers, n, threads, warmup, seed)
+    return {label: {name: ms[(label, name)] for name in variants} for label in models}
+
+
+def _interleaved(drivers: dict[Any, PolicyDriver], n: int, threads: int, warmup: int,
+                 seed: int) -> dict[Any, float]:
+    """Median ms per decision of each driver, round-robin with a rotating start."""
     old = torch.get_num_threads()
     torch.set_num_threads(threads)
     try:

@@ -5,7 +5,8 @@ It sits above both the policy and the steering layer: it composes them.
 Each ``act`` converts the observation to tensors, runs ``variant.predict`` under
 ``torch.inference_mode`` (on ONNX Runtime with a ``traceable`` variant: the whole decision as
 one runtime call, lcs_sumo.policy.onnx_backend.FusedDecision, fed numpy arrays straight from
-the observation) and returns ego-frame Waypoints (float32) [m].
+the observation; a runtime with a ``finish`` method, the deterministic backend, has it applied
+to the variant's outputs) and returns ego-frame Waypoints (float32) [m].
 It appends the decision latency [ms] (observation in to waypoints out, perf_counter) to
 ``latency_ms`` and counts encoder passes in ``encoder_calls`` (encoded rows; batch 1, so
 passes per decision sum up; a batched two-pass CFG counts 2). ``reset`` clears both and
@@ -58,6 +59,9 @@ class PolicyDriver:
 
         #: the whole decision as one runtime call, where the runtime and variant allow it
         self._fused = fuse(self.model, variant, table)
+        #: a runtime's last step on the variant's outputs (the deterministic backend rounds
+        #: them to its grid), or None
+        self._finish = getattr(self.model, "finish", None)
         self.latency_ms: list[float] = []
 
     @property
@@ -96,6 +100,8 @@ class PolicyDriver:
                       if self._uses_distance else None)
             self._nav.bind(dist_t)
             path, spd = self.variant.predict(self._counter, bev_t, speed_t, cmd_t, self.table)
+            if self._finish is not None:
+                path, spd = self._finish(path, spd)
             wp = Waypoints(path_m=path[0].numpy().astype(np.float32, copy=True),
                            speed_m=spd[0].numpy().astype(np.float32, copy=True))
         self.latency_ms.append((time.perf_counter() - t0) * 1e3)
