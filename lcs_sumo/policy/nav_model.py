@@ -154,7 +154,10 @@ class NavPolicy(nn.Module):
         """f(I, c, d): bev uint8 [B, C, S, S] (0/255), speed [B] [m/s], command [B] long,
         distance [B] [m] (None: NAV_FAR_M) -> z [B, 30, H]."""
         dt = self.queries.dtype  # float32; float64 under the deterministic backend
-        x = bev.contiguous(memory_format=torch.channels_last).to(dt).mul_(1.0 / 255.0)
+        if dt == torch.float32:  # channels_last: faster (mkldnn) convs at batch 1
+            x = bev.contiguous(memory_format=torch.channels_last).float().mul_(1.0 / 255.0)
+        else:  # float64 convs (no mkldnn) are faster on the plain layout
+            x = bev.to(dt) * (1.0 / 255.0)
         for conv in self.convs:
             x = F.relu(conv(x))
         x = F.relu(x + self.refine(x))
