@@ -136,6 +136,7 @@ def test_backend_cost_is_measured_interleaved_per_runtime_and_variant():
     ms = measure_backend_cost({b: wrap_model(m, b) for b in ("eager", "deterministic")},
                               {v: reg.create(v) for v in ("none", "lcs")}, n=5, warmup=2)
     assert torch.get_num_threads() == before
-    assert {b: sorted(v) for b, v in ms.items()} == {"eager": ["lcs", "none"],
-                                                      "deterministic": ["lcs", "none"]}
-    assert all(x > 0 for v in ms.values() for x in v.values())
+    for clock in ("wall_ms", "cpu_ms"):
+        assert {b: sorted(v) for b, v in ms[clock].items()} == {
+            "eager": ["lcs", "none"], "deterministic": ["lcs", "none"]}
+        assert all(x > 0 for v in ms[clock].values() for x in v.values())

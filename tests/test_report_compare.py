@@ -68,6 +68,7 @@ def test_compare_names_the_differing_tasks_rows_and_machines(runs):
     assert row["ds_ci"][0] <= row["ds_diff"] <= row["ds_ci"][1]
     assert row["sr_a"] == pytest.approx(100 * da["success"].mean())
     assert c["same_machine_kind"] and len(c["machines"][0]) == 1
+    assert c["deterministic"] == [False, False]
     assert c["machines"][0][0]["packages"]["onnxruntime"]
     same = compare_runs(a, a)  # a run against itself: nothing differs, every CI is [0, 0]
     assert same["differ"] == {} and same["paired"][0]["ds_diff"] == 0.0
@@ -80,6 +81,7 @@ def test_compare_cli_prints_the_comparison_and_json(runs):
     assert proc.returncode == 0, proc.stderr
     out = proc.stdout
     assert "same machine kind: yes" in out and "onnxruntime" in out and "eclipse-sumo" in out
+    assert "  --deterministic: A no, B no\n" in out  # run.json says how each run was made
     from lcs_sumo.report.compare import compare_runs
 
     c = compare_runs(a, b)

@@ -56,8 +56,9 @@ def _latency(model: Any, table: Any, n: int, backend: str) -> dict[str, Any]:
 
 
 def deterministic_cost(model: Any, table: Any, n: int) -> dict[str, Any]:
-    """ms per decision of the default runtime, the eager module and ``--deterministic``,
-    interleaved in one run (none and lcs), and the deterministic one's ratio to each."""
+    """ms per decision (wall and CPU) of the default runtime, the eager module and
+    ``--deterministic``, interleaved in one run (none and lcs), and the deterministic one's
+    ratio to each in CPU time (the wall time's ratio grows with the machine's load)."""
     from lcs_sumo.policy.backends import wrap_model
     from lcs_sumo.steering.latency import measure_backend_cost
     from lcs_sumo.steering.registry import SteeringRegistry
@@ -67,10 +68,11 @@ def deterministic_cost(model: Any, table: Any, n: int) -> dict[str, Any]:
     runtimes = list(dict.fromkeys((default, "eager", "deterministic")))
     ms = measure_backend_cost({b: wrap_model(model, b) for b in runtimes},
                               {v: reg.create(v) for v in ("none", "lcs")}, table, n=n)
-    det = ms["deterministic"]
-    return {"default": default, "latency_ms": ms,
-            "ratio": {v: det[v] / ms[default][v] for v in det},
-            "ratio_to_eager": {v: det[v] / ms["eager"][v] for v in det}}
+    cpu = ms["cpu_ms"]
+    det = cpu["deterministic"]
+    return {"default": default, "latency_ms": ms["wall_ms"], "cpu_ms": cpu,
+            "ratio": {v: det[v] / cpu[default][v] for v in det},
+            "ratio_to_eager": {v: det[v] / cpu["eager"][v] for v in det}}
 
 
 def _backends() -> list[str]:
@@ -152,8 +154,9 @@ def to_markdown(r: dict[str, Any]) -> str:
                          + " |")
     det = r.get("deterministic_cost")
     if det:
-        ms, ra = det["latency_ms"], det["ratio"]
-        lines += ["", f"`--deterministic` against `{det['default']}` (interleaved): " + ", ".join(
+        ms, ra = det["cpu_ms"], det["ratio"]
+        lines += ["", f"`--deterministic` against `{det['default']}` (CPU ms per decision, "
+                  "interleaved): " + ", ".join(
             f"{v} {ms['deterministic'][v]:.2f} vs {ms[det['default']][v]:.2f} ms ({ra[v]:.1f}x; "
             f"{det['ratio_to_eager'][v]:.1f}x the eager module's)" for v in ra) + "."]
     cl = r.get("ratios_closed_loop")

@@ -115,6 +115,7 @@ def compare_runs(run_a: str | Path, run_b: str | Path) -> dict[str, Any]:
         "only_a": sorted(a.index.difference(b.index)), "only_b": sorted(b.index.difference(a.index)),
         "differ": differing_tasks(a, b), "paired": paired_rows(a, b),
         "machines": machines, "same_machine_kind": same,
+        "deterministic": [bool(meta.get("deterministic")) for meta in (meta_a, meta_b)],
         "lcs_sumo_versions": [sorted(set(df["lcs_sumo_version"].dropna().astype(str)))
                               if "lcs_sumo_version" in df.columns else [] for df in (a, b)],
     }
@@ -143,6 +144,9 @@ def format_comparison(c: dict[str, Any]) -> str:
             lines.append(f"  {tag}: {_machine_line(m)}{version}")
     lines.append("  same machine kind: " + ("yes" if c["same_machine_kind"] else
                  "no - a learned policy's rows may differ from the CPU alone"))
+    det = c.get("deterministic") or [False, False]
+    lines.append(f"  --deterministic: A {'yes' if det[0] else 'no'}, B {'yes' if det[1] else 'no'}"
+                 + (" (both: the CPU kind alone changes no result)" if all(det) else ""))
     differ = c["differ"]
     lines += ["", f"tasks: {c['tasks'][0]} in A, {c['tasks'][1]} in B, {c['shared']} in both; "
               f"{len(differ)} differ, {len(c['only_a'])} only in A, {len(c['only_b'])} only in B"]

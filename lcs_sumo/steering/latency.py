@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import copy
 import statistics
+import time
 from typing import Any
 
 import numpy as np
@@ -65,15 +66,18 @@ def measure_latency(model: Any, variants: dict[str, SteeringVariant], n: int = 3
             params = {k: val for k, val in v.config.items() if k != "name"}
             v = type(v)(**{**params, "batched": True})
         drivers[name] = PolicyDriver(model, v, tbl)
-    return _interleaved(drivers, n, threads, warmup, seed)
+    return _interleaved(drivers, n, threads, warmup, seed)[0]
 
 
 def measure_backend_cost(models: dict[str, Any], variants: dict[str, SteeringVariant],
                          table: Any = None, n: int = 300, threads: int = 1,
-                         warmup: int = 20, seed: int = 0) -> dict[str, dict[str, float]]:
-    """Median ms per decision of each (runtime, variant), all interleaved in one run:
-    {runtime label: {variant: ms}} for ``models`` {label: a wrapped model} (one model
-    under several runtimes, e.g. the default and the deterministic one)."""
+                         warmup: int = 20, seed: int = 0) -> dict[str, dict[str, dict]]:
+    """Median ms per decision of each (runtime, variant), all interleaved in one run, as
+    wall time and as the calling thread's CPU time (on a loaded machine the wall time of a
+    longer call takes more of other processes' time slices; the CPU time does not):
+    {"wall_ms"|"cpu_ms": {runtime label: {variant: ms}}} for ``models`` {label: a wrapped
+    model} (one model under several runtimes, e.g. the default and the deterministic one;
+    each runtime's calls stay on the calling thread at ``threads`` = 1)."""
     if n < 1 or threads < 1:
         raise ValueError(f"expected n >= 1 and threads >= 1, got n={n}, threads={threads}")
     drivers = {}
@@ -81,13 +85,15 @@ def measure_backend_cost(models: dict[str, Any], variants: dict[str, SteeringVar
         tbl = table if table is not None else _zero_table(model)
         for name, v in variants.items():
             drivers[(label, name)] = PolicyDriver(model, copy.deepcopy(v), tbl)
-    ms = _interleaved(drivers, n, threads, warmup, seed)
-    return {label: {name: ms[(label, name)] for name in variants} for label in models}
+    wall, cpu = _interleaved(drivers, n, threads, warmup, seed)
+    return {key: {label: {name: ms[(label, name)] for name in variants} for label in models}
+            for key, ms in (("wall_ms", wall), ("cpu_ms", cpu))}
 
 
 def _interleaved(drivers: dict[Any, PolicyDriver], n: int, threads: int, warmup: int,
-                 seed: int) -> dict[Any, float]:
-    """Median ms per decision of each driver, round-robin with a rotating start."""
+                 seed: int) -> tuple[dict[Any, float], dict[Any, float]]:
+    """Median ms per decision of each driver, round-robin with a rotating start: the
+    drivers' own (wall) latency and the calling thread's CPU time."""
     old = torch.get_num_threads()
     torch.set_num_threads(threads)
     try:
@@ -97,11 +103,15 @@ def _interleaved(drivers: dict[Any, PolicyDriver], n: int, threads: int, warmup:
                 d.act(obs[i % len(obs)])
             d.reset()
         names = list(drivers)
+        cpu: dict[Any, list[float]] = {name: [] for name in names}
         for i in range(n):
             start = i % len(names)
             for name in names[start:] + names[:start]:
+                t0 = time.thread_time()
                 drivers[name].act(obs[i % len(obs)])
-        return {name: statistics.median(d.latency_ms) for name, d in drivers.items()}
+                cpu[name].append((time.thread_time() - t0) * 1e3)
+        return ({name: statistics.median(d.latency_ms) for name, d in drivers.items()},
+                {name: statistics.median(v) for name, v in cpu.items()})
     finally:
         torch.set_num_threads(old)
 
