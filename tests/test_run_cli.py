@@ -61,7 +61,10 @@ def test_bad_options_are_one_line_errors(suite, tmp_path):
     _one_line_error(_run("--routes", str(suite), "--steering", "none", "--backend", "torchscrpt"),
                     "unknown model backend 'torchscrpt'; did you mean 'torchscript'?")
     _one_line_error(_run("--routes", str(suite), "--steering", "none", "--backend", "onnx"),
-                    "unknown model backend 'onnx'; known: auto, eager, onnxruntime, torchscript")
+                    "unknown model backend 'onnx'; known: auto, deterministic, eager, "
+                    "onnxruntime, torchscript")
+    _one_line_error(_run("--routes", str(suite), "--steering", "none", "--deterministic",
+                         "--backend", "eager"), "--deterministic alone")
     _one_line_error(_run("--routes", str(suite), "--seeds", "0,x"), "integers")
     _one_line_error(_run("--routes", str(suite), "--limit", "0"), "--limit")
     try:
