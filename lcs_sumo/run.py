@@ -90,8 +90,8 @@ def add_run_arguments(p: argparse.ArgumentParser,
                    "deterministic (see --deterministic)")
     p.add_argument("--deterministic", action="store_true", help="the same closed-loop results "
                    "on any CPU kind (= --backend deterministic): the shipped model in float64 on "
-                   "one thread, waypoints rounded to 0.1 mm; several times the default backend's "
-                   "cost per decision (python -m lcs_sumo.bench prints it); run.json records "
+                   "one thread, waypoints rounded to 0.1 mm; about 3x the default backend's CPU "
+                   "time per decision (python -m lcs_sumo.bench measures it); run.json records "
                    "it")
     p.add_argument("--no-media", action="store_true", help="no videos/trajectory plots of "
                    "failed routes (and no frame capture)")
