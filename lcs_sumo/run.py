@@ -83,7 +83,13 @@ def add_run_arguments(p: argparse.ArgumentParser,
     p.add_argument("--time-cap-s", type=float, default=None, help="episode time cap [s] "
                    "(default: the route's, Bench2Drive-style)")
     p.add_argument("--backend", default="auto", help="model runtime: auto (ONNX Runtime when "
-                   "installed, else TorchScript), onnxruntime, torchscript or eager")
+                   "installed, else TorchScript), onnxruntime, torchscript, eager or "
+                   "deterministic (see --deterministic)")
+    p.add_argument("--deterministic", action="store_true", help="the same closed-loop results "
+                   "on any CPU kind (= --backend deterministic): the shipped model in float64 on "
+                   "one thread, waypoints rounded to 0.1 mm; about 3x the default backend's CPU "
+                   "time per decision (python -m lcs_sumo.bench measures it); run.json records "
+                   "it")
     p.add_argument("--no-media", action="store_true", help="no videos/trajectory plots of "
                    "failed routes (and no frame capture)")
     p.add_argument("--no-report", action="store_true", help="skip tables/ and plots/")
@@ -131,7 +137,7 @@ def request_from_args(args: argparse.Namespace, variants: list[SteeringSpec],
         ckpt=args.ckpt, table=args.table, workers=args.workers, executor=args.executor,
         ray_address=args.ray_address, out=args.out, resume=args.resume,
         retry_crashed=args.retry_crashed, limit=args.limit, decision_every=args.decision_every,
-        time_cap_s=args.time_cap_s, backend=args.backend, media=not args.no_media,
+        time_cap_s=args.time_cap_s, backend=run_backend(args), media=not args.no_media,
         report=not args.no_report, progress=not args.no_progress)
 
 
@@ -148,6 +154,17 @@ def load_routes(request: RunRequest) -> list[Any]:
     if not routes:
         raise LcsError(f"expected at least one route in suite '{request.suite}', got none")
     return routes
+
+
+def run_backend(args: argparse.Namespace) -> str:
+    """The model runtime ``--backend`` and ``--deterministic`` name together (one line when
+    they disagree)."""
+    if not args.deterministic:
+        return args.backend
+    if args.backend not in ("auto", "deterministic"):
+        raise UsageError(f"expected --deterministic alone or with --backend deterministic, got "
+                         f"--backend {args.backend}")
+    return "deterministic"
 
 
 def resolve_policies(request: RunRequest, policy_registry: Any,
@@ -381,7 +398,8 @@ def plan(request: RunRequest, registry: Any, policy_registry: Any, default_root:
                "seeds": sorted({s.seed for s in policies if s.table}),
                "checkpoints": [dataclasses.asdict(s) for s in policies], "weights": weights,
                "machines": machines_of(earlier, machine), "episode": episode,
-               "limit": request.limit, **extra},
+               "limit": request.limit, "deterministic": request.backend == "deterministic",
+               **extra},
     )
 
 

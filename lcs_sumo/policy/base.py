@@ -154,6 +154,12 @@ class Policy(ABC):
         default): the driver calls ``variant.predict`` on the policy."""
         return None
 
+    def finish(self, path: torch.Tensor, speed: torch.Tensor
+               ) -> tuple[torch.Tensor, torch.Tensor]:
+        """The runtime's last step on a decision's outputs, after the steering variant (the
+        deterministic backend rounds them to its grid); the outputs as they are by default."""
+        return path, speed
+
     def eval(self) -> "Policy":
         return self
 

@@ -98,6 +98,14 @@ class ModelPolicy(Policy):
 
         return fuse(self._model, variant, table)
 
+    def finish(self, path: torch.Tensor, speed: torch.Tensor
+               ) -> tuple[torch.Tensor, torch.Tensor]:
+        from lcs_sumo.policy.deterministic import DeterministicPolicy
+
+        if isinstance(self._model, DeterministicPolicy):
+            return self._model.finish(path, speed)
+        return path, speed
+
 
 def as_policy(model: Any) -> Policy:
     """``model`` behind the Policy interface: a Policy as it is, one of the harness's torch

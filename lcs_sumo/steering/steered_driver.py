@@ -6,7 +6,8 @@ Each ``act`` converts the observation to tensors (the navigation input as a
 lcs_sumo.policy.navigation.Navigation), runs ``variant.predict`` on the policy under
 ``torch.inference_mode`` (on ONNX Runtime with a ``traceable`` variant: the whole decision as
 one runtime call, lcs_sumo.policy.onnx_backend.FusedDecision, fed numpy arrays straight from
-the observation) and returns ego-frame Waypoints (float32) [m].
+the observation; a runtime with a ``finish`` method, the deterministic backend, has it applied
+to the variant's outputs) and returns ego-frame Waypoints (float32) [m].
 It appends the decision latency [ms] (observation in to waypoints out, perf_counter) to
 ``latency_ms`` and counts encoder passes in ``encoder_calls`` (the variant's declared
 passes per decision, batch 1; a batched two-pass CFG counts 2). ``reset`` clears both and
@@ -94,7 +95,8 @@ class PolicyDriver(Driver):
             speed_t = torch.tensor([float(obs.speed_mps)], dtype=torch.float32)
             nav = Navigation.of(int(obs.command),
                                 float(obs.distance_m) if self._uses_distance else None)
-            path, spd = self.variant.predict(self.policy, bev_t, speed_t, nav, self.table)
+            path, spd = self.policy.finish(*self.variant.predict(self.policy, bev_t, speed_t,
+                                                                 nav, self.table))
             wp = Waypoints(path_m=path[0].numpy().astype(np.float32, copy=True),
                            speed_m=spd[0].numpy().astype(np.float32, copy=True))
         self.latency_ms.append((time.perf_counter() - t0) * 1e3)
