@@ -202,8 +202,6 @@ KEPT_PROBES = {
     "lcs_sumo/expert/starts.py: getattr(plan, 'lanes', ())": "to declare",
     "lcs_sumo/routes/priors.py: getattr(event, 'kind', '')": "to declare",
     "lcs_sumo/train.py: hasattr(model_cfg, 'navigation')": "to declare",
-    "lcs_sumo/world/monitors.py: getattr(plan, 'lanes', ())": "to declare",
-    "lcs_sumo/world/monitors.py: getattr(plan, 'junctions', [])": "to declare",
     "lcs_sumo/world/scenario_actors.py: getattr(route, 'params', None)": "to declare",
     "lcs_sumo/world/session.py: hasattr(route, 'plan')": "to declare",
     "lcs_sumo/world/session.py: getattr(self.plan, 'lanes', None)": "to declare",

@@ -115,9 +115,9 @@ def ego_collision(snap: Any, rear_to_centre_m: float) -> str:
     reported = [victim if collider == "ego" else collider
                 for collider, victim, _ in snap.sumo_collisions]
     if reported:
-        from lcs_sumo.world.monitors import EpisodeMonitor
+        from lcs_sumo.world.monitors import near_boxes
 
-        near = EpisodeMonitor.near_boxes(snap, cx, cy)
+        near = near_boxes(snap, cx, cy)
         for other in reported:
             if other in near:
                 return other
