@@ -14,10 +14,13 @@ import platform
 import sys
 import time
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from lcs_sumo.cli import check_out_folder, main_guard
 from lcs_sumo.core.errors import CheckpointError
+
+if TYPE_CHECKING:
+    from lcs_sumo.steering.registry import SteeringRegistry
 
 VARIANTS = ("none", "cfg_action", "cfg_latent", "lcs")
 
@@ -39,13 +42,12 @@ def _default_policy() -> tuple[list, Any, Any]:
     return policies, loaded.model, table
 
 
-def _latency(model: Any, table: Any, n: int, backend: str) -> dict[str, Any]:
+def _latency(model: Any, table: Any, n: int, backend: str,
+             reg: SteeringRegistry) -> dict[str, Any]:
     """Per-variant decision latency on ``backend`` (wrapped as load_policy wraps it)."""
     from lcs_sumo.policy.backends import wrap_model
     from lcs_sumo.steering.latency import latency_ratios, measure_latency
-    from lcs_sumo.steering.registry import SteeringRegistry
 
-    reg = SteeringRegistry()
     variants = {v: reg.create(v) for v in VARIANTS}
     wrapped = wrap_model(model, backend)
     out: dict[str, Any] = {}
@@ -66,9 +68,11 @@ def run_bench(quick: bool) -> dict[str, Any]:
     from lcs_sumo.bench.closed_loop import bench_closed_loop
     from lcs_sumo.bench.sim_step import bench_sim_step
     from lcs_sumo.observe.benchmark import bench_bev
+    from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.towns import town_net_path
 
     t0 = time.perf_counter()
+    registry = SteeringRegistry()  # one for every part of the bench
     policies, model, table = _default_policy()
     from lcs_sumo.evaluate.machine import machine_info
 
@@ -78,7 +82,8 @@ def run_bench(quick: bool) -> dict[str, Any]:
         "machine": ", ".join(x for x in (info["cpu"], info["arch"], info["isa"]) if x),
         "machine_info": info, "python": platform.python_version(), "cpus": info["cpus"],
     }
-    by_backend = {b: _latency(model, table, 100 if quick else 300, b) for b in _backends()}
+    by_backend = {b: _latency(model, table, 100 if quick else 300, b, registry)
+                  for b in _backends()}
     res["backend"], lat = next(iter(by_backend.items()))
     res["latency_ms"] = lat["sequential"]["latency_ms"]
     res["ratios"] = lat["sequential"]["ratios"]
@@ -93,11 +98,11 @@ def run_bench(quick: bool) -> dict[str, Any]:
 
     res["closed_loop"] = bench_closed_loop(
         "town_all", n_routes=3 if quick else 8, variants=list(VARIANTS), policies=policies,
-        episode=episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
+        registry=registry, episode=episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
     from lcs_sumo.bench.closed_loop import bench_main_job_estimate
 
     res["main_job"] = bench_main_job_estimate(
-        "town_all", list(VARIANTS), policies, n_seeds=len(policies),
+        "town_all", list(VARIANTS), policies, n_seeds=len(policies), registry=registry,
         episode=episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
     # where a step's time goes: the sample's records (every row, 2 workers, media), the job's mix
     res["step_breakdown"] = breakdown = res["main_job"].pop("phases")

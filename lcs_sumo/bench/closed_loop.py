@@ -25,11 +25,14 @@ import sys
 import tempfile
 import time
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from lcs_sumo.bench.breakdown import row_key, phase_breakdown
+
+if TYPE_CHECKING:
+    from lcs_sumo.steering.registry import SteeringRegistry
 
 
 def sample_routes(suite: str, k: int, seed: int = 0) -> list[Any]:
@@ -98,17 +101,18 @@ def _run(tasks: list, workers: int, out: Path,
 
 
 def bench_closed_loop(suite: str, n_routes: int, variants: list[str], policies: list,
-                      workers=(1, 2), episode: dict | None = None) -> dict[str, Any]:
+                      registry: SteeringRegistry, workers=(1, 2),
+                      episode: dict | None = None) -> dict[str, Any]:
     """Run the sample once per worker count; return per-run figures and the 2/1 scaling.
 
-    ``episode``: EpisodeConfig keyword arguments (the main job's defaults, frame capture
-    included, so the figures cover what ``python -m lcs_sumo.run`` really does)."""
+    ``variants`` are resolved in ``registry``; ``episode``: EpisodeConfig keyword arguments
+    (the main job's defaults, frame capture included, so the figures cover what
+    ``python -m lcs_sumo.run`` really does)."""
     from lcs_sumo.evaluate.tasks import make_tasks
-    from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.steering.spec import resolve_steering
 
     routes = sample_routes(suite, n_routes)
-    var_params = resolve_steering(",".join(variants), SteeringRegistry())
+    var_params = resolve_steering(",".join(variants), registry)
     tasks = make_tasks(routes, var_params, policies[:1], episode=episode)
     with tempfile.TemporaryDirectory(prefix="lcs_bench_") as tmp:
         runs = [_run(tasks, w, Path(tmp) / f"w{w}")[0] for w in workers]
@@ -237,13 +241,13 @@ def committed_steps(tasks: list[Any], study_dir: Path | None = None
 
 
 def job_tasks(routes: list[Any], variants: list[str], policies: list, episode: dict | None,
-              expert: bool = True) -> list[Any]:
-    """The main job's tasks on ``routes``: every variant on every policy, and the expert."""
+              registry: SteeringRegistry, expert: bool = True) -> list[Any]:
+    """The main job's tasks on ``routes``: every variant (resolved in ``registry``) on every
+    policy, and the expert."""
     from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
-    from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.steering.spec import SteeringSpec, resolve_steering
 
-    specs = resolve_steering(",".join(variants), SteeringRegistry())
+    specs = resolve_steering(",".join(variants), registry)
     tasks = make_tasks(routes, specs, policies, episode=episode)
     if expert:
         tasks += make_tasks(routes, [SteeringSpec("none")],
@@ -252,7 +256,8 @@ def job_tasks(routes: list[Any], variants: list[str], policies: list, episode: d
 
 
 def bench_main_job_estimate(suite: str, variants: list[str], policies: list, n_seeds: int,
-                            episode: dict | None = None, workers: int = 2,
+                            registry: SteeringRegistry, episode: dict | None = None,
+                            workers: int = 2,
                             expert: bool = True, seed: int = 0) -> dict[str, Any]:
     """The default main job's wall time [s] from a stratified sample (module doc): every
     variant on training seed 0 and the expert once per route, media written, ``workers``
@@ -260,9 +265,10 @@ def bench_main_job_estimate(suite: str, variants: list[str], policies: list, n_s
     times their steps where the committed study holds them on the same checkpoints
     (:func:`committed_steps`), else their scenario's sample episode time; ``n_seeds`` seeds."""
     sample, routes = stratified_routes(suite, seed)
-    tasks = job_tasks(sample, variants, policies[:1], episode, expert)
+    tasks = job_tasks(sample, variants, policies[:1], episode, registry, expert)
     rows_for = [(v, n_seeds) for v in variants] + ([("expert", 1)] if expert else [])
-    steps = committed_steps(job_tasks(routes, variants, policies[:n_seeds], episode, expert))
+    steps = committed_steps(job_tasks(routes, variants, policies[:n_seeds], episode, registry,
+                                      expert))
     with tempfile.TemporaryDirectory(prefix="lcs_bench_") as tmp:
         run, rows = _run(tasks, workers, Path(tmp) / "sample", media=True)
     # a job of thousands of episodes has no idle tail to speak of: leave the sample's out
