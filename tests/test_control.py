@@ -16,7 +16,7 @@ from lcs_sumo.control import (
     aim_index,
     target_speed_mps,
 )
-from lcs_sumo.core.errors import ControlInputError
+from lcs_sumo.core.errors import ConfigValueError, ControlInputError
 from lcs_sumo.core.geometry import (
     ego_to_world,
     front_bumper_xy,
@@ -110,9 +110,9 @@ def test_bad_inputs_raise():
         tr.track(np.zeros((20, 3)), straight_speed_wps(1), 1.0, DT)
     with pytest.raises(ControlInputError, match="expected dt_s > 0"):
         tr.track(arc_path(10, True), straight_speed_wps(1), 1.0, 0.0)
-    with pytest.raises(ControlInputError, match="expected wheelbase_m > 0"):
+    with pytest.raises(ConfigValueError, match="expected wheelbase_m > 0"):
         BicycleConfig(vehicle=VehicleSpec(wheelbase_m=0.0))
-    with pytest.raises(ControlInputError, match="expected wheelbase"):
+    with pytest.raises(ConfigValueError, match="expected wheelbase"):
         VehicleSpec(length_m=3.0, wheelbase_m=2.7, front_overhang_m=0.95)
     car = VehicleSpec()
     assert car.rear_overhang_m + car.rear_to_front_m == pytest.approx(car.length_m)

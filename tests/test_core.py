@@ -102,7 +102,7 @@ def test_vehicle_spec_and_bumper_geometry():
     assert front_bumper_xy(state, car) == pytest.approx((10.0, 8.3))
     assert box_centre_xy(state, car) == pytest.approx((10.0, 6.3))
     assert EGO_VEHICLE == VehicleSpec()
-    with pytest.raises(errors.ControlInputError, match="expected width_m > 0"):
+    with pytest.raises(errors.ConfigValueError, match="expected width_m > 0"):
         VehicleSpec(width_m=-1.0)
 
 

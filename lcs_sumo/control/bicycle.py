@@ -10,7 +10,7 @@ import math
 from dataclasses import dataclass
 
 from lcs_sumo.control.base import AbstractMotionModel
-from lcs_sumo.core.errors import ControlInputError
+from lcs_sumo.core.errors import ControlInputError, require_positive
 from lcs_sumo.core.geometry import wrap_angle_rad
 from lcs_sumo.core.snapshot import EgoState
 from lcs_sumo.core.vehicle import EGO_VEHICLE, VehicleSpec
@@ -38,11 +38,8 @@ class BicycleConfig:
     def __post_init__(self) -> None:
         if not isinstance(self.vehicle, VehicleSpec):
             raise ControlInputError(f"expected a VehicleSpec, got {type(self.vehicle).__name__}")
-        for name in ("max_accel_mps2", "max_brake_mps2", "max_steer_rad",
-                     "max_steer_rate_radps", "max_speed_mps"):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise ControlInputError(f"expected {name} > 0, got {value!r}")
+        require_positive(self, ("max_accel_mps2", "max_brake_mps2", "max_steer_rad",
+                                "max_steer_rate_radps", "max_speed_mps"))
 
 
 class KinematicBicycle(AbstractMotionModel):

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lcs_sumo.control.base import AbstractTracker
-from lcs_sumo.core.errors import ControlInputError
+from lcs_sumo.core.errors import ConfigValueError, ControlInputError, require_positive
 from lcs_sumo.core.geometry import wrap_angle_rad
 
 
@@ -90,15 +90,14 @@ class TrackerConfig:
     creep_mps: float = 1.0
 
     def __post_init__(self) -> None:
-        for name in ("resample_m", "max_steer_rad", "speed_wp_dt_s", "accel_per_throttle_mps2"):
-            if not getattr(self, name) > 0:
-                raise ControlInputError(f"expected {name} > 0, got {getattr(self, name)}")
+        require_positive(self, ("resample_m", "max_steer_rad", "speed_wp_dt_s",
+                                "accel_per_throttle_mps2"))
         if not 1 <= self.aim_min <= self.aim_max:
-            raise ControlInputError(
+            raise ConfigValueError(
                 f"expected 1 <= aim_min <= aim_max, got {self.aim_min}, {self.aim_max}")
         for name in ("coast_decel_mps2", "brake_decel_mps2", "clip_delta_mps", "clip_throttle"):
             if getattr(self, name) < 0:
-                raise ControlInputError(f"expected {name} >= 0, got {getattr(self, name)}")
+                raise ConfigValueError(f"expected {name} >= 0, got {getattr(self, name)}")
 
 
 def resample_path(path_m: np.ndarray, spacing_m: float) -> np.ndarray:

@@ -6,6 +6,7 @@ CLIs catch :class:`LcsError` and print a one-line message with a non-zero exit c
 from __future__ import annotations
 
 import difflib
+import math
 from collections.abc import Iterable
 
 
@@ -47,6 +48,19 @@ class CheckpointError(InputFileError):
 
 class SimulationError(LcsError):
     """SUMO failed while an episode ran."""
+
+
+class ConfigValueError(LcsError, ValueError):
+    """A configuration field out of its range (checked when the config is built)."""
+
+
+def require_positive(config: object, names: Iterable[str]) -> None:
+    """The one positive-and-finite check of config fields: raises ConfigValueError naming the
+    first of ``names`` that is not a finite number > 0."""
+    for name in names:
+        value = getattr(config, name)
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+            raise ConfigValueError(f"expected {name} > 0, got {value!r}")
 
 
 class ControlInputError(LcsError, ValueError):

@@ -8,10 +8,9 @@ the rear-axle centre; SUMO's ``moveToXY`` places the front-bumper centre.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
-from lcs_sumo.core.errors import ControlInputError
+from lcs_sumo.core.errors import ConfigValueError, require_positive
 
 
 @dataclass(frozen=True)
@@ -25,12 +24,9 @@ class VehicleSpec:
     front_overhang_m: float = 0.95
 
     def __post_init__(self) -> None:
-        for name in ("length_m", "width_m", "wheelbase_m", "front_overhang_m"):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise ControlInputError(f"expected {name} > 0, got {value!r}")
+        require_positive(self, ("length_m", "width_m", "wheelbase_m", "front_overhang_m"))
         if self.wheelbase_m + self.front_overhang_m >= self.length_m:
-            raise ControlInputError(
+            raise ConfigValueError(
                 f"expected wheelbase + front overhang < length, got {self.wheelbase_m} + "
                 f"{self.front_overhang_m} >= {self.length_m}")
 

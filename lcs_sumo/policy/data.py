@@ -66,7 +66,9 @@ def manifest_sha256(data_dir: str | Path) -> str:
 
 @dataclass
 class ExpertData:
-    """All samples of a dataset; ``bev_packed`` is [N, 8*96*96/8] bits or [N, 8, 96, 96]."""
+    """All samples of a dataset; ``bev_store`` is [N, C*96*96/8] bits (``packed``) or
+    [N, C, 96, 96], C the data set's BEV channels (10 for the default ``nav`` raster, 8 for
+    ``v1``)."""
 
     bev_store: np.ndarray
     packed: bool

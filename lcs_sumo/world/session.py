@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from lcs_sumo.core.errors import LcsError, SimulationError
+from lcs_sumo.core.errors import LcsError, SimulationError, require_positive
 from lcs_sumo.core.projection import RouteProjector
 from lcs_sumo.core.snapshot import Actors, EgoState, RouteProgress, Snapshot, StopLine
 from lcs_sumo.core.vehicle import EGO_VEHICLE, VehicleSpec
@@ -69,10 +69,7 @@ class WorldConfig:
         check_backend(self.sumo)
         if not isinstance(self.vehicle, VehicleSpec):
             raise ValueError(f"expected a VehicleSpec, got {type(self.vehicle).__name__}")
-        for name in ("step_length_s", "actor_radius_m", "match_threshold_m"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ValueError(f"expected {name} > 0, got {v!r}")
+        require_positive(self, ("step_length_s", "actor_radius_m", "match_threshold_m"))
 
     @property
     def rear_to_front_m(self) -> float:
