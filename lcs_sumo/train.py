@@ -132,7 +132,7 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
         return 0
     data = concat_data([load_expert_data(d, verify=not args.no_verify) for d in args.data])
-    if hasattr(model_cfg, "navigation"):  # the model reads the input its data recorded
+    if isinstance(model_cfg, NavPolicyConfig):  # the model reads the input its data recorded
         model_cfg = replace(model_cfg, navigation=data.navigation)  # (concat_data: only one)
     print(f"loaded {len(data)} samples from {' + '.join(args.data)} "
           f"({data.bev_store.nbytes / 2**20:.0f} MiB bev{' bit-packed' if data.packed else ''})",

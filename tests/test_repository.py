@@ -197,14 +197,6 @@ KEPT_PROBES = {
     # records read back from JSON carry fewer fields than in memory
     "lcs_sumo/report/trajectory.py: getattr(ev, 'x_m', None)": "events from JSON",
     "lcs_sumo/report/trajectory.py: getattr(ev, 'success', None)": "events from JSON",
-    # not yet declared on their types (issue 32 leftovers, listed in its note)
-    "lcs_sumo/expert/expert_driver.py: getattr(self._route, 'route_id', None)": "to declare",
-    "lcs_sumo/expert/starts.py: getattr(plan, 'lanes', ())": "to declare",
-    "lcs_sumo/routes/priors.py: getattr(event, 'kind', '')": "to declare",
-    "lcs_sumo/train.py: hasattr(model_cfg, 'navigation')": "to declare",
-    "lcs_sumo/world/scenario_actors.py: getattr(route, 'params', None)": "to declare",
-    "lcs_sumo/world/session.py: hasattr(route, 'plan')": "to declare",
-    "lcs_sumo/world/session.py: getattr(self.plan, 'lanes', None)": "to declare",
 }
 
 

@@ -148,7 +148,7 @@ class ExpertDriver(Driver):
         veh = snap.vehicles
         if len(veh):
             keep = np.hypot(*(np.asarray(veh.xy_m, dtype=np.float64) - xy).T) < c.near_m
-            rid = getattr(self._route, "route_id", None)
+            rid = None if self._route is None else self._route.route_id
             if rid is not None:
                 keep &= np.array([i != rid for i in veh.ids], dtype=bool)
             vxy = np.asarray(veh.xy_m, dtype=np.float64)[keep]

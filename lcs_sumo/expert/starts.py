@@ -47,7 +47,7 @@ def start_options(plan: Any, ring_edges: set[str] | frozenset[str]) -> dict[str,
         s = float(junctions[0].decision_s_m) - STOP_LINE_BACK_M
         if STANDARD_OFFSET_M < s <= length - MIN_LEFT_M:
             out["stop_line"] = s
-    for step in getattr(plan, "lanes", ()):
+    for step in plan.lanes:
         if step.edge_id in ring_edges:
             s = max(float(step.s_start_m) + RING_IN_M, STANDARD_OFFSET_M)
             if s <= length - MIN_LEFT_M:

@@ -28,10 +28,13 @@ import json
 import random
 from collections import Counter
 from pathlib import Path
-from typing import Any, Iterable
+from typing import TYPE_CHECKING, Any, Iterable
 
 from lcs_sumo.core.commands import Command
 from lcs_sumo.core.errors import InputFileError
+
+if TYPE_CHECKING:
+    from lcs_sumo.routes.plan import CommandEvent
 
 #: A command whose prior from the approach is under this share makes a conflict event.
 CONFLICT_PRIOR = 0.2
@@ -46,9 +49,9 @@ def approach_key(junction_id: str, from_edge: str) -> str:
     return f"{junction_id}|{from_edge}"
 
 
-def is_decision(event: Any) -> bool:
+def is_decision(event: CommandEvent) -> bool:
     """A junction or ramp decision (the events priors speak about)."""
-    return getattr(event, "kind", "") == "turn" and Command(int(event.command)) in DECISIONS
+    return event.kind == "turn" and Command(int(event.command)) in DECISIONS
 
 
 def plan_passages(plan: Any) -> list[tuple[str, str]]:

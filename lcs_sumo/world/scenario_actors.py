@@ -15,13 +15,16 @@ from __future__ import annotations
 import json
 import logging
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from lcs_sumo.core.projection import RouteProjector
 from lcs_sumo.core.registry import Registry
 from lcs_sumo.world.static import StaticNet
+
+if TYPE_CHECKING:
+    from lcs_sumo.routes.suite import RouteSpec
 
 log = logging.getLogger(__name__)
 
@@ -37,9 +40,9 @@ SCENARIO_TAGS = Registry("scenario tag", {
 })
 
 
-def scenario_params(route: Any) -> dict:
+def scenario_params(route: RouteSpec) -> dict:
     """route.params, with a JSON ``scenario_params`` string merged in if present."""
-    p = dict(getattr(route, "params", None) or {})
+    p = dict(route.params or {})
     sp = p.pop("scenario_params", None)
     if isinstance(sp, str) and sp.strip():
         p.update(json.loads(sp))

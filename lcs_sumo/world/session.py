@@ -15,7 +15,7 @@ import os
 import sys
 import time
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -24,6 +24,10 @@ from lcs_sumo.core.projection import RouteProjector
 from lcs_sumo.core.snapshot import Actors, EgoState, RouteProgress, Snapshot, StopLine
 from lcs_sumo.core.vehicle import EGO_VEHICLE, VehicleSpec
 from lcs_sumo.world.static import StaticNet, build_static
+
+if TYPE_CHECKING:
+    from lcs_sumo.routes.plan import RoutePlan
+    from lcs_sumo.routes.suite import RouteSpec
 
 EGO_ID = "ego"
 #: A start further along than a quarter of the route leaves at least this much of it [m].
@@ -86,12 +90,8 @@ def sumo_binary() -> str:
     return sumolib.checkBinary("sumo")
 
 
-def _plan_for(route: Any) -> Any:
-    if hasattr(route, "plan"):
-        return route.plan()
-    from lcs_sumo.routes.plan import RoutePlan, load_net
-
-    return RoutePlan.build(load_net(route.net_path), route.edges)
+def _plan_for(route: RouteSpec) -> RoutePlan:
+    return route.plan()
 
 
 def _actors(ids: list[str], xy: list, yaw: list, ln: list, wd: list, sp: list) -> Actors:
@@ -220,7 +220,7 @@ class WorldSession:
 
     def _add_ego(self) -> None:
         ls = self._ls
-        lane0 = self.plan.lanes[0].lane_index if getattr(self.plan, "lanes", None) else 0
+        lane0 = self.plan.lanes[0].lane_index if self.plan.lanes else 0
         ls.vehicle.add(EGO_ID, "ego_route", typeID="ego", depart="now", departLane=str(lane0),
                        departPos="base", departSpeed="0")
         ls.vehicle.setSpeedMode(EGO_ID, 0)
