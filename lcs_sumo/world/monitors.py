@@ -614,8 +614,10 @@ class DeviationRule(Rule):
     ends = True
 
     def __init__(self, config: MonitorConfig, length_m: float):
-        self.c, self.length_m = config, length_m
-        self.far_m = 0.0
+        self.c = config
+        #: the distance driven far from the route that ends it [m]
+        self.far_limit_m = config.far_share * length_m
+        self.far_m = 0.0  # driven so far farther than far_m from the route [m]
 
     def update(self, step: Step) -> list[Infraction]:
         dist = step.snap.progress.distance_m
@@ -623,7 +625,7 @@ class DeviationRule(Rule):
             return [step.infraction("route_deviation", f"{dist:.0f} m from route")]
         if dist > self.c.far_m:
             self.far_m += step.ds_m
-            if self.far_m > self.c.far_share * self.length_m:
+            if self.far_m > self.far_limit_m:
                 return [step.infraction("route_deviation", "driven far from route")]
         return []
 
@@ -694,6 +696,21 @@ class TimeoutRule(Rule):
         return []
 
 
+class RuleFigure:
+    """A monitor attribute that is one of its rules' running figures (read only)."""
+
+    def __init__(self, rule: str, name: str):
+        self.rule, self.name = rule, name
+
+    def __get__(self, monitor: Any, owner: type | None = None) -> Any:
+        if monitor is None:
+            return self
+        return getattr(getattr(monitor, self.rule), self.name)
+
+    def __set__(self, monitor: Any, value: Any) -> None:
+        raise AttributeError(f"{self.name} is the {self.rule} rule's; it is read only")
+
+
 class EpisodeMonitor:
     """``update(snapshot) -> terminal reason or None``: runs its rules in their fixed order
     (``rules``; see :class:`Step` for what each reads from the ones before) and keeps the
@@ -726,29 +743,12 @@ class EpisodeMonitor:
             CommandRule(self.commands), self.deviation, self.blocked,
             TimeoutRule(self.time_cap_s, t0_s)]
 
-    @property
-    def rc(self) -> float:
-        return self.completion.rc
-
-    @property
-    def progress_m(self) -> float:
-        return self.completion.progress_m
-
-    @property
-    def on_route(self) -> bool:
-        return self.outside.on_route
-
-    @property
-    def outside_m(self) -> float:
-        return self.outside.outside_m
-
-    @property
-    def far_m(self) -> float:
-        return self.deviation.far_m
-
-    @property
-    def blocked_s(self) -> float:
-        return self.blocked.blocked_s
+    rc = RuleFigure("completion", "rc")
+    progress_m = RuleFigure("completion", "progress_m")
+    on_route = RuleFigure("outside", "on_route")
+    outside_m = RuleFigure("outside", "outside_m")
+    far_m = RuleFigure("deviation", "far_m")
+    blocked_s = RuleFigure("blocked", "blocked_s")
 
     def summary(self) -> dict[str, float]:
         """Every rule's running figures and the distance driven."""
