@@ -154,3 +154,6 @@ def test_the_dropout_figure_per_p_drop_and_variant(tmp_path):
     done = subprocess.run(cmd[:8] + ["--dropout", f"high={csv}"], capture_output=True, text=True)
     assert done.returncode == 2 and "with a number P" in done.stderr
     assert "Traceback" not in done.stderr
+    done = subprocess.run(cmd[:8] + ["--dropout", f"0.3={csv}"], capture_output=True, text=True)
+    assert done.returncode != 0 and "one policy for --dropout 0.3" in done.stderr
+    assert "Traceback" not in done.stderr

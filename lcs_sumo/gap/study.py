@@ -371,6 +371,9 @@ def dropout_rows(runs: dict[float, list[str]]) -> pd.DataFrame:
     for p_drop, paths in sorted(runs.items()):
         df = load_results(paths)
         df = df[(df["policy"].astype(str) != EXPERT) & df["variant"].isin(DROPOUT_VARIANTS)]
+        if df["policy"].nunique() > 1:
+            raise InputFileError(f"expected the rows of one policy for --dropout {p_drop:g}, "
+                                 f"got {sorted(df['policy'].astype(str).unique())}")
         frames.append(df.assign(p_drop=float(p_drop)))
     df = pd.concat(frames, ignore_index=True)
     df["success"] = pd.to_numeric(df["success"], errors="coerce").fillna(0.0)
