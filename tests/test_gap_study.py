@@ -118,7 +118,12 @@ def test_the_dropout_figure_per_p_drop_and_variant(tmp_path):
     files = {}
     for p_drop, policy in ((0.3, "imbalanced"), (0.7, "default")):
         files[p_drop] = tmp_path / f"p{p_drop}.csv"
-        df[df["policy"].isin([policy, "expert"])].to_csv(files[p_drop], index=False)
+        rows = df[df["policy"].isin([policy, "expert"])]
+        # a parameter set apart (lcs:centroids=speed beside lcs) is not the plain variant
+        speed = rows[rows["variant"] == "lcs"].assign(**{aggregate.PARAM_PREFIX + "centroids":
+                                                         "speed", "ds": 0.0})
+        speed["task_id"] = speed["task_id"] + "-speed"
+        pd.concat([rows, speed]).to_csv(files[p_drop], index=False)
     pts = study.dropout_points(study.dropout_rows({k: [str(v)] for k, v in files.items()}))
     assert list(pts["variant"]) == ["none", "none", "cfg_action", "cfg_action", "lcs", "lcs"]
     got = pts.set_index(["variant", "p_drop"])

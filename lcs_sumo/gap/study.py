@@ -364,13 +364,16 @@ DROPOUT_VARIANTS = ("none", "cfg_action", "lcs")
 def dropout_rows(runs: dict[float, list[str]]) -> pd.DataFrame:
     """The rows behind the dropout figure: ``runs`` maps each training p_drop to the
     results.csv files of the policy trained with it (one policy per p_drop); the expert's rows
-    and variants outside DROPOUT_VARIANTS are left out; a ``p_drop`` column is added."""
+    and variants outside DROPOUT_VARIANTS are left out, and so are rows that a parameter sets
+    apart from their variant's others (``lcs:centroids=speed`` beside ``lcs``); a ``p_drop``
+    column is added."""
     if not runs:
         raise InputFileError("expected at least one --dropout P=CSV, got none")
     frames = []
     for p_drop, paths in sorted(runs.items()):
         df = load_results(paths)
-        df = df[(df["policy"].astype(str) != EXPERT) & df["variant"].isin(DROPOUT_VARIANTS)]
+        df = df[df["policy"].astype(str) != EXPERT]
+        df = df[aggregate.variant_labels(df).isin(DROPOUT_VARIANTS)]  # not lcs[centroids=...]
         if df["policy"].nunique() > 1:
             raise InputFileError(f"expected the rows of one policy for --dropout {p_drop:g}, "
                                  f"got {sorted(df['policy'].astype(str).unique())}")
