@@ -321,7 +321,7 @@ def make_policy_tasks(routes: list[Any], variants: list[SteeringSpec],
 def weight_hashes(policies: list[PolicySpec]) -> dict[str, str]:
     """sha256 of every checkpoint and centroid table the run reads (path -> hash)."""
     from lcs_sumo.paths import repo_relative_paths
-    from lcs_sumo.policy.data import sha256_file
+    from lcs_sumo.core.hashing import sha256_file
 
     files = sorted({f for s in policies for f in (s.ckpt, s.table) if f and Path(f).is_file()})
     return {str(repo_relative_paths(f)): sha256_file(f) for f in files}

@@ -91,7 +91,7 @@ def test_committed_steps_come_from_the_study_ledger_on_the_same_checkpoint(tmp_p
     import json
 
     from lcs_sumo.bench.closed_loop import committed_steps
-    from lcs_sumo.policy.data import sha256_file
+    from lcs_sumo.core.hashing import sha256_file
 
     ckpt = tmp_path / "model.pt"
     ckpt.write_bytes(b"weights")

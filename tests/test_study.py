@@ -237,7 +237,7 @@ def test_study_end_to_end_on_one_smoke_route_and_resume_rebuilds_it(tmp_path):
     assert not ledger["status"].astype(str).str.startswith("Crashed").any()
     # every row says which checkpoint and which kind of machine made it
     from lcs_sumo.evaluate.machine import this_machine_label
-    from lcs_sumo.policy.data import sha256_file
+    from lcs_sumo.core.hashing import sha256_file
 
     assert ledger["machine"].eq(this_machine_label()).all()
     learned = ledger["policy"].ne("expert")

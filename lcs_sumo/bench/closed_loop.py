@@ -212,7 +212,7 @@ def committed_steps(tasks: list[Any], study_dir: Path | None = None
     import pandas as pd
 
     from lcs_sumo.paths import reports_dir
-    from lcs_sumo.policy.data import sha256_file
+    from lcs_sumo.core.hashing import sha256_file
 
     study_dir = study_dir or reports_dir() / "study"
     try:

@@ -117,7 +117,8 @@ def subsample(data_dir: str | Path, out_dir: str | Path, rho: float, seed: int =
     """Write the rho data set of ``data_dir`` to ``out_dir`` (shards + manifest); returns the
     manifest. Deterministic by seed."""
     from lcs_sumo.collect import write_manifest, write_shard
-    from lcs_sumo.policy.data import read_manifest, sha256_file
+    from lcs_sumo.core.hashing import sha256_file
+    from lcs_sumo.policy.data import read_manifest
 
     if not 0.5 <= rho < 1.0:
         raise InputFileError(f"expected rho in [0.5, 1), got {rho}")

@@ -11,7 +11,6 @@ Layout of the saved dict::
 
 from __future__ import annotations
 
-import hashlib
 import json
 import os
 import warnings
@@ -22,6 +21,7 @@ from typing import Any
 import torch
 
 from lcs_sumo.core.errors import CheckpointError
+from lcs_sumo.core.hashing import sha256_file
 from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
 from lcs_sumo.policy.nav_model import ARCH as NAV_ARCH, NavPolicy, NavPolicyConfig
 
@@ -34,11 +34,7 @@ def checkpoint_hash(path: str | Path) -> str:
     path = Path(path)
     if not path.is_file():
         raise CheckpointError(f"expected a checkpoint file, got missing path {path}")
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        while block := fh.read(1 << 20):
-            h.update(block)
-    return h.hexdigest()
+    return sha256_file(path)
 
 
 def atomic_torch_save(obj: Any, path: str | Path) -> None:

@@ -18,20 +18,13 @@ import torch
 
 from lcs_sumo.core.commands import NAV_DISTANCE_V1
 from lcs_sumo.core.errors import InputFileError
+from lcs_sumo.core.hashing import sha256_file
 
 BEV_SHAPE = (8, 96, 96)  # the "v1" raster of data sets without bev_channels
 _KEYS = ("bev", "speed", "command", "path", "speed_wps", "route_id", "town")
 #: optional per-sample arrays: distance to the command's decision point [m] (navigation
 #: input; NAV_FAR_M where a data set has none) and the sample's origin (expert or dagger)
 _OPTIONAL = ("distance", "source")
-
-
-def sha256_file(path: str | Path, chunk: int = 1 << 20) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        while block := fh.read(chunk):
-            h.update(block)
-    return h.hexdigest()
 
 
 def read_manifest(data_dir: str | Path) -> dict:

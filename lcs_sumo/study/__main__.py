@@ -78,7 +78,7 @@ def _seeds(text: str) -> tuple[int, ...]:
 
 def shipped_checkpoints(seeds: tuple[int, ...]) -> list[tuple[int, Path, Path, str]]:
     """(seed, checkpoint, table, checkpoint sha256) of the requested shipped seeds."""
-    from lcs_sumo.policy.data import sha256_file
+    from lcs_sumo.core.hashing import sha256_file
     from lcs_sumo.policy.shipped import default_checkpoints
 
     shipped = {int(s): (Path(c), Path(t)) for s, c, t in default_checkpoints()}
