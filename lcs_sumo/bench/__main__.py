@@ -57,19 +57,18 @@ def _latency(model: Any, table: Any, n: int, backend: str,
     return out
 
 
-def deterministic_cost(model: Any, table: Any, n: int) -> dict[str, Any]:
+def deterministic_cost(model: Any, table: Any, n: int, registry: Any) -> dict[str, Any]:
     """ms per decision (wall and CPU) of the default runtime, the eager module and
     ``--deterministic``, interleaved in one run (none and lcs), and the deterministic one's
-    ratio to each in CPU time (the wall time's ratio grows with the machine's load)."""
+    ratio to each in CPU time (the wall time's ratio grows with the machine's load);
+    ``registry`` is the bench's steering registry."""
     from lcs_sumo.policy.backends import wrap_model
     from lcs_sumo.steering.latency import measure_backend_cost
-    from lcs_sumo.steering.registry import SteeringRegistry
 
-    reg = SteeringRegistry()
     default = _backends()[0]
     runtimes = list(dict.fromkeys((default, "eager", "deterministic")))
     ms = measure_backend_cost({b: wrap_model(model, b) for b in runtimes},
-                              {v: reg.create(v) for v in ("none", "lcs")}, table, n=n)
+                              {v: registry.create(v) for v in ("none", "lcs")}, table, n=n)
     cpu = ms["cpu_ms"]
     det = cpu["deterministic"]
     return {"default": default, "latency_ms": ms["wall_ms"], "cpu_ms": cpu,
@@ -109,7 +108,7 @@ def run_bench(quick: bool) -> dict[str, Any]:
     res["ratios"] = lat["sequential"]["ratios"]
     res["latency_batched_cfg"] = lat["batched"]
     res["latency_by_backend"] = by_backend
-    res["deterministic_cost"] = deterministic_cost(model, table, 100 if quick else 300)
+    res["deterministic_cost"] = deterministic_cost(model, table, 100 if quick else 300, registry)
     bev_net = town_net_path("spider_town")
     res["bev"] = bench_bev(bev_net, n_vehicles=100, frames=200 if quick else 500)
     res["sim_step"] = bench_sim_step(town_net_path("highway_town"), counts=(50, 100, 200),
