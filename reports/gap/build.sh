@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Rebuilds reports/gap/ (the gap study) from the repository root: bash reports/gap/build.sh
-# Every run resumes (--resume); SEEDS picks the training seeds (the committed study: 0, the
-# one seed the imbalanced policy ships). The default model's town_all rows are the main
+# Every run resumes (--resume); SEEDS picks the training seeds of the steered study (the
+# committed study: 0), ALL_SEEDS those of the imbalanced policy's unsteered town_all rows (the
+# committed rows: 0,1,2, every seed it ships). The default model's town_all rows are the main
 # job's (reports/reference/results.csv). The tables and claims alone, from the committed
 # rows: python -m lcs_sumo.gap study --out reports/gap \
 #   --suite town_conflict=reports/gap/town_conflict/results.csv \
@@ -12,11 +13,14 @@
 # (seed 0's adapter at those p_drop; 0.3 is the shipped one); those found are run here.
 set -euo pipefail
 SEEDS=${SEEDS:-0}
+ALL_SEEDS=${ALL_SEEDS:-0,1,2}
 RUNS=${RUNS:-reports/runs}
-R="python -m lcs_sumo.run --no-media --no-progress --resume --seeds $SEEDS"
+RUN="python -m lcs_sumo.run --no-media --no-progress --resume"
+R="$RUN --seeds $SEEDS"
 $R --routes town_conflict --policy imbalanced,expert --steering none,cfg_action:w=3,lcs:gamma=0.1 \
   --out "$RUNS/gap_conflict_imbalanced"
-$R --routes town_all --policy imbalanced --steering none --out "$RUNS/gap_all_imbalanced"
+$RUN --seeds "$ALL_SEEDS" --routes town_all --policy imbalanced --steering none \
+  --out "$RUNS/gap_all_imbalanced"
 $R --routes town_conflict --policy default --steering none,cfg_action:w=3,lcs:gamma=0.1 \
   --out "$RUNS/gap_conflict_default"
 $R --routes town_conflict --policy imbalanced \
