@@ -354,6 +354,51 @@ def test_a_seed_with_a_new_checkpoint_is_moved_aside_and_the_rest_kept(tmp_path)
         "r1__none__s0.npz", "r2__lcs__gamma0.1__s0.npz", "r3__none__s0.npz"]
 
 
+def test_rejudge_moves_rows_with_a_verdict_aside_and_keeps_the_clean_ones(tmp_path):
+    """--rejudge: a row with an infraction count, an outside-lane share or a failed status
+    (and its run files) moves to the stale folder; a clean row, also one with empty counts
+    of a column it predates, stays; a run record with a verdict moves too."""
+    from lcs_sumo.evaluate.store import RECORD_VERSION
+    from lcs_sumo.study.closed_loop import judged_rows, retire_judged
+
+    out = tmp_path / "study"
+    rows = pd.DataFrame({
+        "task_id": ["clean", "wrong_way", "outside", "blocked", "old_clean"],
+        "status": ["Completed", "Completed", "Completed", "Failed: agent_blocked", "Completed"],
+        "n_wrong_way": [0, 1, 0, 0, 0], "n_agent_blocked": [0, 0, 0, 1, 0],
+        "n_red_light": [0, 0, 0, 0, np.nan], "outside_lanes_pct": [0.0, 0.0, 0.4, 0.0, 0.0]})
+    assert list(judged_rows(rows)) == [False, True, True, True, False]
+    rows.to_csv((out.mkdir() or out) / "results.csv", index=False)
+    (out / "runs" / "records").mkdir(parents=True)
+    for tid, row in (("wrong_way", {"n_wrong_way": 1, "status": "Completed"}),
+                     ("rec_clean", {"n_wrong_way": 0, "status": "Completed"}),
+                     ("rec_red", {"n_red_light": 2, "status": "Completed"})):
+        (out / "runs" / "records" / f"{tid}.json").write_text(json.dumps(
+            {"version": RECORD_VERSION, "task_id": tid, "task": {}, "status": row["status"],
+             "row": row, "result": {}}))
+    stale = out / "runs" / "stale" / "rejudged"
+    assert retire_judged(out, stale) == (3, 2)
+    assert list(pd.read_csv(out / "results.csv")["task_id"]) == ["clean", "old_clean"]
+    assert sorted(pd.read_csv(stale / "results.csv")["task_id"]) == [
+        "blocked", "outside", "wrong_way"]
+    assert sorted(p.stem for p in (out / "runs" / "records").glob("*.json")) == ["rec_clean"]
+    assert sorted(p.stem for p in (stale / "records").glob("*.json")) == ["rec_red", "wrong_way"]
+
+
+def test_a_source_row_is_compared_on_the_cells_the_known_row_has():
+    """A ledger row written before a column existed (empty there) agrees with a newer record
+    of the same episode; a changed value in a column both have is a disagreement."""
+    from lcs_sumo.study.reuse import disagreeing
+
+    known = pd.DataFrame({"task_id": ["a", "b"], "ds": [90.0, 80.0],
+                          "conflict_n": [np.nan, 2.0], "wall_time_s": [1.0, 1.0]})
+    same = [{"task_id": "a", "ds": 90.0, "conflict_n": 3, "wall_time_s": 9.0},
+            {"task_id": "b", "ds": 80.0, "conflict_n": 2, "wall_time_s": 9.0}]
+    assert disagreeing(same, known, ("wall_time_s",)) == []
+    changed = [{**same[0], "ds": 89.0}, {**same[1], "conflict_n": 1}]
+    assert disagreeing(changed, known, ("wall_time_s",)) == ["a", "b"]
+
+
 def test_a_runs_records_are_taken_into_the_study_when_made_on_the_same_files(tmp_path):
     """--reuse-runs: the records of an ordinary run (failure media on, as in the main job) of
     study tasks on the shipped checkpoint are taken instead of rerunning them; a run that

@@ -39,6 +39,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--rerun-changed-seeds", action="store_true",
                    help="with --resume: a seed whose shipped checkpoint changed has its results "
                         "moved aside (OUT/runs/stale/) and its tasks run again; the others stay")
+    p.add_argument("--rejudge", action="store_true",
+                   help="with --resume, once after a change of the judges that withdraws or "
+                        "corrects verdicts: every ledger row with an infraction, an outside-lane "
+                        "share or a status other than Completed is moved aside "
+                        "(OUT/runs/stale/rejudged/) and its task run again; the clean rows stay")
     p.add_argument("--routes", default="town_all", help="route suite (default town_all)")
     p.add_argument("--seeds", default="0,1,2", help="shipped training seeds (default 0,1,2)")
     p.add_argument("--limit", type=int, default=None, help="first K routes only (a quick look)")
@@ -317,8 +322,8 @@ def design_command(args: argparse.Namespace) -> str:
 def main(argv: list[str] | None = None) -> int:
     from lcs_sumo.paths import reports_dir, repo_relative_paths
     from lcs_sumo.study.claims import build_claims, claims_markdown
-    from lcs_sumo.study.closed_loop import (closed_loop_tables, plot_sweeps, retire_seed,
-                                            run_settings, tables_markdown)
+    from lcs_sumo.study.closed_loop import (closed_loop_tables, plot_sweeps, retire_judged,
+                                            retire_seed, run_settings, tables_markdown)
     from lcs_sumo.study.design import StudyDesign
     from lcs_sumo.sweep import parse_values
 
@@ -345,6 +350,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"study: seed {seed} has a new checkpoint; its {rows_moved} ledger rows and "
               f"{files} run files of checkpoint {old_sha[:12]} moved to {stale}, to run again",
               file=sys.stderr)
+    if args.rejudge:
+        if not args.resume:
+            raise LcsError("--rejudge reruns rows of an existing study: pass --resume with it")
+        stale = out / "runs" / "stale" / "rejudged"
+        rows_moved, files = retire_judged(out, stale)
+        print(f"study: {rows_moved} ledger rows with a verdict and {files} run files moved to "
+              f"{stale}, to run again under the current judges", file=sys.stderr)
     atomic_write_json(out / "study.json", {**identity, "complete": False})
     rows, tasks, interrupted = run_settings(design, out, args.workers, args.executor,
                                             args.media, not args.no_progress,

@@ -17,7 +17,7 @@ import dataclasses
 import functools
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 import pandas as pd
@@ -176,38 +176,81 @@ def retire_seed(out: Path, seed: int, stale_dir: Path,
     forgets the hashes of ``weight_files`` (the seed's checkpoint and table), which it holds
     no result of any more. (rows, files) moved."""
     import json
-    import os
 
-    from lcs_sumo.evaluate.store import RecordStore, atomic_write_json
+    from lcs_sumo.evaluate.store import atomic_write_json
     from lcs_sumo.paths import repo_relative_paths
 
+    def rows_of_seed(ledger: pd.DataFrame) -> pd.Series | None:
+        if not {"policy", "seed"} <= set(ledger.columns):  # no ledger yet
+            return None
+        return (ledger["policy"].astype(str) != EXPERT) & (ledger["seed"].astype(int) == seed)
+
+    def record_of_seed(rec: dict[str, Any]) -> bool:
+        return rec["task"].get("policy") != EXPERT and int(rec["task"].get("seed", -1)) == seed
+
+    moved = retire_rows(out, rows_of_seed, record_of_seed, stale_dir)
+    meta_path = out / "runs" / "run.json"
+    if weight_files and meta_path.is_file():
+        meta = json.loads(meta_path.read_text())
+        for f in weight_files:
+            (meta.get("weights") or {}).pop(str(repo_relative_paths(str(f))), None)
+        atomic_write_json(meta_path, meta)
+    return moved
+
+
+def judged_rows(ledger: pd.DataFrame) -> pd.Series:
+    """The rows a change of the judges can alter: any infraction count, an outside-lane share
+    or a status other than Completed. A row with none of them drove an episode no judge
+    interrupted or marked, which a judge that only withdraws or corrects verdicts leaves as
+    it is (the second audit's judges: all 1803 such tasks of the main job came out the same)."""
+    counts = [c for c in ledger.columns if c.startswith("n_")]
+    marked = ledger[counts].fillna(0).astype(float).gt(0).any(axis=1)
+    marked |= ledger.get("outside_lanes_pct", pd.Series(0.0, index=ledger.index)).fillna(0) > 0
+    return marked | (ledger.get("status", pd.Series("Completed", index=ledger.index))
+                     .astype(str) != "Completed")
+
+
+def retire_judged(out: Path, stale_dir: Path) -> tuple[int, int]:
+    """Move the ledger rows of :func:`judged_rows` and their run files to ``stale_dir``, so
+    their tasks run again under changed judges (once per change: afterwards the rows are the
+    new judges' own). (rows, files) moved."""
+    def record_marked(rec: dict[str, Any]) -> bool:
+        return bool(judged_rows(pd.DataFrame([rec.get("row") or {}])).iloc[0])
+
+    return retire_rows(out, judged_rows, record_marked, stale_dir)
+
+
+def retire_rows(out: Path, rows_gone: Callable[[pd.DataFrame], pd.Series | None],
+                record_gone: Callable[[dict[str, Any]], bool], stale_dir: Path
+                ) -> tuple[int, int]:
+    """Move the ledger rows that ``rows_gone(ledger)`` marks (a boolean Series, or None for
+    none) to ``stale_dir/results.csv`` and the run files (records, traces, logs, media) of
+    those tasks and of the records ``record_gone(record)`` marks to ``stale_dir/<same
+    subfolder>``; earlier retirements under runs/stale stay. (rows, files) moved."""
+    import os
+
+    from lcs_sumo.evaluate.store import RecordStore
+
     ledger = read_ledger(out / LEDGER)
-    if {"policy", "seed"} <= set(ledger.columns):
-        gone = (ledger["policy"].astype(str) != EXPERT) & (ledger["seed"].astype(int) == seed)
-    else:  # no ledger yet
+    gone = rows_gone(ledger)
+    if gone is None:
         gone = pd.Series(False, index=ledger.index)
     ids = set(ledger.loc[gone, "task_id"].astype(str))
     runs = out / "runs"
     ids |= {r["task_id"] for r in RecordStore(runs).load_records()  # unreadable ones rerun anyway
-            if r["task"].get("policy") != EXPERT and int(r["task"].get("seed", -1)) == seed}
+            if record_gone(r)}
     stale_dir.mkdir(parents=True, exist_ok=True)
     if gone.any():
         old = read_ledger(stale_dir / LEDGER)
         write_ledger(stale_dir / LEDGER, pd.concat([old, ledger[gone]], ignore_index=True))
     moved = 0
     for path in sorted(p for p in runs.rglob("*") if p.is_file() and p.stem in ids
-                       and runs / "stale" not in p.parents):  # earlier retirements stay
+                       and runs / "stale" not in p.parents):
         dest = stale_dir / path.relative_to(runs)
         dest.parent.mkdir(parents=True, exist_ok=True)
         os.replace(path, dest)
         moved += 1
     write_ledger(out / LEDGER, ledger[~gone])
-    meta_path = runs / "run.json"
-    if weight_files and meta_path.is_file():
-        meta = json.loads(meta_path.read_text())
-        for f in weight_files:
-            (meta.get("weights") or {}).pop(str(repo_relative_paths(str(f))), None)
-        atomic_write_json(meta_path, meta)
     return int(gone.sum()), moved
 
 

@@ -77,7 +77,10 @@ def _normalised(rows: list[dict[str, Any]]) -> pd.DataFrame:
 
 def disagreeing(source_rows: list[dict[str, Any]], known: pd.DataFrame,
                 ignore: tuple[str, ...]) -> list[str]:
-    """Task ids whose source row differs from ``known`` (ledger rows) in a result column."""
+    """Task ids whose source row differs from ``known`` (ledger rows) in a result column.
+    A cell the known row leaves empty is not compared: the ledger keeps rows written before
+    a column existed (e.g. the conflict counts) beside newer ones, so its frame has the
+    column and that row no value; a changed episode shows in the columns both have."""
     if not source_rows or known.empty:
         return []
     a = _normalised(source_rows)
@@ -89,7 +92,7 @@ def disagreeing(source_rows: list[dict[str, Any]], known: pd.DataFrame,
     for tid in ids:
         for c in cols:
             x, y = a.at[tid, c], b.at[tid, c]
-            if pd.isna(x) and pd.isna(y):
+            if pd.isna(y):  # both empty, or a column the known row was written before
                 continue
             try:
                 same = bool(np.isclose(float(x), float(y), rtol=1e-9, atol=1e-9))

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Rebuilds reports/gap/ (the gap study) from the repository root: bash reports/gap/build.sh
-# Every run resumes (--resume); SEEDS picks the training seeds of the steered study (the
-# committed study: 0), ALL_SEEDS those of the imbalanced policy's unsteered town_all rows (the
-# committed rows: 0,1,2, every seed it ships). The default model's town_all rows are the main
+# Every run resumes (--resume); SEEDS picks the training seeds of the policies' town_conflict
+# rows, ALL_SEEDS those of the imbalanced policy's unsteered town_all rows (default 0,1,2, every
+# seed it ships); WORKERS the parallel episodes (default: CPUs). The expert runs seed 0 only:
+# its episodes do not depend on a training seed (every seed drives the same route seed). The
+# dropout figure is seed 0's, as the paper's. The default model's town_all rows are the main
 # job's (reports/reference/results.csv). The tables and claims alone, from the committed
 # rows: python -m lcs_sumo.gap study --out reports/gap \
 #   --suite town_conflict=reports/gap/town_conflict/results.csv \
@@ -15,9 +17,11 @@ set -euo pipefail
 SEEDS=${SEEDS:-0}
 ALL_SEEDS=${ALL_SEEDS:-0,1,2}
 RUNS=${RUNS:-reports/runs}
-RUN="python -m lcs_sumo.run --no-media --no-progress --resume"
+RUN="python -m lcs_sumo.run --no-media --no-progress --resume${WORKERS:+ --workers $WORKERS}"
 R="$RUN --seeds $SEEDS"
-$R --routes town_conflict --policy imbalanced,expert --steering none,cfg_action:w=3,lcs:gamma=0.1 \
+$RUN --seeds 0 --routes town_conflict --policy expert --steering none \
+  --out "$RUNS/gap_conflict_expert"
+$R --routes town_conflict --policy imbalanced --steering none,cfg_action:w=3,lcs:gamma=0.1 \
   --out "$RUNS/gap_conflict_imbalanced"
 $RUN --seeds "$ALL_SEEDS" --routes town_all --policy imbalanced --steering none \
   --out "$RUNS/gap_all_imbalanced"
@@ -31,14 +35,20 @@ for p in default imbalanced; do
     --data data/nav2_mixed --json > "reports/gap/flip_$p.json"
 done
 D=data/adapter/rho0.95/seed0
-DROP=(--dropout "0.3=$RUNS/gap_conflict_imbalanced/results.csv")
+# p_drop 0.3 is the shipped imbalanced seed 0, run in its own folder so the figure has seed 0's
+# rows only (the same tasks as its rows in gap_conflict_imbalanced: copy those records in to
+# skip them)
+$RUN --seeds 0 --routes town_conflict --policy imbalanced \
+  --steering none,cfg_action:w=3,lcs:gamma=0.1 --out "$RUNS/gap_dropout_p0.3"
+DROP=(--dropout "0.3=$RUNS/gap_dropout_p0.3/results.csv")
 for p in 0.1 0.5 0.7; do
   [ -f "$D/attnx_p$p/model.pt" ] || continue
-  $R --routes town_conflict --policy "default:$D/attnx_p$p/model.pt" \
+  $RUN --seeds 0 --routes town_conflict --policy "default:$D/attnx_p$p/model.pt" \
     --steering none,cfg_action:w=3,lcs:gamma=0.1 --out "$RUNS/gap_dropout_p$p"
   DROP+=(--dropout "$p=$RUNS/gap_dropout_p$p/results.csv")
 done
-C="$RUNS/gap_conflict_default/results.csv,$RUNS/gap_conflict_imbalanced/results.csv"
+C="$RUNS/gap_conflict_expert/results.csv,$RUNS/gap_conflict_default/results.csv"
+C="$C,$RUNS/gap_conflict_imbalanced/results.csv"
 python -m lcs_sumo.gap study --out reports/gap \
   --suite "town_conflict=$C,$RUNS/gap_conflict_imbalanced_more/results.csv" \
   --suite "town_all=reports/reference/results.csv,$RUNS/gap_all_imbalanced/results.csv" \
