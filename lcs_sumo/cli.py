@@ -29,6 +29,11 @@ def main_guard(main: Callable[[list[str] | None], int], argv: list[str] | None =
     except KeyboardInterrupt:
         print(f"{prog}: interrupted; finished results are kept", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # stdout closed by the reader (`| head`): stop quietly
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
     except (FileNotFoundError, PermissionError, IsADirectoryError, FileExistsError,
             NotADirectoryError) as exc:  # e.g. a folder path running through a file
         print(f"error: {os_error_text(exc)}", file=sys.stderr)

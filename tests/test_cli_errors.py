@@ -298,3 +298,15 @@ def test_out_that_is_a_file_is_one_line_before_any_work(g, capsys, mod, argv):
     line = _one_error(mod, argv + ["--out", str(g / "outfile")], capsys)
     assert line == f"error: expected --out to be a folder, got the existing file '{g / 'outfile'}'"
     assert (g / "outfile").read_text() == "x"
+
+
+def test_a_reader_that_closes_the_pipe_gets_no_traceback():
+    """`python -m lcs_sumo.routes summary ... | head -1`: the tool's write into a pipe whose
+    reader is gone ends quietly with 141 (the shell's SIGPIPE code), not a traceback."""
+    proc = subprocess.Popen([sys.executable, "-m", "lcs_sumo.routes", "summary", "--routes",
+                             "smoke", "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            cwd=Path(__file__).resolve().parents[1])
+    proc.stdout.close()  # before the tool has written anything
+    _, err = proc.communicate(timeout=300)
+    assert proc.returncode == 141, err.decode()[-2000:]
+    assert b"Traceback" not in err

@@ -119,6 +119,24 @@ def test_the_control_suite_takes_the_dominant_manoeuvre_where_conflicts_are():
     assert not any(tuple(r.edges) in others for r in control)
 
 
+def test_the_tuning_suite_is_held_apart_from_training_and_every_evaluation_suite():
+    """town_conflict_tune: conflict routes on the training towns only, no edge list shared
+    with train or any evaluation suite, so a strength tuned there is reported elsewhere."""
+    from lcs_sumo.routes.suite import load_suite
+    from lcs_sumo.routes.summary import summarize
+    from lcs_sumo.towns import is_held_out
+
+    tune = load_suite("town_conflict_tune")
+    s = summarize(tune)
+    assert s["routes"] >= 40 and s["routes_with_conflict"] == s["routes"]
+    assert not any(is_held_out(t) for t in s["towns"])
+    others = {tuple(r.edges) for name in ("train", "smoke", "town_all", "town_conflict",
+                                          "town_control") for r in load_suite(name)}
+    assert not any(tuple(r.edges) in others for r in tune)
+    assert not {r.route_id for r in tune} & {r.route_id for name in ("town_conflict",
+                                             "town_all") for r in load_suite(name)}
+
+
 def _refs(town_events: list[tuple[str, str]]) -> list[EventRef]:
     return [EventRef(f"r{k}", 0, approach, cmd) for k, (approach, cmd) in enumerate(town_events)]
 

@@ -27,12 +27,15 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--routes", required=True, help="suite name or .rou.xml path")
     s.add_argument("--json", action="store_true", help="print JSON")
     b = sub.add_parser("build-suites", help="rebuild routes/{smoke,town_all,train,"
-                       "town_conflict,town_control}.rou.xml and networks/priors.json")
+                       "town_conflict,town_control,town_conflict_tune}.rou.xml and "
+                       "networks/priors.json")
     b.add_argument("--out", default=None, help="output folder (default: routes/)")
-    b.add_argument("--only", default=None, choices=("priors", "town_conflict", "town_control"),
+    b.add_argument("--only", default=None,
+                   choices=("priors", "town_conflict", "town_control", "town_conflict_tune"),
                    help="rebuild only the manoeuvre priors (from routes/train.rou.xml), only "
-                        "the conflict suite (from the shipped priors and the other suites) or "
-                        "only its control suite (from routes/town_conflict.rou.xml)")
+                        "the conflict suite (from the shipped priors and the other suites), "
+                        "only its control suite (from routes/town_conflict.rou.xml) or only the "
+                        "held-apart tuning suite (disjoint from all the others)")
     return ap
 
 
@@ -72,7 +75,8 @@ def main(argv: list[str] | None = None) -> int:
     else:
         from lcs_sumo.paths import routes_dir
         from lcs_sumo.routes.build_suites import (build_all, build_priors_file,
-                                                  build_town_conflict, build_town_control)
+                                                  build_town_conflict,
+                                                  build_town_conflict_tune, build_town_control)
         from lcs_sumo.routes.suite import load_suite
 
         out = Path(args.out) if args.out else routes_dir()
@@ -85,6 +89,10 @@ def main(argv: list[str] | None = None) -> int:
             paths = [build_town_control(out, load_suite("town_conflict"),
                                         [r for s in ("smoke", "town_all", "train")
                                          for r in load_suite(s)])]
+        elif args.only == "town_conflict_tune":
+            paths = [build_town_conflict_tune(out, [r for s in ("smoke", "town_all", "train",
+                                                                "town_conflict", "town_control")
+                                                    for r in load_suite(s)])]
         else:
             paths = build_all(out)
         for p in paths:

@@ -24,6 +24,7 @@ EVAL_ROUTES = 230
 TRAIN_ROUTES = 720
 CONFLICT_ROUTES = 120
 CONFLICT_POOL_PER_TOWN = 300
+TUNE_ROUTES = 40
 TARGET_MEDIAN_M = 220.0
 MIN_PER_SCENARIO = 10
 #: scenario draw weights for the big suites: rare maneuver tags first
@@ -265,6 +266,32 @@ def build_town_control(out_dir: Path, conflict_routes: list[RouteSpec],
         "with train, town_all, smoke or town_conflict"))
 
 
+def build_town_conflict_tune(out_dir: Path, exclude_routes: list[RouteSpec],
+                             n: int = TUNE_ROUTES, seed: int = 23) -> Path:
+    """Held-apart routes to tune steering strengths on: conflict routes on the training towns
+    (the held-out town stays unseen), drawn like town_conflict's (own seed), sharing no edge
+    list with ``exclude_routes`` (train, every evaluation suite), so a strength picked here
+    is never picked on the routes it is reported on. Towns take turns."""
+    from lcs_sumo.routes.priors import load_priors
+    from lcs_sumo.towns import is_held_out, list_towns
+
+    table = load_priors()
+    towns = [t for t in list_towns() if not is_held_out(t)]
+    exclude = {tuple(r.edges) for r in exclude_routes}
+    pools = _pool(towns, CONFLICT_POOL_PER_TOWN, "eval", seed, exclude, partial=True)
+    cands = {t: [r for r, p in pool if _conflicts(r, p, table)] for t, pool in pools.items()}
+    chosen: list[RouteSpec] = []
+    while len(chosen) < n and any(cands.values()):
+        for t in towns:
+            if cands[t] and len(chosen) < n:
+                chosen.append(cands[t].pop(0))
+    routes = _renamed(chosen, n, "tune")
+    return write_suite(routes, out_dir / "town_conflict_tune.rou.xml", _header(
+        "town_conflict_tune", "held-apart tuning routes: every route holds a conflict event, on "
+        "the training towns; no edge list is shared with train, town_all, smoke, town_conflict "
+        "or town_control"))
+
+
 def build_priors_file(train_routes: list[RouteSpec], path: Path | None = None) -> Path:
     """networks/priors.json: the manoeuvre priors of every town from the train routes and
     the background traffic's rule (lcs_sumo.routes.priors)."""
@@ -289,5 +316,7 @@ def build_all(out_dir: Path) -> list[Path]:
     train = build_train(out_dir, evals)
     priors = build_priors_file(load_suite(train))
     conflict = build_town_conflict(out_dir, evals + load_suite(train))
-    return [smoke, town_all, train, priors, conflict,
-            build_town_control(out_dir, load_suite(conflict), evals + load_suite(train))]
+    control = build_town_control(out_dir, load_suite(conflict), evals + load_suite(train))
+    held = evals + load_suite(train) + load_suite(conflict) + load_suite(control)
+    return [smoke, town_all, train, priors, conflict, control,
+            build_town_conflict_tune(out_dir, held)]
