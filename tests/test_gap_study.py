@@ -162,3 +162,55 @@ def test_the_dropout_figure_per_p_drop_and_variant(tmp_path):
     done = subprocess.run(cmd[:8] + ["--dropout", f"0.3={csv}"], capture_output=True, text=True)
     assert done.returncode != 0 and "one policy for --dropout 0.3" in done.stderr
     assert "Traceback" not in done.stderr
+
+
+def test_strengths_are_tuned_on_the_tuning_rows_by_ds_with_the_smaller_on_a_tie(tmp_path):
+    """Tuning rows of one policy at three strengths per variant: the pick is the highest mean
+    DS (w = 1.5 here), the smaller strength on a tie (gamma 0.05 against 0.2); the table marks
+    the pick and the paper's default; the rows it writes rebuild the same numbers; two policies
+    are a one-line error."""
+    from lcs_sumo.gap import tune
+
+    base = results_table()
+    base = base[base["policy"] == "imbalanced"]
+    ds_shift = {("cfg_action", 1.5): 5.0, ("cfg_action", 3.0): 0.0, ("cfg_action", 5.0): -5.0,
+                ("lcs", 0.05): 2.0, ("lcs", 0.1): 1.0, ("lcs", 0.2): 2.0}
+    frames = [base[base["variant"] == "none"]]
+    for (variant, value), shift in ds_shift.items():
+        col = aggregate.PARAM_PREFIX + tune.STRENGTH[variant]
+        rows = base[base["variant"] == variant].assign(**{col: value})
+        rows = rows.assign(ds=rows["ds"] + shift, task_id=rows["task_id"] + f"-{value:g}")
+        frames.append(rows)
+    df = pd.concat(frames, ignore_index=True)
+    pts = tune.tune_points(df)
+    assert len(pts) == 7 and pts["tasks"].eq(30).all()
+    assert tune.picked(pts) == {"cfg_action": 1.5, "lcs": 0.05}
+    got = pts.set_index(["variant", "strength"])
+    lcs = base[base["variant"] == "lcs"]
+    assert got.loc[("lcs", 0.2), "ds"] == pytest.approx(lcs["ds"].mean() + 2.0)
+    assert got.loc[("lcs", 0.2), "conflict"] == pytest.approx(100 * 25 / 30)
+    csv = tmp_path / "tune.csv"
+    df.to_csv(csv, index=False)
+    suite = tmp_path / "suite.csv"
+    results_table().to_csv(suite, index=False)
+    out = tmp_path / "gap"
+    cmd = [sys.executable, "-m", "lcs_sumo.gap", "study", "--suite", f"town_x={suite}",
+           "--out", str(out), "--tune", str(csv)]
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    numbers = json.loads((out / "gap.json").read_text())["tune"]
+    assert numbers["picked"] == {"cfg_action": 1.5, "lcs": 0.05}
+    assert numbers["paper_default"] == {"cfg_action": 3.0, "lcs": 0.1}
+    text = (out / "GAP.md").read_text()
+    assert "## Steering strengths tuned on held-apart routes" in text
+    assert "| w = 1.5 |" in text and "picked" in text and "paper's default" in text
+    again = tmp_path / "again"
+    done = subprocess.run(cmd[:6] + ["--out", str(again), "--tune", str(out / "tune" / "results.csv")],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert json.loads((again / "gap.json").read_text())["tune"] == numbers
+    two = tmp_path / "two.csv"
+    pd.concat([df, df.assign(policy="default", task_id=df["task_id"] + "-d")]).to_csv(two)
+    done = subprocess.run(cmd[:9] + [str(two)], capture_output=True, text=True)
+    assert done.returncode != 0 and "tuning rows of one policy" in done.stderr
+    assert "Traceback" not in done.stderr

@@ -42,6 +42,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--dropout", action="append", default=[], metavar="P=CSV[,CSV]",
                    help="the dropout figure: a training p_drop and the results.csv files of "
                         "the policy trained with it; repeat per p_drop")
+    s.add_argument("--tune", default="", metavar="CSV[,CSV]",
+                   help="results.csv files of one policy at several strengths on the held-apart "
+                        "tuning suite (town_conflict_tune): the tuning table and picked strengths")
     s.add_argument("--flip", default="", help="comma-separated flip reports (gap flip --json)")
     s.add_argument("--policies", default="default,imbalanced",
                    help="policies reported (default: default,imbalanced)")
@@ -83,7 +86,8 @@ def main(argv: list[str] | None = None) -> int:
                 raise UsageError(f"expected --dropout P=CSV[,CSV] with a number P, got "
                                  f"'{item}'") from None
         build_study(suites, args.out, [f for f in args.flip.split(",") if f],
-                    tuple(p for p in args.policies.split(",") if p), dropout or None)
+                    tuple(p for p in args.policies.split(",") if p), dropout or None,
+                    [f for f in args.tune.split(",") if f] or None)
         print(f"wrote {args.out}/GAP.md, claims.json and gap.json")
     else:
         from lcs_sumo.gap.flip import flip_report, format_flip

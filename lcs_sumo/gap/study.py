@@ -273,11 +273,14 @@ def _fmt(v: Any, digits: int = 1) -> str:
 
 def build_study(suites: dict[str, list[str]], out: str | Path, flips: list[str] | None = None,
                 policies: tuple[str, ...] = ("default", "imbalanced"),
-                dropout: dict[float, list[str]] | None = None) -> dict[str, Any]:
+                dropout: dict[float, list[str]] | None = None,
+                tune: list[str] | None = None) -> dict[str, Any]:
     """Read the suites' results, write OUT/GAP.md, OUT/claims.json and OUT/gap.json,
     OUT/<suite>/results.csv (the combined rows, from which the study rebuilds alone) and
     OUT/<suite>/<policy>/tables/ (every table of the run report); with ``dropout`` (p_drop
-    -> results files) also the dropout figure, OUT/dropout.png; returns gap.json's data."""
+    -> results files) also the dropout figure, OUT/dropout.png; with ``tune`` (results files
+    of the tuning suite) the strengths tuned on held-apart routes (lcs_sumo.gap.tune);
+    returns gap.json's data."""
     import json
 
     from lcs_sumo.evaluate.store import atomic_write_json
@@ -335,6 +338,11 @@ def build_study(suites: dict[str, list[str]], out: str | Path, flips: list[str] 
         parts.append("## Dropout ratio (the paper's Fig. 2, left; `dropout.png`)\n\nOne "
                      "policy per training p_drop, same data and recipe otherwise; DS and SR "
                      "mean ± std over seeds.\n\n" + table + "\n")
+    if tune:
+        from lcs_sumo.gap.tune import write_tune
+
+        numbers["tune"], table = write_tune(tune, out)
+        parts.append("## Steering strengths tuned on held-apart routes\n\n" + table)
     if numbers["flip"]:
         from lcs_sumo.gap.flip import format_flip
 

@@ -10,7 +10,8 @@
 #   --suite town_conflict=reports/gap/town_conflict/results.csv \
 #   --suite town_all=reports/gap/town_all/results.csv \
 #   --flip reports/gap/flip_default.json,reports/gap/flip_imbalanced.json \
-#   $(for f in reports/gap/dropout/p*.csv; do p=${f##*/p}; echo --dropout ${p%.csv}=$f; done)
+#   $(for f in reports/gap/dropout/p*.csv; do p=${f##*/p}; echo --dropout ${p%.csv}=$f; done) \
+#   --tune reports/gap/tune/results.csv
 # The dropout figure's policies: DROPOUT="0.1 0.5 0.7" bash models/imbalanced/build.sh
 # (seed 0's adapter at those p_drop; 0.3 is the shipped one); those found are run here.
 set -euo pipefail
@@ -47,9 +48,15 @@ for p in 0.1 0.5 0.7; do
     --steering none,cfg_action:w=3,lcs:gamma=0.1 --out "$RUNS/gap_dropout_p$p"
   DROP+=(--dropout "$p=$RUNS/gap_dropout_p$p/results.csv")
 done
+# strengths tuned on the held-apart routes (seed 0), never on town_conflict
+TUNE_W=cfg_action:w=1,cfg_action:w=1.5,cfg_action:w=2,cfg_action:w=3,cfg_action:w=5
+TUNE_G=lcs:gamma=0.025,lcs:gamma=0.05,lcs:gamma=0.1,lcs:gamma=0.2,lcs:gamma=0.3
+$RUN --seeds 0 --routes town_conflict_tune --policy imbalanced,expert \
+  --steering "none,$TUNE_W,$TUNE_G" --out "$RUNS/tune_imbalanced"
 C="$RUNS/gap_conflict_expert/results.csv,$RUNS/gap_conflict_default/results.csv"
 C="$C,$RUNS/gap_conflict_imbalanced/results.csv"
 python -m lcs_sumo.gap study --out reports/gap \
   --suite "town_conflict=$C,$RUNS/gap_conflict_imbalanced_more/results.csv" \
   --suite "town_all=reports/reference/results.csv,$RUNS/gap_all_imbalanced/results.csv" \
-  --flip reports/gap/flip_default.json,reports/gap/flip_imbalanced.json "${DROP[@]}"
+  --flip reports/gap/flip_default.json,reports/gap/flip_imbalanced.json "${DROP[@]}" \
+  --tune "$RUNS/tune_imbalanced/results.csv"

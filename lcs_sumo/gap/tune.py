@@ -1,0 +1,103 @@
+"""Steering strengths tuned on held-apart routes (``town_conflict_tune``), never on the suite
+they are reported on.
+
+A run of one policy at several strengths of each steered variant on the tuning suite (plus
+``none``) gives, per (variant, strength), DS, SR and conflict/control adherence; the strength
+picked for a variant is the one with the highest mean DS, the smaller strength on a tie (DS is
+the paper's headline number, and the smaller strength costs less when it buys nothing). The
+picked strengths then run on the evaluation suite beside the paper's defaults (w = 3,
+gamma = 0.1), which are always reported.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from lcs_sumo.core.errors import InputFileError
+
+#: The strength parameter of each tuned variant (the results' param_<name> column).
+STRENGTH = {"cfg_action": "w", "cfg_latent": "w", "lcs": "gamma"}
+#: The paper's defaults, reported whatever the tuning picks.
+PAPER_DEFAULT = {"cfg_action": 3.0, "cfg_latent": 3.0, "lcs": 0.1}
+EXPERT = "expert"
+
+
+def tune_points(df: pd.DataFrame) -> pd.DataFrame:
+    """Per (variant, strength) of one policy's rows (the expert's left out): mean DS, SR [%],
+    conflict and control adherence [%] over reached events, tasks. ``none`` has strength NaN.
+    Rows with parameters besides the strength (``lcs:centroids=speed``) are left out."""
+    df = df[df["policy"].astype(str) != EXPERT]
+    if df["policy"].nunique() > 1:
+        raise InputFileError(f"expected the tuning rows of one policy, got "
+                             f"{sorted(df['policy'].astype(str).unique())}")
+    extra = [c for c in df.columns if c.startswith("param_")
+             and c[len("param_"):] not in set(STRENGTH.values())]
+    if extra:
+        df = df[df[extra].isna().all(axis=1)]
+    rows = []
+    for variant, group in df.groupby("variant", sort=False):
+        if variant != "none" and variant not in STRENGTH:
+            continue
+        col = f"param_{STRENGTH.get(variant, '')}"
+        keys = group[col] if col in group.columns else pd.Series(float("nan"), group.index)
+        for strength, sub in group.groupby(keys.fillna(-1.0)):
+            sums = sub[["conflict_n", "conflict_ok", "control_n", "control_ok"]].sum()
+            rows.append({
+                "variant": str(variant),
+                "strength": float("nan") if strength == -1.0 else float(strength),
+                "ds": float(sub["ds"].mean()),
+                "sr": float(pd.to_numeric(sub["success"], errors="coerce").fillna(0).mean()
+                            * 100.0),
+                "conflict": _share(sums["conflict_ok"], sums["conflict_n"]),
+                "control": _share(sums["control_ok"], sums["control_n"]),
+                "tasks": int(len(sub))})
+    if not rows:
+        raise InputFileError("expected tuning rows of none and a tuned variant "
+                             f"({', '.join(STRENGTH)}), got none")
+    return pd.DataFrame(rows).sort_values(["variant", "strength"], na_position="first"
+                                          ).reset_index(drop=True)
+
+
+def _share(ok: float, n: float) -> float:
+    return float(ok) / float(n) * 100.0 if n > 0 else float("nan")
+
+
+def picked(points: pd.DataFrame) -> dict[str, float]:
+    """Variant -> its strength with the highest mean DS (the smaller one on a tie)."""
+    out = {}
+    for variant, group in points[points["variant"] != "none"].groupby("variant"):
+        best = group.sort_values(["ds", "strength"], ascending=[False, True]).iloc[0]
+        out[str(variant)] = float(best["strength"])
+    return out
+
+
+def write_tune(paths: list[str], out: str | Path) -> tuple[dict[str, Any], str]:
+    """OUT/tune/results.csv (the tuning rows, from which this rebuilds alone) and the tuning
+    table; (gap.json's ``tune`` entry, the table as markdown)."""
+    from lcs_sumo.gap.study import _fmt, _md_table, load_results
+    from lcs_sumo.report.tables import display_name
+
+    df = load_results(paths)
+    points = tune_points(df)
+    best = picked(points)
+    (Path(out) / "tune").mkdir(parents=True, exist_ok=True)
+    df.to_csv(Path(out) / "tune" / "results.csv", index=False)
+    policy = sorted(set(df["policy"].astype(str)) - {EXPERT})[0]
+    table = _md_table(
+        ["Method", "Strength", "DS", "SR [%]", "Conflict [%]", "Control [%]", "Tasks", ""],
+        [[display_name(r["variant"]),
+          "" if pd.isna(r["strength"]) else f"{STRENGTH[r['variant']]} = {r['strength']:g}",
+          _fmt(r["ds"], 2), _fmt(r["sr"]), _fmt(r["conflict"]), _fmt(r["control"]), r["tasks"],
+          " ".join(filter(None, [
+              "picked" if best.get(r["variant"]) == r["strength"] else "",
+              "paper's default" if PAPER_DEFAULT.get(r["variant"]) == r["strength"] else ""]))]
+         for r in points.to_dict("records")])
+    text = (f"Policy `{policy}` on the held-apart tuning routes (`town_conflict_tune`, "
+            f"{df['route_id'].nunique()} routes of {df['town'].nunique()} towns, seeds "
+            f"{', '.join(str(s) for s in sorted(df['seed'].unique()))}); the picked strength "
+            f"has the highest mean DS (the smaller on a tie).\n\n" + table + "\n")
+    return {"policy": policy, "points": points.to_dict("records"), "picked": best,
+            "paper_default": {v: PAPER_DEFAULT[v] for v in best}}, text
