@@ -214,3 +214,24 @@ def test_strengths_are_tuned_on_the_tuning_rows_by_ds_with_the_smaller_on_a_tie(
     done = subprocess.run(cmd[:9] + [str(two)], capture_output=True, text=True)
     assert done.returncode != 0 and "tuning rows of one policy" in done.stderr
     assert "Traceback" not in done.stderr
+
+
+def test_the_manoeuvre_or_speed_rows_are_compared_on_the_seeds_they_share():
+    """none and lcs on seeds 0 and 1, lcs_path on seed 0 only: every row of the table is its
+    seed-0 rows (DS and conflict adherence), not a two-seed mean beside a one-seed one."""
+    base = results_table()
+    base = base[base["policy"].isin(["imbalanced", "expert"])]
+    s1 = base[base["variant"].isin(["none", "lcs"]) & (base["policy"] == "imbalanced")]
+    s1 = s1.assign(seed=1, ds=0.0, conflict_ok=0, task_id=s1["task_id"] + "-s1")
+    path = base[base["variant"] == "lcs"].assign(variant="lcs_path", ds=50.0)
+    path["task_id"] = path["task_id"] + "-path"
+    frame = study.policy_frame(pd.concat([base, s1, path], ignore_index=True), "imbalanced")
+    rows = {r["label"]: r for r in study.speed_table(frame)}
+    assert set(rows) == {"none", "lcs", "lcs_path"}
+    for label, variant in (("none", "none"), ("lcs", "lcs")):
+        seed0 = base[(base["policy"] == "imbalanced") & (base["variant"] == variant)]
+        assert rows[label]["seeds"] == [0] and rows[label]["n_tasks"] == 30
+        assert rows[label]["ds"] == pytest.approx(seed0["ds"].mean())
+        assert rows[label]["conflict"] == pytest.approx(
+            100 * seed0["conflict_ok"].sum() / seed0["conflict_n"].sum())
+    assert rows["lcs_path"]["ds"] == pytest.approx(50.0)

@@ -97,13 +97,20 @@ def paired_rate_difference(a: pd.DataFrame, b: pd.DataFrame, seed: int = stats.B
 def speed_table(frame: pd.DataFrame, gap: pd.DataFrame | None = None) -> list[dict[str, Any]]:
     """Manoeuvre or speed: conflict / control adherence, blocked share of the tasks, DS and
     efficiency of the unsteered row, the paper's LCS and the two LCS rows without its speed
-    signal. ``gap``: the frame's :func:`aggregate.conflict_breakdown` by label, when the
-    caller has it already."""
-    if gap is None:
-        gap = aggregate.conflict_breakdown(frame).set_index("label")
+    signal, on the training seeds all of those rows have (a row run on fewer seeds would
+    otherwise be compared with others' seed means). ``gap``: the frame's
+    :func:`aggregate.conflict_breakdown` by label, when the caller has it already."""
+    present = frame[frame["label"].isin(SPEED_ROWS)]
+    if present.empty:
+        return []
+    seeds = sorted(set.intersection(*(set(g["seed"].astype(int))
+                                      for _, g in present.groupby("label"))))
+    if gap is None or seeds != sorted(set(present["seed"].astype(int))):
+        shared = frame[frame["seed"].astype(int).isin(seeds)]
+        gap = aggregate.conflict_breakdown(shared).set_index("label")
     rows = []
     for label in SPEED_ROWS:
-        sub = frame[frame["label"] == label]
+        sub = present[(present["label"] == label) & present["seed"].astype(int).isin(seeds)]
         if sub.empty:
             continue
         blocked = (sub["status"].astype(str).str.contains("agent_blocked")).mean() * 100.0
@@ -111,7 +118,7 @@ def speed_table(frame: pd.DataFrame, gap: pd.DataFrame | None = None) -> list[di
                      "control": float(gap.loc[label, "control"]),
                      "blocked_pct": float(blocked), "ds": float(sub["ds"].mean()),
                      "efficiency": float(pd.to_numeric(sub["efficiency"]).mean()),
-                     "n_tasks": int(len(sub))})
+                     "n_tasks": int(len(sub)), "seeds": seeds})
     return rows
 
 
@@ -321,10 +328,11 @@ def build_study(suites: dict[str, list[str]], out: str | Path, flips: list[str] 
                 parts.append("**Manoeuvre or speed: the paper's LCS beside LCS without its "
                              "speed signal**\n\n" + _md_table(
                                  ["Method", "Conflict [%]", "Control [%]", "Blocked [% of tasks]",
-                                  "DS", "Efficiency", "Tasks"],
+                                  "DS", "Efficiency", "Seeds", "Tasks"],
                                  [[r["label"], _fmt(r["conflict"]), _fmt(r["control"]),
                                    _fmt(r["blocked_pct"]), _fmt(r["ds"], 2),
-                                   _fmt(r["efficiency"]), r["n_tasks"]] for r in speed]) + "\n")
+                                   _fmt(r["efficiency"]), ", ".join(map(str, r["seeds"])),
+                                   r["n_tasks"]] for r in speed]) + "\n")
     for variant in ("lcs", "cfg_action"):
         claims.append(mechanism_claim(frames, variant))
     for path in flips or []:
