@@ -235,3 +235,45 @@ def test_the_manoeuvre_or_speed_rows_are_compared_on_the_seeds_they_share():
         assert rows[label]["conflict"] == pytest.approx(
             100 * seed0["conflict_ok"].sum() / seed0["conflict_n"].sum())
     assert rows["lcs_path"]["ds"] == pytest.approx(50.0)
+
+
+def test_the_picked_strengths_are_reported_beside_the_defaults_on_the_evaluation_suite(tmp_path):
+    """--tuned town_x=CSV: on the suite's seeds the picked rows have, none, each variant at the
+    paper's default and at the picked strength, with their own DS and conflict adherence; a
+    suite not given with --suite is a one-line error."""
+    from lcs_sumo.gap import tune
+
+    suite_rows = results_table()
+    imb = suite_rows[suite_rows["policy"] == "imbalanced"]
+    picked_rows = []
+    for variant, value, ds in (("cfg_action", 1.5, 11.0), ("lcs", 0.05, 22.0)):
+        col = aggregate.PARAM_PREFIX + tune.STRENGTH[variant]
+        rows = imb[imb["variant"] == variant].assign(**{col: value, "ds": ds})
+        rows["task_id"] = rows["task_id"] + f"-{value:g}"
+        picked_rows.append(rows)
+    tuned = pd.concat(picked_rows, ignore_index=True)
+    got = tune.tuned_rows(suite_rows, tuned, "imbalanced", {"cfg_action": 1.5, "lcs": 0.05})
+    assert [(r["variant"], r["role"]) for r in got] == [
+        ("none", ""), ("cfg_action", "paper's default"), ("cfg_action", "picked"),
+        ("lcs", "paper's default"), ("lcs", "picked")]
+    by = {(r["variant"], r["strength"]): r for r in got}
+    assert by[("lcs", 0.05)]["ds"] == 22.0 and by[("cfg_action", 1.5)]["ds"] == 11.0
+    lcs = imb[imb["variant"] == "lcs"]
+    assert by[("lcs", 0.1)]["ds"] == pytest.approx(lcs["ds"].mean())
+    assert by[("lcs", 0.1)]["conflict"] == pytest.approx(100 * 25 / 30)
+    suite_csv, tuned_csv, tune_csv = (tmp_path / f"{n}.csv" for n in ("suite", "tuned", "tune"))
+    suite_rows.to_csv(suite_csv, index=False)
+    tuned.to_csv(tuned_csv, index=False)
+    high = tuned.assign(ds=100.0, task_id=tuned["task_id"] + "-tune")  # the picks there
+    pd.concat([imb, high], ignore_index=True).to_csv(tune_csv, index=False)
+    out = tmp_path / "gap"
+    cmd = [sys.executable, "-m", "lcs_sumo.gap", "study", "--suite", f"town_x={suite_csv}",
+           "--out", str(out), "--tune", str(tune_csv), "--tuned", f"town_x={tuned_csv}"]
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    entry = json.loads((out / "gap.json").read_text())["tune"]["evaluated"]
+    assert entry["suite"] == "town_x" and len(entry["rows"]) == 5
+    assert "at the paper's default and at the picked strength" in (out / "GAP.md").read_text()
+    done = subprocess.run(cmd[:-1] + [f"town_y={tuned_csv}"], capture_output=True, text=True)
+    assert done.returncode != 0 and "--tuned SUITE=CSV with a suite given" in done.stderr
+    assert "Traceback" not in done.stderr

@@ -45,6 +45,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--tune", default="", metavar="CSV[,CSV]",
                    help="results.csv files of one policy at several strengths on the held-apart "
                         "tuning suite (town_conflict_tune): the tuning table and picked strengths")
+    s.add_argument("--tuned", default=None, metavar="SUITE=CSV[,CSV]",
+                   help="with --tune: results.csv files of the picked strengths on one of the "
+                        "--suite suites, reported beside the paper's defaults there")
     s.add_argument("--flip", default="", help="comma-separated flip reports (gap flip --json)")
     s.add_argument("--policies", default="default,imbalanced",
                    help="policies reported (default: default,imbalanced)")
@@ -87,7 +90,8 @@ def main(argv: list[str] | None = None) -> int:
                                  f"'{item}'") from None
         build_study(suites, args.out, [f for f in args.flip.split(",") if f],
                     tuple(p for p in args.policies.split(",") if p), dropout or None,
-                    [f for f in args.tune.split(",") if f] or None)
+                    [f for f in args.tune.split(",") if f] or None,
+                    _named_files(args.tuned, "--tuned SUITE=CSV[,CSV]") if args.tuned else None)
         print(f"wrote {args.out}/GAP.md, claims.json and gap.json")
     else:
         from lcs_sumo.gap.flip import flip_report, format_flip

@@ -281,13 +281,15 @@ def _fmt(v: Any, digits: int = 1) -> str:
 def build_study(suites: dict[str, list[str]], out: str | Path, flips: list[str] | None = None,
                 policies: tuple[str, ...] = ("default", "imbalanced"),
                 dropout: dict[float, list[str]] | None = None,
-                tune: list[str] | None = None) -> dict[str, Any]:
+                tune: list[str] | None = None,
+                tuned: tuple[str, list[str]] | None = None) -> dict[str, Any]:
     """Read the suites' results, write OUT/GAP.md, OUT/claims.json and OUT/gap.json,
     OUT/<suite>/results.csv (the combined rows, from which the study rebuilds alone) and
     OUT/<suite>/<policy>/tables/ (every table of the run report); with ``dropout`` (p_drop
     -> results files) also the dropout figure, OUT/dropout.png; with ``tune`` (results files
-    of the tuning suite) the strengths tuned on held-apart routes (lcs_sumo.gap.tune);
-    returns gap.json's data."""
+    of the tuning suite) the strengths tuned on held-apart routes (lcs_sumo.gap.tune), and
+    with ``tuned`` (a suite of ``suites``, results files of the picked strengths there) how
+    they drive there; returns gap.json's data."""
     import json
 
     from lcs_sumo.evaluate.store import atomic_write_json
@@ -349,7 +351,13 @@ def build_study(suites: dict[str, list[str]], out: str | Path, flips: list[str] 
     if tune:
         from lcs_sumo.gap.tune import write_tune
 
-        numbers["tune"], table = write_tune(tune, out)
+        evaluated = None
+        if tuned:
+            if tuned[0] not in suites:
+                raise InputFileError(f"expected --tuned SUITE=CSV with a suite given in "
+                                     f"--suite, got '{tuned[0]}'")
+            evaluated = (tuned[0], load_results(suites[tuned[0]]), tuned[1])
+        numbers["tune"], table = write_tune(tune, out, evaluated)
         parts.append("## Steering strengths tuned on held-apart routes\n\n" + table)
     if numbers["flip"]:
         from lcs_sumo.gap.flip import format_flip

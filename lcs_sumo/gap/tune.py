@@ -74,9 +74,13 @@ def picked(points: pd.DataFrame) -> dict[str, float]:
     return out
 
 
-def write_tune(paths: list[str], out: str | Path) -> tuple[dict[str, Any], str]:
+def write_tune(paths: list[str], out: str | Path,
+               evaluated: tuple[str, pd.DataFrame, list[str]] | None = None
+               ) -> tuple[dict[str, Any], str]:
     """OUT/tune/results.csv (the tuning rows, from which this rebuilds alone) and the tuning
-    table; (gap.json's ``tune`` entry, the table as markdown)."""
+    table; with ``evaluated`` (suite name, its rows, results files of the picked strengths
+    there) also :func:`tuned_rows` and OUT/tune/<suite>.csv (those files' rows); (gap.json's
+    ``tune`` entry, the tables as markdown)."""
     from lcs_sumo.gap.study import _fmt, _md_table, load_results
     from lcs_sumo.report.tables import display_name
 
@@ -99,5 +103,53 @@ def write_tune(paths: list[str], out: str | Path) -> tuple[dict[str, Any], str]:
             f"{df['route_id'].nunique()} routes of {df['town'].nunique()} towns, seeds "
             f"{', '.join(str(s) for s in sorted(df['seed'].unique()))}); the picked strength "
             f"has the highest mean DS (the smaller on a tie).\n\n" + table + "\n")
-    return {"policy": policy, "points": points.to_dict("records"), "picked": best,
-            "paper_default": {v: PAPER_DEFAULT[v] for v in best}}, text
+    entry = {"policy": policy, "points": points.to_dict("records"), "picked": best,
+             "paper_default": {v: PAPER_DEFAULT[v] for v in best}}
+    if evaluated:
+        suite, suite_rows, files = evaluated
+        tuned = load_results(files)
+        tuned.to_csv(Path(out) / "tune" / f"{suite}.csv", index=False)
+        rows = tuned_rows(suite_rows, tuned, policy, best)
+        entry["evaluated"] = {"suite": suite, "rows": rows}
+        seeds = ", ".join(str(s) for s in rows[0]["seeds"]) if rows else ""
+        text += (f"\nOn `{suite}` (seeds {seeds}), unsteered, at the paper's default and at "
+                 f"the picked strength:\n\n" + _md_table(
+                     ["Method", "Strength", "", "Conflict [%]", "Control [%]",
+                      "Blocked [% of tasks]", "DS", "Tasks"],
+                     [[display_name(r["variant"]), "" if pd.isna(r["strength"]) else
+                       f"{STRENGTH[r['variant']]} = {r['strength']:g}", r["role"],
+                       _fmt(r["conflict"]), _fmt(r["control"]), _fmt(r["blocked_pct"]),
+                       _fmt(r["ds"], 2), r["tasks"]] for r in rows]) + "\n")
+    return entry, text
+
+
+def tuned_rows(suite_rows: pd.DataFrame, tuned: pd.DataFrame, policy: str,
+               best: dict[str, float]) -> list[dict[str, Any]]:
+    """On the evaluation suite, on the seeds the picked-strength rows (``tuned``) have:
+    ``policy`` unsteered, each variant at the paper's default and at its picked strength;
+    conflict and control adherence [%] over reached events, blocked share [% of tasks], mean
+    DS and tasks."""
+    df = pd.concat([suite_rows, tuned], ignore_index=True).drop_duplicates("task_id",
+                                                                          keep="last")
+    df = df[df["policy"].astype(str) == policy]
+    seeds = sorted(set(tuned.loc[tuned["policy"].astype(str) == policy, "seed"].astype(int)))
+    df = df[df["seed"].astype(int).isin(seeds)]
+    wanted = [("none", float("nan"), "")]
+    for variant, value in sorted(best.items()):
+        wanted += [(variant, PAPER_DEFAULT[variant], "paper's default"),
+                   (variant, value, "picked")]
+    rows = []
+    for variant, value, role in wanted:
+        sub = df[df["variant"].astype(str) == variant]
+        if variant != "none":
+            sub = sub[pd.to_numeric(sub[f"param_{STRENGTH[variant]}"]) == value]
+        if sub.empty or (rows and role == "picked" and value == PAPER_DEFAULT[variant]):
+            continue
+        sums = sub[["conflict_n", "conflict_ok", "control_n", "control_ok"]].sum()
+        rows.append({"variant": variant, "strength": value, "role": role,
+                     "conflict": _share(sums["conflict_ok"], sums["conflict_n"]),
+                     "control": _share(sums["control_ok"], sums["control_n"]),
+                     "blocked_pct": float(sub["status"].astype(str)
+                                          .str.contains("agent_blocked").mean() * 100.0),
+                     "ds": float(sub["ds"].mean()), "tasks": int(len(sub)), "seeds": seeds})
+    return rows

@@ -11,7 +11,7 @@
 #   --suite town_all=reports/gap/town_all/results.csv \
 #   --flip reports/gap/flip_default.json,reports/gap/flip_imbalanced.json \
 #   $(for f in reports/gap/dropout/p*.csv; do p=${f##*/p}; echo --dropout ${p%.csv}=$f; done) \
-#   --tune reports/gap/tune/results.csv
+#   --tune reports/gap/tune/results.csv --tuned town_conflict=reports/gap/tune/town_conflict.csv
 # The dropout figure's policies: DROPOUT="0.1 0.5 0.7" bash models/imbalanced/build.sh
 # (seed 0's adapter at those p_drop; 0.3 is the shipped one); those found are run here.
 set -euo pipefail
@@ -53,10 +53,14 @@ TUNE_W=cfg_action:w=1,cfg_action:w=1.5,cfg_action:w=2,cfg_action:w=3,cfg_action:
 TUNE_G=lcs:gamma=0.025,lcs:gamma=0.05,lcs:gamma=0.1,lcs:gamma=0.2,lcs:gamma=0.3
 $RUN --seeds 0 --routes town_conflict_tune --policy imbalanced,expert \
   --steering "none,$TUNE_W,$TUNE_G" --out "$RUNS/tune_imbalanced"
+# the strengths picked there (GAP.md, "tuned on held-apart routes"), on town_conflict
+$R --routes town_conflict --policy imbalanced --steering cfg_action:w=2,lcs:gamma=0.05 \
+  --out "$RUNS/gap_conflict_imbalanced_tuned"
 C="$RUNS/gap_conflict_expert/results.csv,$RUNS/gap_conflict_default/results.csv"
 C="$C,$RUNS/gap_conflict_imbalanced/results.csv"
 python -m lcs_sumo.gap study --out reports/gap \
   --suite "town_conflict=$C,$RUNS/gap_conflict_imbalanced_more/results.csv" \
   --suite "town_all=reports/reference/results.csv,$RUNS/gap_all_imbalanced/results.csv" \
   --flip reports/gap/flip_default.json,reports/gap/flip_imbalanced.json "${DROP[@]}" \
-  --tune "$RUNS/tune_imbalanced/results.csv"
+  --tune "$RUNS/tune_imbalanced/results.csv" \
+  --tuned "town_conflict=$RUNS/gap_conflict_imbalanced_tuned/results.csv"
