@@ -77,10 +77,12 @@ def load_manifest(out: Path) -> dict[str, Any] | None:
 
 @functools.lru_cache(maxsize=2)
 def _dagger_policy(checkpoint: str) -> Any:
-    """The DAgger policy of this process (loaded once, reused for every route)."""
-    from lcs_sumo.steering.steered_driver import load_policy
+    """The DAgger policy of this process (loaded once, reused for every route); it drives
+    unsteered (the built-in ``none``), so no registry is involved."""
+    from lcs_sumo.steering.none import NoSteering
+    from lcs_sumo.steering.steered_driver import drive_checkpoint
 
-    return load_policy(checkpoint, None, "none")
+    return drive_checkpoint(checkpoint, None, NoSteering())
 
 
 def _collect_one(job: tuple) -> dict[str, Any]:

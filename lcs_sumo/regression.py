@@ -81,23 +81,22 @@ def regression_routes(pinned: list[str]) -> list[Any]:
     return list(load_suite("smoke")) + [by_id[p] for p in pinned]
 
 
-def run_suite(pinned: list[str], out_dir: Path, workers: int = 2,
-              expert_only: bool = False) -> dict[str, dict[str, Any]]:
-    """Run the regression tasks into ``out_dir``; figures keyed by task id. ``expert_only``:
-    only the expert's tasks, in this process (so a patched module drives them)."""
+def run_suite(pinned: list[str], out_dir: Path, registry: Any, policy_registry: Any,
+              workers: int = 2, expert_only: bool = False) -> dict[str, dict[str, Any]]:
+    """Run the regression tasks into ``out_dir`` with the caller's steering and policy
+    registries; figures keyed by task id. ``expert_only``: only the expert's tasks, in this
+    process (so a patched module drives them)."""
     import pandas as pd
 
     from lcs_sumo.evaluate.runner import RunConfig, run_tasks
     from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
     from lcs_sumo.policy.shipped import default_checkpoints
-    from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.steering.spec import resolve_steering
 
     shipped = {s: (c, t) for s, c, t in default_checkpoints(existing_only=True)}
     if SEED not in shipped:
         raise LcsError(f"expected the shipped model seed {SEED} under models/default, got none")
     ck, tb = shipped[SEED]
-    registry = SteeringRegistry()  # one registry for both task lists
     variants = resolve_steering(",".join(VARIANTS), registry)
     from lcs_sumo.evaluate.request import DEFAULT_DECISION_EVERY
     from lcs_sumo.run import episode_kwargs
@@ -110,7 +109,8 @@ def run_suite(pinned: list[str], out_dir: Path, workers: int = 2,
                         [PolicySpec(0, "", "", name="expert")], episode=episode)
     run_tasks(RunConfig(suite="regression", tasks=tasks, out_dir=out_dir, workers=workers,
                         executor="sequential" if expert_only else "process",
-                        progress=False, report=False, media=False))
+                        progress=False, report=False, media=False,
+                        steering_registry=registry, policy_registry=policy_registry))
     return figures(pd.read_csv(out_dir / "results.csv"))
 
 
@@ -287,19 +287,23 @@ def main(argv: list[str] | None = None) -> int:
     a = build_parser().parse_args(argv)
     path = golden_path()
     from lcs_sumo.evaluate.machine import machine_info
+    from lcs_sumo.policy.registry import PolicyRegistry
     from lcs_sumo.regression_parts import judge_scenes, pinned_outputs, write_pinned
+    from lcs_sumo.steering.registry import SteeringRegistry
 
+    registry, policy_registry = SteeringRegistry(), PolicyRegistry()  # one of each for every part
     if a.update_pinned:
-        print(f"wrote {write_pinned(a.update_pinned)}")
+        print(f"wrote {write_pinned(a.update_pinned, registry)}")
     if a.update and not path.exists():
         golden: dict[str, Any] = {"routes": default_pinned_routes(), "sets": []}
     else:
         golden = load_golden(path)
     with tempfile.TemporaryDirectory(prefix="lcs_regression_") as tmp:
-        current = run_suite(golden["routes"], Path(tmp) / "run", workers=a.workers)
+        current = run_suite(golden["routes"], Path(tmp) / "run", registry, policy_registry,
+                            workers=a.workers)
     scenes = judge_scenes()
     machine = machine_info()
-    how, diffs = check(golden, current, machine, scenes, pinned_outputs())
+    how, diffs = check(golden, current, machine, scenes, pinned_outputs(registry))
     print(how)
     for d in diffs:
         print(d)

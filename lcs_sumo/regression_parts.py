@@ -73,28 +73,28 @@ def judge_scenes() -> dict[str, list[str]]:
     return out
 
 
-def pinned_outputs(obs: dict[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
-    """{variant: [N, 30, 2] path (20) and speed (10) waypoints} on the pinned observations."""
+def pinned_outputs(registry: Any, obs: dict[str, np.ndarray] | None = None
+                   ) -> dict[str, np.ndarray]:
+    """{variant: [N, 30, 2] path (20) and speed (10) waypoints} on the pinned observations,
+    every variant from the caller's steering ``registry``."""
     import torch
 
     from lcs_sumo.policy.centroid_table import CentroidTable
     from lcs_sumo.policy.checkpoint import load_checkpoint
     from lcs_sumo.policy.navigation import Navigation
     from lcs_sumo.policy.shipped import ModelPolicy, default_checkpoints
-    from lcs_sumo.steering.registry import SteeringRegistry
 
     obs = obs if obs is not None else load_pinned()
     _, ck_path, tb_path = default_checkpoints(existing_only=True)[0]
     ck = load_checkpoint(ck_path)
     table = CentroidTable.load(tb_path, expected_ckpt_hash=ck.sha256)
-    reg = SteeringRegistry()
     model = ModelPolicy(ck.model.eval())
     nav = Navigation(torch.from_numpy(obs["command"]), torch.from_numpy(obs["distance"]))
     args = [torch.from_numpy(obs["bev"]), torch.from_numpy(obs["speed"]), nav]
     out = {}
     with torch.inference_mode():
         for name in PINNED_VARIANTS:
-            path, spd = reg.create(name).predict(model, *args, table)
+            path, spd = registry.create(name).predict(model, *args, table)
             out[name] = np.concatenate([path.numpy(), spd.numpy()], axis=1)
     return out
 
@@ -104,7 +104,7 @@ def load_pinned() -> dict[str, np.ndarray]:
         return {k: z[k] for k in z.files}
 
 
-def write_pinned(data_dir: str | Path, n: int = 24) -> Path:
+def write_pinned(data_dir: str | Path, registry: Any, n: int = 24) -> Path:
     """Pick ``n`` observations spread over a data set (every command) and store them with
     the outputs of today's code (``python -m lcs_sumo.regression --update-pinned DIR``)."""
     from lcs_sumo.policy.data import load_expert_data
@@ -117,7 +117,7 @@ def write_pinned(data_dir: str | Path, n: int = 24) -> Path:
     b = data.batch(np.asarray(sorted(idx)))
     obs = {"bev": b["bev"].numpy(), "speed": b["speed"].numpy(),
            "command": b["command"].numpy(), "distance": b["distance"].numpy()}
-    outs = pinned_outputs(obs)
+    outs = pinned_outputs(registry, obs)
     path = pinned_path()
     np.savez_compressed(path, **obs, **{f"out_{k}": v for k, v in outs.items()})
     return path

@@ -389,6 +389,7 @@ def plan(request: RunRequest, registry: Any, policy_registry: Any, default_root:
     validate_policies(policies, variants, registry, policy_registry)
     tasks = make_policy_tasks(routes, variants, policies, episode, policy_registry)
     return RunConfig(
+        steering_registry=registry, policy_registry=policy_registry,
         suite=request.suite, tasks=tasks, out_dir=out, executor=request.executor,
         workers=workers, ray_address=request.ray_address,
         resume=request.resume, retry_crashed=request.retry_crashed, progress=request.progress,

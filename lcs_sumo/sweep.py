@@ -145,7 +145,8 @@ def main(argv: list[str] | None = None) -> int:
     variants = sweep_specs(args.param, values, args.steering, registry)
     if args.out is None:
         args.out = str(reports_dir() / "sweeps" / f"{suite_label(args.routes or '')}_{args.param}")
-    config = plan(request_from_args(args, variants), registry, PolicyRegistry(),
+    policy_registry = PolicyRegistry()
+    config = plan(request_from_args(args, variants), registry, policy_registry,
                   reports_dir() / "sweeps",
                   {"sweep": {"param": args.param, "values": values}, "command": sys.argv[1:]})
     if args.dry_run:

@@ -318,6 +318,7 @@ def test_dagger_labels_reuse_the_mixed_drivers_expert(tmp_path, monkeypatch):
     from lcs_sumo.policy.checkpoint import save_checkpoint
     from lcs_sumo.policy.nav_model import NavPolicy, NavPolicyConfig
     from lcs_sumo.routes.suite import load_suite
+    from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.steering.steered_driver import load_policy
 
     torch.manual_seed(0)
@@ -333,9 +334,9 @@ def test_dagger_labels_reuse_the_mixed_drivers_expert(tmp_path, monkeypatch):
     with pytest.raises(ValueError, match="just made"):  # no decision made yet
         mixed.labels().act(stale)
     route, cfg = load_suite("smoke")[0], CollectConfig(every=10, dagger_beta=0.7)
-    shared = drive_route(route, cfg, policy=load_policy(ck, None, "none"))
+    shared = drive_route(route, cfg, policy=load_policy(ck, None, "none", SteeringRegistry()))
     monkeypatch.setattr(MixedDriver, "labels", lambda self: ExpertDriver())
-    separate = drive_route(route, cfg, policy=load_policy(ck, None, "none"))
+    separate = drive_route(route, cfg, policy=load_policy(ck, None, "none", SteeringRegistry()))
     assert shared.n > 10 and shared.status == separate.status
     for key in ("bev", "speed", "command", "distance", "path", "speed_wps"):
         np.testing.assert_array_equal(shared.arrays[key], separate.arrays[key], err_msg=key)

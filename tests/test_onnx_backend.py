@@ -9,6 +9,7 @@ import torch
 from lcs_sumo.core.errors import UnknownNameError
 from lcs_sumo.policy import onnx_backend
 from lcs_sumo.policy.backends import backend_name, wrap_model
+from lcs_sumo.steering.registry import SteeringRegistry
 from lcs_sumo.steering.steered_driver import load_policy
 from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
 from lcs_sumo.policy.traced import TracedPolicy
@@ -101,7 +102,7 @@ def test_shipped_policy_loads_on_onnxruntime_and_counts_passes():
     out = {}
     for backend in ("onnxruntime", "torchscript"):
         for name, passes in (("lcs", 1), ("cfg_action", 2)):
-            driver = load_policy(ck, tb, name, backend=backend)
+            driver = load_policy(ck, tb, name, SteeringRegistry(), backend=backend)
             assert driver.describe()["backend"] == backend
             wp = driver.act(obs)
             assert driver.encoder_calls == passes  # the ORT graph is still counted per pass
@@ -188,6 +189,7 @@ def test_fused_decision_is_one_call_with_the_unfused_numbers(spec):
 def test_one_model_load_per_checkpoint_shared_by_every_variant():
     """A worker's cache loads the checkpoint and builds its runtime once for all variants;
     a parent's check loads it on the eager module without building any session."""
+    from lcs_sumo.policy.registry import PolicyRegistry
     from lcs_sumo.policy.shipped import default_checkpoints
     from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.steering.spec import SteeringSpec
@@ -199,13 +201,14 @@ def test_one_model_load_per_checkpoint_shared_by_every_variant():
     _, ck, tb = found[0]
     reg, cache = SteeringRegistry(), {}
     drivers = [build_driver("default", str(ck), str(tb), "onnxruntime",
-                            SteeringSpec(spec), reg, cache=cache)
+                            SteeringSpec(spec), reg, PolicyRegistry(), cache=cache)
                for spec in ("none", "lcs", "cfg_action")]
     assert len(cache) == 1
     assert drivers[0].policy.model is drivers[1].policy.model is drivers[2].policy.model
     assert len(drivers[0].policy.model._ort_enc) <= 1  # one encode session at most, shared
     checked = build_driver("default", str(ck), str(tb), "onnxruntime",
-                           SteeringSpec("lcs"), reg, cache={}, check_only=True)
+                           SteeringSpec("lcs"), reg, PolicyRegistry(), cache={},
+                           check_only=True)
     assert backend_name(checked.policy.model) == "eager" and checked._fused is None
 
 

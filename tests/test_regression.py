@@ -9,6 +9,8 @@ import copy
 import pytest
 
 from lcs_sumo import regression
+from lcs_sumo.policy.registry import PolicyRegistry
+from lcs_sumo.steering.registry import SteeringRegistry
 
 
 def test_compare_flags_figures_outside_tolerance():
@@ -77,8 +79,10 @@ def test_own_kind_is_compared_task_by_task_another_kind_at_the_suite_level(monke
 @pytest.mark.slow
 def test_shipped_model_matches_goldens_and_is_deterministic(tmp_path):
     golden = regression.load_golden()
-    first = regression.run_suite(golden["routes"], tmp_path / "a", workers=2)
-    second = regression.run_suite(golden["routes"], tmp_path / "b", workers=2)
+    first = regression.run_suite(golden["routes"], tmp_path / "a", SteeringRegistry(),
+                                 PolicyRegistry(), workers=2)
+    second = regression.run_suite(golden["routes"], tmp_path / "b", SteeringRegistry(),
+                                  PolicyRegistry(), workers=2)
     assert first == second, regression.compare(first, second)
     diffs = regression.match_golden(golden, first)
     assert diffs == [], "\n".join(diffs)
@@ -106,7 +110,8 @@ def test_on_an_unknown_kind_a_20_percent_higher_lateral_gain_fails(tmp_path, unk
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(tracker, "TrackerConfig", lambda: dataclasses.replace(
             shipped, lat_kp=shipped.lat_kp * 1.2))
-        expert = regression.run_suite(golden["routes"], tmp_path / "gain", expert_only=True)
+        expert = regression.run_suite(golden["routes"], tmp_path / "gain", SteeringRegistry(),
+                                      PolicyRegistry(), expert_only=True)
     diffs = regression.compare(golden["expert"], expert)
     assert diffs and any("steps" in d for d in diffs), diffs
 
@@ -127,7 +132,7 @@ def test_on_an_unknown_kind_lcs_applied_twice_fails(unknown_kind):
     from lcs_sumo.steering.lcs import LatentCentroidSteering
 
     pinned = load_pinned()
-    assert compare_outputs(pinned, pinned_outputs()) == []
+    assert compare_outputs(pinned, pinned_outputs(SteeringRegistry())) == []
     original = LatentCentroidSteering.predict
 
     def twice(self, model, bev, speed, navigation, table=None):
@@ -137,6 +142,6 @@ def test_on_an_unknown_kind_lcs_applied_twice_fails(unknown_kind):
 
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(LatentCentroidSteering, "predict", twice)
-        diffs = compare_outputs(pinned, pinned_outputs())
+        diffs = compare_outputs(pinned, pinned_outputs(SteeringRegistry()))
     assert LatentCentroidSteering.predict is original
     assert [d.split(" moved")[0] for d in diffs] == ["pinned outputs: lcs"], diffs

@@ -319,6 +319,8 @@ def test_worker_loads_each_policy_once_across_route_cycles(monkeypatch, tmp_path
 
     import lcs_sumo.steering.steered_driver as steered_driver
     from lcs_sumo.evaluate.tasks import EpisodeWorker
+    from lcs_sumo.policy.registry import PolicyRegistry
+    from lcs_sumo.steering.registry import SteeringRegistry
 
     loads = []
     monkeypatch.setattr(steered_driver, "load_policy",
@@ -327,7 +329,8 @@ def test_worker_loads_each_policy_once_across_route_cycles(monkeypatch, tmp_path
     variants = [("none", {}), ("cfg_action", {"w": 3.0}), ("cfg_latent", {"w": 3.0}),
                 ("lcs", {"gamma": 0.1})]
     policies = [PolicySpec(s, f"m{s}.pt", f"c{s}.pt") for s in range(3)]
-    worker = EpisodeWorker(str(tmp_path))
+    worker = EpisodeWorker(str(tmp_path), steering_registry=SteeringRegistry(),
+                           policy_registry=PolicyRegistry())
     tasks = make_tasks(ROUTES, variants, policies)
     drivers = [worker.driver(t) for t in tasks]
     assert len(loads) == 12 and len(set(loads)) == 12

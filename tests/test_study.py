@@ -76,7 +76,7 @@ def test_run_order_puts_table1_on_every_route_before_any_sweep():
     specs = study_specs(StudyDesign(suite="smoke", seeds=(0,)), SteeringRegistry())
     tasks = make_tasks(routes, specs, [PolicySpec(0, "m.pt", "c.pt")])
     tasks += make_tasks(routes, [SteeringSpec("none")], [PolicySpec(0, "", "", name="expert")])
-    order = run_order(tasks)
+    order = run_order(tasks, SteeringRegistry())
     assert sorted(t.task_id for t in order) == sorted(t.task_id for t in tasks)
     first = {"none", "cfg_action:w=3", "cfg_latent:w=3", "lcs:gamma=0.1", "expert"}
     head = [setting_of(t) in first for t in order]
@@ -206,16 +206,16 @@ def test_offline_measures_on_a_trained_model(small_model, tmp_path):
     assert scale["lcs_shift_over_z_all"]["0.2"] == pytest.approx(
         2 * scale["lcs_shift_over_z_all"]["0.1"])
     assert scale["cfg_latent_shift_over_z"]["1"] == 0.0
-    ol = offline.openloop_rows(ck.model, table, data, idx)
+    ol = offline.openloop_rows(ck.model, table, data, idx, SteeringRegistry())
     assert set(ol) == {"none", "cfg_action:w=3", "cfg_latent:w=3", "lcs:gamma=0.1",
                        "lcs:centroids=decision,gamma=0.1"}
     assert ol["none"]["per_sample_l2_avg"].shape == (30,)
     assert ol["none"]["l2_avg"] == pytest.approx(ol["none"]["per_sample_l2_avg"].mean(), rel=1e-5)
-    summary = offline.summarize_openloop([ol])
+    summary = offline.summarize_openloop([ol], SteeringRegistry())
     assert summary["lcs_vs_none_l2_avg"]["n_samples"] == 30
     fig = offline.latent_figure(passes["zc"], data.command[idx], tmp_path / "lat.png")
     assert (tmp_path / "lat.png").stat().st_size > 10_000 and fig["samples"] == 30
-    lat = offline.latency(ck, table, n=20)
+    lat = offline.latency(ck, table, SteeringRegistry(), n=20)
     assert set(lat["ratios"]) == {"lcs/none", "cfg_action/none", "cfg_latent/none",
                                   "lcs/cfg_action"}
 

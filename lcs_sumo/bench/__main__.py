@@ -20,6 +20,7 @@ from lcs_sumo.cli import check_out_folder, main_guard
 from lcs_sumo.core.errors import CheckpointError
 
 if TYPE_CHECKING:
+    from lcs_sumo.policy.registry import PolicyRegistry
     from lcs_sumo.steering.registry import SteeringRegistry
 
 VARIANTS = ("none", "cfg_action", "cfg_latent", "lcs")
@@ -83,15 +84,15 @@ def _backends() -> list[str]:
     return ["onnxruntime", "torchscript"] if onnx_backend.available() else ["torchscript"]
 
 
-def run_bench(quick: bool) -> dict[str, Any]:
+def run_bench(quick: bool, registry: SteeringRegistry, policy_registry: PolicyRegistry
+              ) -> dict[str, Any]:
+    """Every part of the bench, with the caller's steering and policy registries."""
     from lcs_sumo.bench.closed_loop import bench_closed_loop
     from lcs_sumo.bench.sim_step import bench_sim_step
     from lcs_sumo.observe.benchmark import bench_bev
-    from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.towns import town_net_path
 
     t0 = time.perf_counter()
-    registry = SteeringRegistry()  # one for every part of the bench
     policies, model, table = _default_policy()
     from lcs_sumo.evaluate.machine import machine_info
 
@@ -118,12 +119,13 @@ def run_bench(quick: bool) -> dict[str, Any]:
 
     res["closed_loop"] = bench_closed_loop(
         "town_all", n_routes=3 if quick else 8, variants=list(VARIANTS), policies=policies,
-        registry=registry, episode=episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
+        registry=registry, policy_registry=policy_registry,
+        episode=episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
     from lcs_sumo.bench.closed_loop import bench_main_job_estimate
 
     res["main_job"] = bench_main_job_estimate(
         "town_all", list(VARIANTS), policies, n_seeds=len(policies), registry=registry,
-        episode=episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
+        policy_registry=policy_registry, episode=episode_kwargs(DEFAULT_DECISION_EVERY, media=True))
     # where a step's time goes: the sample's records (every row, 2 workers, media), the job's mix
     res["step_breakdown"] = breakdown = res["main_job"].pop("phases")
     breakdown["routes"] = res["main_job"]["sample_routes"]
@@ -248,7 +250,11 @@ def main(argv: list[str] | None = None) -> int:
         return 0
 
     out = check_out_folder(a.out or reports_dir() / "bench")
-    res = repo_relative_paths(run_bench(a.quick))  # no machine paths in committed outputs
+    from lcs_sumo.policy.registry import PolicyRegistry
+    from lcs_sumo.steering.registry import SteeringRegistry
+
+    # one registry of each for every part of the bench; no machine paths in committed outputs
+    res = repo_relative_paths(run_bench(a.quick, SteeringRegistry(), PolicyRegistry()))
     out.mkdir(parents=True, exist_ok=True)
     (out / "bench.json").write_text(json.dumps(res, indent=1, sort_keys=True) + "\n")
     md = to_markdown(res)

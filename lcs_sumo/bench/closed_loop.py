@@ -32,6 +32,7 @@ import numpy as np
 from lcs_sumo.bench.breakdown import row_key, phase_breakdown
 
 if TYPE_CHECKING:
+    from lcs_sumo.policy.registry import PolicyRegistry
     from lcs_sumo.steering.registry import SteeringRegistry
 
 
@@ -70,15 +71,17 @@ def stratified_routes(suite: str, seed: int = 0, per_scenario: int = 2
     return sorted(chosen, key=lambda r: r.route_id), routes
 
 
-def _run(tasks: list, workers: int, out: Path,
-         media: bool = False) -> tuple[dict[str, Any], list[dict]]:
-    """Run ``tasks`` into ``out``: (throughput figures, the records' rows)."""
+def _run(tasks: list, workers: int, out: Path, registry: SteeringRegistry,
+         policy_registry: PolicyRegistry, media: bool = False) -> tuple[dict[str, Any], list[dict]]:
+    """Run ``tasks`` into ``out`` (drivers from the two registries): (throughput figures, the
+    records' rows)."""
     from lcs_sumo.evaluate.runner import RunConfig, run_tasks
     from lcs_sumo.evaluate.store import RecordStore
 
     t0 = time.perf_counter()
     run_tasks(RunConfig(suite="bench", tasks=tasks, out_dir=out, workers=workers,
-                        progress=False, report=False, media=media))
+                        progress=False, report=False, media=media,
+                        steering_registry=registry, policy_registry=policy_registry))
     wall = time.perf_counter() - t0
     store = RecordStore(out)
     records = store.load_records()
@@ -101,11 +104,11 @@ def _run(tasks: list, workers: int, out: Path,
 
 
 def bench_closed_loop(suite: str, n_routes: int, variants: list[str], policies: list,
-                      registry: SteeringRegistry, workers=(1, 2),
-                      episode: dict | None = None) -> dict[str, Any]:
+                      registry: SteeringRegistry, policy_registry: PolicyRegistry,
+                      workers=(1, 2), episode: dict | None = None) -> dict[str, Any]:
     """Run the sample once per worker count; return per-run figures and the 2/1 scaling.
 
-    ``variants`` are resolved in ``registry``; ``episode``: EpisodeConfig keyword arguments
+    ``variants`` are resolved in ``registry``, policies in ``policy_registry``; ``episode``: EpisodeConfig keyword arguments
     (the main job's defaults, frame capture included, so the figures cover what
     ``python -m lcs_sumo.run`` really does)."""
     from lcs_sumo.evaluate.tasks import make_tasks
@@ -115,7 +118,8 @@ def bench_closed_loop(suite: str, n_routes: int, variants: list[str], policies: 
     var_params = resolve_steering(",".join(variants), registry)
     tasks = make_tasks(routes, var_params, policies[:1], episode=episode)
     with tempfile.TemporaryDirectory(prefix="lcs_bench_") as tmp:
-        runs = [_run(tasks, w, Path(tmp) / f"w{w}")[0] for w in workers]
+        runs = [_run(tasks, w, Path(tmp) / f"w{w}", registry, policy_registry)[0]
+                for w in workers]
     return {"sample_routes": [r.route_id for r in routes], "runs": runs,
             "episode": dict(episode or {}), **scaling_figures(runs)}
 
@@ -256,7 +260,8 @@ def job_tasks(routes: list[Any], variants: list[str], policies: list, episode: d
 
 
 def bench_main_job_estimate(suite: str, variants: list[str], policies: list, n_seeds: int,
-                            registry: SteeringRegistry, episode: dict | None = None,
+                            registry: SteeringRegistry, policy_registry: PolicyRegistry,
+                            episode: dict | None = None,
                             workers: int = 2,
                             expert: bool = True, seed: int = 0) -> dict[str, Any]:
     """The default main job's wall time [s] from a stratified sample (module doc): every
@@ -270,7 +275,8 @@ def bench_main_job_estimate(suite: str, variants: list[str], policies: list, n_s
     steps = committed_steps(job_tasks(routes, variants, policies[:n_seeds], episode, registry,
                                       expert))
     with tempfile.TemporaryDirectory(prefix="lcs_bench_") as tmp:
-        run, rows = _run(tasks, workers, Path(tmp) / "sample", media=True)
+        run, rows = _run(tasks, workers, Path(tmp) / "sample", registry, policy_registry,
+                         media=True)
     # a job of thousands of episodes has no idle tail to speak of: leave the sample's out
     busy_wall = run["wall_s"] - run["tail_idle_worker_s"] / workers
     notes: list[str] = []

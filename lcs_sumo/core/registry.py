@@ -73,6 +73,16 @@ class Registry:
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.kind!r}, {self.names()})"
 
+    def __getstate__(self) -> dict[str, Any]:
+        # a registry travels to workers (spawned processes, Ray) with the tasks' function
+        state = dict(self.__dict__)
+        state["_entries"] = dict(self._entries)
+        return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.__dict__.update(state)
+        self._entries = MappingProxyType(dict(state["_entries"]))
+
 
 @dataclass(frozen=True)
 class PluginEntry:
@@ -121,6 +131,12 @@ class EntryPointRegistry(Registry):
         """Re-read entry points (after installing a plugin in this process)."""
         self._found = None
         self._objects.clear()
+
+    def __getstate__(self) -> dict[str, Any]:
+        # entry points are read again and targets imported again where it lands
+        state = super().__getstate__()
+        state["_found"], state["_objects"] = None, {}
+        return state
 
     def register(self, name: str, target: Any, distribution: str = "(registered)",
                  version: str = "") -> None:

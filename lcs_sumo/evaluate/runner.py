@@ -58,6 +58,10 @@ class RunConfig:
     media: bool = True
     episode_fn: Callable[[EvalTask], Any] | None = None  # tests of the machinery only
     extra: dict[str, Any] = field(default_factory=dict)
+    #: the caller's registries (lcs_sumo.steering.registry, lcs_sumo.policy.registry): the
+    #: workers build every driver from them (not needed with ``episode_fn``)
+    steering_registry: Any = None
+    policy_registry: Any = None
 
     def describe(self) -> dict[str, Any]:
         """JSON-able run description; paths inside the repository are written relative to it."""
@@ -140,7 +144,9 @@ def run_tasks(config: RunConfig) -> RunOutcome:
     skipped = len(config.tasks) - len(todo)
     for t in todo:  # stale (corrupt, or crashed and retried): a record now means "this run"
         store.record_path(t.task_id).unlink(missing_ok=True)
-    worker = EpisodeWorker(str(out), episode_fn=config.episode_fn, media=config.media)
+    worker = EpisodeWorker(str(out), episode_fn=config.episode_fn, media=config.media,
+                           steering_registry=config.steering_registry,
+                           policy_registry=config.policy_registry)
     crashed = sum(
         1 for t in config.tasks if t not in todo
         and (store.read_record(t.task_id) or {}).get("status", "").startswith("Crashed")

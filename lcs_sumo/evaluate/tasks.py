@@ -213,19 +213,20 @@ class EpisodeWorker:
     """
 
     def __init__(self, out_dir: str, episode_fn: Any = None, media: bool = True,
-                 threads: int = 1):
+                 threads: int = 1, steering_registry: Any = None, policy_registry: Any = None):
         self.out_dir = str(out_dir)
         self.episode_fn = episode_fn
         self.media = media
         self.threads = threads
+        self.steering_registry = steering_registry
+        self.policy_registry = policy_registry
         self._drivers: dict[tuple, Any] = {}
         self._policies: dict[tuple, Any] = {}  # loaded models, shared by every variant
-        self._registry: Any = None
         self._threads_set = False
 
     def __getstate__(self) -> dict:
         state = dict(self.__dict__)
-        state["_drivers"], state["_registry"], state["_threads_set"] = {}, None, False
+        state["_drivers"], state["_threads_set"] = {}, False
         state["_policies"] = {}
         return state
 
@@ -243,20 +244,21 @@ class EpisodeWorker:
         runtime) is loaded once per (checkpoint, table, backend) and shared by every
         variant; the variant is rebuilt from the spec's parameters."""
         from lcs_sumo.steering.steered_driver import build_driver
-        from lcs_sumo.steering.registry import SteeringRegistry
 
         key = (task.policy, task.steering)
         if key in self._drivers:
             self._drivers[key] = self._drivers.pop(key)  # most recently used last
         else:
-            if self._registry is None:
-                self._registry = SteeringRegistry()
+            if self.steering_registry is None or self.policy_registry is None:
+                raise LcsError("expected the run's steering and policy registries in the "
+                               "EpisodeWorker (RunConfig.steering_registry, policy_registry), "
+                               "got none")
             if len(self._drivers) >= _MAX_CACHED_DRIVERS:
                 self._drivers.pop(next(iter(self._drivers)))
             p = task.policy
             self._drivers[key] = build_driver(p.name, p.ckpt or None, p.table or None,
-                                              p.backend, task.steering, self._registry,
-                                              cache=self._policies)
+                                              p.backend, task.steering, self.steering_registry,
+                                              self.policy_registry, cache=self._policies)
         return self._drivers[key]
 
     def run(self, task: EvalTask) -> Any:

@@ -118,9 +118,19 @@ class PolicyDriver(Driver):
 
 
 def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_name: str,
-                registry: Any = None, backend: str = "auto", cache: dict | None = None,
+                registry: Any, backend: str = "auto", cache: dict | None = None,
                 warm: bool = True, **params: Any) -> PolicyDriver:
-    """Checkpoint + centroid table (verified to belong to it) + variant -> PolicyDriver.
+    """Checkpoint + centroid table (verified to belong to it) + the variant ``variant_name``
+    of the caller's steering ``registry`` (lcs_sumo.steering.registry) -> PolicyDriver; the
+    rest as :func:`drive_checkpoint`."""
+    return drive_checkpoint(ckpt_path, table_path, registry.create(variant_name, **params),
+                            backend, cache, warm)
+
+
+def drive_checkpoint(ckpt_path: str | Path, table_path: str | Path | None,
+                     variant: SteeringVariant, backend: str = "auto", cache: dict | None = None,
+                     warm: bool = True) -> PolicyDriver:
+    """Checkpoint + centroid table (verified to belong to it) + a variant -> PolicyDriver.
 
     ``table_path`` may be None only for variants that do not need the table; ``backend``
     picks the runtime (a BACKENDS name). ``cache`` (a dict the caller keeps, e.g. one per
@@ -129,10 +139,7 @@ def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_na
     sessions).
     """
     from lcs_sumo.policy.shipped import ShippedPolicy
-    from lcs_sumo.steering.registry import SteeringRegistry
 
-    registry = registry or SteeringRegistry()
-    variant = registry.create(variant_name, **params)
     key = (str(ckpt_path), None if table_path is None else str(table_path), backend)
     policy = None if cache is None else cache.get(key)
     if policy is None:
@@ -150,17 +157,17 @@ def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_na
 
 
 def build_driver(policy_name: str, checkpoint: str | None, table: str | None, backend: str,
-                 steering: Any, steering_registry: Any, registry: Any = None,
+                 steering: Any, steering_registry: Any, registry: Any,
                  cache: dict | None = None, check_only: bool = False) -> Any:
     """The episode's driver: a PolicyDriver (learned policy + steering variant, warmed up)
-    or the privileged driver itself. ``cache``: see :func:`load_policy`; ``check_only``
+    or the privileged driver itself; ``steering_registry`` and ``registry`` (the policy
+    registry) are the caller's. ``cache``: see :func:`load_policy`; ``check_only``
     loads and checks the shipped model's checkpoint, table and variant on the eager module
     (no runtime built, no warm-up), for a parent process that only validates."""
     from lcs_sumo.policy.base import Policy
-    from lcs_sumo.policy.registry import PolicyRegistry, check_compatible
+    from lcs_sumo.policy.registry import check_compatible
     from lcs_sumo.policy.shipped import ShippedPolicy
 
-    registry = registry or PolicyRegistry()
     cls = registry.get(policy_name)
     check_compatible(policy_name, cls, steering_registry.get(steering.name))
     if not issubclass(cls, Policy):

@@ -152,9 +152,10 @@ def _load_seed(ckpt_path: Path, table_path: Path) -> tuple[Any, Any]:
     return ck, CentroidTable.load(table_path, expected_ckpt_hash=ck.sha256)
 
 
-def offline_part(args: argparse.Namespace, ckpts: list, design: Any, out: Path
+def offline_part(args: argparse.Namespace, ckpts: list, design: Any, out: Path, registry: Any
                  ) -> dict[str, Any] | None:
-    """offline.json: computed with --data, else kept from an earlier run on these weights."""
+    """offline.json: computed with --data, else kept from an earlier run on these weights
+    (variants from the steering ``registry``)."""
     shas = [c[3] for c in ckpts]
     cache = out / "offline.json"
     old = _read_json(cache)
@@ -191,22 +192,23 @@ def offline_part(args: argparse.Namespace, ckpts: list, design: Any, out: Path
         if seed == ckpts[0][0]:
             entry["latents"] = offline.latent_figure(
                 passes["zc"], data.command[idx], out / "figures" / f"latents_seed{seed}.png")
-        ol = offline.openloop_rows(ck.model, table, data, idx)
+        ol = offline.openloop_rows(ck.model, table, data, idx, registry)
         per_seed_ol.append(ol)
         entry["openloop"] = {s: {k: v for k, v in m.items() if k != "per_sample_l2_avg"}
                              for s, m in ol.items()}
         seeds.append(entry)
         print(f"study: offline seed {seed} done ({len(idx)} samples)", file=sys.stderr)
     result = {"fingerprint": fingerprint, "seeds": seeds,
-              "openloop": offline.summarize_openloop(per_seed_ol),
+              "openloop": offline.summarize_openloop(per_seed_ol, registry),
               "definitions": "lcs_sumo/study/offline.py"}
     result = json.loads(json.dumps(result, default=lambda o: np.asarray(o).tolist()))
     atomic_write_json(cache, result)
     return _read_json(cache)  # as a resume reads it (sorted keys): the same files either way
 
 
-def latency_part(ckpts: list, out: Path) -> dict[str, Any]:
-    """latency.json: per seed on the default runtime; kept while the checkpoints are."""
+def latency_part(ckpts: list, out: Path, registry: Any) -> dict[str, Any]:
+    """latency.json: per seed on the default runtime (variants from the steering
+    ``registry``); kept while the checkpoints are."""
     import platform
 
     shas = [c[3] for c in ckpts]
@@ -219,7 +221,7 @@ def latency_part(ckpts: list, out: Path) -> dict[str, Any]:
     seeds = []
     for seed, ckpt_path, table_path, _ in ckpts:
         ck, table = _load_seed(ckpt_path, table_path)
-        seeds.append({"seed": seed, **offline.latency(ck, table)})
+        seeds.append({"seed": seed, **offline.latency(ck, table, registry)})
     busy1, own1, t1 = _busy_cpu_s(), time.process_time(), time.monotonic()
     other = (None if busy0 is None or busy1 is None else
              round(max(0.0, (busy1 - busy0) - (own1 - own0)) / max(t1 - t0, 1e-9), 2))
@@ -324,10 +326,13 @@ def main(argv: list[str] | None = None) -> int:
     from lcs_sumo.study.claims import build_claims, claims_markdown
     from lcs_sumo.study.closed_loop import (closed_loop_tables, plot_sweeps, retire_judged,
                                             retire_seed, run_settings, tables_markdown)
+    from lcs_sumo.policy.registry import PolicyRegistry
+    from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.study.design import StudyDesign
     from lcs_sumo.sweep import parse_values
 
     args = build_parser().parse_args(argv)
+    registry, policy_registry = SteeringRegistry(), PolicyRegistry()  # one of each, passed down
     if args.limit is not None and args.limit < 1:
         raise LcsError(f"expected --limit >= 1, got {args.limit}")
     if args.max_samples < 1:
@@ -358,17 +363,18 @@ def main(argv: list[str] | None = None) -> int:
         print(f"study: {rows_moved} ledger rows with a verdict and {files} run files moved to "
               f"{stale}, to run again under the current judges", file=sys.stderr)
     atomic_write_json(out / "study.json", {**identity, "complete": False})
-    rows, tasks, interrupted = run_settings(design, out, args.workers, args.executor,
-                                            args.media, not args.no_progress,
-                                            run=not args.no_run, reuse=reuse)
+    rows, tasks, interrupted = run_settings(design, out, registry, policy_registry,
+                                            args.workers, args.executor, args.media,
+                                            not args.no_progress, run=not args.no_run,
+                                            reuse=reuse)
     if interrupted:
         print("study: interrupted; finished tasks are in the ledger, rerun with --resume",
               file=sys.stderr)
         return 130
-    tables = closed_loop_tables(rows, design)
+    tables = closed_loop_tables(rows, design, registry)
     plot_sweeps(tables["sweeps"], out / "figures" / "sweeps.png")
-    offline = offline_part(args, ckpts, design, out)
-    latency = latency_part(ckpts, out)
+    offline = offline_part(args, ckpts, design, out, registry)
+    latency = latency_part(ckpts, out, registry)
     # the paper's study drives the shipped default model; the gap study adds other policies
     claims = [{**c, "policy": "default", "suite": design.suite}
               for c in build_claims(tables, offline, latency)]

@@ -14,7 +14,6 @@ route x seed episodes. Paired differences resample routes (or episodes) jointly.
 from __future__ import annotations
 
 import dataclasses
-import functools
 import sys
 from pathlib import Path
 from typing import Any, Callable
@@ -83,38 +82,36 @@ def stratified_order(tasks: list[Any]) -> list[Any]:
     return sorted(tasks, key=lambda t: (rank[t.route.route_id], t.task_id))
 
 
-def run_order(tasks: list[Any]) -> list[Any]:
+def run_order(tasks: list[Any], registry: Any) -> list[Any]:
     """Table I's settings (the default main job's rows: none, cfg_action and cfg_latent at
-    w = 3, lcs at gamma = 0.1, the expert) on every route first, then the rest; each part in
-    :func:`stratified_order`. A study stopped half-way then has a complete Table I (and the
+    w = 3, lcs at gamma = 0.1, the expert; texts from the steering ``registry``) on every
+    route first, then the rest; each part in :func:`stratified_order`. A study stopped half-way then has a complete Table I (and the
     main job's records) before any sweep is complete."""
     from lcs_sumo.study.design import TABLE1
 
-    first = {spec_text(name, **params) for name, params in TABLE1} | {EXPERT}
+    first = {spec_text(registry, name, **params) for name, params in TABLE1} | {EXPERT}
     in_first = [setting_of(t) in first for t in tasks]
     head = [t for t, f in zip(tasks, in_first) if f]
     tail = [t for t, f in zip(tasks, in_first) if not f]
     return stratified_order(head) + stratified_order(tail)
 
 
-def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
-                 executor: str = "process", media: bool = False, progress: bool = True,
-                 run: bool = True, reuse: tuple[Path, ...] = ()
+def run_settings(design: StudyDesign, out: Path, registry: Any, policy_registry: Any,
+                 workers: int | None = None, executor: str = "process", media: bool = False,
+                 progress: bool = True, run: bool = True, reuse: tuple[Path, ...] = ()
                  ) -> tuple[pd.DataFrame, list[Any], bool]:
     """Run what the ledger and the records lack (nothing when ``run`` is False: the tables
     of a partial study), after taking in the matching records of the run folders ``reuse``
     (lcs_sumo.study.reuse); (rows with a ``setting`` column, tasks, interrupted). The ledger
-    is rewritten with every row there is, also when interrupted."""
+    is rewritten with every row there is, also when interrupted. ``registry`` and
+    ``policy_registry``: the caller's steering and policy registries."""
     from lcs_sumo.evaluate.runner import results_frame, run_tasks
     from lcs_sumo.evaluate.store import RecordStore
-    from lcs_sumo.policy.registry import PolicyRegistry
     from lcs_sumo.run import plan
-    from lcs_sumo.steering.registry import SteeringRegistry
 
-    registry = SteeringRegistry()
     request = run_request(design, study_specs(design, registry), out, workers, executor, media,
                           progress)
-    config = plan(request, registry, PolicyRegistry(), out, {"study": design.describe()},
+    config = plan(request, registry, policy_registry, out, {"study": design.describe()},
                   "default,expert")
     tasks = config.tasks
     ledger = read_ledger(out / LEDGER)
@@ -129,7 +126,7 @@ def run_settings(design: StudyDesign, out: Path, workers: int | None = None,
         print(f"study: {len(tasks)} tasks, {len(tasks) - len(missing)} done, "
               f"{len(missing)} {'to run' if run else 'left out (--no-run)'}", file=sys.stderr)
     if missing and run:
-        outcome = run_tasks(dataclasses.replace(config, tasks=run_order(missing),
+        outcome = run_tasks(dataclasses.replace(config, tasks=run_order(missing, registry),
                                                 resume=True,
                                                 report=False))
         interrupted = outcome.interrupted
@@ -331,35 +328,30 @@ def paired(frame: pd.DataFrame, a: str, b: str, metric: str) -> dict[str, Any]:
 
 
 # -- the paper's closed-loop tables -------------------------------------------------------------
-@functools.lru_cache(maxsize=1)
-def _registry() -> Any:
-    """One steering registry for every setting text (building one reads the entry points)."""
-    from lcs_sumo.steering.registry import SteeringRegistry
-
-    return SteeringRegistry()
-
-
-def spec_text(name: str, **params: Any) -> str:
-    """The setting text of a built-in spec, e.g. spec_text('lcs', gamma=0.1)."""
+def spec_text(registry: Any, name: str, **params: Any) -> str:
+    """The setting text of a built-in spec in the steering ``registry``, e.g.
+    spec_text(registry, 'lcs', gamma=0.1)."""
     from lcs_sumo.steering.spec import build_spec
 
-    return str(build_spec(_registry(), name, params, tuple(params)))
+    return str(build_spec(registry, name, params, tuple(params)))
 
 
-def table1_settings() -> list[tuple[str, str]]:
+def table1_settings(registry: Any) -> list[tuple[str, str]]:
     """(row label, setting) of Table I, the expert last."""
     from lcs_sumo.study.design import DECISION_ROW, TABLE1
 
-    rows = [(name, spec_text(name, **params)) for name, params in TABLE1]
-    rows.append(("lcs (decision centroids)", spec_text(DECISION_ROW[0], **DECISION_ROW[1])))
+    rows = [(name, spec_text(registry, name, **params)) for name, params in TABLE1]
+    rows.append(("lcs (decision centroids)",
+                 spec_text(registry, DECISION_ROW[0], **DECISION_ROW[1])))
     return rows + [("Expert (privileged)", EXPERT)]
 
 
-def sweep_settings(design: StudyDesign) -> list[tuple[str, str, float, str]]:
+def sweep_settings(design: StudyDesign, registry: Any) -> list[tuple[str, str, float, str]]:
     """(variant, parameter, value, setting) of the Fig. 2 / Fig. 4 sweeps."""
-    out = [(v, "w", w, spec_text(v, w=w)) for v in ("cfg_action", "cfg_latent")
+    out = [(v, "w", w, spec_text(registry, v, w=w)) for v in ("cfg_action", "cfg_latent")
            for w in design.w_values]
-    return out + [("lcs", "gamma", g, spec_text("lcs", gamma=g)) for g in design.gamma_values]
+    return out + [("lcs", "gamma", g, spec_text(registry, "lcs", gamma=g))
+                  for g in design.gamma_values]
 
 
 def shared_routes(frame: pd.DataFrame, settings: list[str]) -> pd.DataFrame:
@@ -372,10 +364,13 @@ def shared_routes(frame: pd.DataFrame, settings: list[str]) -> pd.DataFrame:
     return rows[rows["route_id"].astype(str).isin(common)]
 
 
-def closed_loop_tables(frame: pd.DataFrame, design: StudyDesign) -> dict[str, Any]:
-    """Table I, the sweeps, Table III and the paired comparisons the claims read."""
-    table1 = [{"row": label, **setting_stats(frame, s)} for label, s in table1_settings()]
-    points = sweep_settings(design)
+def closed_loop_tables(frame: pd.DataFrame, design: StudyDesign, registry: Any
+                       ) -> dict[str, Any]:
+    """Table I, the sweeps, Table III and the paired comparisons the claims read (setting
+    texts from the steering ``registry``)."""
+    table1 = [{"row": label, **setting_stats(frame, s)}
+              for label, s in table1_settings(registry)]
+    points = sweep_settings(design, registry)
     sweeps = []
     for variant in dict.fromkeys(v for v, _, _, _ in points):
         mine = [(v, p, x, s) for v, p, x, s in points if v == variant]
@@ -384,14 +379,16 @@ def closed_loop_tables(frame: pd.DataFrame, design: StudyDesign) -> dict[str, An
                    for v, p, x, s in mine]
     table3 = []
     for g in design.base_gammas:
-        cond, uncond = spec_text("lcs", gamma=g), spec_text("lcs_uncond", gamma=g)
+        cond = spec_text(registry, "lcs", gamma=g)
+        uncond = spec_text(registry, "lcs_uncond", gamma=g)
         pair = shared_routes(frame, [cond, uncond])
         table3.append({"gamma": g, "cond": setting_stats(pair, cond),
                        "uncond": setting_stats(pair, uncond),
                        "ds_diff": paired(frame, cond, uncond, "ds"),
                        "sr_diff": paired(frame, cond, uncond, "sr")})
-    none, lcs = spec_text("none"), spec_text("lcs", gamma=0.1)
-    cfg_a, cfg_l = spec_text("cfg_action", w=3.0), spec_text("cfg_latent", w=3.0)
+    none, lcs = spec_text(registry, "none"), spec_text(registry, "lcs", gamma=0.1)
+    cfg_a = spec_text(registry, "cfg_action", w=3.0)
+    cfg_l = spec_text(registry, "cfg_latent", w=3.0)
     comparisons = {
         "lcs_vs_none_ds": paired(frame, lcs, none, "ds"),
         "lcs_vs_none_sr": paired(frame, lcs, none, "sr"),

@@ -144,32 +144,30 @@ def steering_scale(passes: dict[str, np.ndarray], table: Any, data: Any, idx: np
     return out
 
 
-def openloop_rows(model: Any, table: Any, data: Any, idx: np.ndarray
+def openloop_rows(model: Any, table: Any, data: Any, idx: np.ndarray, registry: Any
                   ) -> dict[str, dict[str, Any]]:
-    """Table II metrics per setting and the per-sample average L2 (for paired CIs)."""
+    """Table II metrics per setting (variants from the steering ``registry``) and the
+    per-sample average L2 (for paired CIs)."""
     from lcs_sumo.policy.openloop_metrics import T_INDEX, openloop_metrics, predict_all
-    from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.study.closed_loop import spec_text
 
-    reg = SteeringRegistry()
     out = {}
     for name, params in OPENLOOP_SETTINGS:
-        variant = reg.create(name, **params)
+        variant = registry.create(name, **params)
         path, speed = predict_all(model, variant, table, data, idx)
         m = openloop_metrics(path, speed, data, idx)
         err = np.linalg.norm(speed - data.speed_wps[idx], axis=-1)
         m["per_sample_l2_avg"] = err[:, list(T_INDEX.values())].mean(1)
-        out[spec_text(name, **params)] = m
+        out[spec_text(registry, name, **params)] = m
     return out
 
 
-def latency(ckpt: Any, table: Any, n: int = 300) -> dict[str, Any]:
-    """Per-decision model latency [ms] of the Table I settings on the default runtime."""
+def latency(ckpt: Any, table: Any, reg: Any, n: int = 300) -> dict[str, Any]:
+    """Per-decision model latency [ms] of the Table I settings (from the steering registry
+    ``reg``) on the default runtime."""
     from lcs_sumo.policy.backends import backend_name, wrap_model
     from lcs_sumo.steering.latency import latency_ratios, measure_latency
-    from lcs_sumo.steering.registry import SteeringRegistry
 
-    reg = SteeringRegistry()
     variants = {"none": reg.create("none"), "cfg_action": reg.create("cfg_action", w=3.0),
                 "cfg_latent": reg.create("cfg_latent", w=3.0),
                 "lcs": reg.create("lcs", gamma=0.1)}
@@ -211,16 +209,17 @@ def latent_figure(zc: np.ndarray, cmd: np.ndarray, path: Path, seed: int = 0) ->
             "samples": int(len(zc))}
 
 
-def summarize_openloop(per_seed: list[dict[str, dict[str, Any]]]) -> dict[str, Any]:
+def summarize_openloop(per_seed: list[dict[str, dict[str, Any]]], registry: Any
+                       ) -> dict[str, Any]:
     """Mean +- std over seeds per setting, and lcs - none average L2 with a paired bootstrap
-    CI over the pooled held-out samples."""
+    CI over the pooled held-out samples (setting texts from the steering ``registry``)."""
     from lcs_sumo.study.closed_loop import spec_text
 
     cols = ("l2_1s", "l2_2s", "l2_2.5s", "l2_avg", "collision_rate", "expert_collision_rate")
     rows = {}
     for s in per_seed[0]:
         rows[s] = {c: list(stats.mean_std([p[s][c] for p in per_seed])) for c in cols}
-    none, lcs = spec_text("none"), spec_text("lcs", gamma=0.1)
+    none, lcs = spec_text(registry, "none"), spec_text(registry, "lcs", gamma=0.1)
     a = np.concatenate([p[lcs]["per_sample_l2_avg"] for p in per_seed])
     b = np.concatenate([p[none]["per_sample_l2_avg"] for p in per_seed])
     d = stats.paired_difference(a, b)
