@@ -57,7 +57,8 @@ def parse_sets(items: list[str]) -> list[tuple[str, str, str]]:
 def openloop_variants(steering: str, sets: list[str], registry: Any) -> dict[str, Any]:
     """{variant name: built variant} from the run's spec syntax (plus deprecated --set items);
     each variant once, since the tables are keyed by its name."""
-    from lcs_sumo.steering.spec import parse_steering, variant_class
+    from lcs_sumo.steering.params import parse_steering
+    from lcs_sumo.steering.spec import variant_class
 
     items = parse_steering(steering)
     texts = {}

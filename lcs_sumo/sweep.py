@@ -58,7 +58,8 @@ def sweep_specs(param: str, values: list[float], steering: str | None, registry:
                 ) -> list[SteeringSpec]:
     """One checked SteeringSpec per (variant, value); every variant must declare ``param``."""
     from lcs_sumo.run import DEFAULT_STEERING
-    from lcs_sumo.steering.spec import build_spec, parse_steering, variant_class
+    from lcs_sumo.steering.params import parse_steering
+    from lcs_sumo.steering.spec import build_spec, variant_class
 
     items = parse_steering(steering or DEFAULT_STEERING)
     chosen = [(name, variant_class(registry, name), texts) for name, texts in items]

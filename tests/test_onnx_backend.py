@@ -126,7 +126,7 @@ def test_fused_decision_is_one_call_with_the_unfused_numbers(spec):
     from lcs_sumo.policy.centroid_table import CentroidTable
     from lcs_sumo.policy.nav_model import NavPolicy, NavPolicyConfig
     from lcs_sumo.steering.registry import SteeringRegistry
-    from lcs_sumo.steering.spec import parse_steering
+    from lcs_sumo.steering.params import parse_steering
     from lcs_sumo.steering.steered_driver import PolicyDriver
 
     torch.manual_seed(0)

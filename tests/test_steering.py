@@ -25,7 +25,8 @@ from lcs_sumo.policy.shipped import ModelPolicy
 from lcs_sumo.steering.base import Param
 from lcs_sumo.steering.checker import VariantCheckError, check_variant
 from lcs_sumo.steering.registry import SteeringRegistry, format_steering_list
-from lcs_sumo.steering.spec import SteeringSpec, parse_steering, resolve_steering
+from lcs_sumo.steering.params import parse_steering
+from lcs_sumo.steering.spec import SteeringSpec, resolve_steering
 
 H = 4
 BUILTIN = ["cfg_action", "cfg_latent", "lcs", "lcs_uncond", "none"]

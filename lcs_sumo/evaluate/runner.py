@@ -231,7 +231,7 @@ def expected_tasks(tasks: list[EvalTask]) -> list[dict[str, Any]]:
 def variant_labels(tasks: list[EvalTask]) -> dict[str, str]:
     """task id -> summary label: the variant, plus ``[k=v]`` where a run holds several
     parameter settings of one variant (a sweep), so they are summarised separately."""
-    from lcs_sumo.steering.spec import format_value
+    from lcs_sumo.steering.params import format_value
 
     settings: dict[str, set] = {}
     for t in tasks:

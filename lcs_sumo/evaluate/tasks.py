@@ -15,7 +15,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from lcs_sumo.core.errors import LcsError
-from lcs_sumo.steering.spec import SteeringSpec, format_value
+from lcs_sumo.steering.params import format_value
+from lcs_sumo.steering.spec import SteeringSpec
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
 

@@ -6,7 +6,8 @@ needs one, a centroid table into guided waypoints; it only ever switches the nav
 command (``navigation.null()``, the centroid of ``navigation.command``). Each class declares its parameters once, in
 ``parameters`` (name -> :class:`Param`: type, default, check); that declaration is the only
 table of them: constructor arguments, ``--steering lcs:gamma=0.2`` specs
-(lcs_sumo.steering.spec), task ids and ``--list-steering`` all read it. Arguments are checked
+(lcs_sumo.steering.spec), task ids and ``--list-steering`` all read it through
+lcs_sumo.steering.params, the parameter machinery. Arguments are checked
 against it (an unknown key is an error naming the valid ones) and frozen into ``config``,
 which the runner saves with every result. ``num_passes`` is the number of encoder passes per
 decision; it drops to 1 where the method would change nothing (CFG at w = 1 equals the
@@ -18,12 +19,9 @@ docs/DESIGN.md.
 
 from __future__ import annotations
 
-import difflib
 import inspect
-import math
 from abc import ABC, abstractmethod
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from collections.abc import Mapping
 from types import MappingProxyType
 from typing import Any, ClassVar
 
@@ -33,91 +31,12 @@ from lcs_sumo.core.errors import SteeringError
 from lcs_sumo.policy.base import Policy
 from lcs_sumo.policy.navigation import Navigation
 from lcs_sumo.policy.centroid_table import CENTROID_SETS
-from lcs_sumo.steering.spec import format_value
+from lcs_sumo.steering.params import (Param, coerce, declare_parameters, finite, parse_params,
+                                      unknown_parameter)
 
-_TRUE = ("true", "1", "yes", "on")
-_FALSE = ("false", "0", "no", "off")
-
-
-@dataclass(frozen=True)
-class Param:
-    """One declared variant parameter.
-
-    type: bool, int, float or str. check: optional test of a typed value; ``expect`` says
-    what it wants ("finite"), for the error. recorded: part of the task id and the results
-    row even at its default (the tuning knobs, gamma and w); a switch that leaves the
-    waypoints alone (``batched``), or an option added later whose default is what earlier
-    results ran (``centroids``), appears there only when set to something else.
-    """
-
-    type: type
-    default: Any
-    help: str = ""
-    check: Callable[[Any], bool] | None = None
-    expect: str = ""
-    recorded: bool = True
-
-    def __post_init__(self) -> None:
-        if self.type not in (bool, int, float, str):
-            raise TypeError(f"expected Param type bool, int, float or str, got {self.type!r}")
-
-    @property
-    def type_name(self) -> str:
-        return self.type.__name__
-
-
-def finite(default: float, help: str = "") -> Param:
-    """A float parameter that must be finite (gamma, w)."""
-    return Param(float, default, help, check=math.isfinite, expect="finite")
-
-
-def coerce(variant: str, key: str, param: Param, value: Any) -> Any:
-    """``value`` as ``param.type`` (no text parsing: that is :func:`parse_value`), checked."""
-    kind = param.type
-    if kind is bool:
-        if not isinstance(value, bool):
-            raise SteeringError(f"{variant}: expected {key} to be true/false, got {value!r}")
-    elif kind in (int, float):
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise SteeringError(f"{variant}: expected {key} to be a number, got {value!r}")
-        if kind is int:
-            if not (math.isfinite(value) and float(value).is_integer()):
-                raise SteeringError(f"{variant}: expected {key} to be an integer, got {value!r}")
-            value = int(value)
-        else:
-            value = float(value)
-    elif not isinstance(value, str):
-        raise SteeringError(f"{variant}: expected {key} to be a string, got {value!r}")
-    if param.check is not None and not param.check(value):
-        raise SteeringError(f"{variant}: expected {key} to be {param.expect or 'valid'}, "
-                            f"got {format_value(value)}")
-    return value
-
-
-def parse_value(variant: str, key: str, param: Param, text: str) -> Any:
-    """Command-line text for ``param`` -> a typed, checked value."""
-    kind, raw = param.type, text.strip()
-    value: Any = raw
-    if kind is bool:
-        low = raw.lower()
-        if low not in _TRUE + _FALSE:
-            raise SteeringError(f"{variant}: expected {key} to be true/false, got '{text}'")
-        value = low in _TRUE
-    elif kind in (int, float):
-        try:
-            value = float(raw)
-        except ValueError:
-            raise SteeringError(f"{variant}: expected {key} to be a number, got '{text}'") from None
-    return coerce(variant, key, param, value)
-
-
-def unknown_parameter(variant: str, key: str, known: Mapping[str, Any]) -> SteeringError:
-    """The one-line error for a key the variant does not declare."""
-    valid = ", ".join(sorted(known)) or "(none)"
-    close = difflib.get_close_matches(key, list(known), n=1)
-    hint = f"; did you mean '{close[0]}'?" if close else ""
-    return SteeringError(f"unknown parameter '{key}' for steering variant '{variant}'; "
-                         f"valid parameters: {valid}{hint}")
+# Param and finite (lcs_sumo.steering.params) are the plugin API (README) from here too
+__all__ = ["CENTROID_SHIFT_PARAMETERS", "GuidanceScaleVariant", "Param", "SteeringVariant",
+           "encode_pair", "finite"]
 
 
 class SteeringVariant(ABC):
@@ -146,24 +65,10 @@ class SteeringVariant(ABC):
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
         own = cls.__dict__
-        label = own.get("name") or cls.__name__
-        if "parameters" not in own and "defaults" in own:
-            legacy = dict(own["defaults"])
-            bad = {k: v for k, v in legacy.items() if type(v) not in (bool, int, float, str)}
-            if bad:
-                raise TypeError(f"{label}: expected bool/int/float/str defaults, got {bad}")
-            cls.parameters = {k: Param(type(v), v) for k, v in legacy.items()}
-        params = {}
-        for key, p in dict(cls.parameters).items():
-            if not isinstance(p, Param):
-                raise TypeError(f"{label}: expected parameters[{key!r}] to be a Param, got {p!r}")
-            try:
-                coerce(label, key, p, p.default)  # a default must pass its own check
-            except SteeringError as exc:
-                raise TypeError(f"bad default: {exc}") from None
-            params[key] = p
-        cls.parameters = MappingProxyType(params)
-        cls.defaults = MappingProxyType({k: p.default for k, p in params.items()})
+        cls.parameters = declare_parameters(own.get("name") or cls.__name__, cls.parameters,
+                                            own["defaults"] if "parameters" not in own
+                                            and "defaults" in own else None)
+        cls.defaults = MappingProxyType({k: p.default for k, p in cls.parameters.items()})
 
     @classmethod
     def label(cls) -> str:
@@ -172,12 +77,7 @@ class SteeringVariant(ABC):
     @classmethod
     def parse_params(cls, texts: Mapping[str, str]) -> dict[str, Any]:
         """{key: command-line text} -> typed, checked values (unknown keys are errors)."""
-        out = {}
-        for key, text in texts.items():
-            if key not in cls.parameters:
-                raise unknown_parameter(cls.label(), key, cls.parameters)
-            out[key] = parse_value(cls.label(), key, cls.parameters[key], text)
-        return out
+        return parse_params(cls.label(), cls.parameters, texts)
 
     def __init__(self, **params: Any):
         label = self.label()

@@ -13,7 +13,7 @@ from typing import Any
 
 from lcs_sumo.core.registry import EntryPointRegistry, import_target as _import_target
 from lcs_sumo.steering.base import SteeringError, SteeringVariant
-from lcs_sumo.steering.spec import format_value
+from lcs_sumo.steering.params import format_value
 
 GROUP = "lcs_sumo.steering"
 

@@ -17,18 +17,10 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from lcs_sumo.core.errors import SteeringError
+from lcs_sumo.steering.params import format_value, parse_steering
 
 if TYPE_CHECKING:  # base imports torch; tasks and the CLIs read specs without it
     from lcs_sumo.steering.base import SteeringVariant
-
-
-def format_value(value: Any) -> str:
-    """Short, stable text for a parameter value: 0.1 -> '0.1', 3.0 -> '3', True -> 'true'."""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, (int, float)):
-        return f"{float(value):g}"
-    return str(value)
 
 
 @dataclass(frozen=True)
@@ -50,37 +42,6 @@ class SteeringSpec:
             return self.name
         items = ",".join(f"{k}={format_value(v)}" for k, v in self.params)
         return f"{self.name}:{items}"
-
-
-def parse_steering(text: str) -> list[tuple[str, dict[str, str]]]:
-    """Spec text -> [(name, {key: value text})], syntax only (no registry look-up)."""
-    out: list[tuple[str, dict[str, str]]] = []
-    for item in (p.strip() for p in text.split(",")):
-        if not item:
-            continue
-        head, eq, value = item.partition("=")
-        if not eq:  # a bare name (or module:attr)
-            out.append((item, {}))
-            continue
-        name, colon, key = head.rpartition(":")
-        key = key.strip()
-        if not key:
-            raise SteeringError(f"expected KEY=VALUE in --steering, got '{item}'")
-        if colon:
-            if not name.strip():
-                raise SteeringError(f"expected a variant name before ':' in --steering, "
-                                    f"got '{item}'")
-            out.append((name.strip(), {}))
-        elif not out:
-            raise SteeringError(f"expected a variant name before '{item}' in --steering "
-                                f"(NAME:{item})")
-        params = out[-1][1]
-        if key in params:
-            raise SteeringError(f"expected {key} once for '{out[-1][0]}', got it twice")
-        params[key] = value
-    if not out:
-        raise SteeringError("expected at least one steering variant, got none")
-    return out
 
 
 def variant_class(registry: Any, name: str) -> type[SteeringVariant]:
