@@ -41,9 +41,9 @@ def main(argv: list[str] | None = None) -> int:
     import torch
 
     from lcs_sumo.core.commands import Command
-    from lcs_sumo.policy.centroid_table import compute_centroids
-    from lcs_sumo.policy.checkpoint import load_checkpoint
-    from lcs_sumo.policy.data import load_expert_data, split_indices
+    from lcs_sumo.policy.models.centroid_table import compute_centroids
+    from lcs_sumo.policy.models.checkpoint import load_checkpoint
+    from lcs_sumo.policy.training.data import load_expert_data, split_indices
 
     torch.set_num_threads(max(1, args.threads))
     ck = load_checkpoint(args.ckpt)
@@ -65,7 +65,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.add_speed_set:
         import dataclasses
 
-        from lcs_sumo.policy.centroid_table import CentroidTable
+        from lcs_sumo.policy.models.centroid_table import CentroidTable
 
         old = CentroidTable.load(args.out, expected_ckpt_hash=ck.sha256)
         meta = dict(old.meta or {}, speed_data_sha256=data.sha256,

@@ -151,7 +151,7 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
     out.mkdir(parents=True, exist_ok=True)
     cfg = config.to_dict()
     from lcs_sumo.core.commands import NAV_DISTANCE
-    from lcs_sumo.policy.data import manifest_navigation
+    from lcs_sumo.policy.training.data import manifest_navigation
 
     navigation = NAV_DISTANCE  # the expert drives: the default input; DAgger: the policy's
     if dagger:
@@ -162,8 +162,8 @@ def collect(suite: str, out: str | Path, config: Any = None, limit: int | None =
         # child inherits a pool's locks and hangs); each worker then runs one thread
         torch.set_num_threads(1)
         cv2.setNumThreads(1)
-        from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint
-        from lcs_sumo.policy.shipped import model_observation
+        from lcs_sumo.policy.models.checkpoint import checkpoint_hash, load_checkpoint
+        from lcs_sumo.policy.models.shipped import model_observation
 
         cfg["dagger_checkpoint_sha256"] = checkpoint_hash(dagger)
         # checked without building a runtime here: worker processes load their own

@@ -68,10 +68,10 @@ def main(argv: list[str] | None = None) -> int:
     import torch
 
     from lcs_sumo.core.commands import Command
-    from lcs_sumo.policy.checkpoint import load_checkpoint
-    from lcs_sumo.policy.data import load_expert_data, split_indices
+    from lcs_sumo.policy.models.checkpoint import load_checkpoint
+    from lcs_sumo.policy.training.data import load_expert_data, split_indices
     from lcs_sumo.policy.navigation import Navigation
-    from lcs_sumo.policy.shipped import ModelPolicy
+    from lcs_sumo.policy.models.shipped import ModelPolicy
 
     torch.set_num_threads(max(1, args.threads))
     ck = load_checkpoint(args.ckpt)

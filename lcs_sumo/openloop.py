@@ -2,7 +2,7 @@
 
 Variants and their parameters are named as in run: ``--steering none,cfg_action:w=2,lcs``.
 Scores each steering variant on the held-out (validation-route) expert samples of every
-checkpoint; metric definitions in lcs_sumo.policy.openloop_metrics. Prints a table (mean
+checkpoint; metric definitions in lcs_sumo.policy.training.openloop_metrics. Prints a table (mean
 +- std over checkpoints) and writes OUT/openloop.json and OUT/openloop.md.
 """
 
@@ -97,11 +97,11 @@ def main(argv: list[str] | None = None) -> int:
     import torch
 
     from lcs_sumo.paths import reports_dir, repo_relative_paths
-    from lcs_sumo.policy.centroid_table import CentroidTable
-    from lcs_sumo.policy.checkpoint import load_checkpoint
-    from lcs_sumo.policy.data import load_expert_data, split_indices
-    from lcs_sumo.policy.shipped import default_checkpoints
-    from lcs_sumo.policy.openloop_metrics import openloop_metrics, predict_all
+    from lcs_sumo.policy.models.centroid_table import CentroidTable
+    from lcs_sumo.policy.models.checkpoint import load_checkpoint
+    from lcs_sumo.policy.training.data import load_expert_data, split_indices
+    from lcs_sumo.policy.models.shipped import default_checkpoints
+    from lcs_sumo.policy.training.openloop_metrics import openloop_metrics, predict_all
     from lcs_sumo.steering.registry import SteeringRegistry
 
     torch.set_num_threads(max(1, args.threads))
@@ -149,7 +149,7 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     (out / "openloop.json").write_text(json.dumps(repo_relative_paths(
         {"data": str(args.data), "data_sha256": data.sha256, "checkpoints": per_ckpt,
-         "summary": summary, "definitions": "see lcs_sumo/policy/openloop_metrics.py"}), indent=1))
+         "summary": summary, "definitions": "see lcs_sumo/policy/training/openloop_metrics.py"}), indent=1))
     expert = np.mean([per_ckpt[c][names[0]]["expert_collision_rate"] for c in per_ckpt])
     (out / "openloop.md").write_text(
         f"# Open-loop results\n\nHeld-out (validation-route) samples of {args.data}; mean ± std "

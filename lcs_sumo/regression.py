@@ -90,7 +90,7 @@ def run_suite(pinned: list[str], out_dir: Path, registry: Any, policy_registry: 
 
     from lcs_sumo.evaluate.runner import RunConfig, run_tasks
     from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
-    from lcs_sumo.policy.shipped import default_checkpoints
+    from lcs_sumo.policy.models.shipped import default_checkpoints
     from lcs_sumo.steering.spec import resolve_steering
 
     shipped = {s: (c, t) for s, c, t in default_checkpoints(existing_only=True)}

@@ -79,10 +79,10 @@ def pinned_outputs(registry: Any, obs: dict[str, np.ndarray] | None = None
     every variant from the caller's steering ``registry``."""
     import torch
 
-    from lcs_sumo.policy.centroid_table import CentroidTable
-    from lcs_sumo.policy.checkpoint import load_checkpoint
+    from lcs_sumo.policy.models.centroid_table import CentroidTable
+    from lcs_sumo.policy.models.checkpoint import load_checkpoint
     from lcs_sumo.policy.navigation import Navigation
-    from lcs_sumo.policy.shipped import ModelPolicy, default_checkpoints
+    from lcs_sumo.policy.models.shipped import ModelPolicy, default_checkpoints
 
     obs = obs if obs is not None else load_pinned()
     _, ck_path, tb_path = default_checkpoints(existing_only=True)[0]
@@ -107,7 +107,7 @@ def load_pinned() -> dict[str, np.ndarray]:
 def write_pinned(data_dir: str | Path, registry: Any, n: int = 24) -> Path:
     """Pick ``n`` observations spread over a data set (every command) and store them with
     the outputs of today's code (``python -m lcs_sumo.regression --update-pinned DIR``)."""
-    from lcs_sumo.policy.data import load_expert_data
+    from lcs_sumo.policy.training.data import load_expert_data
 
     data = load_expert_data(data_dir)
     idx = []

@@ -175,8 +175,8 @@ def resolve_policies(request: RunRequest, policy_registry: Any,
     ``NAME:PATH`` or --ckpt for the default, that checkpoint, seed label 0); any other
     policy one spec, seed label 0.
     """
-    from lcs_sumo.policy.backends import BACKENDS
-    from lcs_sumo.policy.shipped import ShippedPolicy
+    from lcs_sumo.policy.runtimes.backends import BACKENDS
+    from lcs_sumo.policy.models.shipped import ShippedPolicy
 
     backend = BACKENDS.check(request.backend)
     specs: list[PolicySpec] = []
@@ -201,7 +201,7 @@ def _shipped_specs(request: RunRequest, ckpt_arg: str | None,
                    cls: Any = None) -> list[PolicySpec]:
     """A shipped family's (seed, checkpoint, table) triples (``cls``: its ShippedPolicy
     class; the default family when None)."""
-    from lcs_sumo.policy.shipped import ShippedPolicy, family_checkpoints
+    from lcs_sumo.policy.models.shipped import ShippedPolicy, family_checkpoints
 
     family = (cls or ShippedPolicy).family
     if ckpt_arg:

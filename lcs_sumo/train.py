@@ -2,7 +2,7 @@
 
 Loads all shards of every data set (the expert's and DAgger rounds') into memory, splits
 train/val by route (seeded), trains with command dropout and writes the best-validation
-checkpoint (lcs_sumo.policy.checkpoint) plus CKPT.summary.json after every epoch, and the
+checkpoint (lcs_sumo.policy.models.checkpoint) plus CKPT.summary.json after every epoch, and the
 state to resume from in CKPT.state.pt: ``--resume`` continues an interrupted run there.
 """
 
@@ -87,12 +87,12 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     import torch
 
-    from lcs_sumo.policy.checkpoint import atomic_torch_save, safe_torch_load, save_checkpoint
-    from lcs_sumo.policy.data import (combined_sha256, concat_data, load_expert_data,
+    from lcs_sumo.policy.models.checkpoint import atomic_torch_save, safe_torch_load, save_checkpoint
+    from lcs_sumo.policy.training.data import (combined_sha256, concat_data, load_expert_data,
                                       manifest_sha256)
-    from lcs_sumo.policy.model import PolicyConfig
-    from lcs_sumo.policy.nav_model import NavPolicyConfig
-    from lcs_sumo.policy.train_loop import TrainConfig, train_policy
+    from lcs_sumo.policy.models.model import PolicyConfig
+    from lcs_sumo.policy.models.nav_model import NavPolicyConfig
+    from lcs_sumo.policy.training.train_loop import TrainConfig, train_policy
 
     if args.threads < 1:
         raise InputFileError(f"expected --threads >= 1, got {args.threads}")
@@ -104,7 +104,7 @@ def main(argv: list[str] | None = None) -> int:
     torch.set_num_threads(args.threads)
     init = None
     if args.init is not None:
-        from lcs_sumo.policy.checkpoint import load_checkpoint
+        from lcs_sumo.policy.models.checkpoint import load_checkpoint
 
         start = load_checkpoint(args.init)  # a missing or foreign file: one-line CheckpointError
         if Path(args.init).resolve() == Path(args.out).resolve():
@@ -174,7 +174,7 @@ def _finished(out: str, summary: Path, cfg, data_sha256: str,
     complete and names OUT's own sha256): a rerun with --resume, as build.sh makes, must not
     rewrite it (a new summary would change the checkpoint's sha256 and orphan its results)."""
 
-    from lcs_sumo.policy.checkpoint import checkpoint_hash
+    from lcs_sumo.policy.models.checkpoint import checkpoint_hash
 
     if not (summary.is_file() and Path(out).is_file()):
         return False

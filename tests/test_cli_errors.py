@@ -40,9 +40,9 @@ def g(tmp_path_factory) -> Path:
     """Bad inputs (and one tiny valid checkpoint + table pair) in one folder."""
     import torch
 
-    from lcs_sumo.policy.centroid_table import CentroidTable
-    from lcs_sumo.policy.checkpoint import save_checkpoint
-    from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+    from lcs_sumo.policy.models.centroid_table import CentroidTable
+    from lcs_sumo.policy.models.checkpoint import save_checkpoint
+    from lcs_sumo.policy.models.model import DrivingPolicy, PolicyConfig
 
     d = tmp_path_factory.mktemp("cli_errors")
     _netconvert(d, "straight", 'numLanes="2" speed="13.9"')

@@ -278,8 +278,8 @@ def test_dagger_cli_with_workers_labels_with_the_expert(tmp_path):
     import torch
 
     from lcs_sumo.observe.bev import DEFAULT_CHANNELS
-    from lcs_sumo.policy.checkpoint import checkpoint_hash, save_checkpoint
-    from lcs_sumo.policy.nav_model import NavPolicy, NavPolicyConfig
+    from lcs_sumo.policy.models.checkpoint import checkpoint_hash, save_checkpoint
+    from lcs_sumo.policy.models.nav_model import NavPolicy, NavPolicyConfig
 
     torch.manual_seed(0)
     ck = tmp_path / "nav.pt"
@@ -315,8 +315,8 @@ def test_dagger_labels_reuse_the_mixed_drivers_expert(tmp_path, monkeypatch):
     from lcs_sumo.expert import ExpertDriver
     from lcs_sumo.expert.collector import CollectConfig, MixedDriver, drive_route
     from lcs_sumo.observe.bev import DEFAULT_CHANNELS
-    from lcs_sumo.policy.checkpoint import save_checkpoint
-    from lcs_sumo.policy.nav_model import NavPolicy, NavPolicyConfig
+    from lcs_sumo.policy.models.checkpoint import save_checkpoint
+    from lcs_sumo.policy.models.nav_model import NavPolicy, NavPolicyConfig
     from lcs_sumo.routes.suite import load_suite
     from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.steering.steered_driver import load_policy

@@ -15,7 +15,7 @@ import pytest
 import torch
 
 from lcs_sumo.evaluate.machine import machine_info
-from lcs_sumo.policy.shipped import default_checkpoints
+from lcs_sumo.policy.models.shipped import default_checkpoints
 
 ROOT = Path(__file__).resolve().parents[1]
 needs_model = pytest.mark.skipif(not default_checkpoints(existing_only=True),
@@ -26,10 +26,10 @@ needs_model = pytest.mark.skipif(not default_checkpoints(existing_only=True),
 _DECIDE = """
 import json, sys, numpy as np, torch
 from lcs_sumo.core.driving import Observation
-from lcs_sumo.policy.backends import wrap_model
-from lcs_sumo.policy.centroid_table import CentroidTable
-from lcs_sumo.policy.checkpoint import load_checkpoint
-from lcs_sumo.policy.shipped import default_checkpoints
+from lcs_sumo.policy.runtimes.backends import wrap_model
+from lcs_sumo.policy.models.centroid_table import CentroidTable
+from lcs_sumo.policy.models.checkpoint import load_checkpoint
+from lcs_sumo.policy.models.shipped import default_checkpoints
 from lcs_sumo.regression_parts import load_pinned
 from lcs_sumo.steering.registry import SteeringRegistry
 from lcs_sumo.steering.steered_driver import PolicyDriver
@@ -89,8 +89,8 @@ def test_deterministic_decisions_are_identical_under_two_aten_levels():
 
 def test_deterministic_backend_is_registered_and_selectable():
     from lcs_sumo.core.errors import UsageError
-    from lcs_sumo.policy.backends import BACKENDS, backend_name, wrap_model
-    from lcs_sumo.policy.model import DrivingPolicy
+    from lcs_sumo.policy.runtimes.backends import BACKENDS, backend_name, wrap_model
+    from lcs_sumo.policy.models.model import DrivingPolicy
     from lcs_sumo.run import build_parser, run_backend
 
     assert "deterministic" in BACKENDS.names()
@@ -125,8 +125,8 @@ def test_a_deterministic_run_records_it(tmp_path):
 
 
 def test_backend_cost_is_measured_interleaved_per_runtime_and_variant():
-    from lcs_sumo.policy.backends import wrap_model
-    from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+    from lcs_sumo.policy.runtimes.backends import wrap_model
+    from lcs_sumo.policy.models.model import DrivingPolicy, PolicyConfig
     from lcs_sumo.steering.latency import measure_backend_cost
     from lcs_sumo.steering.registry import SteeringRegistry
 

@@ -36,9 +36,9 @@ def checkpoint(tmp_path_factory) -> Path:
         return shipped
     import torch
 
-    from lcs_sumo.policy.centroid_table import CentroidTable
-    from lcs_sumo.policy.checkpoint import save_checkpoint
-    from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+    from lcs_sumo.policy.models.centroid_table import CentroidTable
+    from lcs_sumo.policy.models.checkpoint import save_checkpoint
+    from lcs_sumo.policy.models.model import DrivingPolicy, PolicyConfig
 
     d = tmp_path_factory.mktemp("model")
     torch.manual_seed(0)

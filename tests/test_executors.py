@@ -199,7 +199,7 @@ def test_two_node_ray_cluster_gives_the_process_pool_rows(tmp_path):
     from lcs_sumo.evaluate.runner import TIMING_COLUMNS, RunConfig, run_tasks
     from lcs_sumo.evaluate.store import RecordStore
     from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
-    from lcs_sumo.policy.shipped import default_checkpoints
+    from lcs_sumo.policy.models.shipped import default_checkpoints
     from lcs_sumo.routes.suite import load_suite
     from lcs_sumo.steering.spec import SteeringSpec
 

@@ -7,8 +7,8 @@ import numpy as np
 import torch
 
 from lcs_sumo.control.tracker import aim_point, resample_path
-from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
-from lcs_sumo.policy.traced import TracedPolicy
+from lcs_sumo.policy.models.model import DrivingPolicy, PolicyConfig
+from lcs_sumo.policy.runtimes.traced import TracedPolicy
 
 
 def test_traced_policy_matches_eager_at_batch_1_and_2():

@@ -149,7 +149,7 @@ def collected(tmp_path_factory):
 
 
 def test_subsample_writes_a_trainable_data_set(collected, tmp_path):
-    from lcs_sumo.policy.data import load_expert_data
+    from lcs_sumo.policy.training.data import load_expert_data
 
     m = subsample(collected, tmp_path / "rho", rho=0.95, seed=0, suite="town_conflict")
     info = m["imbalance"]
@@ -191,7 +191,7 @@ def test_flip_report_of_the_shipped_model_on_a_real_collection(collected):
 def test_speed_matched_shifts_remove_the_speed_signal():
     import torch
 
-    from lcs_sumo.policy.centroid_table import _shift_table, speed_matched_shifts
+    from lcs_sumo.policy.models.centroid_table import _shift_table, speed_matched_shifts
 
     n_cmd, n_bins = 7, 3
     speed_part = torch.tensor([-3.0, 0.0, 4.0])  # the latent's speed signal per bin
@@ -219,15 +219,15 @@ def test_path_only_lcs_passes_the_variant_checks_and_moves_only_the_path():
 
     reg = SteeringRegistry()
     check_variant(reg.get("lcs_path"))
-    from lcs_sumo.policy.centroid_table import CentroidTable
-    from lcs_sumo.policy.checkpoint import load_checkpoint
-    from lcs_sumo.policy.shipped import default_checkpoints
+    from lcs_sumo.policy.models.centroid_table import CentroidTable
+    from lcs_sumo.policy.models.checkpoint import load_checkpoint
+    from lcs_sumo.policy.models.shipped import default_checkpoints
 
     _, ck_path, tb_path = default_checkpoints(existing_only=True)[0]
     ck = load_checkpoint(ck_path)
     table = CentroidTable.load(tb_path, expected_ckpt_hash=ck.sha256)
     from lcs_sumo.policy.navigation import Navigation
-    from lcs_sumo.policy.shipped import ModelPolicy
+    from lcs_sumo.policy.models.shipped import ModelPolicy
 
     config = ck.model.config
     model = ModelPolicy(ck.model.eval())

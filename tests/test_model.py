@@ -7,8 +7,8 @@ import pytest
 import torch
 
 from lcs_sumo.core.errors import CheckpointError
-from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint, save_checkpoint
-from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+from lcs_sumo.policy.models.checkpoint import checkpoint_hash, load_checkpoint, save_checkpoint
+from lcs_sumo.policy.models.model import DrivingPolicy, PolicyConfig
 
 
 def _inputs(b: int = 3):
@@ -97,7 +97,7 @@ def test_any_garbage_file_is_a_one_line_checkpoint_error(tmp_path):
     import random
 
     from lcs_sumo.core.errors import CheckpointError
-    from lcs_sumo.policy.checkpoint import safe_torch_load
+    from lcs_sumo.policy.models.checkpoint import safe_torch_load
 
     rng = random.Random(0)
     for i in range(60):

@@ -9,7 +9,7 @@ import pytest
 import torch
 
 from lcs_sumo.core.commands import NAV_FAR_M, Command
-from lcs_sumo.policy.nav_model import NavPolicy, NavPolicyConfig
+from lcs_sumo.policy.models.nav_model import NavPolicy, NavPolicyConfig
 from lcs_sumo.policy.navigation import Navigation
 
 CHANNELS = ("drivable", "lane_lines", "vehicles", "pedestrians", "tl_red", "tl_yellow",
@@ -154,7 +154,7 @@ def test_null_command_drops_the_distance_and_a_real_one_reads_it(model):
 
 
 def test_the_policy_gives_the_distance_to_every_row_and_the_stacked_cfg_pair(model):
-    from lcs_sumo.policy.shipped import ModelPolicy
+    from lcs_sumo.policy.models.shipped import ModelPolicy
 
     bev, speed, command, distance = _inputs()
     policy = ModelPolicy(model)
@@ -176,8 +176,8 @@ def test_the_policy_gives_the_distance_to_every_row_and_the_stacked_cfg_pair(mod
 
 @pytest.mark.parametrize("backend", ["torchscript", "onnxruntime"])
 def test_runtimes_pass_the_distance(model, backend):
-    from lcs_sumo.policy.backends import wrap_model
-    from lcs_sumo.policy.onnx_backend import available
+    from lcs_sumo.policy.runtimes.backends import wrap_model
+    from lcs_sumo.policy.runtimes.onnx_backend import available
 
     if backend == "onnxruntime" and not available():
         pytest.skip("onnxruntime not installed")
@@ -194,9 +194,9 @@ def test_runtimes_pass_the_distance(model, backend):
 
 
 def test_checkpoint_names_its_architecture_and_observation(model, tmp_path):
-    from lcs_sumo.policy.checkpoint import load_checkpoint, save_checkpoint
-    from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
-    from lcs_sumo.policy.shipped import model_observation
+    from lcs_sumo.policy.models.checkpoint import load_checkpoint, save_checkpoint
+    from lcs_sumo.policy.models.model import DrivingPolicy, PolicyConfig
+    from lcs_sumo.policy.models.shipped import model_observation
 
     save_checkpoint(tmp_path / "nav.pt", model, "d" * 64, {})
     ck = load_checkpoint(tmp_path / "nav.pt")
@@ -221,8 +221,8 @@ def test_a_checkpoint_keeps_the_navigation_input_it_was_trained_on(model, tmp_pa
     import dataclasses
 
     from lcs_sumo.core.errors import CheckpointError
-    from lcs_sumo.policy.checkpoint import load_checkpoint, save_checkpoint
-    from lcs_sumo.policy.shipped import model_observation
+    from lcs_sumo.policy.models.checkpoint import load_checkpoint, save_checkpoint
+    from lcs_sumo.policy.models.shipped import model_observation
     from lcs_sumo.steering.none import NoSteering
     from lcs_sumo.steering.steered_driver import PolicyDriver
 

@@ -7,12 +7,12 @@ import pytest
 import torch
 
 from lcs_sumo.core.errors import UnknownNameError
-from lcs_sumo.policy import onnx_backend
-from lcs_sumo.policy.backends import backend_name, wrap_model
+from lcs_sumo.policy.runtimes import onnx_backend
+from lcs_sumo.policy.runtimes.backends import backend_name, wrap_model
 from lcs_sumo.steering.registry import SteeringRegistry
 from lcs_sumo.steering.steered_driver import load_policy
-from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
-from lcs_sumo.policy.traced import TracedPolicy
+from lcs_sumo.policy.models.model import DrivingPolicy, PolicyConfig
+from lcs_sumo.policy.runtimes.traced import TracedPolicy
 
 pytestmark = pytest.mark.skipif(not onnx_backend.available(), reason="onnxruntime not installed")
 
@@ -86,13 +86,13 @@ def test_wrap_model_backends_and_unknown_name():
 def test_shipped_policy_loads_on_onnxruntime_and_counts_passes():
     from lcs_sumo.core.commands import Command
     from lcs_sumo.core.driving import Observation
-    from lcs_sumo.policy.shipped import default_checkpoints
+    from lcs_sumo.policy.models.shipped import default_checkpoints
 
     found = default_checkpoints(existing_only=True)
     if not found:
         pytest.skip("no shipped checkpoint")
-    from lcs_sumo.policy.checkpoint import load_checkpoint
-    from lcs_sumo.policy.shipped import model_observation
+    from lcs_sumo.policy.models.checkpoint import load_checkpoint
+    from lcs_sumo.policy.models.shipped import model_observation
 
     _, ck, tb = found[0]
     shape = model_observation(load_checkpoint(ck).model).bev_shape  # the checkpoint's raster
@@ -123,8 +123,8 @@ def test_fused_decision_is_one_call_with_the_unfused_numbers(spec):
 
     from lcs_sumo.core.commands import Command
     from lcs_sumo.core.driving import Observation
-    from lcs_sumo.policy.centroid_table import CentroidTable
-    from lcs_sumo.policy.nav_model import NavPolicy, NavPolicyConfig
+    from lcs_sumo.policy.models.centroid_table import CentroidTable
+    from lcs_sumo.policy.models.nav_model import NavPolicy, NavPolicyConfig
     from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.steering.params import parse_steering
     from lcs_sumo.steering.steered_driver import PolicyDriver
@@ -190,7 +190,7 @@ def test_one_model_load_per_checkpoint_shared_by_every_variant():
     """A worker's cache loads the checkpoint and builds its runtime once for all variants;
     a parent's check loads it on the eager module without building any session."""
     from lcs_sumo.policy.registry import PolicyRegistry
-    from lcs_sumo.policy.shipped import default_checkpoints
+    from lcs_sumo.policy.models.shipped import default_checkpoints
     from lcs_sumo.steering.registry import SteeringRegistry
     from lcs_sumo.steering.spec import SteeringSpec
     from lcs_sumo.steering.steered_driver import build_driver

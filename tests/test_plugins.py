@@ -12,9 +12,9 @@ import torch
 
 from lcs_sumo.core.commands import Command
 from lcs_sumo.core.driving import Observation
-from lcs_sumo.policy.centroid_table import CentroidTable
+from lcs_sumo.policy.models.centroid_table import CentroidTable
 from lcs_sumo.steering.steered_driver import PolicyDriver
-from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+from lcs_sumo.policy.models.model import DrivingPolicy, PolicyConfig
 from lcs_sumo.steering.checker import check_variant
 from lcs_sumo.steering.registry import SteeringRegistry, format_steering_list
 
@@ -132,7 +132,7 @@ def test_plugin_spec_carried_through_a_real_run(tmp_path, monkeypatch):
     plugin variant from the task's spec; the record and results carry beta."""
     import pandas as pd
 
-    from lcs_sumo.policy.shipped import default_checkpoints
+    from lcs_sumo.policy.models.shipped import default_checkpoints
     from lcs_sumo.run import main
 
     if not default_checkpoints(existing_only=True):

@@ -18,7 +18,7 @@ from lcs_sumo.core.driving import ObservationSpec
 from lcs_sumo.core.errors import PolicyCheckError, PolicyError, UnknownNameError
 from lcs_sumo.policy.base import ActionPolicy, Policy
 from lcs_sumo.policy.checker import check_policy
-from lcs_sumo.policy.shipped import ShippedPolicy, family_checkpoints
+from lcs_sumo.policy.models.shipped import ShippedPolicy, family_checkpoints
 from lcs_sumo.policy.registry import PolicyRegistry, check_compatible
 from lcs_sumo.steering.registry import SteeringRegistry
 
@@ -135,7 +135,7 @@ def test_list_policies_shows_distribution_version_and_observation():
     assert proc.returncode == 0, proc.stderr
     lines = {ln.split()[0]: ln for ln in proc.stdout.splitlines()}
     assert "lcs-example-policy 0.1.0" in lines[EXAMPLE] and "no latent" in lines[EXAMPLE]
-    from lcs_sumo.policy.shipped import ShippedPolicy
+    from lcs_sumo.policy.models.shipped import ShippedPolicy
 
     shipped = ShippedPolicy.observation_spec()  # what the shipped checkpoint records
     assert shipped.describe() in lines["default"] and "privileged" in lines["expert"]

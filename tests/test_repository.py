@@ -183,7 +183,7 @@ KEPT_PROBES = {
     "lcs_sumo/core/registry.py: getattr(dist, 'name', '?')": "importlib.metadata distribution",
     "lcs_sumo/core/registry.py: getattr(dist, 'version', '?')": "importlib.metadata distribution",
     "lcs_sumo/core/registry.py: getattr(e.dist, 'name', '')": "importlib.metadata entry point",
-    "lcs_sumo/policy/checkpoint.py: hasattr(o, 'tolist')": "numpy/torch scalars in JSON",
+    "lcs_sumo/policy/models/checkpoint.py: hasattr(o, 'tolist')": "numpy/torch scalars in JSON",
     "lcs_sumo/policy/checker.py: getattr(t, 'shape', type(t).__name__)": "a plugin's output",
     "lcs_sumo/policy/checker.py: getattr(z, 'shape', type(z).__name__)": "a plugin's output",
     "lcs_sumo/steering/checker.py: getattr(t, 'shape', type(t).__name__)": "a plugin's output",

@@ -105,7 +105,7 @@ def test_spec_carried_through_a_real_smoke_run(tmp_path):
 
     import pandas as pd
 
-    from lcs_sumo.policy.shipped import default_checkpoints
+    from lcs_sumo.policy.models.shipped import default_checkpoints
 
     if not default_checkpoints(existing_only=True):
         pytest.skip("no shipped checkpoints")

@@ -348,7 +348,7 @@ import cv2, numpy as np, torch
 from lcs_sumo.evaluate.executors.process import ProcessPool
 from lcs_sumo.evaluate.executors.base import Task
 from lcs_sumo.evaluate.tasks import EpisodeWorker, make_tasks
-from lcs_sumo.policy.model import DrivingPolicy
+from lcs_sumo.policy.models.model import DrivingPolicy
 from test_runner import ROUTES, VARIANTS, POLICIES, fake_episode
 img = np.random.rand(1500, 1500).astype(np.float32)
 cv2.warpAffine(img, np.float32([[1, 0, 1], [0, 1, 1]]), (1500, 1500))  # OpenCV pool up

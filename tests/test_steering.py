@@ -15,13 +15,13 @@ import torch
 from lcs_sumo.core.commands import Command
 from lcs_sumo.core.errors import CheckpointError, SteeringError, UnknownNameError
 from lcs_sumo.core.driving import Observation, Waypoints
-from lcs_sumo.policy.centroid_table import CentroidTable, compute_centroids
+from lcs_sumo.policy.models.centroid_table import CentroidTable, compute_centroids
 from lcs_sumo.core.errors import ObservationError
 from lcs_sumo.steering.steered_driver import PolicyDriver, load_policy
-from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
+from lcs_sumo.policy.models.model import DrivingPolicy, PolicyConfig
 from lcs_sumo.policy.base import Policy
 from lcs_sumo.policy.navigation import Navigation
-from lcs_sumo.policy.shipped import ModelPolicy
+from lcs_sumo.policy.models.shipped import ModelPolicy
 from lcs_sumo.steering.base import Param
 from lcs_sumo.steering.checker import VariantCheckError, check_variant
 from lcs_sumo.steering.registry import SteeringRegistry, format_steering_list
@@ -245,7 +245,7 @@ def test_checker_passes_builtins_and_catches_broken(reg):
 
 
 def test_centroids_numeric_and_missing_command_warning():
-    from lcs_sumo.policy.data import ExpertData
+    from lcs_sumo.policy.training.data import ExpertData
 
     m = LinearModel()
     n = 12
@@ -284,7 +284,7 @@ def test_table_roundtrip_and_mismatch(tmp_path):
 
 def test_train_centroids_load_policy_pipeline(tmp_path, reg):
     from lcs_sumo.centroids import main as centroids_main
-    from lcs_sumo.policy.synthetic import write_synthetic_dataset
+    from lcs_sumo.policy.models.synthetic import write_synthetic_dataset
     from lcs_sumo.train import main as train_main
 
     data = write_synthetic_dataset(tmp_path / "d", n_routes=4, samples_per_route=10)
@@ -305,8 +305,8 @@ def test_train_centroids_load_policy_pipeline(tmp_path, reg):
 
 
 def test_openloop_collision_geometry_and_zero_error():
-    from lcs_sumo.policy.data import load_expert_data  # noqa: F401 (import check)
-    from lcs_sumo.policy.openloop_metrics import boxes_hit_pixels
+    from lcs_sumo.policy.training.data import load_expert_data  # noqa: F401 (import check)
+    from lcs_sumo.policy.training.openloop_metrics import boxes_hit_pixels
 
     mask = np.zeros((96, 96), np.uint8)
     assert not boxes_hit_pixels(np.array([[2.0, 0.0], [4.0, 0.0]]), mask)
@@ -324,7 +324,7 @@ def test_openloop_collisions_read_the_vehicles_channel_by_name():
     from types import SimpleNamespace
 
     from lcs_sumo.observe.bev import OBSERVATION_PRESETS
-    from lcs_sumo.policy.openloop_metrics import openloop_metrics, vehicle_channel
+    from lcs_sumo.policy.training.openloop_metrics import openloop_metrics, vehicle_channel
 
     nav = OBSERVATION_PRESETS["nav"]
     bev = np.zeros((2, len(nav), 96, 96), np.uint8)
@@ -345,9 +345,9 @@ def test_openloop_and_latents_cli(tmp_path, capsys):
     from lcs_sumo.centroids import main as centroids_main
     from lcs_sumo.latents import main as latents_main
     from lcs_sumo.openloop import main as openloop_main
-    from lcs_sumo.policy.data import load_expert_data
-    from lcs_sumo.policy.openloop_metrics import openloop_metrics
-    from lcs_sumo.policy.synthetic import write_synthetic_dataset
+    from lcs_sumo.policy.training.data import load_expert_data
+    from lcs_sumo.policy.training.openloop_metrics import openloop_metrics
+    from lcs_sumo.policy.models.synthetic import write_synthetic_dataset
     from lcs_sumo.train import main as train_main
     import json
 

@@ -145,7 +145,7 @@ def test_claims_without_inputs_are_not_measured_with_every_field():
 def small_model(tmp_path_factory):
     """A real (tiny) navigation model trained on the synthetic data set, with its table."""
     from lcs_sumo.centroids import main as centroids_main
-    from lcs_sumo.policy.synthetic import write_synthetic_dataset
+    from lcs_sumo.policy.models.synthetic import write_synthetic_dataset
     from lcs_sumo.train import main as train_main
 
     tmp = tmp_path_factory.mktemp("study_model")
@@ -158,7 +158,7 @@ def small_model(tmp_path_factory):
 
 
 def test_decision_centroids_are_their_own_table(small_model, tmp_path):
-    from lcs_sumo.policy.centroid_table import CentroidTable, decision_mask
+    from lcs_sumo.policy.models.centroid_table import CentroidTable, decision_mask
 
     _, _, tb = small_model
     table = CentroidTable.load(tb)
@@ -181,9 +181,9 @@ def test_decision_centroids_are_their_own_table(small_model, tmp_path):
 
 
 def test_offline_measures_on_a_trained_model(small_model, tmp_path):
-    from lcs_sumo.policy.centroid_table import CentroidTable
-    from lcs_sumo.policy.checkpoint import load_checkpoint
-    from lcs_sumo.policy.data import load_expert_data
+    from lcs_sumo.policy.models.centroid_table import CentroidTable
+    from lcs_sumo.policy.models.checkpoint import load_checkpoint
+    from lcs_sumo.policy.training.data import load_expert_data
     from lcs_sumo.study import offline
 
     data_dir, ck_path, tb = small_model

@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 import torch
 
-from lcs_sumo.policy.checkpoint import load_checkpoint
-from lcs_sumo.policy.data import load_expert_data, manifest_sha256, split_indices, split_routes
-from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
-from lcs_sumo.policy.synthetic import write_synthetic_dataset
-from lcs_sumo.policy.train_loop import (TrainConfig, apply_command_dropout, evaluate_loss,
+from lcs_sumo.policy.models.checkpoint import load_checkpoint
+from lcs_sumo.policy.training.data import load_expert_data, manifest_sha256, split_indices, split_routes
+from lcs_sumo.policy.models.model import DrivingPolicy, PolicyConfig
+from lcs_sumo.policy.models.synthetic import write_synthetic_dataset
+from lcs_sumo.policy.training.train_loop import (TrainConfig, apply_command_dropout, evaluate_loss,
                                         train_policy)
 from lcs_sumo.train import main as train_main
 
@@ -62,7 +62,7 @@ def test_training_deterministic_by_seed(tiny):
 def test_navigation_model_resumes_to_the_same_weights_and_stops_on_patience(tiny):
     """An interrupted run resumed from its saved state ends with the weights, history and
     best epoch of the uninterrupted one; patience stops a run whose val loss stalls."""
-    from lcs_sumo.policy.nav_model import NavPolicy, NavPolicyConfig
+    from lcs_sumo.policy.models.nav_model import NavPolicy, NavPolicyConfig
 
     data = load_expert_data(tiny)
     small = NavPolicyConfig(conv_channels=(8, 8, 8), hidden=16, n_heads=2, layers=1)
@@ -96,8 +96,8 @@ def test_navigation_model_resumes_to_the_same_weights_and_stops_on_patience(tiny
 def test_min_delta_and_the_starting_checkpoint_decide_when_training_stalls(tiny):
     """An epoch counts as better only by min_delta of the best so far; a fine-tuning with
     patience compares its epochs with the checkpoint it started from, and records its loss."""
-    from lcs_sumo.policy.nav_model import NavPolicyConfig
-    from lcs_sumo.policy.train_loop import _stalled
+    from lcs_sumo.policy.models.nav_model import NavPolicyConfig
+    from lcs_sumo.policy.training.train_loop import _stalled
 
     h = [{"val_loss": v} for v in (1.0, 0.996)]
     assert not _stalled(h, 1) and _stalled(h, 1, min_delta=0.005)
@@ -123,7 +123,7 @@ def test_a_fine_tuning_that_no_epoch_improves_returns_the_start_weights(tiny):
     """With patience (early stopping), every epoch worse than the start checkpoint: the
     start's weights come back, and the summary says so; an epoch that improves on it
     replaces it."""
-    from lcs_sumo.policy.nav_model import NavPolicyConfig
+    from lcs_sumo.policy.models.nav_model import NavPolicyConfig
 
     data = load_expert_data(tiny)
     small = NavPolicyConfig(conv_channels=(8, 8, 8), hidden=16, n_heads=2, layers=1)
@@ -146,7 +146,7 @@ def test_a_fine_tuning_that_no_epoch_improves_returns_the_start_weights(tiny):
 
 
 def test_rare_samples_are_braking_and_starting(tiny):
-    from lcs_sumo.policy.train_loop import rare_samples
+    from lcs_sumo.policy.training.train_loop import rare_samples
 
     data = load_expert_data(tiny)
     idx = np.arange(len(data))
@@ -256,7 +256,7 @@ def test_a_model_reads_the_navigation_input_its_data_recorded(tiny, tmp_path, ca
     import shutil
 
     from lcs_sumo.cli import main_guard
-    from lcs_sumo.policy.shipped import model_observation
+    from lcs_sumo.policy.models.shipped import model_observation
 
     v2 = tmp_path / "v2"
     shutil.copytree(tiny, v2)

@@ -28,9 +28,9 @@ VARIANTS = ("none", "cfg_action", "cfg_latent", "lcs")
 
 def _default_policy() -> tuple[list, Any, Any]:
     from lcs_sumo.evaluate.tasks import PolicySpec
-    from lcs_sumo.policy.centroid_table import CentroidTable
-    from lcs_sumo.policy.checkpoint import load_checkpoint
-    from lcs_sumo.policy.shipped import default_checkpoints
+    from lcs_sumo.policy.models.centroid_table import CentroidTable
+    from lcs_sumo.policy.models.checkpoint import load_checkpoint
+    from lcs_sumo.policy.models.shipped import default_checkpoints
 
     found = default_checkpoints(existing_only=True)
     if not found:
@@ -46,7 +46,7 @@ def _default_policy() -> tuple[list, Any, Any]:
 def _latency(model: Any, table: Any, n: int, backend: str,
              reg: SteeringRegistry) -> dict[str, Any]:
     """Per-variant decision latency on ``backend`` (wrapped as load_policy wraps it)."""
-    from lcs_sumo.policy.backends import wrap_model
+    from lcs_sumo.policy.runtimes.backends import wrap_model
     from lcs_sumo.steering.latency import latency_ratios, measure_latency
 
     variants = {v: reg.create(v) for v in VARIANTS}
@@ -63,7 +63,7 @@ def deterministic_cost(model: Any, table: Any, n: int, registry: Any) -> dict[st
     ``--deterministic``, interleaved in one run (none and lcs), and the deterministic one's
     ratio to each in CPU time (the wall time's ratio grows with the machine's load);
     ``registry`` is the bench's steering registry."""
-    from lcs_sumo.policy.backends import wrap_model
+    from lcs_sumo.policy.runtimes.backends import wrap_model
     from lcs_sumo.steering.latency import measure_backend_cost
 
     default = _backends()[0]
@@ -79,7 +79,7 @@ def deterministic_cost(model: Any, table: Any, n: int, registry: Any) -> dict[st
 
 def _backends() -> list[str]:
     """The default runtime first (what the runner uses), then TorchScript for comparison."""
-    from lcs_sumo.policy import onnx_backend
+    from lcs_sumo.policy.runtimes import onnx_backend
 
     return ["onnxruntime", "torchscript"] if onnx_backend.available() else ["torchscript"]
 

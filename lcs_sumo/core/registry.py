@@ -2,7 +2,7 @@
 
 One registry style for everything the command line picks by name: steering variants
 (lcs_sumo.steering.registry), executors (lcs_sumo.evaluate.executors), model backends
-(lcs_sumo.policy.backends) and scenario tags (lcs_sumo.world.scenario_actors). A look-up
+(lcs_sumo.policy.runtimes.backends) and scenario tags (lcs_sumo.world.scenario_actors). A look-up
 of an unknown name raises UnknownNameError with the nearest valid names; a target is imported
 on ``get`` only, so listing or checking names imports nothing. A ``Registry`` is immutable
 (its entries are fixed at construction), so a module may hold one as a constant.

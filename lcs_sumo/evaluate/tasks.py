@@ -26,7 +26,7 @@ class PolicySpec:
     """Who drives: the policy's registry name (lcs_sumo.policy.registry; ``default`` is the
     shipped model, ``expert`` the privileged driver), its training seed label, checkpoint
     and centroid table ('' when it has none), and the runtime that executes it (a name in
-    lcs_sumo.policy.backends.BACKENDS)."""
+    lcs_sumo.policy.runtimes.backends.BACKENDS)."""
 
     seed: int
     ckpt: str

@@ -90,7 +90,7 @@ def _paths(model: Any, samples: list[dict], commands: list[int]) -> np.ndarray:
     import torch
 
     from lcs_sumo.policy.navigation import Navigation
-    from lcs_sumo.policy.shipped import as_policy
+    from lcs_sumo.policy.models.shipped import as_policy
 
     policy = as_policy(model)
     with torch.inference_mode():
@@ -108,7 +108,7 @@ def flip_report(policy: str, data_dir: str | Path, max_samples: int = 3000,
     """The two open-loop meters of ``policy`` on ``data_dir`` (see the module doc)."""
     import torch
 
-    from lcs_sumo.policy.checkpoint import load_checkpoint
+    from lcs_sumo.policy.models.checkpoint import load_checkpoint
     from lcs_sumo.routes.plan import load_net
     from lcs_sumo.towns import town_net_path
 

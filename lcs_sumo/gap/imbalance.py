@@ -64,7 +64,7 @@ def shard_events(data_dir: str | Path, suite: str = "train") -> Iterator[
         tuple[dict[str, Any], dict[str, np.ndarray], Any, list[EventRef | None]]]:
     """(manifest entry, arrays, route, decision event of each sample) of every shard of a data
     set, in manifest order; one shard in memory at a time."""
-    from lcs_sumo.policy.data import read_manifest
+    from lcs_sumo.policy.training.data import read_manifest
     from lcs_sumo.routes.suite import load_suite
 
     data_dir = Path(data_dir)
@@ -118,7 +118,7 @@ def subsample(data_dir: str | Path, out_dir: str | Path, rho: float, seed: int =
     manifest. Deterministic by seed."""
     from lcs_sumo.collect import write_manifest, write_shard
     from lcs_sumo.core.hashing import sha256_file
-    from lcs_sumo.policy.data import read_manifest
+    from lcs_sumo.policy.training.data import read_manifest
 
     if not 0.5 <= rho < 1.0:
         raise InputFileError(f"expected rho in [0.5, 1), got {rho}")

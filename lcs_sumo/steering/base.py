@@ -30,7 +30,7 @@ import torch
 from lcs_sumo.core.errors import SteeringError
 from lcs_sumo.policy.base import Policy
 from lcs_sumo.policy.navigation import Navigation
-from lcs_sumo.policy.centroid_table import CENTROID_SETS
+from lcs_sumo.policy.models.centroid_table import CENTROID_SETS
 from lcs_sumo.steering.params import (Param, coerce, declare_parameters, finite, parse_params,
                                       unknown_parameter)
 
@@ -52,14 +52,14 @@ class SteeringVariant(ABC):
     parameters: ClassVar[Mapping[str, Param]] = MappingProxyType({})
     #: {name: default}, derived from ``parameters``.
     defaults: ClassVar[Mapping[str, Any]] = MappingProxyType({})
-    #: Whether ``predict`` reads the centroid table (lcs_sumo.policy.centroid_table).
+    #: Whether ``predict`` reads the centroid table (lcs_sumo.policy.models.centroid_table).
     needs_table: ClassVar[bool] = False
     #: Whether ``predict`` works on the policy's latent z (not only on decoded outputs); a
     #: policy without a latent (lcs_sumo.policy.base.ActionPolicy) refuses such variants.
     needs_latent: ClassVar[bool] = True
     #: Whether ``predict`` is a pure tensor function of its inputs and frozen parameters (no
     #: state, no data-dependent Python branches), so a runtime may compile the whole decision
-    #: (encode, steering, decode) into one graph (lcs_sumo.policy.onnx_backend). Plugins opt in.
+    #: (encode, steering, decode) into one graph (lcs_sumo.policy.runtimes.onnx_backend). Plugins opt in.
     traceable: ClassVar[bool] = False
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
@@ -132,7 +132,7 @@ class SteeringVariant(ABC):
 
 #: The parameters of the centroid-shift variants (lcs, lcs_uncond): the strength, and which
 #: centroids the shift comes from (every training sample, the paper's, or decision windows
-#: only; lcs_sumo.policy.centroid_table).
+#: only; lcs_sumo.policy.models.centroid_table).
 CENTROID_SHIFT_PARAMETERS = {
     "gamma": finite(0.1, "centroid shift strength"),
     "centroids": Param(str, "all", "centroid set: all (every training sample, the paper) or "

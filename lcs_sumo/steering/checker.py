@@ -49,9 +49,9 @@ def _fail(cls: type, msg: str) -> None:
 def check_variant(cls: type, params: dict[str, Any] | None = None, batch: int = 2,
                   seed: int = 0) -> SteeringVariant:
     """Run the contract checks on ``cls`` (constructed with ``params`` or its defaults)."""
-    from lcs_sumo.policy.centroid_table import CentroidTable
-    from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
-    from lcs_sumo.policy.shipped import ModelPolicy
+    from lcs_sumo.policy.models.centroid_table import CentroidTable
+    from lcs_sumo.policy.models.model import DrivingPolicy, PolicyConfig
+    from lcs_sumo.policy.models.shipped import ModelPolicy
 
     if not (isinstance(cls, type) and issubclass(cls, SteeringVariant)):
         raise VariantCheckError(f"expected a SteeringVariant subclass, got {cls!r}")

@@ -43,7 +43,7 @@ def _observations(k: int, seed: int, observation: Any) -> list[Observation]:
 
 
 def _zero_table(model: Any) -> Any:
-    from lcs_sumo.policy.centroid_table import CentroidTable
+    from lcs_sumo.policy.models.centroid_table import CentroidTable
 
     shape = tuple(model.latent_shape)
     return CentroidTable(delta=torch.zeros(7, *shape), mu=torch.zeros(7, *shape),

@@ -1,7 +1,7 @@
 """``lcs``: Latent-Centroid Steering (paper Sec. III-C, Algorithm 1 Stage III).
 
 z_LCS = f(I, c) + gamma * delta_c, delta_c = mu_c - mu_g from the centroid table
-(lcs_sumo.policy.centroid_table); Y = g(z_LCS); gamma = 0.1 by default. One encoder pass.
+(lcs_sumo.policy.models.centroid_table); Y = g(z_LCS); gamma = 0.1 by default. One encoder pass.
 ``centroids=decision`` takes delta_c from decision-window samples only (the table's second set).
 """
 

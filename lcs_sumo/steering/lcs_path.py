@@ -14,7 +14,7 @@ import torch
 
 from lcs_sumo.policy.base import Policy
 from lcs_sumo.policy.navigation import Navigation
-from lcs_sumo.policy.model import N_PATH_TOKENS
+from lcs_sumo.policy.models.model import N_PATH_TOKENS
 from lcs_sumo.steering.lcs import LatentCentroidSteering
 
 

@@ -5,7 +5,7 @@ It sits above both the policy and the steering layer: it composes them.
 Each ``act`` converts the observation to tensors (the navigation input as a
 lcs_sumo.policy.navigation.Navigation), runs ``variant.predict`` on the policy under
 ``torch.inference_mode`` (on ONNX Runtime with a ``traceable`` variant: the whole decision as
-one runtime call, lcs_sumo.policy.onnx_backend.FusedDecision, fed numpy arrays straight from
+one runtime call, lcs_sumo.policy.runtimes.onnx_backend.FusedDecision, fed numpy arrays straight from
 the observation; a runtime with a ``finish`` method, the deterministic backend, has it applied
 to the variant's outputs) and returns ego-frame Waypoints (float32) [m].
 It appends the decision latency [ms] (observation in to waypoints out, perf_counter) to
@@ -32,14 +32,14 @@ from lcs_sumo.steering.base import SteeringVariant
 
 class PolicyDriver(Driver):
     """Implements lcs_sumo.core.driving.Driver for a Policy (or one of the harness's torch
-    models, wrapped as lcs_sumo.policy.shipped.ModelPolicy) and a SteeringVariant.
+    models, wrapped as lcs_sumo.policy.models.shipped.ModelPolicy) and a SteeringVariant.
 
     ``observation``: what the policy reads (its ``reads()`` unless given); the episode
     renders it. ``table``: the centroid table (default: the policy's own)."""
 
     def __init__(self, policy: Any, variant: SteeringVariant, table: Any = None,
                  info: dict | None = None, observation: ObservationSpec | None = None):
-        from lcs_sumo.policy.shipped import as_policy
+        from lcs_sumo.policy.models.shipped import as_policy
 
         policy = as_policy(policy)  # a Policy, or one of the harness's models
         if not isinstance(variant, SteeringVariant):
@@ -138,7 +138,7 @@ def drive_checkpoint(ckpt_path: str | Path, table_path: str | Path | None,
     variants; ``warm`` False skips the warm-up decisions (a check that builds no runtime
     sessions).
     """
-    from lcs_sumo.policy.shipped import ShippedPolicy
+    from lcs_sumo.policy.models.shipped import ShippedPolicy
 
     key = (str(ckpt_path), None if table_path is None else str(table_path), backend)
     policy = None if cache is None else cache.get(key)
@@ -166,7 +166,7 @@ def build_driver(policy_name: str, checkpoint: str | None, table: str | None, ba
     (no runtime built, no warm-up), for a parent process that only validates."""
     from lcs_sumo.policy.base import Policy
     from lcs_sumo.policy.registry import check_compatible
-    from lcs_sumo.policy.shipped import ShippedPolicy
+    from lcs_sumo.policy.models.shipped import ShippedPolicy
 
     cls = registry.get(policy_name)
     check_compatible(policy_name, cls, steering_registry.get(steering.name))

@@ -84,7 +84,7 @@ def _seeds(text: str) -> tuple[int, ...]:
 def shipped_checkpoints(seeds: tuple[int, ...]) -> list[tuple[int, Path, Path, str]]:
     """(seed, checkpoint, table, checkpoint sha256) of the requested shipped seeds."""
     from lcs_sumo.core.hashing import sha256_file
-    from lcs_sumo.policy.shipped import default_checkpoints
+    from lcs_sumo.policy.models.shipped import default_checkpoints
 
     shipped = {int(s): (Path(c), Path(t)) for s, c, t in default_checkpoints()}
     unknown = [s for s in seeds if s not in shipped]
@@ -145,8 +145,8 @@ def _read_json(path: Path) -> dict[str, Any] | None:
 
 def _load_seed(ckpt_path: Path, table_path: Path) -> tuple[Any, Any]:
     """(checkpoint, its centroid table), the table checked against the checkpoint."""
-    from lcs_sumo.policy.centroid_table import CentroidTable
-    from lcs_sumo.policy.checkpoint import load_checkpoint
+    from lcs_sumo.policy.models.centroid_table import CentroidTable
+    from lcs_sumo.policy.models.checkpoint import load_checkpoint
 
     ck = load_checkpoint(ckpt_path)
     return ck, CentroidTable.load(table_path, expected_ckpt_hash=ck.sha256)
@@ -168,7 +168,7 @@ def offline_part(args: argparse.Namespace, ckpts: list, design: Any, out: Path, 
     import numpy as np
     import torch
 
-    from lcs_sumo.policy.data import load_expert_data
+    from lcs_sumo.policy.training.data import load_expert_data
     from lcs_sumo.study import offline
 
     data = load_expert_data(args.data)

@@ -16,7 +16,7 @@ from lcs_sumo.steering.spec import SteeringSpec
 #: Table I's rows (the expert row is added by the run itself).
 TABLE1 = (("none", {}), ("cfg_action", {"w": 3.0}), ("cfg_latent", {"w": 3.0}),
           ("lcs", {"gamma": 0.1}))
-#: LCS with its shift from decision-window centroids (lcs_sumo.policy.centroid_table), beside
+#: LCS with its shift from decision-window centroids (lcs_sumo.policy.models.centroid_table), beside
 #: the paper's all-sample centroids.
 DECISION_ROW = ("lcs", {"gamma": 0.1, "centroids": "decision"})
 W_VALUES = (1.0, 1.5, 2.0, 3.0, 5.0)

@@ -45,14 +45,14 @@ OPENLOOP_SETTINGS = (("none", {}), ("cfg_action", {"w": 3.0}), ("cfg_latent", {"
 
 def decision_events(command: np.ndarray, distance: np.ndarray) -> np.ndarray:
     """bool [N]: decision events (module docstring); lane following is never one."""
-    from lcs_sumo.policy.centroid_table import decision_mask
+    from lcs_sumo.policy.models.centroid_table import decision_mask
 
     return decision_mask(command, distance) & (np.asarray(command) != int(Command.LANEFOLLOW))
 
 
 def held_out(data: Any, ckpt: Any, max_samples: int) -> np.ndarray:
     """The checkpoint's validation-route rows of ``data``, evenly thinned to max_samples."""
-    from lcs_sumo.policy.data import split_indices
+    from lcs_sumo.policy.training.data import split_indices
 
     _, val = split_indices(data, list(ckpt.summary.get("val_routes", [])))
     if max_samples and len(val) > max_samples:
@@ -69,7 +69,7 @@ def paired_passes(model: Any, data: Any, idx: np.ndarray, batch_size: int = 256
                   ) -> dict[str, np.ndarray]:
     """For rows ``idx``: z_c and z_0 norms, |z_c - z_0|, the paths of F(I, c) and F(I, null)."""
     from lcs_sumo.policy.navigation import Navigation
-    from lcs_sumo.policy.shipped import as_policy
+    from lcs_sumo.policy.models.shipped import as_policy
 
     out: dict[str, list] = {k: [] for k in ("zc_norm", "zdiff_norm", "path_c", "path_0", "zc")}
     m = as_policy(model)
@@ -148,7 +148,7 @@ def openloop_rows(model: Any, table: Any, data: Any, idx: np.ndarray, registry: 
                   ) -> dict[str, dict[str, Any]]:
     """Table II metrics per setting (variants from the steering ``registry``) and the
     per-sample average L2 (for paired CIs)."""
-    from lcs_sumo.policy.openloop_metrics import T_INDEX, openloop_metrics, predict_all
+    from lcs_sumo.policy.training.openloop_metrics import T_INDEX, openloop_metrics, predict_all
     from lcs_sumo.study.closed_loop import spec_text
 
     out = {}
@@ -165,7 +165,7 @@ def openloop_rows(model: Any, table: Any, data: Any, idx: np.ndarray, registry: 
 def latency(ckpt: Any, table: Any, reg: Any, n: int = 300) -> dict[str, Any]:
     """Per-decision model latency [ms] of the Table I settings (from the steering registry
     ``reg``) on the default runtime."""
-    from lcs_sumo.policy.backends import backend_name, wrap_model
+    from lcs_sumo.policy.runtimes.backends import backend_name, wrap_model
     from lcs_sumo.steering.latency import latency_ratios, measure_latency
 
     variants = {"none": reg.create("none"), "cfg_action": reg.create("cfg_action", w=3.0),

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Rebuilds the shipped default model (lcs_sumo/policy/nav_model.py) from scratch into
+# Rebuilds the shipped default model (lcs_sumo/policy/models/nav_model.py) from scratch into
 # models/default/seed{0,1,2} (run from the repository root):
 #   bash models/default/build.sh
 # Every step resumes where it stopped (collections skip finished routes, training continues

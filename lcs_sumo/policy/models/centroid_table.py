@@ -31,7 +31,7 @@ import torch
 
 from lcs_sumo.core.commands import Command, NUM_COMMAND_TOKENS
 from lcs_sumo.core.errors import CheckpointError
-from lcs_sumo.policy.checkpoint import atomic_torch_save, safe_torch_load
+from lcs_sumo.policy.models.checkpoint import atomic_torch_save, safe_torch_load
 from lcs_sumo.policy.navigation import Navigation
 
 FORMAT = "lcs_sumo.centroids"
@@ -151,7 +151,7 @@ def compute_centroids(model: torch.nn.Module, data, idx: np.ndarray, ckpt_sha256
 
     if isinstance(model, torch.nn.Module):
         model.eval()
-    from lcs_sumo.policy.shipped import as_policy
+    from lcs_sumo.policy.models.shipped import as_policy
 
     policy = as_policy(model)
     idx = np.asarray(idx)

@@ -27,9 +27,9 @@ import torch.nn.functional as F
 from tqdm import tqdm
 
 from lcs_sumo.core.commands import Command
-from lcs_sumo.policy.data import ExpertData, split_indices, split_routes
-from lcs_sumo.policy.model import DrivingPolicy
-from lcs_sumo.policy.nav_model import NavPolicy
+from lcs_sumo.policy.training.data import ExpertData, split_indices, split_routes
+from lcs_sumo.policy.models.model import DrivingPolicy
+from lcs_sumo.policy.models.nav_model import NavPolicy
 
 
 @dataclass(frozen=True)
@@ -144,7 +144,7 @@ def build_policy(model_cfg: Any, data: ExpertData) -> torch.nn.Module:
     channels default to the data's) or the FiLM model (PolicyConfig or None)."""
     from dataclasses import replace
 
-    from lcs_sumo.policy.nav_model import NavPolicy, NavPolicyConfig
+    from lcs_sumo.policy.models.nav_model import NavPolicy, NavPolicyConfig
 
     if isinstance(model_cfg, NavPolicyConfig):
         if not model_cfg.bev_channels:

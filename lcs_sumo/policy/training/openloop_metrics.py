@@ -53,7 +53,7 @@ def predict_all(model: Any, variant: Any, table: Any, data: Any, idx: np.ndarray
                 batch_size: int = 256) -> tuple[np.ndarray, np.ndarray]:
     """Predicted (path [N, 20, 2], speed waypoints [N, 10, 2]) for data rows ``idx``."""
     from lcs_sumo.policy.navigation import Navigation
-    from lcs_sumo.policy.shipped import as_policy
+    from lcs_sumo.policy.models.shipped import as_policy
 
     paths, speeds = [], []
     policy = as_policy(model)

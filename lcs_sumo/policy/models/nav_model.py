@@ -4,7 +4,7 @@
 point [m]) -> latent z [B, 30, H]: the hidden states of 20 path and 10 speed action queries.
 ``decode`` is g: z -> (path [B, 20, 2], speed waypoints [B, 10, 2]) in the ego frame [m].
 
-Unlike the FiLM model (lcs_sumo.policy.model), the BEV encoder never sees the navigation
+Unlike the FiLM model (lcs_sumo.policy.models.model), the BEV encoder never sees the navigation
 input: a small CNN (a 4x4 patch stem, two stride-2 stages) turns the raster into 36 feature
 tokens; the navigation token (command
 embedding plus, for a real command, an embedding of the distance), a speed token and the 30
@@ -26,7 +26,7 @@ from torch import nn
 from lcs_sumo.core.commands import (NAV_DISTANCE, NAV_DISTANCE_V1, NAV_FAR_M,
                                     NAV_WITH_DISTANCES, NUM_COMMAND_TOKENS)
 from lcs_sumo.core.errors import CheckpointError
-from lcs_sumo.policy.model import N_PATH_TOKENS, N_TOKENS, SPEED_SCALE_MPS, config_from_dict
+from lcs_sumo.policy.models.model import N_PATH_TOKENS, N_TOKENS, SPEED_SCALE_MPS, config_from_dict
 
 ARCH = "nav_transformer"
 _DIST_SCALE_M = 20.0  # distances are fed as d / 20 m and exp(-d / 10 m)

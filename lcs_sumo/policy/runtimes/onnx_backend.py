@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 import torch
 
-from lcs_sumo.policy.traced import TracedPolicy
+from lcs_sumo.policy.runtimes.traced import TracedPolicy
 
 #: Largest |ORT - eager| accepted on the check inputs (float32 graphs, different kernels).
 _ATOL = 1e-4
@@ -163,7 +163,7 @@ class _DecisionGraph(torch.nn.Module):
     """encode -> steering variant -> decode as one module, for a one-call export."""
 
     def __init__(self, model: torch.nn.Module, variant: Any, table: Any):
-        from lcs_sumo.policy.shipped import ModelPolicy
+        from lcs_sumo.policy.models.shipped import ModelPolicy
 
         super().__init__()
         self.model, self.variant, self.table = model, variant, table

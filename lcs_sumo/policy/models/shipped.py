@@ -28,7 +28,7 @@ def model_observation(model: Any) -> ObservationSpec:
     channels and its command + distance input; the FiLM model reads the 8-channel "v1"
     raster with the command only."""
     from lcs_sumo.observe.bev import BEV_CHANNELS, BevSpec
-    from lcs_sumo.policy.nav_model import NavPolicyConfig
+    from lcs_sumo.policy.models.nav_model import NavPolicyConfig
 
     cfg = model.config
     m_per_px = BevSpec().m_per_px
@@ -42,14 +42,14 @@ def model_observation(model: Any) -> ObservationSpec:
 @functools.lru_cache(maxsize=4)
 def _recorded_observation(path: str, mtime_ns: int) -> Any:
     """model_observation of the checkpoint at ``path`` (keyed by its mtime too)."""
-    from lcs_sumo.policy.checkpoint import load_checkpoint
+    from lcs_sumo.policy.models.checkpoint import load_checkpoint
 
     return model_observation(load_checkpoint(path).model)
 
 
 class ModelPolicy(Policy):
     """One of the harness's torch models (the FiLM or the navigation model, eager or in a
-    runtime of policy.backends.BACKENDS) behind the Policy interface: ``encode`` hands the
+    runtime of policy.runtimes.backends.BACKENDS) behind the Policy interface: ``encode`` hands the
     model the command, and the distance where the model's navigation input has one. Every
     caller of the shipped models (the driver, centroids, open-loop metrics, the study)
     goes through it, so the tensor signatures of the modules stay in one place."""
@@ -94,13 +94,13 @@ class ModelPolicy(Policy):
         return self
 
     def fuse(self, variant: Any, table: Any) -> Any:
-        from lcs_sumo.policy.onnx_backend import fuse
+        from lcs_sumo.policy.runtimes.onnx_backend import fuse
 
         return fuse(self._model, variant, table)
 
     def finish(self, path: torch.Tensor, speed: torch.Tensor
                ) -> tuple[torch.Tensor, torch.Tensor]:
-        from lcs_sumo.policy.deterministic import DeterministicPolicy
+        from lcs_sumo.policy.runtimes.deterministic import DeterministicPolicy
 
         if isinstance(self._model, DeterministicPolicy):
             return self._model.finish(path, speed)
@@ -129,10 +129,10 @@ class ShippedPolicy(ModelPolicy):
     def load(cls, checkpoint: str | None = None, backend: str = "auto",
              table: str | None = None) -> "ShippedPolicy":
         from lcs_sumo.core.errors import CheckpointError
-        from lcs_sumo.policy.centroid_table import CentroidTable
-        from lcs_sumo.policy.checkpoint import checkpoint_hash, load_checkpoint
-        from lcs_sumo.policy.backends import backend_name, wrap_model
-        from lcs_sumo.policy.onnx_backend import OrtPolicy
+        from lcs_sumo.policy.models.centroid_table import CentroidTable
+        from lcs_sumo.policy.models.checkpoint import checkpoint_hash, load_checkpoint
+        from lcs_sumo.policy.runtimes.backends import backend_name, wrap_model
+        from lcs_sumo.policy.runtimes.onnx_backend import OrtPolicy
 
         if not checkpoint:
             raise CheckpointError(f"expected a checkpoint path for the {cls.name} policy "

@@ -22,8 +22,8 @@ import torch
 
 from lcs_sumo.core.errors import CheckpointError
 from lcs_sumo.core.hashing import sha256_file
-from lcs_sumo.policy.model import DrivingPolicy, PolicyConfig
-from lcs_sumo.policy.nav_model import ARCH as NAV_ARCH, NavPolicy, NavPolicyConfig
+from lcs_sumo.policy.models.model import DrivingPolicy, PolicyConfig
+from lcs_sumo.policy.models.nav_model import ARCH as NAV_ARCH, NavPolicy, NavPolicyConfig
 
 FORMAT = "lcs_sumo.policy"
 FORMAT_VERSION = 1

@@ -14,7 +14,7 @@ import numpy as np
 
 from lcs_sumo.core.commands import Command
 from lcs_sumo.core.hashing import sha256_file
-from lcs_sumo.policy.data import BEV_SHAPE
+from lcs_sumo.policy.training.data import BEV_SHAPE
 
 _CURVATURE = {Command.LEFT: 0.08, Command.RIGHT: -0.08}  # [1/m]
 _LATERAL = {Command.CHANGELANELEFT: 3.5, Command.CHANGELANERIGHT: -3.5}  # [m]
