@@ -18,9 +18,11 @@ class OneLineParser(argparse.ArgumentParser):
         raise UsageError(f"{self.prog}: {message}")
 
 
-def main_guard(main: Callable[[list[str] | None], int], argv: list[str] | None = None) -> int:
-    """Run ``main``; turn package errors and Ctrl-C into one-line messages and exit codes."""
-    prog = getattr(main, "__module__", "lcs_sumo")
+def main_guard(main: Callable[[list[str] | None], int], argv: list[str] | None = None,
+               prog: str | None = None) -> int:
+    """Run ``main``; turn package errors and Ctrl-C into one-line messages and exit codes.
+    ``prog``: the tool's name in them (default: ``main``'s module)."""
+    prog = prog or getattr(main, "__module__", "lcs_sumo")
     try:
         return int(main(argv) or 0)
     except LcsError as exc:

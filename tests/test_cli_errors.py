@@ -17,6 +17,7 @@ from pathlib import Path
 import pytest
 
 from lcs_sumo.cli import main_guard
+from lcs_sumo.tools import ENTRY_MODULES
 
 VALID = ('<param key="town" value="grid_tls"/><param key="scenario" value="none"/>'
          '<param key="density" value="light"/><param key="seed" value="1"/>'
@@ -87,10 +88,9 @@ def g(tmp_path_factory) -> Path:
 
 
 def _one_error(mod: str, argv: list[str], capsys) -> str:
-    """Run ``mod.main(argv)`` through main_guard; assert the one-line error contract."""
-    m = importlib.import_module(mod)
-    if not hasattr(m, "main"):
-        m = importlib.import_module(mod + ".__main__")
+    """Run the main of ``python -m mod`` (lcs_sumo.tools) through main_guard; assert the
+    one-line error contract."""
+    m = importlib.import_module(ENTRY_MODULES[mod])
     capsys.readouterr()
     rc = main_guard(m.main, argv)
     err = capsys.readouterr().err
@@ -247,9 +247,7 @@ def test_bad_input_writes_nothing(g, capsys):
     ("lcs_sumo.run", ["--workers", "two"]), ("lcs_sumo.sweep", ["--param", "gamma"]),
 ])
 def test_argparse_errors_exit_2(capsys, mod, argv):
-    m = importlib.import_module(mod)
-    if not hasattr(m, "main"):
-        m = importlib.import_module(mod + ".__main__")
+    m = importlib.import_module(ENTRY_MODULES[mod])
     with pytest.raises(SystemExit) as exc:
         main_guard(m.main, argv)
     err = capsys.readouterr().err

@@ -10,16 +10,11 @@ from pathlib import Path
 
 import pytest
 
+from lcs_sumo.tools import ENTRY_MODULES
+
 ROOT = Path(__file__).resolve().parents[1]
-#: Each tool's module and the function building its parser.
-TOOLS = [("lcs_sumo.routes.__main__", "build_parser"), ("lcs_sumo.gap.__main__", "build_parser"),
-         ("lcs_sumo.run", "build_parser"), ("lcs_sumo.sweep", "build_parser"),
-         ("lcs_sumo.study.__main__", "build_parser"), ("lcs_sumo.openloop", "build_parser"),
-         ("lcs_sumo.train", "build_parser"), ("lcs_sumo.centroids", "build_parser"),
-         ("lcs_sumo.latents", "build_parser"), ("lcs_sumo.collect", "build_parser"),
-         ("lcs_sumo.report.__main__", "build_parser"), ("lcs_sumo.bench.__main__", "build_parser"),
-         ("lcs_sumo.regression", "build_parser"), ("lcs_sumo.towns", "build_parser"),
-         ("lcs_sumo.observe.benchmark", "build_parser")]
+#: Each tool's module and the function building its parser (lcs_sumo.tools, one per tool).
+TOOLS = [(tool, "build_parser") for tool in ENTRY_MODULES.values()]
 
 
 def _parser(module: str, func: str) -> argparse.ArgumentParser:
@@ -44,19 +39,48 @@ def test_every_option_has_help(module, func):
 
 
 def test_every_tool_with_a_main_is_covered():
-    """A new tool (a module with ``if __name__ == "__main__"``) joins TOOLS."""
-    mains = {str(p.relative_to(ROOT).with_suffix("")).replace("/", ".")
+    """A new tool (a module with ``if __name__ == "__main__"``) joins ENTRY_MODULES, and
+    each entry module runs its tool's main."""
+    mains = {str(p.relative_to(ROOT).with_suffix("")).replace("/", ".").removesuffix(".__main__")
              for p in (ROOT / "lcs_sumo").rglob("*.py") if '__name__ == "__main__"' in p.read_text()}
-    covered = {m for m, _ in TOOLS}
-    assert mains <= covered, sorted(mains - covered)
+    assert mains == set(ENTRY_MODULES), sorted(mains ^ set(ENTRY_MODULES))
+    for entry, tool in ENTRY_MODULES.items():
+        path = ROOT / (entry.replace(".", "/") + ".py")
+        path = path if path.is_file() else path.with_suffix("") / "__main__.py"
+        assert f"from {tool} import main" in path.read_text(), entry
+    tools = {f"lcs_sumo.tools.{p.stem}" for p in (ROOT / "lcs_sumo" / "tools").glob("*.py")
+             if p.stem != "__init__"}
+    assert tools == set(ENTRY_MODULES.values()), sorted(tools ^ set(ENTRY_MODULES.values()))
+
+
+def documented_entry_modules() -> set[str]:
+    """Every ``python -m lcs_sumo.X`` that README.md and docs/ name."""
+    found: set[str] = set()
+    for path in [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]:
+        found |= set(re.findall(r"python3? -m (lcs_sumo(?:\.[A-Za-z_]+)*)", path.read_text()))
+    return found
+
+
+def test_every_documented_entry_module_resolves_and_its_help_exits_0():
+    import subprocess
+    import sys
+
+    documented = documented_entry_modules()
+    assert {"lcs_sumo.run", "lcs_sumo.study", "lcs_sumo.regression"} <= documented
+    assert documented <= set(ENTRY_MODULES), sorted(documented - set(ENTRY_MODULES))
+    for module in sorted(documented):
+        proc = subprocess.run([sys.executable, "-m", module, "--help"], capture_output=True,
+                              text=True, cwd=ROOT, timeout=300)
+        assert proc.returncode == 0, (module, proc.stderr[-2000:])
+        assert "usage:" in proc.stdout and f"python -m {module}" in proc.stdout, module
 
 
 def test_help_names_the_real_defaults_and_figures():
-    sweep = _parser("lcs_sumo.sweep", "build_parser").format_help()
+    sweep = _parser(ENTRY_MODULES["lcs_sumo.sweep"], "build_parser").format_help()
     assert "reports/sweeps/<suite>_<param>" in sweep and "reports/runs/<suite>" not in sweep
-    run = _parser("lcs_sumo.run", "build_parser").format_help()
+    run = _parser(ENTRY_MODULES["lcs_sumo.run"], "build_parser").format_help()
     assert "--dry-run" in run and "NAME:KEY=VALUE" in run
-    latents = _parser("lcs_sumo.latents", "build_parser").description
+    latents = _parser(ENTRY_MODULES["lcs_sumo.latents"], "build_parser").description
     study_doc = (ROOT / "docs" / "STUDY.md").read_text()
     fig = re.search(r"Fig\. (\d)", latents).group(0)
     assert re.search(rf"\| {re.escape(fig)} \| PCA", study_doc), (latents, fig)
@@ -64,7 +88,7 @@ def test_help_names_the_real_defaults_and_figures():
 
 @pytest.mark.parametrize("module", ["lcs_sumo.run", "lcs_sumo.sweep", "lcs_sumo.openloop"])
 def test_parameter_syntax_is_name_key_value(module):
-    text = _parser(module, "build_parser").format_help()
+    text = _parser(ENTRY_MODULES[module], "build_parser").format_help()
     assert "NAME:KEY=VALUE" in " ".join(text.split())
 
 

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from lcs_sumo.cli import main_guard
-from lcs_sumo.collect import MANIFEST, main
+from lcs_sumo.expert.dataset import MANIFEST
+from lcs_sumo.tools.collect import main
 
 
 def _load(out):
@@ -147,7 +148,7 @@ def test_two_collections_are_identical(collected, tmp_path):
 
 def test_perturbations_change_the_labels(tmp_path):
     """Seeded perturbations are applied and their labels lead back to the lane."""
-    from lcs_sumo.collect import collect
+    from lcs_sumo.expert.dataset import collect
     from lcs_sumo.expert.collector import CollectConfig
     from lcs_sumo.expert.perturb import PerturbConfig
 
@@ -380,7 +381,7 @@ def test_mixed_starts_offer_stop_lines_and_rings_deterministically():
 def test_a_ring_start_stands_on_the_ring_and_the_expert_drives_off(tmp_path):
     """Real SUMO: the ego starts at standstill on the roundabout's ring edge and the expert
     leaves it (no standstill trap); the manifest records the start."""
-    from lcs_sumo.collect import collect
+    from lcs_sumo.expert.dataset import collect
     from lcs_sumo.expert.collector import CollectConfig, drive_route
     from lcs_sumo.expert.starts import choose_start
     from lcs_sumo.routes.netinfo import load_net, roundabout_of

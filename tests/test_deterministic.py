@@ -91,7 +91,7 @@ def test_deterministic_backend_is_registered_and_selectable():
     from lcs_sumo.core.errors import UsageError
     from lcs_sumo.policy.runtimes.backends import BACKENDS, backend_name, wrap_model
     from lcs_sumo.policy.models.model import DrivingPolicy
-    from lcs_sumo.run import build_parser, run_backend
+    from lcs_sumo.tools.run import build_parser, run_backend
 
     assert "deterministic" in BACKENDS.names()
     wrapped = wrap_model(DrivingPolicy(), "deterministic")

@@ -179,7 +179,7 @@ def test_registry_style():
 
 def test_ray_address_needs_the_ray_executor(capsys):
     from lcs_sumo.cli import main_guard
-    from lcs_sumo.run import main as run_main
+    from lcs_sumo.tools.run import main as run_main
 
     rc = main_guard(run_main, ["--routes", "smoke", "--limit", "1", "--ray-address",
                                "127.0.0.1:6379", "--executor", "process"])

@@ -141,7 +141,7 @@ def test_subsampling_keeps_the_dominant_events_and_reaches_rho_on_average():
 
 @pytest.fixture(scope="module")
 def collected(tmp_path_factory):
-    from lcs_sumo.collect import collect
+    from lcs_sumo.expert.dataset import collect
 
     out = tmp_path_factory.mktemp("ds")
     collect("town_conflict", out, limit=4, progress=False, log=lambda s: None)

@@ -133,7 +133,7 @@ def test_plugin_spec_carried_through_a_real_run(tmp_path, monkeypatch):
     import pandas as pd
 
     from lcs_sumo.policy.models.shipped import default_checkpoints
-    from lcs_sumo.run import main
+    from lcs_sumo.tools.run import main
 
     if not default_checkpoints(existing_only=True):
         pytest.skip("no shipped checkpoints")

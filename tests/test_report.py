@@ -130,7 +130,7 @@ def test_build_report_from_run_folder_csv_roundtrip(tmp_path):
 
 def test_report_cli_errors_and_rebuild(tmp_path):
     from lcs_sumo.cli import main_guard
-    from lcs_sumo.report.__main__ import main
+    from lcs_sumo.tools.report import main
 
     assert main_guard(main, ["--run", str(tmp_path / "nope")]) == 2
     results_df().to_csv(tmp_path / "results.csv", index=False)

@@ -38,7 +38,7 @@ def runs(tmp_path_factory) -> tuple[Path, Path]:
     assert proc.returncode == 0, proc.stderr[-2000:]
     # the same run with the lateral gain raised 20%, in this process (sequential executor)
     from lcs_sumo.control import tracker
-    from lcs_sumo.run import main
+    from lcs_sumo.tools.run import main
 
     shipped = tracker.TrackerConfig()
     with pytest.MonkeyPatch.context() as mp:

@@ -213,7 +213,7 @@ def _assert_trajectory_legends(run_dir: Path, imgs: list[dict]) -> None:
 def test_incomplete_run_and_escaped_text_through_the_cli(run_dir, tmp_path, capsys):
     """A partial run rebuilt with ``python -m lcs_sumo.report``: INCOMPLETE header, the
     missing task's card absent, markup in route text shown as text."""
-    from lcs_sumo.report.__main__ import main
+    from lcs_sumo.tools.report import main
 
     df = pd.read_csv(run_dir / "results.csv")
     expected = df[list(aggregate.TASK_KEY) + ["policy"]].copy()  # the expert's rows too

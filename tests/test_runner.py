@@ -254,7 +254,7 @@ def test_resume_after_killed_run_equals_uninterrupted_run(tmp_path, calls_dir):
 
 
 def test_sweep_values_share_one_store_and_are_summarised_apart(tmp_path):
-    from lcs_sumo.sweep import plot_sweep_table, sweep_table
+    from lcs_sumo.evaluate.sweep import plot_sweep_table, sweep_table
     from lcs_sumo.evaluate.runner import results_frame
 
     out = tmp_path / "sweep"

@@ -283,9 +283,9 @@ def test_table_roundtrip_and_mismatch(tmp_path):
 
 
 def test_train_centroids_load_policy_pipeline(tmp_path, reg):
-    from lcs_sumo.centroids import main as centroids_main
+    from lcs_sumo.tools.centroids import main as centroids_main
     from lcs_sumo.policy.models.synthetic import write_synthetic_dataset
-    from lcs_sumo.train import main as train_main
+    from lcs_sumo.tools.train import main as train_main
 
     data = write_synthetic_dataset(tmp_path / "d", n_routes=4, samples_per_route=10)
     ck, tb = tmp_path / "m" / "model.pt", tmp_path / "m" / "centroids.pt"
@@ -342,13 +342,13 @@ def test_openloop_collisions_read_the_vehicles_channel_by_name():
 
 
 def test_openloop_and_latents_cli(tmp_path, capsys):
-    from lcs_sumo.centroids import main as centroids_main
-    from lcs_sumo.latents import main as latents_main
-    from lcs_sumo.openloop import main as openloop_main
+    from lcs_sumo.tools.centroids import main as centroids_main
+    from lcs_sumo.tools.latents import main as latents_main
+    from lcs_sumo.tools.openloop import main as openloop_main
     from lcs_sumo.policy.training.data import load_expert_data
     from lcs_sumo.policy.training.openloop_metrics import openloop_metrics
     from lcs_sumo.policy.models.synthetic import write_synthetic_dataset
-    from lcs_sumo.train import main as train_main
+    from lcs_sumo.tools.train import main as train_main
     import json
 
     data_dir = write_synthetic_dataset(tmp_path / "d", n_routes=4, samples_per_route=10)
@@ -475,7 +475,7 @@ def test_bad_specs_are_one_line_errors(reg, text, error, needle):
 def test_default_specs_keep_task_ids_and_result_columns(reg):
     from lcs_sumo.evaluate.tasks import EpisodeWorker, PolicySpec, build_record, make_tasks
     from lcs_sumo.routes.suite import RouteSpec
-    from lcs_sumo.run import DEFAULT_STEERING
+    from lcs_sumo.evaluate.plan import DEFAULT_STEERING
 
     route = RouteSpec("r7", "grid_tls", ("a", "b"), "none", "light", 0, "eval")
     tasks = make_tasks([route], resolve_steering(DEFAULT_STEERING, reg), [PolicySpec(0, "m", "c")])

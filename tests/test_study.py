@@ -144,9 +144,9 @@ def test_claims_without_inputs_are_not_measured_with_every_field():
 @pytest.fixture(scope="module")
 def small_model(tmp_path_factory):
     """A real (tiny) navigation model trained on the synthetic data set, with its table."""
-    from lcs_sumo.centroids import main as centroids_main
+    from lcs_sumo.tools.centroids import main as centroids_main
     from lcs_sumo.policy.models.synthetic import write_synthetic_dataset
-    from lcs_sumo.train import main as train_main
+    from lcs_sumo.tools.train import main as train_main
 
     tmp = tmp_path_factory.mktemp("study_model")
     data = write_synthetic_dataset(tmp / "d", n_routes=4, samples_per_route=30)
@@ -311,7 +311,7 @@ def test_a_seed_with_a_new_checkpoint_is_moved_aside_and_the_rest_kept(tmp_path)
     """--rerun-changed-seeds: the changed seed's ledger rows and run files (not the expert's,
     not other seeds') move to the stale folder; without the flag the study is refused."""
     from lcs_sumo.core.errors import LcsError
-    from lcs_sumo.study.__main__ import check_study_dir
+    from lcs_sumo.study.pipeline import check_study_dir
     from lcs_sumo.study.closed_loop import retire_seed
 
     out = tmp_path / "study"

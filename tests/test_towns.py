@@ -11,6 +11,7 @@ import pytest
 import sumolib
 
 from lcs_sumo import towns
+from lcs_sumo.tools import towns as towns_tool
 from lcs_sumo.cli import main_guard
 from lcs_sumo.core.errors import UnknownNameError
 
@@ -204,7 +205,7 @@ def test_unknown_town_raises_with_suggestion():
         towns.town_net_path("old_twn")
     with pytest.raises(UnknownNameError):
         towns.is_held_out("nowhere")
-    assert main_guard(towns.main, ["build", "nowhere"]) == 2
+    assert main_guard(towns_tool.main, ["build", "nowhere"]) == 2
 
 
 def test_rebuild_equals_committed(tmp_path):
@@ -219,7 +220,7 @@ def test_rebuild_equals_committed(tmp_path):
 
 
 def test_check_cli_passes_on_committed():
-    assert main_guard(towns.main, ["build", "--check", TOWNS[0]]) == 0
+    assert main_guard(towns_tool.main, ["build", "--check", TOWNS[0]]) == 0
 
 
 # ---------------------------------------------------------------- features and sanity

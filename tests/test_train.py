@@ -14,7 +14,7 @@ from lcs_sumo.policy.models.model import DrivingPolicy, PolicyConfig
 from lcs_sumo.policy.models.synthetic import write_synthetic_dataset
 from lcs_sumo.policy.training.train_loop import (TrainConfig, apply_command_dropout, evaluate_loss,
                                         train_policy)
-from lcs_sumo.train import main as train_main
+from lcs_sumo.tools.train import main as train_main
 
 
 @pytest.fixture(scope="module")

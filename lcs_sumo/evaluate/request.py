@@ -1,6 +1,7 @@
 """What a run is asked to do: one frozen :class:`RunRequest`, built from a command line by
-``lcs_sumo.run.request_from_args`` or directly by the study and the sweep, and taken by
-``lcs_sumo.run.plan``, which checks it and turns it into the tasks of a RunConfig."""
+``lcs_sumo.tools.run.request_from_args`` (run and sweep) or directly by the study, and taken
+by ``lcs_sumo.evaluate.plan.plan``, which checks it and turns it into the tasks of a
+RunConfig."""
 
 from __future__ import annotations
 

@@ -237,7 +237,7 @@ class EpisodeWorker:
 
             torch.set_num_threads(self.threads)
             # (not cv2.setNumThreads here: in a forked worker whose parent already ran
-            # OpenCV's pool it hangs; lcs_sumo.run caps OpenCV in the parent before forking)
+            # OpenCV's pool it hangs; evaluate.plan caps OpenCV in the parent before forking)
             self._threads_set = True
 
     def driver(self, task: EvalTask) -> Any:

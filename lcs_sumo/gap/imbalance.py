@@ -116,7 +116,7 @@ def subsample(data_dir: str | Path, out_dir: str | Path, rho: float, seed: int =
               suite: str = "train") -> dict[str, Any]:
     """Write the rho data set of ``data_dir`` to ``out_dir`` (shards + manifest); returns the
     manifest. Deterministic by seed."""
-    from lcs_sumo.collect import write_manifest, write_shard
+    from lcs_sumo.expert.dataset import write_manifest, write_shard
     from lcs_sumo.core.hashing import sha256_file
     from lcs_sumo.policy.training.data import read_manifest
 

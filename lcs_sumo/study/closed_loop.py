@@ -107,7 +107,7 @@ def run_settings(design: StudyDesign, out: Path, registry: Any, policy_registry:
     ``policy_registry``: the caller's steering and policy registries."""
     from lcs_sumo.evaluate.runner import results_frame, run_tasks
     from lcs_sumo.evaluate.store import RecordStore
-    from lcs_sumo.run import plan
+    from lcs_sumo.evaluate.plan import plan
 
     request = run_request(design, study_specs(design, registry), out, workers, executor, media,
                           progress)

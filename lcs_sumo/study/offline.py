@@ -176,6 +176,28 @@ def latency(ckpt: Any, table: Any, reg: Any, n: int = 300) -> dict[str, Any]:
     return {"backend": backend_name(model), "latency_ms": ms, "ratios": latency_ratios(ms)}
 
 
+def pca_2d(z):
+    """(coords [N, 2], explained variance ratio [2]) by SVD of the centred matrix."""
+    import numpy as np
+
+    x = z - z.mean(0, keepdims=True)
+    _, s, vt = np.linalg.svd(x, full_matrices=False)
+    var = s ** 2
+    return x @ vt[:2].T, var[:2] / max(var.sum(), 1e-12)
+
+
+def separation_score(z, labels) -> float:
+    """Mean squared distance of command centroids to the global mean / mean within-command variance."""
+    import numpy as np
+
+    mu_g = z.mean(0)
+    cls = [c for c in np.unique(labels)]
+    between = np.mean([np.sum((z[labels == c].mean(0) - mu_g) ** 2) for c in cls])
+    within = np.mean([np.mean(np.sum((z[labels == c] - z[labels == c].mean(0)) ** 2, axis=1))
+                      for c in cls])
+    return float(between / max(within, 1e-12))
+
+
 def latent_figure(zc: np.ndarray, cmd: np.ndarray, path: Path, seed: int = 0) -> dict[str, Any]:
     """Fig. 3: PCA and t-SNE of z = f(I, c) coloured by command; the separation score."""
     import matplotlib
@@ -183,8 +205,6 @@ def latent_figure(zc: np.ndarray, cmd: np.ndarray, path: Path, seed: int = 0) ->
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from sklearn.manifold import TSNE
-
-    from lcs_sumo.latents import pca_2d, separation_score
 
     pca, var = pca_2d(zc)
     perplexity = float(min(30.0, max(2.0, (len(zc) - 1) / 3.0)))
