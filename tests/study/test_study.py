@@ -22,7 +22,7 @@ from lcs_sumo.study.closed_loop import (paired, run_order, setting_stats, shared
                                         stratified_order)
 from lcs_sumo.study.design import StudyDesign, study_specs
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 
 def test_design_has_every_setting_once_with_the_off_points():

@@ -5,7 +5,7 @@ tests/golden/bev_v1_snapshots.json holds 12 snapshots recorded on real SUMO (the
 smoke and town_all routes, dense traffic, seven towns: vehicles, a person, every signal
 colour, rotated poses) and the sha256 of the 8-channel frame that renderer drew from each.
 
-    PYTHONPATH=. python tests/test_bev_v1.py --update   # rewrite the hashes (rebuilt towns)
+    PYTHONPATH=. python tests/observe/test_bev_v1.py --update   # rewrite the hashes (rebuilt towns)
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from lcs_sumo.core.snapshot import Actors, EgoState, Snapshot, StopLine
 from lcs_sumo.observe.bev import BEV_CHANNELS, BevRenderer, BevSpec
 from lcs_sumo.towns import town_net_path
 
-GOLDEN = Path(__file__).resolve().parent / "golden" / "bev_v1_snapshots.json"
+GOLDEN = Path(__file__).resolve().parents[1] / "golden" / "bev_v1_snapshots.json"
 
 
 def _actors(a: dict) -> Actors:
@@ -105,5 +105,5 @@ def _update() -> None:
 
 if __name__ == "__main__":
     if sys.argv[1:] != ["--update"]:
-        sys.exit("usage: python tests/test_bev_v1.py --update")
+        sys.exit("usage: python tests/observe/test_bev_v1.py --update")
     _update()

@@ -17,7 +17,7 @@ import torch
 from lcs_sumo.evaluate.machine import machine_info
 from lcs_sumo.policy.models.shipped import default_checkpoints
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 needs_model = pytest.mark.skipif(not default_checkpoints(existing_only=True),
                                  reason="no shipped checkpoints")
 

@@ -18,7 +18,7 @@ pytest.importorskip("stable_baselines3")
 
 import lcs_sumo.gym  # noqa: E402  (registers the env)
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 RL_KW = {"routes": "smoke", "action_type": "control", "normalize_actions": True}
 
 

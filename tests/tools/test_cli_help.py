@@ -12,7 +12,7 @@ import pytest
 
 from lcs_sumo.tools import ENTRY_MODULES
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 #: Each tool's module and the function building its parser (lcs_sumo.tools, one per tool).
 TOOLS = [(tool, "build_parser") for tool in ENTRY_MODULES.values()]
 

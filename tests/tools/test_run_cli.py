@@ -174,7 +174,7 @@ def test_resume_refuses_records_of_another_checkpoint(tmp_path):
     """A retrained checkpoint at the same path must not mix into the old records."""
     import shutil
 
-    repo = Path(__file__).resolve().parents[1]
+    repo = Path(__file__).resolve().parents[2]
     ck = tmp_path / "m"
     ck.mkdir()
     for name in ("model.pt", "centroids.pt"):
