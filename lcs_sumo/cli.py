@@ -9,6 +9,25 @@ from pathlib import Path
 
 from lcs_sumo.core.errors import LcsError, UsageError
 
+#: Every ``python -m`` entry module -> the tool module it runs (its ``build_parser``, ``main``).
+ENTRY_MODULES: dict[str, str] = {
+    "lcs_sumo.run": "lcs_sumo.tools.run",
+    "lcs_sumo.sweep": "lcs_sumo.tools.sweep",
+    "lcs_sumo.study": "lcs_sumo.tools.study",
+    "lcs_sumo.bench": "lcs_sumo.tools.bench",
+    "lcs_sumo.regression": "lcs_sumo.tools.regression",
+    "lcs_sumo.gap": "lcs_sumo.tools.gap",
+    "lcs_sumo.report": "lcs_sumo.tools.report",
+    "lcs_sumo.routes": "lcs_sumo.tools.routes",
+    "lcs_sumo.towns": "lcs_sumo.tools.towns",
+    "lcs_sumo.collect": "lcs_sumo.tools.collect",
+    "lcs_sumo.train": "lcs_sumo.tools.train",
+    "lcs_sumo.centroids": "lcs_sumo.tools.centroids",
+    "lcs_sumo.openloop": "lcs_sumo.tools.openloop",
+    "lcs_sumo.latents": "lcs_sumo.tools.latents",
+    "lcs_sumo.observe.benchmark": "lcs_sumo.tools.observe_benchmark",
+}
+
 
 class OneLineParser(argparse.ArgumentParser):
     """An ArgumentParser whose usage errors are one line and exit 2, through main_guard
@@ -35,6 +54,15 @@ def main_guard(main: Callable[[list[str] | None], int], argv: list[str] | None =
             NotADirectoryError) as exc:  # e.g. a folder path running through a file
         print(f"error: {os_error_text(exc)}", file=sys.stderr)
         return 2
+
+
+def run_tool(entry: str, argv: list[str] | None = None) -> int:
+    """The body of every ``python -m`` entry module: the ``main`` of ``entry``'s tool
+    (:data:`ENTRY_MODULES`, imported by name, so an entry module depends on no tool), under
+    :func:`main_guard` with the entry's name."""
+    import importlib
+
+    return main_guard(importlib.import_module(ENTRY_MODULES[entry]).main, argv, prog=entry)
 
 
 def os_error_text(exc: OSError) -> str:

@@ -2,8 +2,7 @@
 
 import sys
 
-from lcs_sumo.cli import main_guard
-from lcs_sumo.tools.latents import main
+from lcs_sumo.cli import run_tool
 
 if __name__ == "__main__":
-    sys.exit(main_guard(main, prog="lcs_sumo.latents"))
+    sys.exit(run_tool("lcs_sumo.latents"))

@@ -32,7 +32,6 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from lcs_sumo.cli import main_guard
 from lcs_sumo.core.errors import LcsError
 
 VARIANTS: tuple[str, ...] = ("none", "lcs")
@@ -271,6 +270,6 @@ def load_golden(path: Path | None = None) -> dict[str, Any]:
 
 
 if __name__ == "__main__":
-    from lcs_sumo.tools.regression import main
+    from lcs_sumo.cli import run_tool
 
-    sys.exit(main_guard(main, prog="lcs_sumo.regression"))
+    sys.exit(run_tool("lcs_sumo.regression"))

@@ -149,7 +149,6 @@ def check_all(towns: list[str] | None = None) -> dict[str, bool]:
 
 
 if __name__ == "__main__":
-    from lcs_sumo.cli import main_guard
-    from lcs_sumo.tools.towns import main
+    from lcs_sumo.cli import run_tool
 
-    sys.exit(main_guard(main, prog="lcs_sumo.towns"))
+    sys.exit(run_tool("lcs_sumo.towns"))

@@ -15,7 +15,6 @@ from pathlib import Path
 
 import numpy as np
 
-from lcs_sumo.cli import main_guard
 from lcs_sumo.core.errors import NetworkError
 from lcs_sumo.observe.bev import DEFAULT_PRESET, BevRenderer, BevSpec
 from lcs_sumo.core.snapshot import Actors, EgoState, Snapshot, StopLine
@@ -101,6 +100,6 @@ def bench_presets(net_path: str | Path, presets: tuple[str, ...] = ("v1", DEFAUL
 
 
 if __name__ == "__main__":
-    from lcs_sumo.tools.observe_benchmark import main
+    from lcs_sumo.cli import run_tool
 
-    sys.exit(main_guard(main, prog="lcs_sumo.observe.benchmark"))
+    sys.exit(run_tool("lcs_sumo.observe.benchmark"))

@@ -16,8 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from lcs_sumo.cli import main_guard
-from lcs_sumo.tools import ENTRY_MODULES
+from lcs_sumo.cli import ENTRY_MODULES, main_guard
 
 VALID = ('<param key="town" value="grid_tls"/><param key="scenario" value="none"/>'
          '<param key="density" value="light"/><param key="seed" value="1"/>'

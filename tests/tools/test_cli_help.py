@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from lcs_sumo.tools import ENTRY_MODULES
+from lcs_sumo.cli import ENTRY_MODULES
 
 ROOT = Path(__file__).resolve().parents[2]
 #: Each tool's module and the function building its parser (lcs_sumo.tools, one per tool).
@@ -47,7 +47,7 @@ def test_every_tool_with_a_main_is_covered():
     for entry, tool in ENTRY_MODULES.items():
         path = ROOT / (entry.replace(".", "/") + ".py")
         path = path if path.is_file() else path.with_suffix("") / "__main__.py"
-        assert f"from {tool} import main" in path.read_text(), entry
+        assert f'run_tool("{entry}")' in path.read_text(), entry
     tools = {f"lcs_sumo.tools.{p.stem}" for p in (ROOT / "lcs_sumo" / "tools").glob("*.py")
              if p.stem != "__init__"}
     assert tools == set(ENTRY_MODULES.values()), sorted(tools ^ set(ENTRY_MODULES.values()))
