@@ -108,8 +108,8 @@ def bench_closed_loop(suite: str, n_routes: int, variants: list[str], policies: 
                       workers=(1, 2), episode: dict | None = None) -> dict[str, Any]:
     """Run the sample once per worker count; return per-run figures and the 2/1 scaling.
 
-    ``variants`` are resolved in ``registry``, policies in ``policy_registry``; ``episode``: EpisodeConfig keyword arguments
-    (the main job's defaults, frame capture included, so the figures cover what
+    ``variants`` are resolved in ``registry``, policies in ``policy_registry``; ``episode``:
+    EpisodeConfig keyword arguments (the main job's defaults, frame capture included, so the figures cover what
     ``python -m lcs_sumo.run`` really does)."""
     from lcs_sumo.evaluate.tasks import make_tasks
     from lcs_sumo.steering.spec import resolve_steering

@@ -150,8 +150,8 @@ class Policy(ABC):
 
     def fuse(self, variant: Any, table: Any) -> Any:
         """The whole decision (encode, ``variant``, decode) as one runtime call, where the
-        policy's runtime compiles it (lcs_sumo.policy.runtimes.onnx_backend.FusedDecision); None (the
-        default): the driver calls ``variant.predict`` on the policy."""
+        policy's runtime compiles it (lcs_sumo.policy.runtimes.onnx_backend.FusedDecision);
+        None (the default): the driver calls ``variant.predict`` on the policy."""
         return None
 
     def finish(self, path: torch.Tensor, speed: torch.Tensor

@@ -59,7 +59,8 @@ class SteeringVariant(ABC):
     needs_latent: ClassVar[bool] = True
     #: Whether ``predict`` is a pure tensor function of its inputs and frozen parameters (no
     #: state, no data-dependent Python branches), so a runtime may compile the whole decision
-    #: (encode, steering, decode) into one graph (lcs_sumo.policy.runtimes.onnx_backend). Plugins opt in.
+    #: (encode, steering, decode) into one graph (lcs_sumo.policy.runtimes.onnx_backend).
+    #: Plugins opt in.
     traceable: ClassVar[bool] = False
 
     def __init_subclass__(cls, **kwargs: Any) -> None:

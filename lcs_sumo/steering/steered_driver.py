@@ -5,8 +5,8 @@ It sits above both the policy and the steering layer: it composes them.
 Each ``act`` converts the observation to tensors (the navigation input as a
 lcs_sumo.policy.navigation.Navigation), runs ``variant.predict`` on the policy under
 ``torch.inference_mode`` (on ONNX Runtime with a ``traceable`` variant: the whole decision as
-one runtime call, lcs_sumo.policy.runtimes.onnx_backend.FusedDecision, fed numpy arrays straight from
-the observation; a runtime with a ``finish`` method, the deterministic backend, has it applied
+one runtime call, lcs_sumo.policy.runtimes.onnx_backend.FusedDecision, fed numpy arrays
+straight from the observation; a runtime with a ``finish`` method, the deterministic backend, has it applied
 to the variant's outputs) and returns ego-frame Waypoints (float32) [m].
 It appends the decision latency [ms] (observation in to waypoints out, perf_counter) to
 ``latency_ms`` and counts encoder passes in ``encoder_calls`` (the variant's declared

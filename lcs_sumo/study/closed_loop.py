@@ -85,8 +85,9 @@ def stratified_order(tasks: list[Any]) -> list[Any]:
 def run_order(tasks: list[Any], registry: Any) -> list[Any]:
     """Table I's settings (the default main job's rows: none, cfg_action and cfg_latent at
     w = 3, lcs at gamma = 0.1, the expert; texts from the steering ``registry``) on every
-    route first, then the rest; each part in :func:`stratified_order`. A study stopped half-way then has a complete Table I (and the
-    main job's records) before any sweep is complete."""
+    route first, then the rest; each part in :func:`stratified_order`. A study stopped
+    half-way then has a complete Table I (and the main job's records) before any sweep is
+    complete."""
     from lcs_sumo.study.design import TABLE1
 
     first = {spec_text(registry, name, **params) for name, params in TABLE1} | {EXPERT}

@@ -1,9 +1,6 @@
 """BEV cost per frame with N vehicles in view: ``python -m lcs_sumo.observe.benchmark``.
 
-Places the ego on a car lane of the network and scatters vehicles, persons (both moving, so
-the motion channel has lines to draw) and stop lines (seeded) around it inside the raster,
-moving the ego a little each frame. Each frame is rendered with every preset asked for, in
-turn, so a comparison between presets sees the same frames and the same machine load.
+The frames and what they time: lcs_sumo.observe.benchmark.
 """
 
 from __future__ import annotations

@@ -3,24 +3,7 @@
     python -m lcs_sumo.regression            # run, compare with the goldens, exit 1 on a diff
     python -m lcs_sumo.regression --update   # run, show the diff, then rewrite the goldens
 
-The suite is every ``smoke`` route plus the ``town_all`` routes pinned in the golden file,
-evaluated for ``none`` and ``lcs`` with shipped training seed 0. Figures per task: status,
-RC, DS, infraction counts and per-command event counts/adherence. Status and counts must
-match exactly; RC and DS within :data:`TOLERANCE`.
-
-Three parts hold on any machine and are compared exactly (lcs_sumo.regression_parts): the
-privileged expert's closed-loop tasks on the same routes (status, RC, DS, steps, infraction
-and event counts: the world, the actors, the monitors, the controller and the metrics; the
-expert runs no model), scripted judge scenes on a built grid, and the shipped model's outputs
-under every built-in variant on pinned observations (within 1 mm).
-
-The learned rows' figures depend on the CPU kind: the model's kernels round differently on,
-say, AVX-512 and AVX2 machines, and the closed loop turns that into other episodes on a few
-routes. The goldens hold one set of them per CPU kind; on a recorded kind the run must match
-its set (within TOLERANCE), on any other kind the learned rows are compared at the suite level
-(SUITE_BOUNDS, from the spread measured between the recorded kinds), and one line says which
-comparison ran. ``LCS_SUMO_MACHINE_KIND=unknown`` treats this machine as unrecorded.
-``--update`` rewrites the machine-independent parts and replaces (or adds) this kind's set.
+What the suite runs and how each part is compared: lcs_sumo.regression.
 """
 
 from __future__ import annotations

@@ -25,7 +25,8 @@ from typing import Any
 
 from lcs_sumo.core.errors import LcsError, UsageError
 from lcs_sumo.evaluate.executors import EXECUTORS
-from lcs_sumo.evaluate.plan import DEFAULT_POLICIES, DEFAULT_STEERING, csv_items, plan, print_dry_run
+from lcs_sumo.evaluate.plan import (DEFAULT_POLICIES, DEFAULT_STEERING, csv_items, plan,
+                                    print_dry_run)
 from lcs_sumo.evaluate.request import DEFAULT_DECISION_EVERY, RunRequest
 from lcs_sumo.steering.spec import SteeringSpec
 

@@ -1,11 +1,7 @@
 """The towns: small SUMO networks built reproducibly from sources in ``networks/``.
 
-``networks/towns.json`` lists each town with its features and a build recipe (the SUMO tool and
-its arguments, relative paths resolved against ``networks/``); the built
-``networks/<town>.net.xml`` is committed so that routes and BEV rasters never depend on a
-rebuild. ``python -m lcs_sumo.towns build --check`` rebuilds every town into a temporary
-folder and compares it with the committed file (the header comment, which records options,
-paths and the date, is ignored).
+``python -m lcs_sumo.towns build [--check] [TOWN ...]`` and ``list``; the catalogue and the
+builds are lcs_sumo.towns.
 """
 
 from __future__ import annotations

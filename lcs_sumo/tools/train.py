@@ -86,7 +86,8 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     import torch
 
-    from lcs_sumo.policy.models.checkpoint import atomic_torch_save, safe_torch_load, save_checkpoint
+    from lcs_sumo.policy.models.checkpoint import (atomic_torch_save, safe_torch_load,
+                                                   save_checkpoint)
     from lcs_sumo.policy.training.data import (combined_sha256, concat_data, load_expert_data,
                                       manifest_sha256)
     from lcs_sumo.policy.models.model import PolicyConfig

@@ -26,7 +26,8 @@ BACKENDS = Registry("model backend", {
 
 
 def onnxruntime_backend(model: torch.nn.Module) -> Any:
-    """ONNX Runtime (lcs_sumo.policy.runtimes.onnx_backend); a one-line LcsError when not installed."""
+    """ONNX Runtime (lcs_sumo.policy.runtimes.onnx_backend); a one-line LcsError when not
+    installed."""
     from lcs_sumo.policy.runtimes import onnx_backend
 
     if not onnx_backend.available():
