@@ -23,6 +23,7 @@ from lcs_sumo.observe.bev import (BEV_CHANNELS, CHANNELS, DEFAULT_CHANNELS, OBSE
                                   BevRenderer, BevSpec)
 from lcs_sumo.observe.static_map import HEADING_ZERO, encode_heading, load_static_map
 from lcs_sumo.testing.fixtures import build_grid_net
+from lcs_sumo.tools import observe_benchmark as benchmark_tool
 
 NORTH, SOUTH, EAST, WEST = math.pi / 2, -math.pi / 2, 0.0, math.pi
 EGO = (1.6, 50.0)
@@ -265,9 +266,9 @@ def test_benchmark_times_each_preset(net, capsys):
     assert all(v["ms_per_frame_mean"] > 0 and v["vehicle_px_last_frame"] > 0
                for v in res.values())
     assert benchmark.bench_bev(net, n_vehicles=5, frames=2)["preset"] == "nav"
-    assert main_guard(benchmark.main, ["--net", net, "--frames", "2", "--vehicles", "5"]) == 0
+    assert main_guard(benchmark_tool.main, ["--net", net, "--frames", "2", "--vehicles", "5"]) == 0
     out = capsys.readouterr().out
     assert "v1 (8 ch)" in out and "nav (10 ch)" in out and "x v1)" in out
-    assert main_guard(benchmark.main, ["--net", net, "--preset", "nvv"]) == 2
+    assert main_guard(benchmark_tool.main, ["--net", net, "--preset", "nvv"]) == 2
     err = capsys.readouterr().err.strip()
     assert err == "error: unknown BEV preset 'nvv'; did you mean 'nav'?"
