@@ -25,16 +25,13 @@ comparison ran. ``LCS_SUMO_MACHINE_KIND=unknown`` treats this machine as unrecor
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import statistics
 import sys
-import tempfile
 from pathlib import Path
 from typing import Any
 
-from lcs_sumo.cli import main_guard
 from lcs_sumo.core.errors import LcsError
 
 VARIANTS: tuple[str, ...] = ("none", "lcs")
@@ -81,26 +78,25 @@ def regression_routes(pinned: list[str]) -> list[Any]:
     return list(load_suite("smoke")) + [by_id[p] for p in pinned]
 
 
-def run_suite(pinned: list[str], out_dir: Path, workers: int = 2,
-              expert_only: bool = False) -> dict[str, dict[str, Any]]:
-    """Run the regression tasks into ``out_dir``; figures keyed by task id. ``expert_only``:
-    only the expert's tasks, in this process (so a patched module drives them)."""
+def run_suite(pinned: list[str], out_dir: Path, registry: Any, policy_registry: Any,
+              workers: int = 2, expert_only: bool = False) -> dict[str, dict[str, Any]]:
+    """Run the regression tasks into ``out_dir`` with the caller's steering and policy
+    registries; figures keyed by task id. ``expert_only``: only the expert's tasks, in this
+    process (so a patched module drives them)."""
     import pandas as pd
 
     from lcs_sumo.evaluate.runner import RunConfig, run_tasks
     from lcs_sumo.evaluate.tasks import PolicySpec, make_tasks
-    from lcs_sumo.policy.shipped import default_checkpoints
-    from lcs_sumo.steering.registry import SteeringRegistry
+    from lcs_sumo.policy.models.shipped import default_checkpoints
     from lcs_sumo.steering.spec import resolve_steering
 
     shipped = {s: (c, t) for s, c, t in default_checkpoints(existing_only=True)}
     if SEED not in shipped:
         raise LcsError(f"expected the shipped model seed {SEED} under models/default, got none")
     ck, tb = shipped[SEED]
-    registry = SteeringRegistry()  # one registry for both task lists
     variants = resolve_steering(",".join(VARIANTS), registry)
     from lcs_sumo.evaluate.request import DEFAULT_DECISION_EVERY
-    from lcs_sumo.run import episode_kwargs
+    from lcs_sumo.evaluate.plan import episode_kwargs
 
     routes = regression_routes(pinned)
     episode = episode_kwargs(DEFAULT_DECISION_EVERY, media=False)
@@ -110,7 +106,8 @@ def run_suite(pinned: list[str], out_dir: Path, workers: int = 2,
                         [PolicySpec(0, "", "", name="expert")], episode=episode)
     run_tasks(RunConfig(suite="regression", tasks=tasks, out_dir=out_dir, workers=workers,
                         executor="sequential" if expert_only else "process",
-                        progress=False, report=False, media=False))
+                        progress=False, report=False, media=False,
+                        steering_registry=registry, policy_registry=policy_registry))
     return figures(pd.read_csv(out_dir / "results.csv"))
 
 
@@ -272,47 +269,7 @@ def load_golden(path: Path | None = None) -> dict[str, Any]:
         raise LcsError(f"expected JSON golden figures with 'sets' in {path}, got: {exc}") from None
 
 
-def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="python -m lcs_sumo.regression", description=__doc__.split("\n")[0])
-    p.add_argument("--update", action="store_true", help="replace or add this CPU kind's set of "
-                   "goldens (shows the diff)")
-    p.add_argument("--workers", type=int, default=2, help="parallel episodes (default 2)")
-    p.add_argument("--update-pinned", metavar="DATA_DIR", default=None,
-                   help="pick new pinned observations from this data set and store today's "
-                        "outputs on them (before the run)")
-    return p
-
-
-def main(argv: list[str] | None = None) -> int:
-    a = build_parser().parse_args(argv)
-    path = golden_path()
-    from lcs_sumo.evaluate.machine import machine_info
-    from lcs_sumo.regression_parts import judge_scenes, pinned_outputs, write_pinned
-
-    if a.update_pinned:
-        print(f"wrote {write_pinned(a.update_pinned)}")
-    if a.update and not path.exists():
-        golden: dict[str, Any] = {"routes": default_pinned_routes(), "sets": []}
-    else:
-        golden = load_golden(path)
-    with tempfile.TemporaryDirectory(prefix="lcs_regression_") as tmp:
-        current = run_suite(golden["routes"], Path(tmp) / "run", workers=a.workers)
-    scenes = judge_scenes()
-    machine = machine_info()
-    how, diffs = check(golden, current, machine, scenes, pinned_outputs())
-    print(how)
-    for d in diffs:
-        print(d)
-    if a.update:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        golden = with_set(golden, current, machine, scenes)
-        path.write_text(json.dumps(golden, indent=1, sort_keys=True) + "\n")
-        print(f"{len(diffs)} difference(s); goldens written to {path}")
-        return 0
-    print(f"regression: {len(current)} tasks, {len(scenes)} judge scenes, pinned outputs; "
-          f"{len(diffs)} difference(s) outside tolerance")
-    return 1 if diffs else 0
-
-
 if __name__ == "__main__":
-    sys.exit(main_guard(main))
+    from lcs_sumo.cli import run_tool
+
+    sys.exit(run_tool("lcs_sumo.regression"))

@@ -15,7 +15,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from lcs_sumo.core.errors import LcsError
-from lcs_sumo.steering.spec import SteeringSpec, format_value
+from lcs_sumo.steering.params import format_value
+from lcs_sumo.steering.spec import SteeringSpec
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
 
@@ -25,7 +26,7 @@ class PolicySpec:
     """Who drives: the policy's registry name (lcs_sumo.policy.registry; ``default`` is the
     shipped model, ``expert`` the privileged driver), its training seed label, checkpoint
     and centroid table ('' when it has none), and the runtime that executes it (a name in
-    lcs_sumo.policy.backends.BACKENDS)."""
+    lcs_sumo.policy.runtimes.backends.BACKENDS)."""
 
     seed: int
     ckpt: str
@@ -213,19 +214,20 @@ class EpisodeWorker:
     """
 
     def __init__(self, out_dir: str, episode_fn: Any = None, media: bool = True,
-                 threads: int = 1):
+                 threads: int = 1, steering_registry: Any = None, policy_registry: Any = None):
         self.out_dir = str(out_dir)
         self.episode_fn = episode_fn
         self.media = media
         self.threads = threads
+        self.steering_registry = steering_registry
+        self.policy_registry = policy_registry
         self._drivers: dict[tuple, Any] = {}
         self._policies: dict[tuple, Any] = {}  # loaded models, shared by every variant
-        self._registry: Any = None
         self._threads_set = False
 
     def __getstate__(self) -> dict:
         state = dict(self.__dict__)
-        state["_drivers"], state["_registry"], state["_threads_set"] = {}, None, False
+        state["_drivers"], state["_threads_set"] = {}, False
         state["_policies"] = {}
         return state
 
@@ -235,7 +237,7 @@ class EpisodeWorker:
 
             torch.set_num_threads(self.threads)
             # (not cv2.setNumThreads here: in a forked worker whose parent already ran
-            # OpenCV's pool it hangs; lcs_sumo.run caps OpenCV in the parent before forking)
+            # OpenCV's pool it hangs; evaluate.plan caps OpenCV in the parent before forking)
             self._threads_set = True
 
     def driver(self, task: EvalTask) -> Any:
@@ -243,20 +245,21 @@ class EpisodeWorker:
         runtime) is loaded once per (checkpoint, table, backend) and shared by every
         variant; the variant is rebuilt from the spec's parameters."""
         from lcs_sumo.steering.steered_driver import build_driver
-        from lcs_sumo.steering.registry import SteeringRegistry
 
         key = (task.policy, task.steering)
         if key in self._drivers:
             self._drivers[key] = self._drivers.pop(key)  # most recently used last
         else:
-            if self._registry is None:
-                self._registry = SteeringRegistry()
+            if self.steering_registry is None or self.policy_registry is None:
+                raise LcsError("expected the run's steering and policy registries in the "
+                               "EpisodeWorker (RunConfig.steering_registry, policy_registry), "
+                               "got none")
             if len(self._drivers) >= _MAX_CACHED_DRIVERS:
                 self._drivers.pop(next(iter(self._drivers)))
             p = task.policy
             self._drivers[key] = build_driver(p.name, p.ckpt or None, p.table or None,
-                                              p.backend, task.steering, self._registry,
-                                              cache=self._policies)
+                                              p.backend, task.steering, self.steering_registry,
+                                              self.policy_registry, cache=self._policies)
         return self._drivers[key]
 
     def run(self, task: EvalTask) -> Any:

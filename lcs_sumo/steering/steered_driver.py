@@ -5,8 +5,8 @@ It sits above both the policy and the steering layer: it composes them.
 Each ``act`` converts the observation to tensors (the navigation input as a
 lcs_sumo.policy.navigation.Navigation), runs ``variant.predict`` on the policy under
 ``torch.inference_mode`` (on ONNX Runtime with a ``traceable`` variant: the whole decision as
-one runtime call, lcs_sumo.policy.onnx_backend.FusedDecision, fed numpy arrays straight from
-the observation; a runtime with a ``finish`` method, the deterministic backend, has it applied
+one runtime call, lcs_sumo.policy.runtimes.onnx_backend.FusedDecision, fed numpy arrays
+straight from the observation; a runtime with a ``finish`` method, the deterministic backend, has it applied
 to the variant's outputs) and returns ego-frame Waypoints (float32) [m].
 It appends the decision latency [ms] (observation in to waypoints out, perf_counter) to
 ``latency_ms`` and counts encoder passes in ``encoder_calls`` (the variant's declared
@@ -32,14 +32,14 @@ from lcs_sumo.steering.base import SteeringVariant
 
 class PolicyDriver(Driver):
     """Implements lcs_sumo.core.driving.Driver for a Policy (or one of the harness's torch
-    models, wrapped as lcs_sumo.policy.shipped.ModelPolicy) and a SteeringVariant.
+    models, wrapped as lcs_sumo.policy.models.shipped.ModelPolicy) and a SteeringVariant.
 
     ``observation``: what the policy reads (its ``reads()`` unless given); the episode
     renders it. ``table``: the centroid table (default: the policy's own)."""
 
     def __init__(self, policy: Any, variant: SteeringVariant, table: Any = None,
                  info: dict | None = None, observation: ObservationSpec | None = None):
-        from lcs_sumo.policy.shipped import as_policy
+        from lcs_sumo.policy.models.shipped import as_policy
 
         policy = as_policy(policy)  # a Policy, or one of the harness's models
         if not isinstance(variant, SteeringVariant):
@@ -118,9 +118,19 @@ class PolicyDriver(Driver):
 
 
 def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_name: str,
-                registry: Any = None, backend: str = "auto", cache: dict | None = None,
+                registry: Any, backend: str = "auto", cache: dict | None = None,
                 warm: bool = True, **params: Any) -> PolicyDriver:
-    """Checkpoint + centroid table (verified to belong to it) + variant -> PolicyDriver.
+    """Checkpoint + centroid table (verified to belong to it) + the variant ``variant_name``
+    of the caller's steering ``registry`` (lcs_sumo.steering.registry) -> PolicyDriver; the
+    rest as :func:`drive_checkpoint`."""
+    return drive_checkpoint(ckpt_path, table_path, registry.create(variant_name, **params),
+                            backend, cache, warm)
+
+
+def drive_checkpoint(ckpt_path: str | Path, table_path: str | Path | None,
+                     variant: SteeringVariant, backend: str = "auto", cache: dict | None = None,
+                     warm: bool = True) -> PolicyDriver:
+    """Checkpoint + centroid table (verified to belong to it) + a variant -> PolicyDriver.
 
     ``table_path`` may be None only for variants that do not need the table; ``backend``
     picks the runtime (a BACKENDS name). ``cache`` (a dict the caller keeps, e.g. one per
@@ -128,11 +138,8 @@ def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_na
     variants; ``warm`` False skips the warm-up decisions (a check that builds no runtime
     sessions).
     """
-    from lcs_sumo.policy.shipped import ShippedPolicy
-    from lcs_sumo.steering.registry import SteeringRegistry
+    from lcs_sumo.policy.models.shipped import ShippedPolicy
 
-    registry = registry or SteeringRegistry()
-    variant = registry.create(variant_name, **params)
     key = (str(ckpt_path), None if table_path is None else str(table_path), backend)
     policy = None if cache is None else cache.get(key)
     if policy is None:
@@ -150,17 +157,17 @@ def load_policy(ckpt_path: str | Path, table_path: str | Path | None, variant_na
 
 
 def build_driver(policy_name: str, checkpoint: str | None, table: str | None, backend: str,
-                 steering: Any, steering_registry: Any, registry: Any = None,
+                 steering: Any, steering_registry: Any, registry: Any,
                  cache: dict | None = None, check_only: bool = False) -> Any:
     """The episode's driver: a PolicyDriver (learned policy + steering variant, warmed up)
-    or the privileged driver itself. ``cache``: see :func:`load_policy`; ``check_only``
+    or the privileged driver itself; ``steering_registry`` and ``registry`` (the policy
+    registry) are the caller's. ``cache``: see :func:`load_policy`; ``check_only``
     loads and checks the shipped model's checkpoint, table and variant on the eager module
     (no runtime built, no warm-up), for a parent process that only validates."""
     from lcs_sumo.policy.base import Policy
-    from lcs_sumo.policy.registry import PolicyRegistry, check_compatible
-    from lcs_sumo.policy.shipped import ShippedPolicy
+    from lcs_sumo.policy.registry import check_compatible
+    from lcs_sumo.policy.models.shipped import ShippedPolicy
 
-    registry = registry or PolicyRegistry()
     cls = registry.get(policy_name)
     check_compatible(policy_name, cls, steering_registry.get(steering.name))
     if not issubclass(cls, Policy):

@@ -45,14 +45,14 @@ OPENLOOP_SETTINGS = (("none", {}), ("cfg_action", {"w": 3.0}), ("cfg_latent", {"
 
 def decision_events(command: np.ndarray, distance: np.ndarray) -> np.ndarray:
     """bool [N]: decision events (module docstring); lane following is never one."""
-    from lcs_sumo.policy.centroid_table import decision_mask
+    from lcs_sumo.policy.models.centroid_table import decision_mask
 
     return decision_mask(command, distance) & (np.asarray(command) != int(Command.LANEFOLLOW))
 
 
 def held_out(data: Any, ckpt: Any, max_samples: int) -> np.ndarray:
     """The checkpoint's validation-route rows of ``data``, evenly thinned to max_samples."""
-    from lcs_sumo.policy.data import split_indices
+    from lcs_sumo.policy.training.data import split_indices
 
     _, val = split_indices(data, list(ckpt.summary.get("val_routes", [])))
     if max_samples and len(val) > max_samples:
@@ -69,7 +69,7 @@ def paired_passes(model: Any, data: Any, idx: np.ndarray, batch_size: int = 256
                   ) -> dict[str, np.ndarray]:
     """For rows ``idx``: z_c and z_0 norms, |z_c - z_0|, the paths of F(I, c) and F(I, null)."""
     from lcs_sumo.policy.navigation import Navigation
-    from lcs_sumo.policy.shipped import as_policy
+    from lcs_sumo.policy.models.shipped import as_policy
 
     out: dict[str, list] = {k: [] for k in ("zc_norm", "zdiff_norm", "path_c", "path_0", "zc")}
     m = as_policy(model)
@@ -144,38 +144,58 @@ def steering_scale(passes: dict[str, np.ndarray], table: Any, data: Any, idx: np
     return out
 
 
-def openloop_rows(model: Any, table: Any, data: Any, idx: np.ndarray
+def openloop_rows(model: Any, table: Any, data: Any, idx: np.ndarray, registry: Any
                   ) -> dict[str, dict[str, Any]]:
-    """Table II metrics per setting and the per-sample average L2 (for paired CIs)."""
-    from lcs_sumo.policy.openloop_metrics import T_INDEX, openloop_metrics, predict_all
-    from lcs_sumo.steering.registry import SteeringRegistry
+    """Table II metrics per setting (variants from the steering ``registry``) and the
+    per-sample average L2 (for paired CIs)."""
+    from lcs_sumo.policy.training.openloop_metrics import T_INDEX, openloop_metrics, predict_all
     from lcs_sumo.study.closed_loop import spec_text
 
-    reg = SteeringRegistry()
     out = {}
     for name, params in OPENLOOP_SETTINGS:
-        variant = reg.create(name, **params)
+        variant = registry.create(name, **params)
         path, speed = predict_all(model, variant, table, data, idx)
         m = openloop_metrics(path, speed, data, idx)
         err = np.linalg.norm(speed - data.speed_wps[idx], axis=-1)
         m["per_sample_l2_avg"] = err[:, list(T_INDEX.values())].mean(1)
-        out[spec_text(name, **params)] = m
+        out[spec_text(registry, name, **params)] = m
     return out
 
 
-def latency(ckpt: Any, table: Any, n: int = 300) -> dict[str, Any]:
-    """Per-decision model latency [ms] of the Table I settings on the default runtime."""
-    from lcs_sumo.policy.backends import backend_name, wrap_model
+def latency(ckpt: Any, table: Any, reg: Any, n: int = 300) -> dict[str, Any]:
+    """Per-decision model latency [ms] of the Table I settings (from the steering registry
+    ``reg``) on the default runtime."""
+    from lcs_sumo.policy.runtimes.backends import backend_name, wrap_model
     from lcs_sumo.steering.latency import latency_ratios, measure_latency
-    from lcs_sumo.steering.registry import SteeringRegistry
 
-    reg = SteeringRegistry()
     variants = {"none": reg.create("none"), "cfg_action": reg.create("cfg_action", w=3.0),
                 "cfg_latent": reg.create("cfg_latent", w=3.0),
                 "lcs": reg.create("lcs", gamma=0.1)}
     model = wrap_model(ckpt.model, "auto")
     ms = measure_latency(model, variants, n=n, threads=1, table=table)
     return {"backend": backend_name(model), "latency_ms": ms, "ratios": latency_ratios(ms)}
+
+
+def pca_2d(z):
+    """(coords [N, 2], explained variance ratio [2]) by SVD of the centred matrix."""
+    import numpy as np
+
+    x = z - z.mean(0, keepdims=True)
+    _, s, vt = np.linalg.svd(x, full_matrices=False)
+    var = s ** 2
+    return x @ vt[:2].T, var[:2] / max(var.sum(), 1e-12)
+
+
+def separation_score(z, labels) -> float:
+    """Mean squared distance of command centroids to the global mean / mean within-command variance."""
+    import numpy as np
+
+    mu_g = z.mean(0)
+    cls = [c for c in np.unique(labels)]
+    between = np.mean([np.sum((z[labels == c].mean(0) - mu_g) ** 2) for c in cls])
+    within = np.mean([np.mean(np.sum((z[labels == c] - z[labels == c].mean(0)) ** 2, axis=1))
+                      for c in cls])
+    return float(between / max(within, 1e-12))
 
 
 def latent_figure(zc: np.ndarray, cmd: np.ndarray, path: Path, seed: int = 0) -> dict[str, Any]:
@@ -185,8 +205,6 @@ def latent_figure(zc: np.ndarray, cmd: np.ndarray, path: Path, seed: int = 0) ->
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from sklearn.manifold import TSNE
-
-    from lcs_sumo.latents import pca_2d, separation_score
 
     pca, var = pca_2d(zc)
     perplexity = float(min(30.0, max(2.0, (len(zc) - 1) / 3.0)))
@@ -211,16 +229,17 @@ def latent_figure(zc: np.ndarray, cmd: np.ndarray, path: Path, seed: int = 0) ->
             "samples": int(len(zc))}
 
 
-def summarize_openloop(per_seed: list[dict[str, dict[str, Any]]]) -> dict[str, Any]:
+def summarize_openloop(per_seed: list[dict[str, dict[str, Any]]], registry: Any
+                       ) -> dict[str, Any]:
     """Mean +- std over seeds per setting, and lcs - none average L2 with a paired bootstrap
-    CI over the pooled held-out samples."""
+    CI over the pooled held-out samples (setting texts from the steering ``registry``)."""
     from lcs_sumo.study.closed_loop import spec_text
 
     cols = ("l2_1s", "l2_2s", "l2_2.5s", "l2_avg", "collision_rate", "expert_collision_rate")
     rows = {}
     for s in per_seed[0]:
         rows[s] = {c: list(stats.mean_std([p[s][c] for p in per_seed])) for c in cols}
-    none, lcs = spec_text("none"), spec_text("lcs", gamma=0.1)
+    none, lcs = spec_text(registry, "none"), spec_text(registry, "lcs", gamma=0.1)
     a = np.concatenate([p[lcs]["per_sample_l2_avg"] for p in per_seed])
     b = np.concatenate([p[none]["per_sample_l2_avg"] for p in per_seed])
     d = stats.paired_difference(a, b)
