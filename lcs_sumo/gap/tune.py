@@ -57,8 +57,10 @@ def tune_points(df: pd.DataFrame) -> pd.DataFrame:
     if not rows:
         raise InputFileError("expected tuning rows of none and a tuned variant "
                              f"({', '.join(STRENGTH)}), got none")
-    return pd.DataFrame(rows).sort_values(["variant", "strength"], na_position="first"
-                                          ).reset_index(drop=True)
+    out = pd.DataFrame(rows)
+    out["_first"] = out["variant"] != "none"  # the unsteered row leads the table
+    return out.sort_values(["_first", "variant", "strength"]).drop(columns="_first"
+                                                                  ).reset_index(drop=True)
 
 
 def _share(ok: float, n: float) -> float:

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Rebuilds reports/gap/ (the gap study) from the repository root: bash reports/gap/build.sh
-# Every run resumes (--resume); SEEDS picks the training seeds of the policies' town_conflict
-# rows, ALL_SEEDS those of the imbalanced policy's unsteered town_all rows (default 0,1,2, every
-# seed it ships); WORKERS the parallel episodes (default: CPUs). The expert runs seed 0 only:
+# Every run resumes (--resume); the defaults rebuild the committed study. SEEDS: the training
+# seeds of the policies' town_conflict rows (0,1,2); MORE_SEEDS and MORE_VARIANTS: those of the
+# manoeuvre-or-speed rows (0, and no extra variant; MORE_VARIANTS=,cfg_latent:w=3 adds latent
+# CFG); TUNED_SEEDS: those of the tuned strengths on town_conflict (0); ALL_SEEDS: those of the
+# imbalanced policy's unsteered town_all rows (0,1,2); WORKERS: parallel episodes (CPUs). The expert runs seed 0 only:
 # its episodes do not depend on a training seed (every seed drives the same route seed). The
 # dropout figure is seed 0's, as the paper's. The default model's town_all rows are the main
 # job's (reports/reference/results.csv). The tables and claims alone, from the committed
@@ -15,7 +17,10 @@
 # The dropout figure's policies: DROPOUT="0.1 0.5 0.7" bash models/imbalanced/build.sh
 # (seed 0's adapter at those p_drop; 0.3 is the shipped one); those found are run here.
 set -euo pipefail
-SEEDS=${SEEDS:-0}
+SEEDS=${SEEDS:-0,1,2}
+MORE_SEEDS=${MORE_SEEDS:-0}
+MORE_VARIANTS=${MORE_VARIANTS:-}
+TUNED_SEEDS=${TUNED_SEEDS:-0}
 ALL_SEEDS=${ALL_SEEDS:-0,1,2}
 RUNS=${RUNS:-reports/runs}
 RUN="python -m lcs_sumo.run --no-media --no-progress --resume${WORKERS:+ --workers $WORKERS}"
@@ -28,8 +33,8 @@ $RUN --seeds "$ALL_SEEDS" --routes town_all --policy imbalanced --steering none 
   --out "$RUNS/gap_all_imbalanced"
 $R --routes town_conflict --policy default --steering none,cfg_action:w=3,lcs:gamma=0.1 \
   --out "$RUNS/gap_conflict_default"
-$R --routes town_conflict --policy imbalanced \
-  --steering "lcs:gamma=0.1,centroids=speed,lcs_path:gamma=0.1,cfg_latent:w=3" \
+$RUN --seeds "$MORE_SEEDS" --routes town_conflict --policy imbalanced \
+  --steering "lcs:gamma=0.1,centroids=speed,lcs_path:gamma=0.1$MORE_VARIANTS" \
   --out "$RUNS/gap_conflict_imbalanced_more"
 for p in default imbalanced; do
   [ -f "reports/gap/flip_$p.json" ] || python -m lcs_sumo.gap flip --policy "$p" \
@@ -54,7 +59,8 @@ TUNE_G=lcs:gamma=0.025,lcs:gamma=0.05,lcs:gamma=0.1,lcs:gamma=0.2,lcs:gamma=0.3
 $RUN --seeds 0 --routes town_conflict_tune --policy imbalanced,expert \
   --steering "none,$TUNE_W,$TUNE_G" --out "$RUNS/tune_imbalanced"
 # the strengths picked there (GAP.md, "tuned on held-apart routes"), on town_conflict
-$R --routes town_conflict --policy imbalanced --steering cfg_action:w=2,lcs:gamma=0.05 \
+$RUN --seeds "$TUNED_SEEDS" --routes town_conflict --policy imbalanced \
+  --steering cfg_action:w=2,lcs:gamma=0.05 \
   --out "$RUNS/gap_conflict_imbalanced_tuned"
 C="$RUNS/gap_conflict_expert/results.csv,$RUNS/gap_conflict_default/results.csv"
 C="$C,$RUNS/gap_conflict_imbalanced/results.csv"
