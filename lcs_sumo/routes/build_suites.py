@@ -189,18 +189,13 @@ def _renamed(chosen: list[RouteSpec], n: int, kind: str) -> list[RouteSpec]:
             for r in sorted(chosen, key=lambda r: r.route_id)]
 
 
-def build_town_conflict(out_dir: Path, exclude_routes: list[RouteSpec], n: int = CONFLICT_ROUTES,
-                        seed: int = 13) -> Path:
-    """Evaluation routes that each hold at least one conflict event (a command against the
-    approach's manoeuvre prior, lcs_sumo.routes.priors), on every town (the held-out one
-    included), drawn like town_all's (same scenario and density draws) and sharing no edge
-    list with ``exclude_routes`` (train, town_all, smoke). Towns take turns, each giving its
-    next conflict route, so no town dominates."""
+def _conflict_routes(towns: list[str], exclude_routes: list[RouteSpec], n: int, seed: int
+                     ) -> list[RouteSpec]:
+    """Up to ``n`` pool routes of ``towns`` holding a conflict event, sharing no edge list with
+    ``exclude_routes``; towns take turns, each giving its next such route."""
     from lcs_sumo.routes.priors import load_priors
-    from lcs_sumo.towns import list_towns
 
     table = load_priors()
-    towns = list_towns()
     exclude = {tuple(r.edges) for r in exclude_routes}
     pools = _pool(towns, CONFLICT_POOL_PER_TOWN, "eval", seed, exclude, partial=True)
     cands = {t: [r for r, p in pool if _conflicts(r, p, table)] for t, pool in pools.items()}
@@ -209,7 +204,19 @@ def build_town_conflict(out_dir: Path, exclude_routes: list[RouteSpec], n: int =
         for t in towns:
             if cands[t] and len(chosen) < n:
                 chosen.append(cands[t].pop(0))
-    routes = _renamed(chosen, n, "conflict")
+    return chosen
+
+
+def build_town_conflict(out_dir: Path, exclude_routes: list[RouteSpec], n: int = CONFLICT_ROUTES,
+                        seed: int = 13) -> Path:
+    """Evaluation routes that each hold at least one conflict event (a command against the
+    approach's manoeuvre prior, lcs_sumo.routes.priors), on every town (the held-out one
+    included), drawn like town_all's (same scenario and density draws) and sharing no edge
+    list with ``exclude_routes`` (train, town_all, smoke). Towns take turns, each giving its
+    next conflict route, so no town dominates."""
+    from lcs_sumo.towns import list_towns
+
+    routes = _renamed(_conflict_routes(list_towns(), exclude_routes, n, seed), n, "conflict")
     return write_suite(routes, out_dir / "town_conflict.rou.xml", _header(
         "town_conflict", "every route holds a conflict event (docs/METRICS.md); no edge list is "
         "shared with train, town_all or smoke"))
@@ -272,20 +279,10 @@ def build_town_conflict_tune(out_dir: Path, exclude_routes: list[RouteSpec],
     (the held-out town stays unseen), drawn like town_conflict's (own seed), sharing no edge
     list with ``exclude_routes`` (train, every evaluation suite), so a strength picked here
     is never picked on the routes it is reported on. Towns take turns."""
-    from lcs_sumo.routes.priors import load_priors
     from lcs_sumo.towns import is_held_out, list_towns
 
-    table = load_priors()
     towns = [t for t in list_towns() if not is_held_out(t)]
-    exclude = {tuple(r.edges) for r in exclude_routes}
-    pools = _pool(towns, CONFLICT_POOL_PER_TOWN, "eval", seed, exclude, partial=True)
-    cands = {t: [r for r, p in pool if _conflicts(r, p, table)] for t, pool in pools.items()}
-    chosen: list[RouteSpec] = []
-    while len(chosen) < n and any(cands.values()):
-        for t in towns:
-            if cands[t] and len(chosen) < n:
-                chosen.append(cands[t].pop(0))
-    routes = _renamed(chosen, n, "tune")
+    routes = _renamed(_conflict_routes(towns, exclude_routes, n, seed), n, "tune")
     return write_suite(routes, out_dir / "town_conflict_tune.rou.xml", _header(
         "town_conflict_tune", "held-apart tuning routes: every route holds a conflict event, on "
         "the training towns; no edge list is shared with train, town_all, smoke, town_conflict "
