@@ -33,10 +33,7 @@ def tune_points(df: pd.DataFrame) -> pd.DataFrame:
     if df["policy"].nunique() > 1:
         raise InputFileError(f"expected the tuning rows of one policy, got "
                              f"{sorted(df['policy'].astype(str).unique())}")
-    extra = [c for c in df.columns if c.startswith("param_")
-             and c[len("param_"):] not in set(STRENGTH.values())]
-    if extra:
-        df = df[df[extra].isna().all(axis=1)]
+    df = _plain(df)
     rows = []
     for variant, group in df.groupby("variant", sort=False):
         if variant != "none" and variant not in STRENGTH:
@@ -61,6 +58,13 @@ def tune_points(df: pd.DataFrame) -> pd.DataFrame:
     out["_first"] = out["variant"] != "none"  # the unsteered row leads the table
     return out.sort_values(["_first", "variant", "strength"]).drop(columns="_first"
                                                                   ).reset_index(drop=True)
+
+
+def _plain(df: pd.DataFrame) -> pd.DataFrame:
+    """Rows with no parameter besides the strength (not ``lcs:centroids=speed``)."""
+    extra = [c for c in df.columns if c.startswith("param_")
+             and c[len("param_"):] not in set(STRENGTH.values())]
+    return df[df[extra].isna().all(axis=1)] if extra else df
 
 
 def _share(ok: float, n: float) -> float:
@@ -135,7 +139,7 @@ def tuned_rows(suite_rows: pd.DataFrame, tuned: pd.DataFrame, policy: str,
                                                                           keep="last")
     df = df[df["policy"].astype(str) == policy]
     seeds = sorted(set(tuned.loc[tuned["policy"].astype(str) == policy, "seed"].astype(int)))
-    df = df[df["seed"].astype(int).isin(seeds)]
+    df = _plain(df[df["seed"].astype(int).isin(seeds)])
     wanted = [("none", float("nan"), "")]
     for variant, value in sorted(best.items()):
         wanted += [(variant, PAPER_DEFAULT[variant], "paper's default"),

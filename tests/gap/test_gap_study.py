@@ -252,6 +252,11 @@ def test_the_picked_strengths_are_reported_beside_the_defaults_on_the_evaluation
         rows["task_id"] = rows["task_id"] + f"-{value:g}"
         picked_rows.append(rows)
     tuned = pd.concat(picked_rows, ignore_index=True)
+    # lcs:centroids=speed at gamma 0.1 beside the plain lcs: not the paper's default row
+    speed = imb[imb["variant"] == "lcs"].assign(**{aggregate.PARAM_PREFIX + "centroids": "speed",
+                                                   "ds": 0.0})
+    speed["task_id"] = speed["task_id"] + "-speed"
+    suite_rows = pd.concat([suite_rows, speed], ignore_index=True)
     got = tune.tuned_rows(suite_rows, tuned, "imbalanced", {"cfg_action": 1.5, "lcs": 0.05})
     assert [(r["variant"], r["role"]) for r in got] == [
         ("none", ""), ("cfg_action", "paper's default"), ("cfg_action", "picked"),
@@ -261,6 +266,7 @@ def test_the_picked_strengths_are_reported_beside_the_defaults_on_the_evaluation
     lcs = imb[imb["variant"] == "lcs"]
     assert by[("lcs", 0.1)]["ds"] == pytest.approx(lcs["ds"].mean())
     assert by[("lcs", 0.1)]["conflict"] == pytest.approx(100 * 25 / 30)
+    assert by[("lcs", 0.1)]["tasks"] == 30
     suite_csv, tuned_csv, tune_csv = (tmp_path / f"{n}.csv" for n in ("suite", "tuned", "tune"))
     suite_rows.to_csv(suite_csv, index=False)
     tuned.to_csv(tuned_csv, index=False)
