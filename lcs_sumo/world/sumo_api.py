@@ -95,13 +95,32 @@ def _start_traci(cmd: list[str], attempts: int = 5, timeout_s: float = 60.0) -> 
                 continue
             except traci.exceptions.TraCIException:  # the server finished meanwhile
                 break
-            conn.getVersion()
+            except Exception:  # whatever traci raises for a sumo that is gone: try anew
+                if proc.poll() is None:
+                    raise
+                break
+            try:
+                conn.getVersion()
+            except Exception:  # not sumo's answer (e.g. a socket that met itself): try anew
+                _close_quietly(conn)
+                if proc.poll() is None:
+                    time.sleep(0.02)
+                    continue
+                break
             return conn
         if proc.poll() is None:
             proc.kill()
         last = f"sumo exit code {proc.wait()}"
     raise SimulationError(f"expected sumo to accept a traci connection, got none after "
                           f"{attempts} tries ({last})")
+
+
+def _close_quietly(conn: Any) -> None:
+    """Close a traci connection that failed its first exchange, ignoring how it fails."""
+    try:
+        conn.close()
+    except Exception:
+        pass
 
 
 def close_sumo(api: Any, backend: str) -> None:
