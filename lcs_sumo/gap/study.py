@@ -94,6 +94,11 @@ def paired_rate_difference(a: pd.DataFrame, b: pd.DataFrame, seed: int = stats.B
     return {"diff": diff, "ci95": [float(lo), float(hi)], "n_routes": int(len(shared))}
 
 
+def blocked_pct(rows: pd.DataFrame) -> float:
+    """Share [%] of ``rows`` (tasks) that ended blocked."""
+    return float(rows["status"].astype(str).str.contains("agent_blocked").mean() * 100.0)
+
+
 def speed_table(frame: pd.DataFrame, gap: pd.DataFrame | None = None) -> list[dict[str, Any]]:
     """Manoeuvre or speed: conflict / control adherence, blocked share of the tasks, DS and
     efficiency of the unsteered row, the paper's LCS and the two LCS rows without its speed
@@ -113,10 +118,9 @@ def speed_table(frame: pd.DataFrame, gap: pd.DataFrame | None = None) -> list[di
         sub = present[(present["label"] == label) & present["seed"].astype(int).isin(seeds)]
         if sub.empty:
             continue
-        blocked = (sub["status"].astype(str).str.contains("agent_blocked")).mean() * 100.0
         rows.append({"label": label, "conflict": float(gap.loc[label, "conflict"]),
                      "control": float(gap.loc[label, "control"]),
-                     "blocked_pct": float(blocked), "ds": float(sub["ds"].mean()),
+                     "blocked_pct": blocked_pct(sub), "ds": float(sub["ds"].mean()),
                      "efficiency": float(pd.to_numeric(sub["efficiency"]).mean()),
                      "n_tasks": int(len(sub)), "seeds": seeds})
     return rows

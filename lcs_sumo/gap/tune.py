@@ -17,12 +17,12 @@ from typing import Any
 import pandas as pd
 
 from lcs_sumo.core.errors import InputFileError
+from lcs_sumo.gap.study import EXPERT, _fmt, _md_table, blocked_pct, load_results
 
 #: The strength parameter of each tuned variant (the results' param_<name> column).
 STRENGTH = {"cfg_action": "w", "cfg_latent": "w", "lcs": "gamma"}
 #: The paper's defaults, reported whatever the tuning picks.
 PAPER_DEFAULT = {"cfg_action": 3.0, "cfg_latent": 3.0, "lcs": 0.1}
-EXPERT = "expert"
 
 
 def tune_points(df: pd.DataFrame) -> pd.DataFrame:
@@ -41,16 +41,13 @@ def tune_points(df: pd.DataFrame) -> pd.DataFrame:
         col = f"param_{STRENGTH.get(variant, '')}"
         keys = group[col] if col in group.columns else pd.Series(float("nan"), group.index)
         for strength, sub in group.groupby(keys.fillna(-1.0)):
-            sums = sub[["conflict_n", "conflict_ok", "control_n", "control_ok"]].sum()
             rows.append({
                 "variant": str(variant),
                 "strength": float("nan") if strength == -1.0 else float(strength),
                 "ds": float(sub["ds"].mean()),
                 "sr": float(pd.to_numeric(sub["success"], errors="coerce").fillna(0).mean()
                             * 100.0),
-                "conflict": _share(sums["conflict_ok"], sums["conflict_n"]),
-                "control": _share(sums["control_ok"], sums["control_n"]),
-                "tasks": int(len(sub))})
+                **_event_shares(sub), "tasks": int(len(sub))})
     if not rows:
         raise InputFileError("expected tuning rows of none and a tuned variant "
                              f"({', '.join(STRENGTH)}), got none")
@@ -67,8 +64,18 @@ def _plain(df: pd.DataFrame) -> pd.DataFrame:
     return df[df[extra].isna().all(axis=1)] if extra else df
 
 
-def _share(ok: float, n: float) -> float:
-    return float(ok) / float(n) * 100.0 if n > 0 else float("nan")
+def _event_shares(rows: pd.DataFrame) -> dict[str, float]:
+    """Conflict and control adherence [%] over the events ``rows`` reached (NaN for none)."""
+    sums = rows[["conflict_n", "conflict_ok", "control_n", "control_ok"]].sum()
+    return {kind: float(sums[f"{kind}_ok"]) / float(sums[f"{kind}_n"]) * 100.0
+            if sums[f"{kind}_n"] > 0 else float("nan") for kind in ("conflict", "control")}
+
+
+def _strength_text(row: dict[str, Any]) -> str:
+    """``w = 2`` / ``gamma = 0.05``; empty for the unsteered row."""
+    if pd.isna(row["strength"]):
+        return ""
+    return f"{STRENGTH[row['variant']]} = {row['strength']:g}"
 
 
 def picked(points: pd.DataFrame) -> dict[str, float]:
@@ -87,7 +94,6 @@ def write_tune(paths: list[str], out: str | Path,
     table; with ``evaluated`` (suite name, its rows, results files of the picked strengths
     there) also :func:`tuned_rows` and OUT/tune/<suite>.csv (those files' rows); (gap.json's
     ``tune`` entry, the tables as markdown)."""
-    from lcs_sumo.gap.study import _fmt, _md_table, load_results
     from lcs_sumo.report.tables import display_name
 
     df = load_results(paths)
@@ -98,9 +104,7 @@ def write_tune(paths: list[str], out: str | Path,
     policy = sorted(set(df["policy"].astype(str)) - {EXPERT})[0]
     table = _md_table(
         ["Method", "Strength", "DS", "SR [%]", "Conflict [%]", "Control [%]", "Tasks", ""],
-        [[display_name(r["variant"]),
-          "" if pd.isna(r["strength"]) else f"{STRENGTH[r['variant']]} = {r['strength']:g}",
-          _fmt(r["ds"], 2), _fmt(r["sr"]), _fmt(r["conflict"]), _fmt(r["control"]), r["tasks"],
+        [[display_name(r["variant"]), _strength_text(r), _fmt(r["ds"], 2), _fmt(r["sr"]), _fmt(r["conflict"]), _fmt(r["control"]), r["tasks"],
           " ".join(filter(None, [
               "picked" if best.get(r["variant"]) == r["strength"] else "",
               "paper's default" if PAPER_DEFAULT.get(r["variant"]) == r["strength"] else ""]))]
@@ -122,8 +126,7 @@ def write_tune(paths: list[str], out: str | Path,
                  f"the picked strength:\n\n" + _md_table(
                      ["Method", "Strength", "", "Conflict [%]", "Control [%]",
                       "Blocked [% of tasks]", "DS", "Tasks"],
-                     [[display_name(r["variant"]), "" if pd.isna(r["strength"]) else
-                       f"{STRENGTH[r['variant']]} = {r['strength']:g}", r["role"],
+                     [[display_name(r["variant"]), _strength_text(r), r["role"],
                        _fmt(r["conflict"]), _fmt(r["control"]), _fmt(r["blocked_pct"]),
                        _fmt(r["ds"], 2), r["tasks"]] for r in rows]) + "\n")
     return entry, text
@@ -151,11 +154,7 @@ def tuned_rows(suite_rows: pd.DataFrame, tuned: pd.DataFrame, policy: str,
             sub = sub[pd.to_numeric(sub[f"param_{STRENGTH[variant]}"]) == value]
         if sub.empty or (rows and role == "picked" and value == PAPER_DEFAULT[variant]):
             continue
-        sums = sub[["conflict_n", "conflict_ok", "control_n", "control_ok"]].sum()
         rows.append({"variant": variant, "strength": value, "role": role,
-                     "conflict": _share(sums["conflict_ok"], sums["conflict_n"]),
-                     "control": _share(sums["control_ok"], sums["control_n"]),
-                     "blocked_pct": float(sub["status"].astype(str)
-                                          .str.contains("agent_blocked").mean() * 100.0),
+                     **_event_shares(sub), "blocked_pct": blocked_pct(sub),
                      "ds": float(sub["ds"].mean()), "tasks": int(len(sub)), "seeds": seeds})
     return rows
