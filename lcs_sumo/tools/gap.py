@@ -2,6 +2,8 @@
 
 - ``imbalance --data DIR --rho R --out DIR``: the data set in which each approach's dominant
   manoeuvre has share rho (lcs_sumo.gap.imbalance).
+- ``noise --data DIR --rate Q --out DIR``: the data set in which a share Q of the decision
+  events carry another legal command, as navigation errors in logs do (lcs_sumo.gap.noise).
 - ``flip --policy NAME[:CKPT] --data DIR``: the open-loop collapse meters of a policy on a
   data set's decision samples (lcs_sumo.gap.flip): flip rate per command on conflict and
   control samples, and the command sensitivity against the expert's separation.
@@ -26,6 +28,12 @@ def build_parser() -> argparse.ArgumentParser:
     i.add_argument("--rho", type=float, required=True, help="dominant share per approach")
     i.add_argument("--out", required=True, help="output data set folder")
     i.add_argument("--seed", type=int, default=0, help="seed of the events dropped")
+    n = sub.add_parser("noise", help="give a share of decision events another legal command")
+    n.add_argument("--data", required=True, help="collected data set (with route_s)")
+    n.add_argument("--rate", type=float, required=True,
+                   help="chance that a decision event carries a wrong command")
+    n.add_argument("--out", required=True, help="output data set folder")
+    n.add_argument("--seed", type=int, default=0, help="seed of the events relabelled")
     f = sub.add_parser("flip", help="open-loop flip test and command sensitivity")
     f.add_argument("--policy", default="default",
                    help="NAME or NAME:CHECKPOINT of a learned policy (default: the shipped "
@@ -74,6 +82,10 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{args.out}: rho {info['rho']}: {info['samples']} samples, dropped "
               f"{info['dropped_events']} of {info['decision_events']} decision events; "
               f"dominant share {info['dominant_share']}")
+    elif args.cmd == "noise":
+        from lcs_sumo.gap.noise import noise_summary, relabel
+
+        print(f"{args.out}: {noise_summary(relabel(args.data, args.out, args.rate, args.seed))}")
     elif args.cmd == "study":
         from lcs_sumo.core.errors import UsageError
         from lcs_sumo.gap.study import build_study

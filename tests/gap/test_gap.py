@@ -14,6 +14,7 @@ from lcs_sumo.core.commands import Command
 from lcs_sumo.core.records import CommandOutcome
 from lcs_sumo.gap.flip import flip_report, legal_commands, path_command
 from lcs_sumo.gap.imbalance import EventRef, choose_dropped, dominant, subsample
+from lcs_sumo.gap.noise import wrong_commands
 from lcs_sumo.metrics.adherence import conflict_counts
 from lcs_sumo.routes.plan import RoutePlan, load_net
 from lcs_sumo.routes.priors import (approach_key, background_passages, combine, event_kind,
@@ -177,6 +178,50 @@ def test_subsample_writes_a_trainable_data_set(collected, tmp_path):
     assert len(out) == info["samples"] <= len(src)
     assert info["dominant_share"] >= info["natural_dominant_share"]
     again = subsample(collected, tmp_path / "rho2", rho=0.95, seed=0, suite="town_conflict")
+    assert [s["sha256"] for s in again["shards"]] == [s["sha256"] for s in m["shards"]]
+
+
+def test_wrong_commands_pick_another_legal_command_at_the_stated_rate():
+    events = _refs([(f"J{k % 10}|e", "STRAIGHT") for k in range(2000)])
+    towns = {e.route_id: "t" for e in events}
+    legal = {("t", f"J{k}|e"): ("LEFT", "RIGHT", "STRAIGHT") for k in range(9)}
+    legal[("t", "J9|e")] = ("STRAIGHT",)  # one exit: no wrong command to give
+    wrong = wrong_commands(events, legal, towns, rate=0.2, seed=0)
+    assert wrong == wrong_commands(events, legal, towns, rate=0.2, seed=0)
+    assert wrong != wrong_commands(events, legal, towns, rate=0.2, seed=1)
+    assert all(cmd in ("LEFT", "RIGHT") for cmd in wrong.values())
+    assert not any(ev.approach == "J9|e" for ev in wrong)
+    assert len(wrong) / 1800 == pytest.approx(0.2, abs=0.03)
+    assert {"LEFT", "RIGHT"} == set(wrong.values())
+
+
+def test_relabel_changes_only_the_commands_of_whole_decision_events(collected, tmp_path):
+    from lcs_sumo.gap.imbalance import shard_events
+    from lcs_sumo.gap.noise import relabel
+
+    m = relabel(collected, tmp_path / "noisy", rate=0.5, seed=0, suite="town_conflict")
+    info = m["command_noise"]
+    assert info["decision_events"] > 0 and 0 < info["relabelled_events"] <= info["decision_events"]
+    src = list(shard_events(collected, "town_conflict"))
+    out = list(shard_events(tmp_path / "noisy", "town_conflict"))
+    changed, events = 0, {}
+    for (_, a, _, evs), (_, b, _, _) in zip(src, out):
+        assert set(a) == set(b)
+        for key in a:
+            if key != "command":
+                np.testing.assert_array_equal(a[key], b[key])
+        for k, ev in enumerate(evs):
+            if a["command"][k] != b["command"][k]:
+                assert ev is not None  # only decision samples are relabelled
+                assert Command(int(b["command"][k])).name != ev.command
+                events.setdefault(ev, set()).add(int(b["command"][k]))
+                changed += 1
+            elif ev is not None:
+                assert ev not in events  # an event is relabelled whole or not at all
+    assert changed == info["relabelled_samples"] > 0
+    assert len(events) == info["relabelled_events"]
+    assert all(len(v) == 1 for v in events.values())  # one wrong command per event
+    again = relabel(collected, tmp_path / "noisy2", rate=0.5, seed=0, suite="town_conflict")
     assert [s["sha256"] for s in again["shards"]] == [s["sha256"] for s in m["shards"]]
 
 
