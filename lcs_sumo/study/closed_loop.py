@@ -32,14 +32,14 @@ EXPERT = "expert"
 LEDGER = "results.csv"
 
 
-def setting_of(task: Any) -> str:
-    """A task's setting text: the steering spec of the default model (``lcs:gamma=0.1``),
-    another policy's name (``expert``, ``imbalanced``) or that policy's name and spec
-    (``imbalanced/lcs:gamma=0.1``)."""
+def setting_of(task: Any, main: str = "default") -> str:
+    """A task's setting text: the steering spec of the study's policy ``main``
+    (``lcs:gamma=0.1``), another policy's name (``expert``, ``imbalanced``) or that policy's
+    name and spec (``imbalanced/lcs:gamma=0.1``)."""
     from lcs_sumo.steering.spec import SteeringSpec
 
     spec = str(SteeringSpec(task.variant, tuple(task.params)))
-    if task.policy.name == "default":
+    if task.policy.name == main:
         return spec
     return task.policy.name if spec == "none" else f"{task.policy.name}/{spec}"
 
@@ -82,7 +82,7 @@ def stratified_order(tasks: list[Any]) -> list[Any]:
     return sorted(tasks, key=lambda t: (rank[t.route.route_id], t.task_id))
 
 
-def run_order(tasks: list[Any], registry: Any) -> list[Any]:
+def run_order(tasks: list[Any], registry: Any, main: str = "default") -> list[Any]:
     """Table I's settings (the default main job's rows: none, cfg_action and cfg_latent at
     w = 3, lcs at gamma = 0.1, the expert; texts from the steering ``registry``) on every
     route first, then the rest; each part in :func:`stratified_order`. A study stopped
@@ -91,7 +91,7 @@ def run_order(tasks: list[Any], registry: Any) -> list[Any]:
     from lcs_sumo.study.design import TABLE1
 
     first = {spec_text(registry, name, **params) for name, params in TABLE1} | {EXPERT}
-    in_first = [setting_of(t) in first for t in tasks]
+    in_first = [setting_of(t, main) in first for t in tasks]
     head = [t for t, f in zip(tasks, in_first) if f]
     tail = [t for t, f in zip(tasks, in_first) if not f]
     return stratified_order(head) + stratified_order(tail)
@@ -113,7 +113,7 @@ def run_settings(design: StudyDesign, out: Path, registry: Any, policy_registry:
     request = run_request(design, study_specs(design, registry), out, workers, executor, media,
                           progress)
     config = plan(request, registry, policy_registry, out, {"study": design.describe()},
-                  "default,expert")
+                  f"{design.policy},{EXPERT}")
     tasks = config.tasks
     ledger = read_ledger(out / LEDGER)
     known = set(ledger["task_id"].astype(str))
@@ -127,7 +127,8 @@ def run_settings(design: StudyDesign, out: Path, registry: Any, policy_registry:
         print(f"study: {len(tasks)} tasks, {len(tasks) - len(missing)} done, "
               f"{len(missing)} {'to run' if run else 'left out (--no-run)'}", file=sys.stderr)
     if missing and run:
-        outcome = run_tasks(dataclasses.replace(config, tasks=run_order(missing, registry),
+        outcome = run_tasks(dataclasses.replace(config, tasks=run_order(missing, registry,
+                                                                        design.policy),
                                                 resume=True,
                                                 report=False))
         interrupted = outcome.interrupted
@@ -141,7 +142,7 @@ def run_settings(design: StudyDesign, out: Path, registry: Any, policy_registry:
     rows = rows.drop_duplicates("task_id", keep="last").sort_values("task_id", kind="stable")
     rows = rows.reset_index(drop=True)
     write_ledger(out / LEDGER, rows)
-    by_id = {t.task_id: setting_of(t) for t in tasks}
+    by_id = {t.task_id: setting_of(t, design.policy) for t in tasks}
     rows["setting"] = rows["task_id"].astype(str).map(by_id)
     return rows, tasks, interrupted
 

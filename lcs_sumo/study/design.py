@@ -33,6 +33,8 @@ class StudyDesign:
     other values is refused rather than mixed."""
 
     suite: str = "town_all"
+    #: the shipped policy family driven (models/<policy>/seed*/); ``default`` is the paper's
+    policy: str = "default"
     seeds: tuple[int, ...] = (0, 1, 2)
     w_values: tuple[float, ...] = W_VALUES
     gamma_values: tuple[float, ...] = GAMMA_VALUES
@@ -43,6 +45,8 @@ class StudyDesign:
 
     def describe(self) -> dict[str, Any]:
         d = asdict(self)
+        if self.policy == "default":  # the studies made before --policy keep their identity
+            del d["policy"]
         d["seeds"], d["w_values"] = list(self.seeds), list(self.w_values)
         d["gamma_values"], d["base_gammas"] = list(self.gamma_values), list(self.base_gammas)
         return d

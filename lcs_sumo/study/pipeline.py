@@ -18,12 +18,14 @@ from lcs_sumo.core.errors import CheckpointError, LcsError
 from lcs_sumo.evaluate.store import atomic_write_json
 
 
-def shipped_checkpoints(seeds: tuple[int, ...]) -> list[tuple[int, Path, Path, str]]:
-    """(seed, checkpoint, table, checkpoint sha256) of the requested shipped seeds."""
+def shipped_checkpoints(seeds: tuple[int, ...], family: str = "default"
+                        ) -> list[tuple[int, Path, Path, str]]:
+    """(seed, checkpoint, table, checkpoint sha256) of the requested shipped seeds of a
+    policy family (models/<family>/)."""
     from lcs_sumo.core.hashing import sha256_file
-    from lcs_sumo.policy.models.shipped import default_checkpoints
+    from lcs_sumo.policy.models.shipped import family_checkpoints
 
-    shipped = {int(s): (Path(c), Path(t)) for s, c, t in default_checkpoints()}
+    shipped = {int(s): (Path(c), Path(t)) for s, c, t in family_checkpoints(family)}
     unknown = [s for s in seeds if s not in shipped]
     if unknown:
         raise CheckpointError(f"expected seeds among {sorted(shipped)}, got {unknown}")

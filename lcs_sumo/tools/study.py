@@ -45,6 +45,9 @@ def build_parser() -> argparse.ArgumentParser:
                         "(OUT/runs/stale/rejudged/) and its task run again; the clean rows stay")
     p.add_argument("--routes", default="town_all", help="route suite (default town_all)")
     p.add_argument("--seeds", default="0,1,2", help="shipped training seeds (default 0,1,2)")
+    p.add_argument("--policy", default="default",
+                   help="shipped policy whose seeds drive (default: the paper's, `default`; "
+                        "`imbalanced` is the gap study's, with --routes town_conflict)")
     p.add_argument("--limit", type=int, default=None, help="first K routes only (a quick look)")
     p.add_argument("--w-values", default=",".join(f"{w:g}" for w in W_VALUES),
                    help="comma-separated w of the cfg_action and cfg_latent sweeps (Fig. 2; "
@@ -89,12 +92,22 @@ def _reuse_dirs(args: argparse.Namespace) -> tuple[Path, ...]:
     return dirs
 
 
+def _check_family(policy: str) -> None:
+    """The study drives a shipped learned policy: one with models/<policy>/."""
+    from lcs_sumo.paths import models_dir
+
+    families = sorted(d.name for d in models_dir().iterdir() if (d / "seed0").is_dir())
+    if policy not in families:
+        raise LcsError(f"expected --policy among the shipped learned policies "
+                       f"({', '.join(families)}), got '{policy}'")
+
+
 def design_command(args: argparse.Namespace) -> str:
     """The study's command line with its design options only (no folder, no --resume), so
     the files it writes are the same on every machine and every resume."""
     defaults = build_parser().parse_args([])
     parts = ["python -m lcs_sumo.study"]
-    for flag in ("routes", "seeds", "limit", "w_values", "gamma_values", "max_samples"):
+    for flag in ("policy", "routes", "seeds", "limit", "w_values", "gamma_values", "max_samples"):
         value = getattr(args, flag)
         if value != getattr(defaults, flag):
             parts.append(f"--{flag.replace('_', '-')} {value}")
@@ -117,13 +130,14 @@ def main(argv: list[str] | None = None) -> int:
         raise LcsError(f"expected --limit >= 1, got {args.limit}")
     if args.max_samples < 1:
         raise LcsError(f"expected --max-samples >= 1, got {args.max_samples}")
-    design = StudyDesign(suite=args.routes, seeds=_seeds(args.seeds),
+    design = StudyDesign(suite=args.routes, policy=args.policy, seeds=_seeds(args.seeds),
                          w_values=tuple(parse_values(args.w_values, "--w-values")),
                          gamma_values=tuple(parse_values(args.gamma_values, "--gamma-values")),
                          limit=args.limit)
+    _check_family(design.policy)
     reuse = _reuse_dirs(args)
     out = check_out_folder(args.out or reports_dir() / "study")
-    ckpts = shipped_checkpoints(design.seeds)
+    ckpts = shipped_checkpoints(design.seeds, design.policy)
     identity = {"design": design.describe(),
                 "checkpoints": {str(s): sha for s, _, _, sha in ckpts}}
     changed = check_study_dir(out, args.resume, identity, args.rerun_changed_seeds)
@@ -155,12 +169,12 @@ def main(argv: list[str] | None = None) -> int:
     plot_sweeps(tables["sweeps"], out / "figures" / "sweeps.png")
     offline = offline_part(args, ckpts, design, out, registry)
     latency = latency_part(ckpts, out, registry)
-    # the paper's study drives the shipped default model; the gap study adds other policies
-    claims = [{**c, "policy": "default", "suite": design.suite}
+    claims = [{**c, "policy": design.policy, "suite": design.suite}
               for c in build_claims(tables, offline, latency)]
     n_done = int(rows["task_id"].nunique())
     header = (f"# Claims of the paper, checked\n\nSuite `{design.suite}`"
-              f"{'' if design.limit is None else f' (first {design.limit} routes)'}, shipped "
+              f"{'' if design.limit is None else f' (first {design.limit} routes)'}, "
+              f"{'' if design.policy == 'default' else f'policy `{design.policy}`, '}shipped "
               f"seeds {', '.join(map(str, design.seeds))}, {n_done} of {len(tasks)} closed-loop "
               f"tasks; rules in lcs_sumo/study/claims.py. Command: `{design_command(args)}`.")
     if n_done < len(tasks):

@@ -283,6 +283,35 @@ def test_study_end_to_end_on_one_smoke_route_and_resume_rebuilds_it(tmp_path):
     assert "Traceback" not in refused.stderr
 
 
+def test_the_study_drives_another_shipped_policy_and_refuses_an_unknown_one(tmp_path):
+    from lcs_sumo.core.hashing import sha256_file
+    from lcs_sumo.study.design import StudyDesign
+
+    # the default policy's design reads as it did before --policy (committed studies resume)
+    assert "policy" not in StudyDesign().describe()
+    assert StudyDesign(policy="imbalanced").describe()["policy"] == "imbalanced"
+    out = tmp_path / "study"
+    run = _study(out, "--policy", "imbalanced", "--w-values", "3", "--gamma-values", "0.1")
+    assert run.returncode == 0, run.stderr[-2000:]
+    ledger = pd.read_csv(out / "results.csv")
+    learned = ledger["policy"].ne("expert")
+    assert set(ledger.loc[learned, "policy"]) == {"imbalanced"} and (~learned).sum() == 1
+    shipped = sha256_file(REPO / "models" / "imbalanced" / "seed0" / "model.pt")
+    assert ledger.loc[learned, "ckpt_sha256"].eq(shipped).all()
+    claims = json.loads((out / "claims.json").read_text())
+    assert {(c["policy"], c["suite"]) for c in claims} == {("imbalanced", "smoke")}
+    assert "policy `imbalanced`" in (out / "CLAIMS.md").read_text()
+    assert "--policy imbalanced" in (out / "CLAIMS.md").read_text()
+    assert "Table I" in (out / "tables.md").read_text()
+    # the same folder with the default policy is another design: refused, not mixed
+    other = _study(out, "--resume", "--w-values", "3", "--gamma-values", "0.1")
+    assert other.returncode != 0 and "another design" in other.stderr
+    bad = _study(tmp_path / "bad", "--policy", "expert")
+    assert bad.returncode != 0 and "Traceback" not in bad.stderr
+    assert "expected --policy among the shipped learned policies" in bad.stderr
+    assert not (tmp_path / "bad").exists()
+
+
 def test_the_committed_study_rebuilds_from_its_ledger(tmp_path):
     """reports/study/ as committed: its ledger and offline results rebuild the same tables
     and claims without a simulator (apart from the timestamp in study.json)."""
