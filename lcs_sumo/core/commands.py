@@ -51,6 +51,40 @@ NAV_DISTANCE = "command+distance/v2"
 NAVIGATION_INPUTS = (NAV_COMMAND, NAV_DISTANCE_V1, NAV_DISTANCE)
 #: The inputs that carry a distance (what a navigation system says: "in 40 m, turn left").
 NAV_WITH_DISTANCES = (NAV_DISTANCE_V1, NAV_DISTANCE)
+#: A late navigation input is NAV_DISTANCE with its junction and roundabout commands
+#: announced only L metres before their decision point, LANEFOLLOW before: named
+#: ``command+distance/v2@Lm`` (e.g. ``command+distance/v2@10m``), as a navigation system
+#: that speaks at the last moment. Lane changes are given as in NAV_DISTANCE.
+LATE_MARK = "@"
+
+
+def late_navigation(announce_m: float) -> str:
+    """The name of the late input announcing ``announce_m`` [m] before the decision point."""
+    if not (math.isfinite(announce_m) and 0.0 < announce_m):
+        raise ValueError(f"expected a late announcement distance > 0 m, got {announce_m!r}")
+    return f"{NAV_DISTANCE}{LATE_MARK}{announce_m:g}m"
+
+
+def late_announce_m(navigation: str) -> float | None:
+    """L of a late input ``command+distance/v2@Lm``; None for any other name."""
+    base, mark, rest = str(navigation).partition(LATE_MARK)
+    if not mark or base != NAV_DISTANCE or not rest.endswith("m"):
+        return None
+    try:
+        value = float(rest[:-1])
+    except ValueError:
+        return None
+    return value if math.isfinite(value) and value > 0.0 and rest == f"{value:g}m" else None
+
+
+def is_navigation_input(navigation: str) -> bool:
+    """Whether the harness gives this navigation input (NAVIGATION_INPUTS or a late one)."""
+    return navigation in NAVIGATION_INPUTS or late_announce_m(navigation) is not None
+
+
+def reads_distance(navigation: str) -> bool:
+    """Whether the input carries the distance to the decision point."""
+    return navigation in NAV_WITH_DISTANCES or late_announce_m(navigation) is not None
 
 
 # -- the command rule: which command a junction movement is ---------------------------------

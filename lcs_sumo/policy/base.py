@@ -30,6 +30,7 @@ from lcs_sumo.core.driving import N_PATH, N_SPEED, ObservationSpec
 from lcs_sumo.core.errors import PolicyError
 # the navigation inputs the harness gives (their meanings: lcs_sumo.core.commands)
 from lcs_sumo.core.commands import NAVIGATION_INPUTS  # noqa: F401 - re-exported
+from lcs_sumo.core.commands import NAV_DISTANCE, is_navigation_input
 from lcs_sumo.policy.navigation import Navigation
 
 
@@ -48,8 +49,9 @@ def unrenderable(spec: ObservationSpec) -> str | None:
     from lcs_sumo.core.errors import BevSpecError
     from lcs_sumo.observe.bev import BevSpec
 
-    if spec.navigation not in NAVIGATION_INPUTS:
-        return f"navigation input '{spec.navigation}' (the harness gives {NAVIGATION_INPUTS})"
+    if not is_navigation_input(spec.navigation):
+        return (f"navigation input '{spec.navigation}' (the harness gives {NAVIGATION_INPUTS}, "
+                f"or a late {NAV_DISTANCE}@Lm)")
     try:
         BevSpec.from_observation(spec)
     except BevSpecError as exc:

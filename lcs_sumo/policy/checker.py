@@ -12,7 +12,7 @@ from typing import Any
 
 import torch
 
-from lcs_sumo.core.commands import NAV_FAR_M, NAV_WITH_DISTANCES, Command
+from lcs_sumo.core.commands import NAV_FAR_M, Command, reads_distance
 from lcs_sumo.core.driving import N_PATH, N_SPEED, ObservationSpec
 from lcs_sumo.core.errors import LcsError, PolicyCheckError
 from lcs_sumo.policy.base import Policy, unrenderable
@@ -30,7 +30,7 @@ def _inputs(spec: ObservationSpec, batch: int, seed: int
     speed = torch.rand(batch, generator=g) * 12.0
     command = torch.randint(1, len(Command), (batch,), generator=g)
     distance = (torch.rand(batch, generator=g) * NAV_FAR_M
-                if spec.navigation in NAV_WITH_DISTANCES else None)
+                if reads_distance(spec.navigation) else None)
     return bev, speed, Navigation(command, distance)
 
 

@@ -49,6 +49,7 @@ from typing import Any
 import numpy as np
 
 from lcs_sumo.core.commands import (NAV_DISTANCE, NAV_FAR_M, Command, heading_command,
+                                    late_announce_m,
                                     movement_command)
 from lcs_sumo.routes import netinfo
 from lcs_sumo.routes.lanes import change_windows, check_edges, edge_points, plan_lanes
@@ -218,12 +219,19 @@ class RoutePlan:
         on ``lane_id``: a lane change ends for the ego once it is on the target lane (then
         LANEFOLLOW); no event in force gives (LANEFOLLOW, NAV_FAR_M). ``navigation`` names
         the input (lcs_sumo.core.commands): past a roundabout's entry, NAV_DISTANCE counts
-        down to the commanded exit (``exit_s_m``); NAV_DISTANCE_V1 stays at 0 m."""
+        down to the commanded exit (``exit_s_m``); NAV_DISTANCE_V1 stays at 0 m; a late input
+        (``command+distance/v2@Lm``) gives a junction or roundabout command only from L m
+        before its decision point, LANEFOLLOW before."""
         ev = self.event_at(s_m)
         if ev is None:
             return Command.LANEFOLLOW, NAV_FAR_M
         if ev.kind == "lane_change" and lane_id == f"{ev.to_edge}_{ev.to_lane_index}":
             return Command.LANEFOLLOW, NAV_FAR_M
+        late = late_announce_m(navigation)
+        if late is not None:
+            if ev.kind != "lane_change" and s_m < ev.decision_s_m - late:
+                return Command.LANEFOLLOW, NAV_FAR_M  # not announced yet
+            navigation = NAV_DISTANCE
         target = ev.decision_s_m
         if (navigation == NAV_DISTANCE and ev.exit_s_m is not None
                 and s_m >= ev.decision_s_m):

@@ -25,7 +25,7 @@ import torch
 
 from lcs_sumo.core.driving import Driver, Observation, ObservationSpec, Waypoints
 from lcs_sumo.core.errors import CheckpointError, ObservationError, PolicyError
-from lcs_sumo.core.commands import NAV_WITH_DISTANCES
+from lcs_sumo.core.commands import reads_distance
 from lcs_sumo.policy.navigation import Navigation
 from lcs_sumo.steering.base import SteeringVariant
 
@@ -56,7 +56,7 @@ class PolicyDriver(Driver):
         #: what this driver reads (lcs_sumo.core.driving.ObservationSpec): the episode renders it
         self.observation = observation or self.policy.reads()
         self.bev_shape = tuple(self.observation.bev_shape)
-        self._uses_distance = self.observation.navigation in NAV_WITH_DISTANCES
+        self._uses_distance = reads_distance(self.observation.navigation)
         #: the whole decision as one runtime call, where the runtime and variant allow it
         self._fused = self.policy.fuse(variant, table)
         self.latency_ms: list[float] = []

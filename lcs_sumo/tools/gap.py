@@ -4,6 +4,9 @@
   manoeuvre has share rho (lcs_sumo.gap.imbalance).
 - ``noise --data DIR --rate Q --out DIR``: the data set in which a share Q of the decision
   events carry another legal command, as navigation errors in logs do (lcs_sumo.gap.noise).
+- ``late --data DIR --announce L --out DIR``: the data set whose junction commands are
+  given only L m before the junction, as a late navigation system gives them; a model trained
+  on it reads the same late input when it drives (lcs_sumo.gap.late).
 - ``flip --policy NAME[:CKPT] --data DIR``: the open-loop collapse meters of a policy on a
   data set's decision samples (lcs_sumo.gap.flip): flip rate per command on conflict and
   control samples, and the command sensitivity against the expert's separation.
@@ -34,6 +37,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="chance that a decision event carries a wrong command")
     n.add_argument("--out", required=True, help="output data set folder")
     n.add_argument("--seed", type=int, default=0, help="seed of the events relabelled")
+    la = sub.add_parser("late", help="announce junction commands only L m before the junction")
+    la.add_argument("--data", required=True, help="collected data set (with route_s)")
+    la.add_argument("--announce", type=float, required=True,
+                    help="metres before the decision point from which a junction's command is given")
+    la.add_argument("--out", required=True, help="output data set folder")
     f = sub.add_parser("flip", help="open-loop flip test and command sensitivity")
     f.add_argument("--policy", default="default",
                    help="NAME or NAME:CHECKPOINT of a learned policy (default: the shipped "
@@ -86,6 +94,10 @@ def main(argv: list[str] | None = None) -> int:
         from lcs_sumo.gap.noise import noise_summary, relabel
 
         print(f"{args.out}: {noise_summary(relabel(args.data, args.out, args.rate, args.seed))}")
+    elif args.cmd == "late":
+        from lcs_sumo.gap.late import late_summary, relabel_late
+
+        print(f"{args.out}: {late_summary(relabel_late(args.data, args.out, args.announce))}")
     elif args.cmd == "study":
         from lcs_sumo.core.errors import UsageError
         from lcs_sumo.gap.study import build_study

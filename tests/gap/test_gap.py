@@ -225,6 +225,44 @@ def test_relabel_changes_only_the_commands_of_whole_decision_events(collected, t
     assert [s["sha256"] for s in again["shards"]] == [s["sha256"] for s in m["shards"]]
 
 
+def test_late_relabel_hides_junction_commands_until_their_distance(collected, tmp_path):
+    from lcs_sumo.core.commands import NAV_FAR_M, late_navigation
+    from lcs_sumo.gap.late import relabel_late
+    from lcs_sumo.policy.training.data import load_expert_data, read_manifest
+    from lcs_sumo.routes.suite import load_suite
+
+    m = relabel_late(collected, tmp_path / "late", 10.0, suite="town_conflict")
+    assert m["navigation"] == late_navigation(10.0)
+    assert load_expert_data(tmp_path / "late").navigation == late_navigation(10.0)
+    info = m["late_commands"]
+    assert 0 < info["unannounced_samples"] < info["samples"]
+    routes = {r.route_id: r for r in load_suite("town_conflict")}
+    src, out = read_manifest(collected), read_manifest(tmp_path / "late")
+    moved = 0
+    for a_entry, b_entry in zip(src["shards"], out["shards"]):
+        with np.load(collected / a_entry["file"]) as a, \
+                np.load(tmp_path / "late" / b_entry["file"]) as b:
+            plan = routes[str(a["route_id"][0])].plan()
+            for key in a.files:
+                if key not in ("command", "distance"):
+                    np.testing.assert_array_equal(a[key], b[key])
+            for k in range(len(a["command"])):
+                s = float(a["route_s"][k])
+                # what the late input says there is what the sample now reads (the lane
+                # id only matters for lane changes, which keep their collected input)
+                if a["command"][k] != b["command"][k]:
+                    moved += 1
+                    ev = plan.event_at(s)
+                    assert ev.kind != "lane_change" and s < ev.decision_s_m - 10.0
+                    assert b["command"][k] == int(Command.LANEFOLLOW)
+                    assert b["distance"][k] == NAV_FAR_M
+                elif a["command"][k] in (int(Command.LEFT), int(Command.RIGHT),
+                                         int(Command.STRAIGHT)):
+                    assert a["distance"][k] == b["distance"][k]
+                    assert plan.navigation_at(s, "", m["navigation"])[0] == a["command"][k]
+    assert moved == info["unannounced_samples"]
+
+
 def test_path_command_reads_the_heading_change():
     straight = np.stack([np.arange(1, 21), np.zeros(20)], axis=1).astype(float)
     a = np.linspace(0, math.pi / 2, 20)

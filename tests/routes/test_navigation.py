@@ -261,3 +261,60 @@ def test_policy_driver_feeds_the_observation_distance(model):
         ref = model(bev, speed, torch.tensor([1]), torch.tensor([5.0]))
     np.testing.assert_allclose(near.path_m, ref[0][0].numpy(), atol=1e-5)
     assert np.abs(far.path_m - near.path_m).max() > 1e-4
+
+
+def test_a_late_navigation_input_names_its_distance_and_is_given_by_the_harness():
+    from lcs_sumo.core.commands import (NAV_DISTANCE, NAV_DISTANCE_V1, is_navigation_input,
+                                        late_announce_m, late_navigation, reads_distance)
+    from lcs_sumo.policy.base import unrenderable
+    import dataclasses
+
+    from lcs_sumo.core.driving import ObservationSpec
+
+    late = late_navigation(10)
+    assert late == "command+distance/v2@10m" and late_announce_m(late) == 10.0
+    assert late_announce_m(late_navigation(2.5)) == 2.5
+    for bad in (NAV_DISTANCE, NAV_DISTANCE_V1, "command+distance@10m",
+                "command+distance/v2@10", "command+distance/v2@-3m", "command+distance/v2@010m",
+                "command+distance/v2@nanm", "command+distance/v2@0m"):
+        assert late_announce_m(bad) is None, bad
+    assert is_navigation_input(late) and reads_distance(late)
+    assert not is_navigation_input("command+distance/v2@10") and not reads_distance("command")
+    with pytest.raises(ValueError):
+        late_navigation(0.0)
+    spec = ObservationSpec(bev_channels=CHANNELS, bev_hw_px=(96, 96), m_per_px=0.5,
+                           navigation=late)
+    assert unrenderable(spec) is None
+    assert "navigation input" in unrenderable(dataclasses.replace(spec, navigation="late"))
+    m = NavPolicy(NavPolicyConfig(bev_channels=CHANNELS, conv_channels=(8, 16, 16), hidden=32,
+                                  layers=1, navigation=late))
+    assert NavPolicyConfig.from_dict(m.config.to_dict()).navigation == late
+
+
+def test_a_late_input_gives_junction_commands_only_from_its_distance_on():
+    from lcs_sumo.core.commands import NAV_DISTANCE, late_navigation
+
+    from lcs_sumo.routes.suite import load_suite
+
+    route = next(r for r in load_suite("town_all") if r.route_id == "grid_tls_eval_7_002")
+    plan = route.plan()
+    late = late_navigation(10)
+    lc = next(e for e in plan.events if e.kind == "lane_change")
+    turn = next(e for e in plan.events if e.kind == "turn" and e.announce_s_m > lc.end_s_m
+                and e.decision_s_m - e.announce_s_m > 15.0)
+    # announced at 40 m on the default input, only from 10 m on the late one
+    s = turn.decision_s_m - 15.0
+    assert plan.navigation_at(s, "", NAV_DISTANCE) == (turn.command, pytest.approx(15.0))
+    assert plan.navigation_at(s, "", late) == (Command.LANEFOLLOW, NAV_FAR_M)
+    s = turn.decision_s_m - 9.0
+    assert plan.navigation_at(s, "", late) == plan.navigation_at(s, "", NAV_DISTANCE)
+    assert plan.navigation_at(turn.decision_s_m + 1.0, "", late) == (turn.command, 0.0)
+    # lane changes are given as on the default input
+    for s in (lc.decision_s_m + 2.0, lc.decision_s_m - 5.0):
+        assert (plan.navigation_at(s, f"{lc.to_edge}_0", late)
+                == plan.navigation_at(s, f"{lc.to_edge}_0", NAV_DISTANCE))
+    # a roundabout's command from L m before its entry; on the ring it counts to the exit
+    _, rplan, ring = _roundabout("roundabout_town_eval_7_042")
+    assert rplan.navigation_at(ring.decision_s_m - 12.0, "", late)[0] == Command.LANEFOLLOW
+    mid = (ring.decision_s_m + ring.exit_s_m) / 2
+    assert rplan.navigation_at(mid, "", late) == rplan.navigation_at(mid, "", NAV_DISTANCE)

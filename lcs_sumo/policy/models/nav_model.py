@@ -24,7 +24,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from lcs_sumo.core.commands import (NAV_DISTANCE, NAV_DISTANCE_V1, NAV_FAR_M,
-                                    NAV_WITH_DISTANCES, NUM_COMMAND_TOKENS)
+                                    NAV_WITH_DISTANCES, NUM_COMMAND_TOKENS, reads_distance)
 from lcs_sumo.core.errors import CheckpointError
 from lcs_sumo.policy.models.model import N_PATH_TOKENS, N_TOKENS, SPEED_SCALE_MPS, config_from_dict
 
@@ -67,9 +67,9 @@ class NavPolicyConfig:
         if cfg.arch != ARCH or not cfg.bev_channels:
             raise CheckpointError(f"expected a '{ARCH}' config with bev_channels, got arch "
                                   f"{cfg.arch!r} and {len(cfg.bev_channels)} channels")
-        if cfg.navigation not in NAV_WITH_DISTANCES:
-            raise CheckpointError(f"expected a navigation input of {list(NAV_WITH_DISTANCES)}, "
-                                  f"got {cfg.navigation!r}")
+        if not reads_distance(cfg.navigation):
+            raise CheckpointError(f"expected a navigation input of {list(NAV_WITH_DISTANCES)} "
+                                  f"or a late one, got {cfg.navigation!r}")
         return cfg
 
 
@@ -115,9 +115,9 @@ class NavPolicy(nn.Module):
         cfg = self.config = config
         #: the navigation input (lcs_sumo.core.commands) the model reads, as trained
         self.navigation = cfg.navigation
-        if cfg.navigation not in NAV_WITH_DISTANCES:
-            raise ValueError(f"expected a navigation input of {list(NAV_WITH_DISTANCES)}, got "
-                             f"{cfg.navigation!r}")
+        if not reads_distance(cfg.navigation):
+            raise ValueError(f"expected a navigation input of {list(NAV_WITH_DISTANCES)} or a "
+                             f"late one, got {cfg.navigation!r}")
         h = cfg.hidden
         if h % cfg.n_heads:
             raise ValueError(f"expected hidden divisible by n_heads, got {h} and {cfg.n_heads}")

@@ -14,7 +14,7 @@ from typing import Any
 
 import torch
 
-from lcs_sumo.core.commands import NAV_COMMAND, NAV_WITH_DISTANCES
+from lcs_sumo.core.commands import NAV_COMMAND, reads_distance
 from lcs_sumo.core.driving import ObservationSpec
 from lcs_sumo.policy.base import Policy
 from lcs_sumo.policy.navigation import Navigation
@@ -59,7 +59,7 @@ class ModelPolicy(Policy):
         self._table = table
         self._info = dict(info or {})
         self._observation = model_observation(model)
-        self._reads_distance = self._observation.navigation in NAV_WITH_DISTANCES
+        self._reads_distance = reads_distance(self._observation.navigation)
 
     def reads(self) -> ObservationSpec:
         return self._observation

@@ -1,0 +1,98 @@
+"""Training data with late navigation commands (issue: the gap).
+
+A navigation system that speaks at the last moment gives a junction's command only a few
+metres before the junction. A policy trained on such logs must drive the approach on what it
+sees (the lane layout, the traffic's flow) and can only follow a command that disagrees with
+that at the last moment: the visual prior gets the approach, the command the last L metres.
+``relabel_late`` makes that copy of a data set: every sample of a junction or roundabout
+event that lies more than ``announce_m`` before the event's decision point reads
+(LANEFOLLOW, NAV_FAR_M), as between events; the data set's navigation input becomes the late
+one (``command+distance/v2@Lm``, lcs_sumo.core.commands), so a model trained on it gets the
+same late commands when it drives (RoutePlan.navigation_at). Lane changes and everything else
+stay as collected.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from lcs_sumo.core.commands import NAV_DISTANCE, NAV_FAR_M, Command, late_navigation
+from lcs_sumo.core.errors import InputFileError
+
+VERSION = 1
+
+
+def unannounced(plan: Any, route_s: np.ndarray, command: np.ndarray, announce_m: float
+                ) -> np.ndarray:
+    """Mask of the samples whose junction or roundabout command a navigation announcing
+    ``announce_m`` before the decision point has not given yet."""
+    out = np.zeros(len(route_s), dtype=bool)
+    for k, (s, c) in enumerate(zip(route_s.tolist(), command.tolist())):
+        ev = plan.event_at(float(s))
+        out[k] = (ev is not None and ev.kind != "lane_change" and int(c) == int(ev.command)
+                  and float(s) < ev.decision_s_m - announce_m)
+    return out
+
+
+def relabel_late(data_dir: str | Path, out_dir: str | Path, announce_m: float,
+                 suite: str = "train") -> dict[str, Any]:
+    """Write the late-command copy of ``data_dir`` to ``out_dir`` (shards + manifest);
+    returns the manifest."""
+    from lcs_sumo.core.hashing import sha256_file
+    from lcs_sumo.expert.dataset import write_manifest, write_shard
+    from lcs_sumo.policy.training.data import read_manifest
+    from lcs_sumo.routes.suite import load_suite
+
+    try:
+        navigation = late_navigation(float(announce_m))
+    except (TypeError, ValueError) as exc:
+        raise InputFileError(str(exc)) from None
+    data_dir, out_dir = Path(data_dir), Path(out_dir)
+    manifest = read_manifest(data_dir)
+    if manifest.get("navigation", NAV_DISTANCE) != NAV_DISTANCE:
+        raise InputFileError(f"{data_dir}: expected a data set with the {NAV_DISTANCE} "
+                             f"navigation input, got {manifest.get('navigation')!r}")
+    routes = {r.route_id: r for r in load_suite(manifest.get("suite", suite))}
+    plans: dict[str, Any] = {}
+    out_dir.mkdir(parents=True, exist_ok=True)
+    new = {k: v for k, v in manifest.items() if k != "shards"}
+    new["shards"], moved, total = [], 0, 0
+    for entry in manifest["shards"]:
+        path = data_dir / entry["file"]
+        with np.load(path, allow_pickle=False) as npz:
+            arrays = {k: npz[k] for k in npz.files}
+        if "route_s" not in arrays:
+            raise InputFileError(f"{path}: expected the route_s array "
+                                 "(collected before samples recorded their route progress)")
+        rid = str(arrays["route_id"][0]) if len(arrays["route_id"]) else ""
+        if rid not in routes:
+            raise InputFileError(f"{path}: route {rid!r} is not in the suite")
+        if rid not in plans:
+            plans[rid] = routes[rid].plan()
+        mask = unannounced(plans[rid], arrays["route_s"], arrays["command"], announce_m)
+        part = dict(arrays)
+        part["command"] = np.where(mask, int(Command.LANEFOLLOW), arrays["command"]).astype(
+            arrays["command"].dtype)
+        part["distance"] = np.where(mask, NAV_FAR_M, arrays["distance"]).astype(
+            arrays["distance"].dtype)
+        sha = write_shard(out_dir / entry["file"], part)
+        new["shards"].append({**entry, "sha256": sha})
+        moved += int(mask.sum())
+        total += len(mask)
+    new["navigation"] = navigation
+    new["late_commands"] = {"version": VERSION, "announce_m": float(announce_m),
+                            "source": str(data_dir.name),
+                            "source_manifest_sha256": sha256_file(data_dir / "manifest.json"),
+                            "unannounced_samples": moved, "samples": total}
+    write_manifest(out_dir, new)
+    return new
+
+
+def late_summary(manifest: dict[str, Any]) -> str:
+    info = manifest["late_commands"]
+    return (f"navigation {manifest['navigation']}: {info['unannounced_samples']} of "
+            f"{info['samples']} samples read LANEFOLLOW until {info['announce_m']:g} m before "
+            f"their junction")
