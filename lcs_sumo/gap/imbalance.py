@@ -18,7 +18,7 @@ import math
 import random
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any, Callable, Iterable, Iterator
 
 import numpy as np
 
@@ -60,10 +60,11 @@ def sample_events(plan: Any, refs: dict[int, EventRef], route_s: np.ndarray,
     return out
 
 
-def shard_events(data_dir: str | Path, suite: str = "train") -> Iterator[
-        tuple[dict[str, Any], dict[str, np.ndarray], Any, list[EventRef | None]]]:
-    """(manifest entry, arrays, route, decision event of each sample) of every shard of a data
-    set, in manifest order; one shard in memory at a time."""
+def route_shards(data_dir: str | Path, suite: str = "train") -> Iterator[
+        tuple[dict[str, Any], dict[str, np.ndarray], Any]]:
+    """(manifest entry, arrays, route) of every shard of a collected data set, in manifest
+    order, one shard in memory at a time; each shard must record its samples' route
+    progress and be of a route of the suite."""
     from lcs_sumo.policy.training.data import read_manifest
     from lcs_sumo.routes.suite import load_suite
 
@@ -80,9 +81,61 @@ def shard_events(data_dir: str | Path, suite: str = "train") -> Iterator[
         rid = str(arrays["route_id"][0]) if len(arrays["route_id"]) else ""
         if rid not in routes:
             raise InputFileError(f"{path}: route {rid!r} is not in the suite")
-        plan, refs = _events_of(routes[rid])
-        yield entry, arrays, routes[rid], sample_events(plan, refs, arrays["route_s"],
-                                                        arrays["command"])
+        yield entry, arrays, routes[rid]
+
+
+def shard_events(data_dir: str | Path, suite: str = "train") -> Iterator[
+        tuple[dict[str, Any], dict[str, np.ndarray], Any, list[EventRef | None]]]:
+    """(manifest entry, arrays, route, decision event of each sample) of every shard of a data
+    set, in manifest order; one shard in memory at a time."""
+    for entry, arrays, route in route_shards(data_dir, suite):
+        plan, refs = _events_of(route)
+        yield entry, arrays, route, sample_events(plan, refs, arrays["route_s"],
+                                                  arrays["command"])
+
+
+def load_events(data_dir: str | Path, suite: str = "train") -> tuple[
+        list[tuple[dict[str, Any], dict[str, np.ndarray], list[EventRef | None]]],
+        dict[str, str], list[EventRef]]:
+    """Every shard in memory with its samples' decision events, the town of each route, and
+    the data set's decision events in route order."""
+    shards, towns = [], {}
+    for entry, arrays, route, evs in shard_events(data_dir, suite):
+        shards.append((entry, arrays, evs))
+        towns[route.route_id] = route.town
+    events = sorted({e for _, _, evs in shards for e in evs if e is not None},
+                    key=lambda e: (e.route_id, e.index))
+    return shards, towns, events
+
+
+def source_fields(data_dir: str | Path) -> dict[str, str]:
+    """What a derived data set records of the set it was made from."""
+    from lcs_sumo.core.hashing import sha256_file
+
+    data_dir = Path(data_dir)
+    return {"source": str(data_dir.name),
+            "source_manifest_sha256": sha256_file(data_dir / "manifest.json")}
+
+
+def write_derived(out_dir: str | Path, manifest: dict[str, Any],
+                  shards: Iterable[tuple[dict[str, Any], dict[str, np.ndarray]]],
+                  fields: dict[str, Any] | Callable[[], dict[str, Any]]) -> dict[str, Any]:
+    """Write a data set derived from one with ``manifest``: its shards ((manifest entry,
+    arrays) each, one at a time; the entry's sample count and hash renewed) and its
+    manifest, ``fields`` set on it after the shards (a callable is called then: for counts
+    made while the shards are written); returns the manifest."""
+    from lcs_sumo.expert.dataset import write_manifest, write_shard
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    new = {k: v for k, v in manifest.items() if k != "shards"}
+    new["shards"] = []
+    for entry, arrays in shards:
+        sha = write_shard(out_dir / entry["file"], arrays)
+        new["shards"].append({**entry, "n": int(len(arrays["command"])), "sha256": sha})
+    new.update(fields() if callable(fields) else fields)
+    write_manifest(out_dir, new)
+    return new
 
 
 def choose_dropped(events: list[EventRef], towns: dict[str, str], table: dict[str, Any],
@@ -116,42 +169,25 @@ def subsample(data_dir: str | Path, out_dir: str | Path, rho: float, seed: int =
               suite: str = "train") -> dict[str, Any]:
     """Write the rho data set of ``data_dir`` to ``out_dir`` (shards + manifest); returns the
     manifest. Deterministic by seed."""
-    from lcs_sumo.expert.dataset import write_manifest, write_shard
-    from lcs_sumo.core.hashing import sha256_file
     from lcs_sumo.policy.training.data import read_manifest
 
     if not 0.5 <= rho < 1.0:
         raise InputFileError(f"expected rho in [0.5, 1), got {rho}")
-    data_dir, out_dir = Path(data_dir), Path(out_dir)
     manifest = read_manifest(data_dir)
     table = load_priors()
-    shards, towns = [], {}
-    for entry, arrays, route, evs in shard_events(data_dir, suite):
-        shards.append((entry, arrays, evs))
-        towns[route.route_id] = route.town
-    events = sorted({e for _, _, evs in shards for e in evs if e is not None},
-                    key=lambda e: (e.route_id, e.index))
+    shards, towns, events = load_events(data_dir, suite)
     dropped = choose_dropped(events, towns, table, rho, seed)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    new = {k: v for k, v in manifest.items() if k != "shards"}
-    new["shards"], kept_n = [], 0
+    kept = []
     for entry, arrays, evs in shards:
         keep = np.array([e not in dropped for e in evs], dtype=bool)
-        if not keep.any():
-            continue
-        part = {k: v[keep] for k, v in arrays.items()}
-        sha = write_shard(out_dir / entry["file"], part)
-        new["shards"].append({**entry, "n": int(keep.sum()), "sha256": sha})
-        kept_n += int(keep.sum())
-    new["imbalance"] = {"version": VERSION, "rho": rho, "seed": seed,
-                        "source": str(data_dir.name),
-                        "source_manifest_sha256": sha256_file(data_dir / "manifest.json"),
-                        "decision_events": len(events), "dropped_events": len(dropped),
-                        "samples": kept_n,
-                        "natural_dominant_share": dominant_share(events, set(), towns, table),
-                        "dominant_share": dominant_share(events, dropped, towns, table)}
-    write_manifest(out_dir, new)
-    return new
+        if keep.any():
+            kept.append((entry, {k: v[keep] for k, v in arrays.items()}))
+    info = {"version": VERSION, "rho": rho, "seed": seed, **source_fields(data_dir),
+            "decision_events": len(events), "dropped_events": len(dropped),
+            "samples": sum(len(a["command"]) for _, a in kept),
+            "natural_dominant_share": dominant_share(events, set(), towns, table),
+            "dominant_share": dominant_share(events, dropped, towns, table)}
+    return write_derived(out_dir, manifest, kept, {"imbalance": info})
 
 
 def dominant_share(events: list[EventRef], dropped: set[EventRef], towns: dict[str, str],

@@ -15,7 +15,7 @@ stay as collected.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
 import numpy as np
 
@@ -41,54 +41,38 @@ def relabel_late(data_dir: str | Path, out_dir: str | Path, announce_m: float,
                  suite: str = "train") -> dict[str, Any]:
     """Write the late-command copy of ``data_dir`` to ``out_dir`` (shards + manifest);
     returns the manifest."""
-    from lcs_sumo.core.hashing import sha256_file
-    from lcs_sumo.expert.dataset import write_manifest, write_shard
+    from lcs_sumo.gap.imbalance import route_shards, source_fields, write_derived
     from lcs_sumo.policy.training.data import read_manifest
-    from lcs_sumo.routes.suite import load_suite
 
     try:
         navigation = late_navigation(float(announce_m))
     except (TypeError, ValueError) as exc:
         raise InputFileError(str(exc)) from None
-    data_dir, out_dir = Path(data_dir), Path(out_dir)
     manifest = read_manifest(data_dir)
     if manifest.get("navigation", NAV_DISTANCE) != NAV_DISTANCE:
         raise InputFileError(f"{data_dir}: expected a data set with the {NAV_DISTANCE} "
                              f"navigation input, got {manifest.get('navigation')!r}")
-    routes = {r.route_id: r for r in load_suite(manifest.get("suite", suite))}
     plans: dict[str, Any] = {}
-    out_dir.mkdir(parents=True, exist_ok=True)
-    new = {k: v for k, v in manifest.items() if k != "shards"}
-    new["shards"], moved, total = [], 0, 0
-    for entry in manifest["shards"]:
-        path = data_dir / entry["file"]
-        with np.load(path, allow_pickle=False) as npz:
-            arrays = {k: npz[k] for k in npz.files}
-        if "route_s" not in arrays:
-            raise InputFileError(f"{path}: expected the route_s array "
-                                 "(collected before samples recorded their route progress)")
-        rid = str(arrays["route_id"][0]) if len(arrays["route_id"]) else ""
-        if rid not in routes:
-            raise InputFileError(f"{path}: route {rid!r} is not in the suite")
-        if rid not in plans:
-            plans[rid] = routes[rid].plan()
-        mask = unannounced(plans[rid], arrays["route_s"], arrays["command"], announce_m)
-        part = dict(arrays)
-        part["command"] = np.where(mask, int(Command.LANEFOLLOW), arrays["command"]).astype(
-            arrays["command"].dtype)
-        part["distance"] = np.where(mask, NAV_FAR_M, arrays["distance"]).astype(
-            arrays["distance"].dtype)
-        sha = write_shard(out_dir / entry["file"], part)
-        new["shards"].append({**entry, "sha256": sha})
-        moved += int(mask.sum())
-        total += len(mask)
-    new["navigation"] = navigation
-    new["late_commands"] = {"version": VERSION, "announce_m": float(announce_m),
-                            "source": str(data_dir.name),
-                            "source_manifest_sha256": sha256_file(data_dir / "manifest.json"),
-                            "unannounced_samples": moved, "samples": total}
-    write_manifest(out_dir, new)
-    return new
+    counts = {"unannounced_samples": 0, "samples": 0}
+
+    def late_shards() -> Iterator[tuple[dict[str, Any], dict[str, np.ndarray]]]:
+        for entry, arrays, route in route_shards(data_dir, suite):
+            if route.route_id not in plans:
+                plans[route.route_id] = route.plan()
+            mask = unannounced(plans[route.route_id], arrays["route_s"], arrays["command"],
+                               announce_m)
+            counts["unannounced_samples"] += int(mask.sum())
+            counts["samples"] += len(mask)
+            yield entry, {**arrays,
+                          "command": np.where(mask, int(Command.LANEFOLLOW),
+                                              arrays["command"]).astype(arrays["command"].dtype),
+                          "distance": np.where(mask, NAV_FAR_M,
+                                               arrays["distance"]).astype(arrays["distance"].dtype)}
+
+    return write_derived(out_dir, manifest, late_shards(), lambda: {
+        "navigation": navigation,
+        "late_commands": {"version": VERSION, "announce_m": float(announce_m),
+                          **source_fields(data_dir), **counts}})
 
 
 def late_summary(manifest: dict[str, Any]) -> str:

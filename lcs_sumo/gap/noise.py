@@ -23,7 +23,7 @@ from typing import Any
 
 from lcs_sumo.core.commands import Command
 from lcs_sumo.core.errors import InputFileError
-from lcs_sumo.gap.imbalance import EventRef, shard_events
+from lcs_sumo.gap.imbalance import EventRef, load_events, source_fields, write_derived
 
 VERSION = 1
 
@@ -67,42 +67,26 @@ def relabel(data_dir: str | Path, out_dir: str | Path, rate: float, seed: int = 
             suite: str = "train") -> dict[str, Any]:
     """Write the noisy-command copy of ``data_dir`` to ``out_dir`` (shards + manifest);
     returns the manifest. Deterministic by seed."""
-    from lcs_sumo.core.hashing import sha256_file
-    from lcs_sumo.expert.dataset import write_manifest, write_shard
     from lcs_sumo.policy.training.data import read_manifest
 
     if not 0.0 < rate < 1.0:
         raise InputFileError(f"expected a command error rate in (0, 1), got {rate}")
-    data_dir, out_dir = Path(data_dir), Path(out_dir)
     manifest = read_manifest(data_dir)
-    shards, towns = [], {}
-    for entry, arrays, route, evs in shard_events(data_dir, suite):
-        shards.append((entry, arrays, evs))
-        towns[route.route_id] = route.town
-    events = sorted({e for _, _, evs in shards for e in evs if e is not None},
-                    key=lambda e: (e.route_id, e.index))
+    shards, towns, events = load_events(data_dir, suite)
     wrong = wrong_commands(events, _legal_by_approach(events, towns), towns, rate, seed)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    new = {k: v for k, v in manifest.items() if k != "shards"}
-    new["shards"], relabelled = [], 0
+    out, relabelled = [], 0
     for entry, arrays, evs in shards:
-        part = dict(arrays)
         command = arrays["command"].copy()
         for k, ev in enumerate(evs):
             if ev is not None and ev in wrong:
                 command[k] = int(Command[wrong[ev]])
                 relabelled += 1
-        part["command"] = command
-        sha = write_shard(out_dir / entry["file"], part)
-        new["shards"].append({**entry, "sha256": sha})
-    new["command_noise"] = {"version": VERSION, "rate": rate, "seed": seed,
-                            "source": str(data_dir.name),
-                            "source_manifest_sha256": sha256_file(data_dir / "manifest.json"),
-                            "decision_events": len(events), "relabelled_events": len(wrong),
-                            "relabelled_samples": relabelled,
-                            "samples": int(sum(len(a["command"]) for _, a, _ in shards))}
-    write_manifest(out_dir, new)
-    return new
+        out.append((entry, {**arrays, "command": command}))
+    info = {"version": VERSION, "rate": rate, "seed": seed, **source_fields(data_dir),
+            "decision_events": len(events), "relabelled_events": len(wrong),
+            "relabelled_samples": relabelled,
+            "samples": int(sum(len(a["command"]) for _, a, _ in shards))}
+    return write_derived(out_dir, manifest, out, {"command_noise": info})
 
 
 def noise_summary(manifest: dict[str, Any]) -> str:

@@ -26,22 +26,21 @@ def build_parser() -> argparse.ArgumentParser:
     ap = OneLineParser(prog="python -m lcs_sumo.gap", description=__doc__,
                  formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
-    i = sub.add_parser("imbalance", help="subsample minority manoeuvres to a dominant share rho")
-    i.add_argument("--data", required=True, help="collected data set (with route_s)")
-    i.add_argument("--rho", type=float, required=True, help="dominant share per approach")
-    i.add_argument("--out", required=True, help="output data set folder")
-    i.add_argument("--seed", type=int, default=0, help="seed of the events dropped")
-    n = sub.add_parser("noise", help="give a share of decision events another legal command")
-    n.add_argument("--data", required=True, help="collected data set (with route_s)")
-    n.add_argument("--rate", type=float, required=True,
-                   help="chance that a decision event carries a wrong command")
-    n.add_argument("--out", required=True, help="output data set folder")
-    n.add_argument("--seed", type=int, default=0, help="seed of the events relabelled")
-    la = sub.add_parser("late", help="announce junction commands only L m before the junction")
-    la.add_argument("--data", required=True, help="collected data set (with route_s)")
-    la.add_argument("--announce", type=float, required=True,
-                    help="metres before the decision point from which a junction's command is given")
-    la.add_argument("--out", required=True, help="output data set folder")
+    for name, what, flag, value_help, seed_help in (
+            ("imbalance", "subsample minority manoeuvres to a dominant share rho", "--rho",
+             "dominant share per approach", "seed of the events dropped"),
+            ("noise", "give a share of decision events another legal command", "--rate",
+             "chance that a decision event carries a wrong command",
+             "seed of the events relabelled"),
+            ("late", "announce junction commands only L m before the junction", "--announce",
+             "metres before the decision point from which a junction's command is given",
+             None)):
+        d = sub.add_parser(name, help=what)
+        d.add_argument("--data", required=True, help="collected data set (with route_s)")
+        d.add_argument(flag, type=float, required=True, help=value_help)
+        d.add_argument("--out", required=True, help="output data set folder")
+        if seed_help:
+            d.add_argument("--seed", type=int, default=0, help=seed_help)
     f = sub.add_parser("flip", help="open-loop flip test and command sensitivity")
     f.add_argument("--policy", default="default",
                    help="NAME or NAME:CHECKPOINT of a learned policy (default: the shipped "
