@@ -272,7 +272,15 @@ def episode_values(frame: pd.DataFrame) -> pd.DataFrame:
             f[col] = pd.to_numeric(frame[col], errors="coerce").fillna(0.0) if col in frame else 0.0
     f["ev_n"] = f[[f"ev_{c.name}_n" for c in COMMANDS]].sum(axis=1)
     f["ev_ok"] = f[[f"ev_{c.name}_ok" for c in COMMANDS]].sum(axis=1)
+    for col in EVENT_KIND_COLUMNS:  # rows made since events were tagged conflict or control
+        if col in frame:
+            f[col] = pd.to_numeric(frame[col], errors="coerce").fillna(0.0).to_numpy()
     return f.reset_index(drop=True)
+
+
+#: The conflict and control event counts of a results row (docs/METRICS.md).
+EVENT_KINDS = ("conflict", "control")
+EVENT_KIND_COLUMNS = tuple(f"{k}_{c}" for k in EVENT_KINDS for c in ("n", "ok"))
 
 
 def setting_stats(frame: pd.DataFrame, setting: str) -> dict[str, Any]:
@@ -299,6 +307,11 @@ def setting_stats(frame: pd.DataFrame, setting: str) -> dict[str, Any]:
         n = float(ep[f"ev_{c.name}_n"].sum())
         per_cmd[c.name] = float(ep[f"ev_{c.name}_ok"].sum()) / n * 100.0 if n else None
     out["adherence_by_command"] = per_cmd
+    for kind in EVENT_KINDS:  # where the rows carry them: adherence on each kind of event
+        if f"{kind}_n" in ep:
+            share = seeds[f"{kind}_ok"].sum() / seeds[f"{kind}_n"].sum().replace(0, np.nan)
+            out[f"{kind}_adherence"], out[f"{kind}_adherence_std"] = stats.mean_std(
+                share * 100.0)
     return out
 
 
@@ -418,16 +431,26 @@ def _ci(ci: Any) -> str:
 
 def tables_markdown(tables: dict[str, Any]) -> str:
     """Table I, Table III and the sweep table as markdown."""
+    kinds = [k for k in EVENT_KINDS
+             if any(f"{k}_adherence" in r for r in tables["table1"] + tables["sweeps"])]
+    head = "".join(f" {k} adherence [%] |" for k in kinds)
+
+    def by_kind(r: dict[str, Any]) -> str:
+        return "".join(f" {_pm(r, f'{k}_adherence')} |" for k in kinds)
+
     lines = ["## Table I: closed loop", "",
              "Mean ± std over training seeds; 95% bootstrap CI of DS over routes and over "
-             "route x seed episodes.", "",
+             "route x seed episodes." + (" Conflict and control adherence: on the decision "
+                                         "events of each kind (docs/METRICS.md)."
+                                         if kinds else ""), "",
              "| setting | DS | DS CI routes | DS CI episodes | SR [%] | Efficiency | "
-             "Comfortness [%] | adherence [%] | episodes |", "|---" * 9 + "|"]
+             "Comfortness [%] | adherence [%] |" + head + " episodes |",
+             "|---" * (9 + len(kinds)) + "|"]
     for r in tables["table1"]:
         lines.append(f"| {r['row']} | {_pm(r, 'ds')} | {_ci(r.get('ds_ci_routes'))} | "
                      f"{_ci(r.get('ds_ci_episodes'))} | {_pm(r, 'sr')} | "
-                     f"{_pm(r, 'efficiency')} | {_pm(r, 'comfort')} | {_pm(r, 'adherence')} | "
-                     f"{r['episodes']} |")
+                     f"{_pm(r, 'efficiency')} | {_pm(r, 'comfort')} | {_pm(r, 'adherence')} |"
+                     f"{by_kind(r)} {r['episodes']} |")
     cmds = [c.name for c in COMMANDS]
     lines += ["", "### Adherence by command [%]", "", "| setting | " + " | ".join(cmds) + " |",
               "|---" * (len(cmds) + 1) + "|"]
@@ -448,11 +471,11 @@ def tables_markdown(tables: dict[str, Any]) -> str:
     lines += ["", "## Sweeps (Fig. 2 and Fig. 4)", "",
               "Each sweep on the routes all of its points have.", "",
               "| variant | param | value | DS | DS CI routes | SR [%] | SR CI routes | "
-              "adherence [%] | routes |", "|---" * 9 + "|"]
+              "adherence [%] |" + head + " routes |", "|---" * (9 + len(kinds)) + "|"]
     for r in tables["sweeps"]:
         lines.append(f"| {r['variant']} | {r['param']} | {r['value']:g} | {_pm(r, 'ds')} | "
                      f"{_ci(r.get('ds_ci_routes'))} | {_pm(r, 'sr')} | "
-                     f"{_ci(r.get('sr_ci_routes'))} | {_pm(r, 'adherence')} | "
+                     f"{_ci(r.get('sr_ci_routes'))} | {_pm(r, 'adherence')} |{by_kind(r)} "
                      f"{r.get('n_routes', 0)} |")
     return "\n".join(lines) + "\n"
 

@@ -302,7 +302,15 @@ def test_the_study_drives_another_shipped_policy_and_refuses_an_unknown_one(tmp_
     assert {(c["policy"], c["suite"]) for c in claims} == {("imbalanced", "smoke")}
     assert "policy `imbalanced`" in (out / "CLAIMS.md").read_text()
     assert "--policy imbalanced" in (out / "CLAIMS.md").read_text()
-    assert "Table I" in (out / "tables.md").read_text()
+    tables = (out / "tables.md").read_text()
+    assert "Table I" in tables
+    # rows made since events are tagged carry adherence on conflict and control events
+    assert "| conflict adherence [%] | control adherence [%] |" in tables
+    none = next(r for r in json.loads((out / "study.json").read_text())["tables"]["table1"]
+                if r["row"] == "none")
+    row = ledger[learned & ledger["variant"].eq("none")].iloc[0]
+    assert none["control_adherence"] == pytest.approx(
+        100.0 * row["control_ok"] / row["control_n"])
     # the same folder with the default policy is another design: refused, not mixed
     other = _study(out, "--resume", "--w-values", "3", "--gamma-values", "0.1")
     assert other.returncode != 0 and "another design" in other.stderr
