@@ -320,12 +320,17 @@ def test_the_study_drives_another_shipped_policy_and_refuses_an_unknown_one(tmp_
     assert not (tmp_path / "bad").exists()
 
 
-def test_the_committed_study_rebuilds_from_its_ledger(tmp_path):
-    """reports/study/ as committed: its ledger and offline results rebuild the same tables
-    and claims without a simulator (apart from the timestamp in study.json)."""
+@pytest.mark.parametrize("folder, design", [
+    ("study", ()),
+    ("gap/study", ("--policy", "imbalanced", "--routes", "town_conflict", "--seeds", "0"))])
+def test_the_committed_study_rebuilds_from_its_ledger(tmp_path, folder, design):
+    """reports/study/ (the paper's study) and reports/gap/study/ (the same study on the
+    imbalanced policy and town_conflict) as committed: each ledger and its offline results
+    rebuild the same tables and claims without a simulator (apart from the timestamp in
+    study.json)."""
     import shutil
 
-    src = REPO / "reports" / "study"
+    src = REPO / "reports" / folder
     if not (src / "results.csv").is_file():
         pytest.skip("no committed study")
     out = tmp_path / "study"
@@ -334,7 +339,7 @@ def test_the_committed_study_rebuilds_from_its_ledger(tmp_path):
         if (src / name).is_file():
             shutil.copy(src / name, out / name)
     cmd = [sys.executable, "-m", "lcs_sumo.study", "--resume", "--no-run", "--no-progress",
-           "--out", str(out)]
+           "--out", str(out), *design]
     res = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=900)
     assert res.returncode == 0, res.stderr[-2000:]
     for name in ("claims.json", "CLAIMS.md", "tables.md", "results.csv"):
