@@ -4,13 +4,15 @@
 # seeds of the policies' town_conflict rows (0,1,2); MORE_SEEDS and MORE_VARIANTS: those of the
 # manoeuvre-or-speed rows (0, and no extra variant; MORE_VARIANTS=,cfg_latent:w=3 adds latent
 # CFG); TUNED_SEEDS: those of the tuned strengths on town_conflict (0); ALL_SEEDS: those of the
-# imbalanced policy's unsteered town_all rows (0,1,2); WORKERS: parallel episodes (CPUs). The expert runs seed 0 only:
+# imbalanced policy's unsteered town_all rows (0,1,2); CONTROL_SEEDS: those of the two policies'
+# town_control rows (0); WORKERS: parallel episodes (CPUs). The expert runs seed 0 only:
 # its episodes do not depend on a training seed (every seed drives the same route seed). The
 # dropout figure is seed 0's, as the paper's. The default model's town_all rows are the main
 # job's (reports/reference/results.csv). The tables and claims alone, from the committed
 # rows: python -m lcs_sumo.gap study --out reports/gap \
 #   --suite town_conflict=reports/gap/town_conflict/results.csv \
 #   --suite town_all=reports/gap/town_all/results.csv \
+#   --suite town_control=reports/gap/town_control/results.csv \
 #   --flip reports/gap/flip_default.json,reports/gap/flip_imbalanced.json \
 #   $(for f in reports/gap/dropout/p*.csv; do p=${f##*/p}; echo --dropout ${p%.csv}=$f; done) \
 #   --tune reports/gap/tune/results.csv --tuned town_conflict=reports/gap/tune/town_conflict.csv
@@ -22,6 +24,7 @@ MORE_SEEDS=${MORE_SEEDS:-0}
 MORE_VARIANTS=${MORE_VARIANTS:-}
 TUNED_SEEDS=${TUNED_SEEDS:-0}
 ALL_SEEDS=${ALL_SEEDS:-0,1,2}
+CONTROL_SEEDS=${CONTROL_SEEDS:-0}
 RUNS=${RUNS:-reports/runs}
 RUN="python -m lcs_sumo.run --no-media --no-progress --resume${WORKERS:+ --workers $WORKERS}"
 R="$RUN --seeds $SEEDS"
@@ -53,6 +56,11 @@ for p in 0.1 0.5 0.7; do
     --steering none,cfg_action:w=3,lcs:gamma=0.1 --out "$RUNS/gap_dropout_p$p"
   DROP+=(--dropout "$p=$RUNS/gap_dropout_p$p/results.csv")
 done
+# the control routes: the same approaches, commanded with their dominant manoeuvre (seed 0)
+$RUN --seeds 0 --routes town_control --policy expert --steering none \
+  --out "$RUNS/gap_control_expert"
+$RUN --seeds "$CONTROL_SEEDS" --routes town_control --policy imbalanced,default \
+  --steering none,cfg_action:w=3,lcs:gamma=0.1 --out "$RUNS/gap_control"
 # strengths tuned on the held-apart routes (seed 0), never on town_conflict
 TUNE_W=cfg_action:w=1,cfg_action:w=1.5,cfg_action:w=2,cfg_action:w=3,cfg_action:w=5
 TUNE_G=lcs:gamma=0.025,lcs:gamma=0.05,lcs:gamma=0.1,lcs:gamma=0.2,lcs:gamma=0.3
@@ -67,6 +75,13 @@ C="$C,$RUNS/gap_conflict_imbalanced/results.csv"
 python -m lcs_sumo.gap study --out reports/gap \
   --suite "town_conflict=$C,$RUNS/gap_conflict_imbalanced_more/results.csv" \
   --suite "town_all=reports/reference/results.csv,$RUNS/gap_all_imbalanced/results.csv" \
+  --suite "town_control=$RUNS/gap_control_expert/results.csv,$RUNS/gap_control/results.csv" \
   --flip reports/gap/flip_default.json,reports/gap/flip_imbalanced.json "${DROP[@]}" \
   --tune "$RUNS/tune_imbalanced/results.csv" \
   --tuned "town_conflict=$RUNS/gap_conflict_imbalanced_tuned/results.csv"
+# the paper's study (Table I, the sweeps, Table III, latency, the offline parts) on the
+# imbalanced policy and town_conflict, seed 0: reports/gap/study (taking the runs above where
+# they are study tasks; its ledger rebuilds it alone: add --no-run)
+python -m lcs_sumo.study --policy imbalanced --routes town_conflict --seeds 0 --resume \
+  --out reports/gap/study --data data/rho0.95 --no-progress${WORKERS:+ --workers $WORKERS} \
+  --reuse-runs "$RUNS/gap_conflict_expert,$RUNS/gap_conflict_imbalanced,$RUNS/gap_conflict_imbalanced_tuned"
