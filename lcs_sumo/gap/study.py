@@ -214,6 +214,8 @@ def mechanism_cells(frames: dict[tuple[str, str], pd.DataFrame], variant: str,
     cells = []
     for (policy, suite, c), by in (counts or cell_counts(frames, variant)).items():
         if routes is not None:
+            if suite not in routes:  # a suite without cells is not resampled
+                continue
             by = {k: v.reindex(routes[suite]).fillna(0.0) for k, v in by.items()}
         if min(float(v["n"].sum()) for v in by.values()) < MIN_CELL_EVENTS:
             continue
@@ -235,9 +237,12 @@ def _slope(cells: list[dict[str, Any]]) -> float:
 
 
 def mechanism_claim(frames: dict[tuple[str, str], pd.DataFrame], variant: str = "lcs",
-                    seed: int = stats.BOOTSTRAP_SEED, n_resamples: int = 500) -> dict[str, Any]:
+                    seed: int = stats.BOOTSTRAP_SEED, n_resamples: int = stats.N_RESAMPLES
+                    ) -> dict[str, Any]:
     """"Steering's adherence gain grows with the measured gap": the least-squares slope of the
-    gain on the gap over the cells, CI from resampling each suite's routes."""
+    gain on the gap over the cells, CI from resampling the routes of each suite that has
+    cells (in name order, so a suite without cells added to the study leaves the draws as
+    they were)."""
     claim = f"{variant}: steering's adherence gain grows with the measured gap"
     counts = cell_counts(frames, variant)
     cells = mechanism_cells(frames, variant, counts=counts)
@@ -248,8 +253,11 @@ def mechanism_claim(frames: dict[tuple[str, str], pd.DataFrame], variant: str = 
         return {**_claim(claim, "collapse is what steering repairs", "n/a", None, "not measured",
                          f"{len(cells)} cells with >= {MIN_CELL_EVENTS} conflict events "
                          "(3 needed, with different gaps)"), **tag}
-    suite_routes = {}
-    for (_, suite), frame in frames.items():
+    suite_routes: dict[str, np.ndarray] = {}
+    with_cells = {c["suite"] for c in cells}
+    for (_, suite), frame in sorted(frames.items(), key=lambda kv: kv[0]):
+        if suite not in with_cells:
+            continue
         ids = np.array(sorted(set(frame["route_id"])))
         suite_routes[suite] = ids if suite not in suite_routes else \
             np.intersect1d(suite_routes[suite], ids)

@@ -4,7 +4,7 @@
 # seeds of the policies' town_conflict rows (0,1,2); MORE_SEEDS and MORE_VARIANTS: those of the
 # manoeuvre-or-speed rows (0, and no extra variant; MORE_VARIANTS=,cfg_latent:w=3 adds latent
 # CFG); TUNED_SEEDS: those of the tuned strengths on town_conflict (0); ALL_SEEDS: those of the
-# imbalanced policy's unsteered town_all rows (0,1,2); CONTROL_SEEDS: those of the two policies'
+# imbalanced policy's town_all rows (0,1,2); CONTROL_SEEDS: those of the two policies'
 # town_control rows (0); WORKERS: parallel episodes (CPUs). The expert runs seed 0 only:
 # its episodes do not depend on a training seed (every seed drives the same route seed). The
 # dropout figure is seed 0's, as the paper's. The default model's town_all rows are the main
@@ -32,8 +32,8 @@ $RUN --seeds 0 --routes town_conflict --policy expert --steering none \
   --out "$RUNS/gap_conflict_expert"
 $R --routes town_conflict --policy imbalanced --steering none,cfg_action:w=3,lcs:gamma=0.1 \
   --out "$RUNS/gap_conflict_imbalanced"
-$RUN --seeds "$ALL_SEEDS" --routes town_all --policy imbalanced --steering none \
-  --out "$RUNS/gap_all_imbalanced"
+$RUN --seeds "$ALL_SEEDS" --routes town_all --policy imbalanced \
+  --steering none,cfg_action:w=3,lcs:gamma=0.1 --out "$RUNS/gap_all_imbalanced"
 $R --routes town_conflict --policy default --steering none,cfg_action:w=3,lcs:gamma=0.1 \
   --out "$RUNS/gap_conflict_default"
 $RUN --seeds "$MORE_SEEDS" --routes town_conflict --policy imbalanced \

@@ -85,6 +85,14 @@ def test_the_mechanism_slope_over_policy_and_command_cells():
     assert claim["verdict"] == "reproduced" and claim["ci95"][0] > 0
     # cfg_action's gain does not grow with the gap: the fit says so
     assert study.mechanism_claim(frames, "cfg_action", n_resamples=200)["verdict"] != "reproduced"
+    # a suite without cells (no conflict events) added to the study leaves the draws as they were
+    quiet = {}
+    for (p, _), f in frames.items():
+        q = f.copy()
+        q[[c for c in q.columns if c.startswith("conflict_")]] = 0
+        quiet[(p, "town_y")] = q
+    more = study.mechanism_claim({**quiet, **frames}, "lcs", n_resamples=200)
+    assert more["ci95"] == claim["ci95"] and more["suite"] == "town_x"
 
 
 def test_the_study_command_writes_claims_and_refuses_bad_input(tmp_path):
