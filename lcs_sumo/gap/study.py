@@ -236,6 +236,35 @@ def _slope(cells: list[dict[str, Any]]) -> float:
     return float(np.polyfit(x, y, 1)[0])
 
 
+def _resampled_slopes(counts: dict, suite_routes: dict[str, np.ndarray],
+                      rng: np.random.Generator, n_resamples: int) -> list[float]:
+    """The slope of :func:`mechanism_cells` on ``n_resamples`` route resamples of each suite
+    (the same draws as resampling the route ids; the per-route counts are summed with each
+    route's multiplicity in the resample, which keeps 2,000 draws fast)."""
+    cells = []
+    for (_, suite, _), by in counts.items():
+        if suite in suite_routes:
+            ids = suite_routes[suite]
+            cells.append((suite, {k: (v["n"].reindex(ids).fillna(0.0).to_numpy(float),
+                                      v["ok"].reindex(ids).fillna(0.0).to_numpy(float))
+                                  for k, v in by.items()}))
+    slopes = []
+    for _ in range(n_resamples):
+        weight = {s: np.bincount(rng.integers(0, len(ids), len(ids)),
+                                 minlength=len(ids)).astype(float)
+                  for s, ids in suite_routes.items()}
+        picked = []
+        for suite, arrays in cells:
+            sums = {k: (float(weight[suite] @ n), float(weight[suite] @ ok))
+                    for k, (n, ok) in arrays.items()}
+            if min(n for n, _ in sums.values()) < MIN_CELL_EVENTS:
+                continue
+            r = {k: ok / n * 100.0 for k, (n, ok) in sums.items()}
+            picked.append({"gap": r["expert"] - r["none"], "gain": r["variant"] - r["none"]})
+        slopes.append(_slope(picked))
+    return slopes
+
+
 def mechanism_claim(frames: dict[tuple[str, str], pd.DataFrame], variant: str = "lcs",
                     seed: int = stats.BOOTSTRAP_SEED, n_resamples: int = stats.N_RESAMPLES
                     ) -> dict[str, Any]:
@@ -261,11 +290,7 @@ def mechanism_claim(frames: dict[tuple[str, str], pd.DataFrame], variant: str = 
         ids = np.array(sorted(set(frame["route_id"])))
         suite_routes[suite] = ids if suite not in suite_routes else \
             np.intersect1d(suite_routes[suite], ids)
-    rng = np.random.default_rng(seed)
-    draws = []
-    for _ in range(n_resamples):
-        pick = {s: ids[rng.integers(0, len(ids), len(ids))] for s, ids in suite_routes.items()}
-        draws.append(_slope(mechanism_cells(frames, variant, pick, counts)))
+    draws = _resampled_slopes(counts, suite_routes, np.random.default_rng(seed), n_resamples)
     draws = np.array([d for d in draws if np.isfinite(d)])
     ci = [float(v) for v in np.quantile(draws, [0.025, 0.975])] if draws.size else None
     verdict = diff_verdict(ci)
