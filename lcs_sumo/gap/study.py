@@ -206,17 +206,12 @@ def cell_counts(frames: dict[tuple[str, str], pd.DataFrame], variant: str
 
 
 def mechanism_cells(frames: dict[tuple[str, str], pd.DataFrame], variant: str,
-                    routes: dict[str, np.ndarray] | None = None,
                     counts: dict | None = None) -> list[dict[str, Any]]:
     """Per (policy, suite, command): the gap (expert - none conflict adherence) and the gain
-    (``variant`` - none) on the routes given per suite (all when None); ``counts``: the
-    :func:`cell_counts` of the frames, when already computed."""
+    (``variant`` - none); ``counts``: the :func:`cell_counts` of the frames, when already
+    computed (the bootstrap resamples them in :func:`_resampled_slopes`)."""
     cells = []
     for (policy, suite, c), by in (counts or cell_counts(frames, variant)).items():
-        if routes is not None:
-            if suite not in routes:  # a suite without cells is not resampled
-                continue
-            by = {k: v.reindex(routes[suite]).fillna(0.0) for k, v in by.items()}
         if min(float(v["n"].sum()) for v in by.values()) < MIN_CELL_EVENTS:
             continue
         r = {k: rate(v) for k, v in by.items()}
