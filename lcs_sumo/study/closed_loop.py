@@ -26,13 +26,14 @@ from lcs_sumo.evaluate.request import RunRequest
 from lcs_sumo.evaluate.store import atomic_write
 from lcs_sumo.metrics import stats
 from lcs_sumo.metrics.aggregate import as_bool
+from lcs_sumo.policy.registry import DEFAULT_POLICY
 from lcs_sumo.study.design import StudyDesign, study_specs
 
 EXPERT = "expert"
 LEDGER = "results.csv"
 
 
-def setting_of(task: Any, main: str = "default") -> str:
+def setting_of(task: Any, main: str = DEFAULT_POLICY) -> str:
     """A task's setting text: the steering spec of the study's policy ``main``
     (``lcs:gamma=0.1``), another policy's name (``expert``, ``imbalanced``) or that policy's
     name and spec (``imbalanced/lcs:gamma=0.1``)."""

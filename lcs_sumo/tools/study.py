@@ -94,9 +94,9 @@ def _reuse_dirs(args: argparse.Namespace) -> tuple[Path, ...]:
 
 def _check_family(policy: str) -> None:
     """The study drives a shipped learned policy: one with models/<policy>/."""
-    from lcs_sumo.paths import models_dir
+    from lcs_sumo.policy.models.shipped import shipped_families
 
-    families = sorted(d.name for d in models_dir().iterdir() if (d / "seed0").is_dir())
+    families = shipped_families()
     if policy not in families:
         raise LcsError(f"expected --policy among the shipped learned policies "
                        f"({', '.join(families)}), got '{policy}'")

@@ -186,6 +186,15 @@ def family_checkpoints(family: str = "default", existing_only: bool = False
     return rows
 
 
+def shipped_families() -> list[str]:
+    """The names of the families under models/ with a seed 0 checkpoint, sorted: the learned
+    policies a study can drive (``default``, ``imbalanced``)."""
+    from lcs_sumo.paths import models_dir
+
+    return sorted(d.name for d in models_dir().iterdir()
+                  if (d / "seed0" / "model.pt").is_file())
+
+
 def default_checkpoints(existing_only: bool = False) -> list[tuple[int, Path, Path]]:
     """(seed, model.pt, centroids.pt) of the default family."""
     return family_checkpoints("default", existing_only)
