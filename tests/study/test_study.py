@@ -322,7 +322,7 @@ def test_the_study_drives_another_shipped_policy_and_refuses_an_unknown_one(tmp_
 
 @pytest.mark.parametrize("folder, design", [
     ("study", ()),
-    ("gap/study", ("--policy", "imbalanced", "--routes", "town_conflict", "--seeds", "0"))])
+    ("gap/study", ("--policy", "imbalanced", "--routes", "town_conflict"))])
 def test_the_committed_study_rebuilds_from_its_ledger(tmp_path, folder, design):
     """reports/study/ (the paper's study) and reports/gap/study/ (the same study on the
     imbalanced policy and town_conflict) as committed: each ledger and its offline results
