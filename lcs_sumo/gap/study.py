@@ -148,6 +148,11 @@ def gap_claims(frame: pd.DataFrame, policy: str, suite: str) -> list[dict[str, A
     gap_text = (f"conflict adherence: none {none_rate:.1f}%, expert {expert_rate:.1f}% "
                 f"(gap {expert_rate - none_rate:.1f} points)")
     claim = "LCS raises adherence on conflict events"
+    if not (pd.to_numeric(frame.get("conflict_n"), errors="coerce").fillna(0) > 0).any():
+        # a control suite (town_control): no conflict event to follow, nothing to measure
+        why = "no conflict events on this suite"
+        return [{**_claim(c, "", "n/a", None, "not measured", why), **tag} for c in (
+            claim, "LCS closes the gap at least as well as two-pass CFG")] + _ds_claims(frame, tag, why)
     if {"lcs", "none"} <= labels:
         d = paired_rate_difference(conflict["lcs"], conflict["none"])
         verdict = diff_verdict(d["ci95"])
@@ -178,6 +183,13 @@ def gap_claims(frame: pd.DataFrame, policy: str, suite: str) -> list[dict[str, A
     else:
         out.append({**_claim(claim, "", "n/a", None, "not measured", "no lcs and cfg_action rows"),
                     **tag})
+    return out + _ds_claims(frame, tag, gap_text)
+
+
+def _ds_claims(frame: pd.DataFrame, tag: dict[str, str], context: str) -> list[dict[str, Any]]:
+    """"VARIANT raises the Driving Score over no steering", per variant with paired rows;
+    ``context`` is the reason given where the claim is not reproduced."""
+    out = []
     summary = aggregate.summarize(frame.drop(columns=["label"]))
     for p in summary.get("paired", []):
         if p["variant"] in PAPER_DS_GAIN and p["reference"] == "none":
@@ -186,7 +198,7 @@ def gap_claims(frame: pd.DataFrame, policy: str, suite: str) -> list[dict[str, A
             out.append({**_claim(f"{p['variant']} raises the Driving Score over no steering",
                                  PAPER_DS_GAIN[p["variant"]], f"{p['ds_diff']:+.2f} DS over "
                                  f"{p['n_routes']} routes", ci, verdict,
-                                 "as claimed" if verdict == "reproduced" else gap_text), **tag})
+                                 "as claimed" if verdict == "reproduced" else context), **tag})
     return out
 
 

@@ -23,9 +23,9 @@ MISSED = {("default", "none"): (2, 0, 1), ("default", "lcs"): (1, 0, 0),
           ("imbalanced", "cfg_action"): (10, 4, 5), ("expert", "none"): (0, 0, 0)}
 
 
-def _result(route: int, made: bool) -> EpisodeResult:
+def _result(route: int, made: bool, conflict: bool = True) -> EpisodeResult:
     cmd = Command[CMDS[route % 3]]
-    ev = CommandOutcome(0, int(cmd), int(cmd) if made else 0, made, 30.0, conflict=True)
+    ev = CommandOutcome(0, int(cmd), int(cmd) if made else 0, made, 30.0, conflict=conflict)
     ctl = CommandOutcome(1, int(Command.LEFT), int(Command.LEFT), True, 80.0, conflict=False)
     return EpisodeResult(route_id=f"r{route:02d}", town="t0", scenario="turn_left",
                          status="Completed" if made else "Failed: route_deviation",
@@ -34,14 +34,15 @@ def _result(route: int, made: bool) -> EpisodeResult:
                          events=[ev, ctl], latency_ms=[1.0], meta={"held_out": False}, trace={})
 
 
-def results_table() -> pd.DataFrame:
+def results_table(conflict: bool = True) -> pd.DataFrame:
+    """``conflict=False``: every event a control event, as on town_control."""
     rows = []
     for (policy, variant), missed in MISSED.items():
         for route in range(30):
             c = route % 3
             made = route // 3 >= missed[c]  # the first `missed` routes of each command fail
             params = {"gamma": 0.1} if variant == "lcs" else {"w": 3.0} if variant != "none" else {}
-            row = aggregate.row_from_result(_result(route, made), variant, 0, params)
+            row = aggregate.row_from_result(_result(route, made, conflict), variant, 0, params)
             row.update(policy=policy, task_id=f"{policy}-{variant}-{route}")
             rows.append(row)
     return pd.DataFrame(rows)
@@ -72,6 +73,20 @@ def test_claims_name_policy_and_suite_and_follow_the_verdict_rules():
                                                        "default", "town_x")}
     # the default makes 27 of 30 unsteered and 29 with lcs: 2 routes, no resolved effect
     assert default["LCS raises adherence on conflict events"]["verdict"] == "not reproduced"
+
+
+def test_a_suite_without_conflict_events_measures_no_adherence_claim_but_its_ds():
+    """town_control: nothing to say about closing a conflict gap (not "+nan points"), while
+    the DS claims stand, with a reason that names why there is no gap."""
+    frame = study.policy_frame(results_table(conflict=False), "imbalanced")
+    claims = {c["claim"]: c for c in study.gap_claims(frame, "imbalanced", "town_c")}
+    for name in ("LCS raises adherence on conflict events",
+                 "LCS closes the gap at least as well as two-pass CFG"):
+        assert claims[name]["verdict"] == "not measured"
+        assert claims[name]["reason"] == "no conflict events on this suite"
+    ds = claims["lcs raises the Driving Score over no steering"]
+    assert ds["verdict"] in ("reproduced", "not reproduced", "opposite") and ds["ci95"]
+    assert not any("nan" in str(c[k]) for c in claims.values() for k in ("ours", "reason"))
 
 
 def test_the_mechanism_slope_over_policy_and_command_cells():
