@@ -1,11 +1,10 @@
 #!/usr/bin/env bash
 # Rebuilds reports/gap/ (the gap study) from the repository root: bash reports/gap/build.sh
 # Every run resumes (--resume); the defaults rebuild the committed study. SEEDS: the training
-# seeds of the policies' town_conflict rows (0,1,2); MORE_SEEDS and MORE_VARIANTS: those of the
-# manoeuvre-or-speed rows (0, and no extra variant; MORE_VARIANTS=,cfg_latent:w=3 adds latent
-# CFG); TUNED_SEEDS: those of the tuned strengths on town_conflict (0); ALL_SEEDS: those of the
-# imbalanced policy's town_all rows (0,1,2); CONTROL_SEEDS: those of the two policies'
-# town_control rows (0); WORKERS: parallel episodes (CPUs). The expert runs seed 0 only:
+# seeds of the policies' town_conflict rows (0,1,2); MORE_SEEDS: those of the
+# manoeuvre-or-speed rows (0,1,2); TUNED_SEEDS: those of the tuned strengths on town_conflict
+# (0,1,2); ALL_SEEDS: those of the imbalanced policy's town_all rows (0,1,2); CONTROL_SEEDS:
+# those of the two policies' town_control rows (0,1,2); WORKERS: parallel episodes (CPUs). The expert runs seed 0 only:
 # its episodes do not depend on a training seed (every seed drives the same route seed). The
 # dropout figure is seed 0's, as the paper's. The default model's town_all rows are the main
 # job's (reports/reference/results.csv). The tables and claims alone, from the committed
@@ -20,11 +19,10 @@
 # (seed 0's adapter at those p_drop; 0.3 is the shipped one); those found are run here.
 set -euo pipefail
 SEEDS=${SEEDS:-0,1,2}
-MORE_SEEDS=${MORE_SEEDS:-0}
-MORE_VARIANTS=${MORE_VARIANTS:-}
-TUNED_SEEDS=${TUNED_SEEDS:-0}
+MORE_SEEDS=${MORE_SEEDS:-0,1,2}
+TUNED_SEEDS=${TUNED_SEEDS:-0,1,2}
 ALL_SEEDS=${ALL_SEEDS:-0,1,2}
-CONTROL_SEEDS=${CONTROL_SEEDS:-0}
+CONTROL_SEEDS=${CONTROL_SEEDS:-0,1,2}
 RUNS=${RUNS:-reports/runs}
 RUN="python -m lcs_sumo.run --no-media --no-progress --resume${WORKERS:+ --workers $WORKERS}"
 R="$RUN --seeds $SEEDS"
@@ -34,10 +32,16 @@ $R --routes town_conflict --policy imbalanced --steering none,cfg_action:w=3,lcs
   --out "$RUNS/gap_conflict_imbalanced"
 $RUN --seeds "$ALL_SEEDS" --routes town_all --policy imbalanced \
   --steering none,cfg_action:w=3,lcs:gamma=0.1 --out "$RUNS/gap_all_imbalanced"
+# latent-space CFG, Table I's fourth row, for both policies (town_all: the default's is the
+# main job's)
+$R --routes town_conflict --policy imbalanced,default --steering cfg_latent:w=3 \
+  --out "$RUNS/gap_conflict_latent"
+$RUN --seeds "$ALL_SEEDS" --routes town_all --policy imbalanced --steering cfg_latent:w=3 \
+  --out "$RUNS/gap_all_imbalanced_latent"
 $R --routes town_conflict --policy default --steering none,cfg_action:w=3,lcs:gamma=0.1 \
   --out "$RUNS/gap_conflict_default"
 $RUN --seeds "$MORE_SEEDS" --routes town_conflict --policy imbalanced \
-  --steering "lcs:gamma=0.1,centroids=speed,lcs_path:gamma=0.1$MORE_VARIANTS" \
+  --steering lcs:gamma=0.1,centroids=speed,lcs_path:gamma=0.1 \
   --out "$RUNS/gap_conflict_imbalanced_more"
 for p in default imbalanced; do
   [ -f "reports/gap/flip_$p.json" ] || python -m lcs_sumo.gap flip --policy "$p" \
@@ -71,17 +75,17 @@ $RUN --seeds "$TUNED_SEEDS" --routes town_conflict --policy imbalanced \
   --steering cfg_action:w=2,lcs:gamma=0.05 \
   --out "$RUNS/gap_conflict_imbalanced_tuned"
 C="$RUNS/gap_conflict_expert/results.csv,$RUNS/gap_conflict_default/results.csv"
-C="$C,$RUNS/gap_conflict_imbalanced/results.csv"
+C="$C,$RUNS/gap_conflict_imbalanced/results.csv,$RUNS/gap_conflict_latent/results.csv"
 python -m lcs_sumo.gap study --out reports/gap \
   --suite "town_conflict=$C,$RUNS/gap_conflict_imbalanced_more/results.csv" \
-  --suite "town_all=reports/reference/results.csv,$RUNS/gap_all_imbalanced/results.csv" \
+  --suite "town_all=reports/reference/results.csv,$RUNS/gap_all_imbalanced/results.csv,$RUNS/gap_all_imbalanced_latent/results.csv" \
   --suite "town_control=$RUNS/gap_control_expert/results.csv,$RUNS/gap_control/results.csv" \
   --flip reports/gap/flip_default.json,reports/gap/flip_imbalanced.json "${DROP[@]}" \
   --tune "$RUNS/tune_imbalanced/results.csv" \
   --tuned "town_conflict=$RUNS/gap_conflict_imbalanced_tuned/results.csv"
 # the paper's study (Table I, the sweeps, Table III, latency, the offline parts) on the
-# imbalanced policy and town_conflict, seed 0: reports/gap/study (taking the runs above where
+# imbalanced policy and town_conflict, three seeds: reports/gap/study (taking the runs above where
 # they are study tasks; its ledger rebuilds it alone: add --no-run)
-python -m lcs_sumo.study --policy imbalanced --routes town_conflict --seeds 0 --resume \
+python -m lcs_sumo.study --policy imbalanced --routes town_conflict --resume \
   --out reports/gap/study --data data/rho0.95 --no-progress${WORKERS:+ --workers $WORKERS} \
-  --reuse-runs "$RUNS/gap_conflict_expert,$RUNS/gap_conflict_imbalanced,$RUNS/gap_conflict_imbalanced_tuned"
+  --reuse-runs "$RUNS/gap_conflict_expert,$RUNS/gap_conflict_imbalanced,$RUNS/gap_conflict_imbalanced_tuned,$RUNS/gap_conflict_latent"
