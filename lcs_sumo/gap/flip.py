@@ -51,10 +51,10 @@ def legal_commands(net: Any, from_edge: str) -> tuple[str, ...]:
 
 def resolve_checkpoint(policy: str) -> Path:
     """NAME[:CKPT] -> the checkpoint: CKPT, else the shipped policy NAME's seed 0."""
-    from lcs_sumo.paths import models_dir
+    from lcs_sumo.policy.models.shipped import family_checkpoints
 
     name, _, ckpt = policy.partition(":")
-    path = Path(ckpt) if ckpt else models_dir() / name / "seed0" / "model.pt"
+    path = Path(ckpt) if ckpt else family_checkpoints(name)[0][1]
     if not path.is_file():
         raise InputFileError(f"expected a checkpoint for policy '{policy}', got missing {path}")
     return path

@@ -135,6 +135,8 @@ def _closed(frame: pd.DataFrame, label: str) -> float:
 
 
 EXPERT_LABEL = aggregate.policy_label(EXPERT, "none")
+RAISES_CLAIM = "LCS raises adherence on conflict events"
+CLOSES_CLAIM = "LCS closes the gap at least as well as two-pass CFG"
 
 
 def gap_claims(frame: pd.DataFrame, policy: str, suite: str) -> list[dict[str, Any]]:
@@ -143,16 +145,16 @@ def gap_claims(frame: pd.DataFrame, policy: str, suite: str) -> list[dict[str, A
     tag = {"policy": policy, "suite": suite}
     out = []
     conflict = {lab: route_counts(frame, lab, "conflict") for lab in labels}
+    if not any(float(c["n"].sum()) for c in conflict.values()):
+        # a control suite (town_control): no conflict event to follow, nothing to measure
+        why = "no conflict events on this suite"
+        return [{**_claim(c, "", "n/a", None, "not measured", why), **tag}
+                for c in (RAISES_CLAIM, CLOSES_CLAIM)] + _ds_claims(frame, tag, why)
     none_rate = rate(conflict["none"]) if "none" in labels else float("nan")
     expert_rate = rate(conflict[EXPERT_LABEL]) if EXPERT_LABEL in labels else float("nan")
     gap_text = (f"conflict adherence: none {none_rate:.1f}%, expert {expert_rate:.1f}% "
                 f"(gap {expert_rate - none_rate:.1f} points)")
-    claim = "LCS raises adherence on conflict events"
-    if not (pd.to_numeric(frame.get("conflict_n"), errors="coerce").fillna(0) > 0).any():
-        # a control suite (town_control): no conflict event to follow, nothing to measure
-        why = "no conflict events on this suite"
-        return [{**_claim(c, "", "n/a", None, "not measured", why), **tag} for c in (
-            claim, "LCS closes the gap at least as well as two-pass CFG")] + _ds_claims(frame, tag, why)
+    claim = RAISES_CLAIM
     if {"lcs", "none"} <= labels:
         d = paired_rate_difference(conflict["lcs"], conflict["none"])
         verdict = diff_verdict(d["ci95"])
@@ -162,7 +164,7 @@ def gap_claims(frame: pd.DataFrame, policy: str, suite: str) -> list[dict[str, A
                              verdict, "as claimed" if verdict == "reproduced" else gap_text), **tag})
     else:
         out.append({**_claim(claim, "", "n/a", None, "not measured", "no lcs and none rows"), **tag})
-    claim = "LCS closes the gap at least as well as two-pass CFG"
+    claim = CLOSES_CLAIM
     if {"lcs", "cfg_action"} <= labels:
         d = paired_rate_difference(conflict["lcs"], conflict["cfg_action"])
         ci = d["ci95"]
@@ -224,13 +226,22 @@ def mechanism_cells(frames: dict[tuple[str, str], pd.DataFrame], variant: str,
     computed (the bootstrap resamples them in :func:`_resampled_slopes`)."""
     cells = []
     for (policy, suite, c), by in (counts or cell_counts(frames, variant)).items():
-        if min(float(v["n"].sum()) for v in by.values()) < MIN_CELL_EVENTS:
-            continue
-        r = {k: rate(v) for k, v in by.items()}
-        cells.append({"policy": policy, "suite": suite, "command": c,
-                      "gap": r["expert"] - r["none"], "gain": r["variant"] - r["none"],
-                      "n": int(by["none"]["n"].sum())})
+        cell = _gap_and_gain({k: (float(v["n"].sum()), float(v["ok"].sum()))
+                              for k, v in by.items()})
+        if cell is not None:
+            cells.append({"policy": policy, "suite": suite, "command": c, **cell,
+                          "n": int(by["none"]["n"].sum())})
     return cells
+
+
+def _gap_and_gain(sums: dict[str, tuple[float, float]]) -> dict[str, float] | None:
+    """A cell's gap (expert - none) and gain (variant - none) [points] from the (reached,
+    made) conflict events of ``variant``, ``none`` and ``expert``; None when one of the three
+    has fewer than MIN_CELL_EVENTS."""
+    if min(n for n, _ in sums.values()) < MIN_CELL_EVENTS:
+        return None
+    r = {k: ok / n * 100.0 for k, (n, ok) in sums.items()}
+    return {"gap": r["expert"] - r["none"], "gain": r["variant"] - r["none"]}
 
 
 def _slope(cells: list[dict[str, Any]]) -> float:
@@ -260,15 +271,9 @@ def _resampled_slopes(counts: dict, suite_routes: dict[str, np.ndarray],
         weight = {s: np.bincount(rng.integers(0, len(ids), len(ids)),
                                  minlength=len(ids)).astype(float)
                   for s, ids in suite_routes.items()}
-        picked = []
-        for suite, arrays in cells:
-            sums = {k: (float(weight[suite] @ n), float(weight[suite] @ ok))
-                    for k, (n, ok) in arrays.items()}
-            if min(n for n, _ in sums.values()) < MIN_CELL_EVENTS:
-                continue
-            r = {k: ok / n * 100.0 for k, (n, ok) in sums.items()}
-            picked.append({"gap": r["expert"] - r["none"], "gain": r["variant"] - r["none"]})
-        slopes.append(_slope(picked))
+        picked = [_gap_and_gain({k: (float(weight[suite] @ n), float(weight[suite] @ ok))
+                                 for k, (n, ok) in arrays.items()}) for suite, arrays in cells]
+        slopes.append(_slope([c for c in picked if c is not None]))
     return slopes
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
+from lcs_sumo.policy.registry import DEFAULT_POLICY
 from lcs_sumo.steering.spec import SteeringSpec
 
 #: Table I's rows (the expert row is added by the run itself).
@@ -34,7 +35,7 @@ class StudyDesign:
 
     suite: str = "town_all"
     #: the shipped policy family driven (models/<policy>/seed*/); ``default`` is the paper's
-    policy: str = "default"
+    policy: str = DEFAULT_POLICY
     seeds: tuple[int, ...] = (0, 1, 2)
     w_values: tuple[float, ...] = W_VALUES
     gamma_values: tuple[float, ...] = GAMMA_VALUES
@@ -45,7 +46,7 @@ class StudyDesign:
 
     def describe(self) -> dict[str, Any]:
         d = asdict(self)
-        if self.policy == "default":  # the studies made before --policy keep their identity
+        if self.policy == DEFAULT_POLICY:  # the studies made before --policy keep their identity
             del d["policy"]
         d["seeds"], d["w_values"] = list(self.seeds), list(self.w_values)
         d["gamma_values"], d["base_gammas"] = list(self.gamma_values), list(self.base_gammas)

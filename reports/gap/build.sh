@@ -4,8 +4,8 @@
 # seeds of the policies' town_conflict rows (0,1,2); MORE_SEEDS: those of the
 # manoeuvre-or-speed rows (0,1,2); TUNED_SEEDS: those of the tuned strengths on town_conflict
 # (0,1,2); ALL_SEEDS: those of the imbalanced policy's town_all rows (0,1,2); CONTROL_SEEDS:
-# those of the two policies' town_control rows (0,1,2); WORKERS: parallel episodes (CPUs). The expert runs seed 0 only:
-# its episodes do not depend on a training seed (every seed drives the same route seed). The
+# those of the two policies' town_control rows (0,1,2); WORKERS: parallel episodes (CPUs).
+# The expert runs seed 0 only: its episodes do not depend on a training seed (every seed drives the same route seed). The
 # dropout figure is seed 0's, as the paper's. The default model's town_all rows are the main
 # job's (reports/reference/results.csv). The tables and claims alone, from the committed
 # rows: python -m lcs_sumo.gap study --out reports/gap \
@@ -60,7 +60,7 @@ for p in 0.1 0.5 0.7; do
     --steering none,cfg_action:w=3,lcs:gamma=0.1 --out "$RUNS/gap_dropout_p$p"
   DROP+=(--dropout "$p=$RUNS/gap_dropout_p$p/results.csv")
 done
-# the control routes: the same approaches, commanded with their dominant manoeuvre (seed 0)
+# the control routes: the same approaches, commanded with their dominant manoeuvre
 $RUN --seeds 0 --routes town_control --policy expert --steering none \
   --out "$RUNS/gap_control_expert"
 $RUN --seeds "$CONTROL_SEEDS" --routes town_control --policy imbalanced,default \

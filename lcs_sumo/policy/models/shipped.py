@@ -192,7 +192,7 @@ def shipped_families() -> list[str]:
     from lcs_sumo.paths import models_dir
 
     return sorted(d.name for d in models_dir().iterdir()
-                  if (d / "seed0" / "model.pt").is_file())
+                  if family_checkpoints(d.name)[0][1].is_file())
 
 
 def default_checkpoints(existing_only: bool = False) -> list[tuple[int, Path, Path]]:
