@@ -5,9 +5,9 @@
 # manoeuvre-or-speed rows (0,1,2); TUNED_SEEDS: those of the tuned strengths on town_conflict
 # (0,1,2); ALL_SEEDS: those of the imbalanced policy's town_all rows (0,1,2); CONTROL_SEEDS:
 # those of the two policies' town_control rows (0,1,2); WORKERS: parallel episodes (CPUs).
-# The expert runs seed 0 only: its episodes do not depend on a training seed (every seed drives the same route seed). The
-# dropout figure is seed 0's, as the paper's. The default model's town_all rows are the main
-# job's (reports/reference/results.csv). The tables and claims alone, from the committed
+# The expert runs seed 0 only: its episodes do not depend on a training seed (every seed
+# drives the same route seed). The dropout figure is seed 0's, as the paper's. The default
+# model's town_all rows are the main job's (reports/reference/results.csv). The tables and claims alone, from the committed
 # rows: python -m lcs_sumo.gap study --out reports/gap \
 #   --suite town_conflict=reports/gap/town_conflict/results.csv \
 #   --suite town_all=reports/gap/town_all/results.csv \
